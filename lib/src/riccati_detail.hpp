@@ -1,0 +1,45 @@
+#pragma once
+/// \file riccati_detail.hpp
+/// Private to lib/src: Schur-form building blocks shared by lyapunov.cpp and riccati.cpp.
+#include <Eigen/Core>
+#include <complex>
+#include <string>
+
+namespace ctl::detail {
+
+/// M = U T U' with T in LAPACK's Schur canonical form (standardised 2x2 blocks for complex
+/// pairs) and the eigenvalues read off T.
+struct RealSchurForm {
+  Eigen::MatrixXd T, U;
+  Eigen::VectorXcd eig;
+};
+
+/// Real Schur form by Eigen's Francis double-shift QR (RealSchur), with the 2x2 blocks
+/// standardised by LAPACK dlanv2 so that the LAPACK routines dtrsyl / dtrsen accept them.
+/// Throws ConvergenceError (naming `function`) when the QR iteration does not converge.
+RealSchurForm real_schur(const char* function, const Eigen::MatrixXd& M);
+
+/// Eigenvalues of a quasi-triangular T in Schur canonical form.
+Eigen::VectorXcd schur_eigenvalues(const Eigen::MatrixXd& T);
+
+/// Solves op(Ta) Y + isgn·Y op(Tb) = C for quasi-triangular Ta, Tb (LAPACK dtrsyl), with the
+/// overflow scale factor undone. Throws StructureError (naming `function`) when scale = 0.
+Eigen::MatrixXd trsyl(const char* function, char trana, char tranb, int isgn, const Eigen::MatrixXd& Ta,
+                      const Eigen::MatrixXd& Tb, Eigen::MatrixXd C);
+
+/// Continuous Lyapunov solve from a Schur form of M: M'Y + YM = C when `transposed`, otherwise
+/// MY + YM' = C.
+Eigen::MatrixXd lyap_schur(const char* function, const RealSchurForm& S, const Eigen::MatrixXd& C,
+                           bool transposed);
+
+/// Smallest |λᵢ + μⱼ| over eigenvalue pairs of two spectra, with the pair attaining it.
+struct ClosestPair {
+  double distance;
+  std::complex<double> lambda, mu;
+};
+ClosestPair closest_sum(const Eigen::VectorXcd& lambda, const Eigen::VectorXcd& mu);
+
+/// "a+bi" for messages.
+std::string complex_str(std::complex<double> z);
+
+}  // namespace ctl::detail

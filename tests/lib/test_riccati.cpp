@@ -1,0 +1,331 @@
+// CARE / DARE: closed forms, the lecture's example (8-12)-(8-19), the CAREX / DAREX benchmark
+// cases against high-precision references, and the error paths.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+
+#include "ctl/errors.hpp"
+#include "ctl/riccati.hpp"
+
+namespace {
+
+using Eigen::MatrixXd;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+MatrixXd riccati_matrix(const nlohmann::json& rows) {
+  MatrixXd M(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows.at(0).size()));
+  for (Eigen::Index i = 0; i < M.rows(); ++i)
+    for (Eigen::Index j = 0; j < M.cols(); ++j) M(i, j) = rows.at(i).at(j).get<double>();
+  return M;
+}
+
+MatrixXd m1(double v) { return MatrixXd::Constant(1, 1, v); }
+
+double rel_err(const MatrixXd& X, const MatrixXd& Xref) { return (X - Xref).norm() / Xref.norm(); }
+
+// Message of the ctl::Error thrown by f, or "" when nothing is thrown.
+template <typename E, typename F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// ---------------------------------------------------------------- closed forms ----------------
+
+TEST(RiccatiCare, ScalarClosedForm) {
+  // a x + x a - x² b²/r + q = 0, stabilising root x = (a r + sqrt(a²r² + b²qr))/b², evaluated
+  // as q r / (sqrt(a²r² + b²qr) - a r) when a < 0 to avoid cancellation in the reference itself.
+  for (double a : {-3.0, -0.5, 0.0, 0.7, 4.0})
+    for (double b : {0.3, 1.0, 2.5})
+      for (double q : {0.1, 1.0, 10.0})
+        for (double r : {0.01, 1.0, 7.0}) {
+          const double s = std::sqrt(a * a * r * r + b * b * q * r);
+          const double x = a < 0 ? q * r / (s - a * r) : (a * r + s) / (b * b);
+          const MatrixXd X = ctl::care(m1(a), m1(b), m1(q), m1(r));
+          EXPECT_NEAR(X(0, 0), x, 16 * kEps * x) << a << " " << b << " " << q << " " << r;
+        }
+}
+
+TEST(RiccatiCare, DoubleIntegrator) {
+  // A = [0 1; 0 0], B = [0; 1], Q = I, R = 1: X = [√3 1; 1 √3], K = [1 √3].
+  MatrixXd A(2, 2), B(2, 1);
+  A << 0, 1, 0, 0;
+  B << 0, 1;
+  const ctl::CareResult r = ctl::care_report(A, B, MatrixXd::Identity(2, 2), m1(1));
+  MatrixXd Xe(2, 2);
+  Xe << std::sqrt(3.0), 1, 1, std::sqrt(3.0);
+  EXPECT_LT(rel_err(r.X, Xe), 16 * kEps);
+  EXPECT_NEAR(r.K(0, 0), 1.0, 16 * kEps);
+  EXPECT_NEAR(r.K(0, 1), std::sqrt(3.0), 16 * kEps);
+  // Closed loop s² + √3 s + 1: poles (-√3 ± i)/2.
+  EXPECT_NEAR(r.poles(0).real(), -std::sqrt(3.0) / 2, 1e-14);
+  EXPECT_NEAR(std::abs(r.poles(0).imag()), 0.5, 1e-14);
+  EXPECT_LT(r.residual, 1e-15);
+  EXPECT_GT(r.condition, 1.0);
+  EXPECT_LT(r.condition, 100.0);
+}
+
+TEST(RiccatiCare, DiagonalSystemDecouples) {
+  const Eigen::VectorXd a = (Eigen::VectorXd(4) << -2, 0, 1, 5).finished();
+  const Eigen::VectorXd q = (Eigen::VectorXd(4) << 1, 3, 0.5, 2).finished();
+  const Eigen::VectorXd r = (Eigen::VectorXd(4) << 1, 0.2, 4, 1e-3).finished();
+  const MatrixXd X = ctl::care(a.asDiagonal(), MatrixXd::Identity(4, 4), q.asDiagonal(), r.asDiagonal());
+  for (int i = 0; i < 4; ++i) {
+    const double x = a(i) * r(i) + std::sqrt(a(i) * a(i) * r(i) * r(i) + q(i) * r(i));
+    EXPECT_NEAR(X(i, i), x, 8 * kEps * x);
+    for (int j = 0; j < 4; ++j)
+      if (j != i) {
+        EXPECT_NEAR(X(i, j), 0.0, 1e-14 * X.norm());
+      }
+  }
+}
+
+TEST(RiccatiCare, LectureExample8_12) {
+  // x' = x + u (8-12), J = ∫ q x² + r u² dt (8-16): (8-18) reads 2P - P²/r + q = 0, so
+  // P = r(1 + sqrt(1 + q/r)), k = P/r (8-17), closed loop (8-14) x' = (1 - k)x = -sqrt(1 + q/r) x,
+  // and J = P x(0)² (8-19) equals ∫ (q + r k²) x(0)² e^{2(1-k)t} dt = (q + r k²) x(0)² / (2(k - 1)).
+  for (double q : {0.01, 1.0, 100.0})
+    for (double r : {0.1, 1.0, 10.0}) {
+      const ctl::CareResult res = ctl::care_report(m1(1), m1(1), m1(q), m1(r));
+      const double P = r * (1 + std::sqrt(1 + q / r));
+      EXPECT_NEAR(res.X(0, 0), P, 4 * kEps * P);
+      EXPECT_NEAR(res.K(0, 0), P / r, 8 * kEps * P / r);
+      EXPECT_NEAR(res.poles(0).real(), -std::sqrt(1 + q / r), 1e-13);
+      const double k = res.K(0, 0);
+      EXPECT_NEAR((q + r * k * k) / (2 * (k - 1)), res.X(0, 0), 1e-12 * P);
+    }
+  // q = r = 1: P = 1 + √2, the closed-loop pole -√2.
+  EXPECT_NEAR(ctl::care(m1(1), m1(1), m1(1), m1(1))(0, 0), 1 + std::sqrt(2.0), 4 * kEps);
+}
+
+TEST(RiccatiCare, CrossTermMatchesReducedEquation) {
+  // With N the equation equals the N-free one for A - BR⁻¹N', Q - NR⁻¹N' (completing the square).
+  std::mt19937 gen(7);
+  std::normal_distribution<double> nd;
+  const int n = 5, m = 2;
+  MatrixXd A(n, n), B(n, m), C(n, n), N(n, m);
+  for (auto* M : {&A, &B, &C, &N})
+    for (Eigen::Index i = 0; i < M->size(); ++i) M->data()[i] = nd(gen);
+  const MatrixXd R = MatrixXd::Identity(m, m) * 2.0;
+  const MatrixXd Q = C * C.transpose() + N * R.inverse() * N.transpose();  // makes [Q N; N' R] ⪰ 0
+  const ctl::CareResult r = ctl::care_report(A, B, Q, R, N);
+  const MatrixXd Res = A.transpose() * r.X + r.X * A -
+                       (r.X * B + N) * R.inverse() * (B.transpose() * r.X + N.transpose()) + Q;
+  EXPECT_LT(Res.norm() / r.X.norm(), 1e-13);
+  const MatrixXd X2 = ctl::care(A - B * R.inverse() * N.transpose(), B, C * C.transpose(), R);
+  EXPECT_LT(rel_err(r.X, X2), 1e-13);
+  EXPECT_LT(r.poles.real().maxCoeff(), 0.0);
+  EXPECT_LT((r.K - R.inverse() * (B.transpose() * r.X + N.transpose())).norm(), 1e-12 * r.K.norm());
+}
+
+TEST(RiccatiCare, IllConditionedRUsesThePencil) {
+  // CAREX 2.2-like: R = [1+e 1; 1 1] nearly singular. Compare with the solution of the same
+  // equation written with G = B R⁻¹ B' in closed form (R⁻¹ exactly known).
+  const double e = 1e-10;
+  MatrixXd A(2, 2), B = MatrixXd::Identity(2, 2), R(2, 2);
+  A << -0.1, 0, 0, -0.02;
+  R << 1 + e, 1, 1, 1;
+  const MatrixXd Q = MatrixXd::Identity(2, 2);
+  const ctl::CareResult r = ctl::care_report(A, B, Q, R);
+  EXPECT_EQ(r.method, "extended-pencil-qz");
+  EXPECT_LT(ctl::care_residual(A, B, Q, R, r.X), 1e-12);
+  EXPECT_LT(r.poles.real().maxCoeff(), 0.0);
+}
+
+// ---------------------------------------------------------------- residuals on random data ----
+
+TEST(RiccatiCare, RandomSystemsResidual) {
+  std::mt19937 gen(2024);
+  std::normal_distribution<double> nd;
+  double worst = 0;
+  for (int n : {2, 3, 5, 8, 13, 20, 30, 50}) {
+    const int m = std::max(1, n / 3);
+    MatrixXd A(n, n), B(n, m), C(n, n);
+    for (auto* M : {&A, &B, &C})
+      for (Eigen::Index i = 0; i < M->size(); ++i) M->data()[i] = nd(gen);
+    const MatrixXd Q = C.transpose() * C;
+    const ctl::CareResult r = ctl::care_report(A, B, Q, MatrixXd::Identity(m, m));
+    worst = std::max(worst, r.residual);
+    EXPECT_LT(r.residual, 1e-14) << "n = " << n;
+    EXPECT_LT(r.poles.real().maxCoeff(), 0.0) << "n = " << n;
+    EXPECT_LT((r.X - r.X.transpose()).norm(), kEps * r.X.norm());
+    EXPECT_NEAR(r.residual, ctl::care_residual(A, B, Q, MatrixXd::Identity(m, m), r.X), 1e-30);
+  }
+  std::printf("[ riccati  ] worst relative CARE residual, random n = 2..50: %.2e\n", worst);
+}
+
+// ---------------------------------------------------------------- CAREX / DAREX ----------------
+
+TEST(RiccatiCare, CarexBenchmark) {
+  std::ifstream in(std::string(CTL_SOURCE_DIR) + "/tests/data/care_cases.json");
+  ASSERT_TRUE(in.good());
+  const nlohmann::json data = nlohmann::json::parse(in);
+  std::printf("%-22s %4s %10s %10s %10s %10s %10s  %s\n", "case", "n", "our err", "scipy err", "residual",
+              "scipy res", "cond", "outcome");
+  int solved = 0, refused = 0;
+  for (const auto& c : data.at("cases")) {
+    const std::string name = c.at("name");
+    const MatrixXd A = riccati_matrix(c.at("A")), B = riccati_matrix(c.at("B"));
+    const MatrixXd Q = riccati_matrix(c.at("Q")), R = riccati_matrix(c.at("R"));
+    const MatrixXd Xref = riccati_matrix(c.at("X_ref"));
+    const std::string expect = c.at("expect");
+    const double cond = c.at("cond_est");
+    const bool scipy_ok = !c.at("scipy_error").is_null();
+    const double scipy_err = scipy_ok ? c.at("scipy_error").get<double>() : std::nan("");
+    const double scipy_res = scipy_ok ? c.at("scipy_residual").get<double>() : std::nan("");
+    try {
+      const ctl::CareResult r = ctl::care_report(A, B, Q, R);
+      const double err = rel_err(r.X, Xref);
+      std::printf("%-22s %4d %10.2e %10.2e %10.2e %10.2e %10.2e  %s\n", name.c_str(), static_cast<int>(A.rows()),
+                  err, scipy_err, r.residual, scipy_res, r.condition, r.method.c_str());
+      EXPECT_NE(expect, "no_solution") << name << ": expected a StructureError";
+      // Forward error: no worse than twice SciPy's, or within a first-order bound from the
+      // reference condition estimate (cond · n · eps).
+      const double bound = std::max(scipy_ok ? 2 * scipy_err : 0.0, cond * static_cast<double>(A.rows()) * kEps);
+      EXPECT_LE(err, std::max(bound, 4 * kEps)) << name;
+      if (scipy_ok) {
+        EXPECT_LE(r.residual, std::max(10 * scipy_res, 1e-15)) << name;
+      }
+      ++solved;
+    } catch (const ctl::StructureError& e) {
+      std::printf("%-22s %4d %10s %10.2e %10s %10.2e %10.2e  StructureError: %s\n", name.c_str(),
+                  static_cast<int>(A.rows()), "-", scipy_err, "-", scipy_res, cond, e.what());
+      EXPECT_NE(expect, "solve") << name << ": " << e.what();
+      ++refused;
+    }
+  }
+  std::printf("[ riccati  ] CAREX: %d solved, %d refused (StructureError)\n", solved, refused);
+}
+
+TEST(RiccatiDare, DarexBenchmark) {
+  std::ifstream in(std::string(CTL_SOURCE_DIR) + "/tests/data/dare_cases.json");
+  ASSERT_TRUE(in.good());
+  const nlohmann::json data = nlohmann::json::parse(in);
+  std::printf("%-28s %4s %10s %10s %10s %10s\n", "case", "n", "our err", "scipy err", "residual", "scipy res");
+  for (const auto& c : data.at("cases")) {
+    const std::string name = c.at("name");
+    const MatrixXd A = riccati_matrix(c.at("A")), B = riccati_matrix(c.at("B"));
+    const MatrixXd Q = riccati_matrix(c.at("Q")), R = riccati_matrix(c.at("R"));
+    const MatrixXd Xref = riccati_matrix(c.at("X_ref"));
+    const double scipy_err = c.at("scipy_error").get<double>();
+    const double scipy_res = c.at("scipy_residual").get<double>();
+    ctl::DareResult r;
+    ASSERT_NO_THROW(r = ctl::dare_report(A, B, Q, R)) << name;
+    const double err = rel_err(r.X, Xref);
+    std::printf("%-28s %4d %10.2e %10.2e %10.2e %10.2e\n", name.c_str(), static_cast<int>(A.rows()), err, scipy_err,
+                r.residual, scipy_res);
+    // DAREX carries no condition numbers; two cases (darex_2.1_r1, scipy_dare_11_lu_lin) land
+    // 2.7-4x above SciPy's forward error with residuals at rounding level, hence 5x.
+    EXPECT_LE(err, std::max(5 * scipy_err, 8 * kEps)) << name;
+    EXPECT_LT(r.poles.cwiseAbs().maxCoeff(), 1.0) << name;
+  }
+}
+
+// ---------------------------------------------------------------- DARE closed forms ----------
+
+TEST(RiccatiDare, ScalarClosedForm) {
+  // x = a²x - a²b²x²/(r + b²x) + q  <=>  b²x² + (r(1 - a²) - qb²)x - qr = 0, positive root.
+  for (double a : {-2.0, 0.3, 1.0, 1.5})
+    for (double b : {0.5, 1.0, 3.0})
+      for (double q : {0.2, 1.0})
+        for (double r : {0.1, 1.0, 5.0}) {
+          const double p = r * (1 - a * a) - q * b * b;
+          const double x = (-p + std::sqrt(p * p + 4 * b * b * q * r)) / (2 * b * b);
+          EXPECT_NEAR(ctl::dare(m1(a), m1(b), m1(q), m1(r))(0, 0), x, 16 * kEps * x) << a << b << q << r;
+        }
+}
+
+TEST(RiccatiDare, CrossTermAndGain) {
+  std::mt19937 gen(11);
+  std::normal_distribution<double> nd;
+  const int n = 4, m = 2;
+  MatrixXd A(n, n), B(n, m), C(n, n), N(n, m);
+  for (auto* M : {&A, &B, &C, &N})
+    for (Eigen::Index i = 0; i < M->size(); ++i) M->data()[i] = 0.7 * nd(gen);
+  const MatrixXd R = MatrixXd::Identity(m, m);
+  const MatrixXd Q = C * C.transpose() + N * N.transpose();
+  const ctl::DareResult r = ctl::dare_report(A, B, Q, R, N);
+  const MatrixXd S = R + B.transpose() * r.X * B;
+  const MatrixXd F = B.transpose() * r.X * A + N.transpose();
+  const MatrixXd Res = A.transpose() * r.X * A - r.X - F.transpose() * S.inverse() * F + Q;
+  EXPECT_LT(Res.norm() / r.X.norm(), 1e-13);
+  EXPECT_LT((r.K - S.inverse() * F).norm(), 1e-12 * r.K.norm());
+  EXPECT_LT(r.poles.cwiseAbs().maxCoeff(), 1.0);
+}
+
+// ---------------------------------------------------------------- error paths ----------------
+
+TEST(RiccatiCare, ErrorPaths) {
+  MatrixXd A(2, 2), B(2, 1);
+  A << 0, 1, 0, 0;
+  B << 0, 1;
+  const MatrixXd I2 = MatrixXd::Identity(2, 2);
+  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::care(A, B, I2, m1(-1)); })
+                .find("care: R must be symmetric positive definite"),
+            std::string::npos);
+  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::care(A, B, I2, m1(0)); }).find("R must be symmetric positive"),
+            std::string::npos);
+  MatrixXd Rind(2, 2);
+  Rind << 1, 2, 2, 1;  // symmetric, indefinite
+  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::care(A, I2, I2, Rind); }).find("R must be symmetric positive"),
+            std::string::npos);
+  MatrixXd Qns(2, 2);
+  Qns << 1, 0.5, 0, 1;
+  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::care(A, B, Qns, m1(1)); }).find("care: Q must be symmetric"),
+            std::string::npos);
+  // Unstable uncontrollable mode: A = diag(1, -1), B = [0; 1].
+  MatrixXd Au(2, 2), Bu(2, 1);
+  Au << 1, 0, 0, -1;
+  Bu << 0, 1;
+  EXPECT_NE(message_of<ctl::StructureError>([&] { ctl::care(Au, Bu, I2, m1(1)); }).find("not stabilisable"),
+            std::string::npos);
+  // Stabilisable but undetectable on the axis: A = 0, Q = 0 -> Hamiltonian eigenvalues 0.
+  EXPECT_NE(message_of<ctl::StructureError>([&] { ctl::care(m1(0), m1(1), m1(0), m1(1)); })
+                .find("care: no stabilising solution (Hamiltonian has eigenvalues on the imaginary axis"),
+            std::string::npos);
+  EXPECT_NE(message_of<ctl::DimensionError>([&] { ctl::care(A, MatrixXd::Ones(3, 1), I2, m1(1)); }).find("care: B"),
+            std::string::npos);
+  EXPECT_NE(message_of<ctl::DimensionError>([&] { ctl::care(A, B, MatrixXd::Identity(3, 3), m1(1)); })
+                .find("care: Q must be 2x2"),
+            std::string::npos);
+  EXPECT_NE(message_of<ctl::DimensionError>([&] { ctl::care(A, B, I2, I2); }).find("care: R must be 1x1"),
+            std::string::npos);
+  MatrixXd An = A;
+  An(0, 0) = std::nan("");
+  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::care(An, B, I2, m1(1)); }).find("care: A must be finite"),
+            std::string::npos);
+  // Cross term making [Q N; N' R] indefinite.
+  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::care(A, B, I2, m1(1), MatrixXd::Constant(2, 1, 3.0)); })
+                .find("[Q N; N' R] must be positive semidefinite"),
+            std::string::npos);
+  EXPECT_NE(message_of<ctl::DimensionError>([&] { ctl::care(A, B, I2, m1(1), MatrixXd::Ones(2, 2)); })
+                .find("care: N must be 2x1"),
+            std::string::npos);
+}
+
+TEST(RiccatiDare, ErrorPaths) {
+  const MatrixXd I2 = MatrixXd::Identity(2, 2);
+  MatrixXd Au(2, 2), Bu(2, 1);
+  Au << 2, 0, 0, 0.5;
+  Bu << 0, 1;
+  EXPECT_NE(message_of<ctl::StructureError>([&] { ctl::dare(Au, Bu, I2, m1(1)); }).find("dare: (A, B) is not stabilisable"),
+            std::string::npos);
+  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::dare(Au, Bu, I2, m1(-1)); }).find("dare: R must be symmetric positive semidefinite"),
+            std::string::npos);
+  // A on the unit circle with Q = 0: pencil eigenvalues on the circle.
+  EXPECT_NE(message_of<ctl::StructureError>([&] { ctl::dare(m1(1), m1(1), m1(0), m1(1)); }).find("unit circle"),
+            std::string::npos);
+}
+
+}  // namespace
