@@ -15,6 +15,7 @@
 #include "ctl/analysis.hpp"
 #include "ctl/errors.hpp"
 #include "ctl/placement.hpp"
+#include "pole_checks.hpp"
 #include "ctl/polynomial.hpp"
 
 namespace {
@@ -25,15 +26,7 @@ using Eigen::VectorXd;
 using cd = std::complex<double>;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-// Coefficient-wise relative distance of the closed-loop characteristic polynomial from the
-// desired one, scaled by the coefficients of ∏(s + max(|pᵢ|, 1)) (as placement.hpp defines it).
-double charpoly_distance(const MatrixXd& F, const VectorXcd& poles) {
-  const VectorXd got = ctl::charpoly(F), want = ctl::poly(poles);
-  const VectorXd bar = ctl::poly(-poles.cwiseAbs().cwiseMax(1.0).cast<cd>());
-  double e = 0.0;
-  for (Eigen::Index k = 1; k < want.size(); ++k) e = std::max(e, std::abs(got(k) - want(k)) / bar(k));
-  return e;
-}
+using ctl_test::charpoly_distance;
 
 double rel_err(const MatrixXd& X, const MatrixXd& ref) { return (X - ref).norm() / ref.norm(); }
 

@@ -14,4 +14,6 @@
 #include "ctl/frequency.hpp"
 #include "ctl/figure.hpp"
 #include "ctl/report.hpp"
+#include "ctl/riccati.hpp"
 #include "ctl/placement.hpp"
+#include "ctl/observer.hpp"
