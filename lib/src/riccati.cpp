@@ -505,14 +505,20 @@ CareResult care_full(const char* fn, const MatrixXd& A, const MatrixXd& B, const
 
 }  // namespace
 
+namespace detail {
+Eigen::MatrixXd care_solution(const char* fn, const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q,
+                              const MatrixXd& R, const MatrixXd* N) {
+  CareSetup c = care_setup(fn, A, B, Q, R, N);
+  return care_solve(fn, A, B, Q, c).X;
+}
+}  // namespace detail
+
 Eigen::MatrixXd care(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R) {
-  CareSetup c = care_setup("care", A, B, Q, R, nullptr);
-  return care_solve("care", A, B, Q, c).X;
+  return detail::care_solution("care", A, B, Q, R, nullptr);
 }
 
 Eigen::MatrixXd care(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R, const MatrixXd& N) {
-  CareSetup c = care_setup("care", A, B, Q, R, &N);
-  return care_solve("care", A, B, Q, c).X;
+  return detail::care_solution("care", A, B, Q, R, &N);
 }
 
 CareResult care_report(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R) {
@@ -660,6 +666,13 @@ DareResult dare_full(const char* fn, const MatrixXd& A, const MatrixXd& B, const
 }
 
 }  // namespace
+
+namespace detail {
+DareResult dare_solution(const char* fn, const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
+                         const MatrixXd* N) {
+  return dare_full(fn, A, B, Q, R, N);
+}
+}  // namespace detail
 
 Eigen::MatrixXd dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R) {
   return dare_full("dare", A, B, Q, R, nullptr).X;

@@ -5,6 +5,8 @@
 #include <complex>
 #include <string>
 
+#include "ctl/riccati.hpp"
+
 namespace ctl::detail {
 
 /// M = U T U' with T in LAPACK's Schur canonical form (standardised 2x2 blocks for complex
@@ -38,6 +40,14 @@ struct ClosestPair {
   std::complex<double> lambda, mu;
 };
 ClosestPair closest_sum(const Eigen::VectorXcd& lambda, const Eigen::VectorXcd& mu);
+
+/// care() with the caller's name in every message (lqr, lqe); N may be null.
+Eigen::MatrixXd care_solution(const char* function, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                              const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, const Eigen::MatrixXd* N);
+
+/// dare_report() with the caller's name in every message (dlqr, dlqe); N may be null.
+DareResult dare_solution(const char* function, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                         const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, const Eigen::MatrixXd* N);
 
 /// "a+bi" for messages.
 std::string complex_str(std::complex<double> z);

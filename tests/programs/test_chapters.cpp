@@ -124,8 +124,16 @@ double bisect(const std::function<double(double)>& f, double a, double b) {
 
 // --- every program runs ---------------------------------------------------------------------------
 
-const std::vector<std::string> kPrograms{"ch03_system_representation", "ch04_time_response", "ch05_stability",
-                                         "ch06_output_feedback", "ch07_controllability_observability"};
+// Every program of the course map (scripts/course_map.tsv: name, section, title per line), so a
+// new chapter is covered by these checks as soon as it joins the tour.
+std::vector<std::string> course_programs() {
+  std::ifstream in(std::string(CTL_SOURCE_DIR) + "/scripts/course_map.tsv");
+  std::vector<std::string> names;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') names.push_back(line.substr(0, line.find('\t')));
+  return names;
+}
+const std::vector<std::string> kPrograms = course_programs();
 
 class EveryChapter : public ::testing::TestWithParam<std::string> {};
 

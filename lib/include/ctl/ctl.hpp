@@ -17,3 +17,5 @@
 #include "ctl/riccati.hpp"
 #include "ctl/placement.hpp"
 #include "ctl/observer.hpp"
+#include "ctl/regulator.hpp"
+#include "ctl/kalman.hpp"
