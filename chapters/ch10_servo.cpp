@@ -1,0 +1,418 @@
+// Chapter 10 サーボ系 (servo systems): the type of the loop and the steady-state error (10-1)-(10-4)
+// with table 10-1 reproduced numerically, the internal model principle (10-5)-(10-7) as a servo
+// design on the plant augmented by the reference model, and 演習10 (a stable and an unstable plant
+// following a step, a ramp and a sinusoid). The computed-torque method of 10-3, (10-8)-(10-12),
+// comes with the mechanics case study.
+// A readable script over the ctl library: what a student would type in MATLAB, line by line.
+#include <ctl/ctl.hpp>
+#include <ctl/servo.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "chapter_tools.hpp"
+
+using chapter::chop;
+using chapter::sig;
+using chapter::tr;
+using chapter::v;
+using ctl::Report;
+using ctl::Text;
+using ctl::TransferFunction;
+using Eigen::MatrixXd;
+using Eigen::VectorXcd;
+using Eigen::VectorXd;
+
+namespace {
+
+std::string fmt(double x, int digits = 6) {
+  if (std::isinf(x)) return x > 0 ? "∞" : "-∞";
+  if (std::isnan(x)) return "—";
+  return ctl::format_number(sig(x, digits), digits);
+}
+
+VectorXd uniform(double t_end, double dt) {
+  const auto n = static_cast<Eigen::Index>(std::lround(t_end / dt)) + 1;
+  return VectorXd::LinSpaced(n, 0.0, t_end);
+}
+
+// Every k-th sample (figures do not need the 1 ms grid of the simulation).
+VectorXd every(const VectorXd& x, Eigen::Index k) {
+  VectorXd out((x.size() + k - 1) / k);
+  for (Eigen::Index i = 0; i < out.size(); ++i) out(i) = x(i * k);
+  return out;
+}
+
+// s^k as a polynomial (the denominators of the step, ramp and parabola references).
+VectorXd s_power(int k) {
+  VectorXd p = VectorXd::Zero(k + 1);
+  p(0) = 1.0;
+  return p;
+}
+
+// --- 10-1 ---------------------------------------------------------------------------------------
+
+// (10-1)-(10-4) on the plant of 演習10: P control leaves r_d/(1 + 2K), an integrator removes it.
+void steady_state_error_section(Report& r) {
+  r.section("10-1", {"System type and steady-state error (10-1)-(10-4)", "システムの形と定常偏差"});
+  r.text({"A servo system makes y follow the reference r. For a constant r_d (10-2), R(s) = r_d/s, and the final value "
+          "theorem gives the steady-state error of the feedback loop of 図 10-1 (10-1), (10-3):\n"
+          "  e_ss = lim_{s→0} s·1/(1 + P(s)C_b(s))·r_d/s = r_d/(1 + P(0)C_b(0)),\n"
+          "which is 0 when P or C_b contains an integrator, C_b = C_b'/s (10-4).",
+          "サーボ系は出力 y を目標値 r に追従させる。一定の目標値 r_d では R(s) = r_d/s (10-2) であり、最終値の定理より"
+          "図 10-1 のフィードバック制御系の定常偏差は (10-1), (10-3)\n"
+          "  e_ss = lim_{s→0} s·1/(1 + P(s)C_b(s))·r_d/s = r_d/(1 + P(0)C_b(0))\n"
+          "となる。P か C_b が積分器を含めば (C_b = C_b'/s) 0 になる (10-4)。"});
+  const TransferFunction P = ctl::tf(v({2}), v({1, 1, 1}));
+  const double rd = 3.0;
+  r.transfer_function({"P(s) (演習10-1)", "P(s) (演習10-1)"}, P);
+  struct Item {
+    Text name;
+    TransferFunction C;
+    std::string formula;
+    double value;  // the closed form of (10-3), (10-4)
+  };
+  // P control with K = 1, and PID control C_b = (Kd s² + Kp s + Ki)/s with Kd = Kp = 1, Ki = 0.5, which
+  // makes the closed loop (s + 1)³ (the integrator removes the error, P and D speed up the transient).
+  const double K = 1.0;
+  const std::vector<Item> items{
+      {{"P: C_b = 1", "比例: C_b = 1"}, ctl::tf(v({K}), v({1})), "r_d/(1 + 2K) (10-3)", rd / (1.0 + 2.0 * K)},
+      {{"PID: C_b = (s² + s + 0.5)/s", "PID: C_b = (s² + s + 0.5)/s"}, ctl::tf(v({1, 1, 0.5}), v({1, 0})), "0 (10-4)", 0.0}};
+  const VectorXd t = uniform(60.0, 0.01);
+  std::vector<std::vector<std::string>> rows;
+  VectorXd formula(2), library(2), simulated(2);
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const auto kk = static_cast<Eigen::Index>(k);
+    const TransferFunction L = ctl::series(items[k].C, P);
+    const TransferFunction T = ctl::feedback(L, ctl::tf(v({1}), v({1})));
+    formula(kk) = items[k].value;
+    library(kk) = ctl::steady_state_error(L, v({rd}), v({1, 0}));
+    simulated(kk) = chop(VectorXd::Constant(1, rd - ctl::lsim(T, VectorXd::Constant(t.size(), rd), t).y(t.size() - 1, 0)), 1e-8)(0);
+    rows.push_back({tr(r, items[k].name), std::to_string(ctl::system_type(L)), chapter::ratio(T.num, T.den),
+                    items[k].formula + " = " + fmt(formula(kk)), fmt(library(kk)), fmt(simulated(kk))});
+  }
+  r.text({"r_d = 3:", "r_d = 3:"});
+  r.table({"C_b(s)", tr(r, {"type", "形"}), "Y/R", tr(r, {"e_ss (lecture)", "e_ss (講義)"}), "steady_state_error",
+           tr(r, {"simulated e(60)", "シミュレーション e(60)"})},
+          rows);
+  chapter::json_value(r, rd, "eq10_3_rd");
+  chapter::json_value(r, K, "eq10_3_K");
+  chapter::json_vector(r, formula, "eq10_3_error_formula");
+  chapter::json_vector(r, library, "eq10_3_error");
+  chapter::json_vector(r, simulated, "eq10_3_error_simulated");
+  r.conclusion({"the integrator makes the steady-state error 0 for any gains that keep the loop stable; P and D terms "
+                "only shape the transient (here the closed loop (s + 1)³)",
+                "積分器を含めると、閉ループが安定である限りゲインによらず定常偏差は 0。比例・微分要素は過渡応答を"
+                "速くする (ここでは閉ループ (s + 1)³)"});
+}
+
+struct TypeExample {
+  int type;
+  TransferFunction L;
+};
+
+// Loops of type 0..3: 4/(s + 1) (closed loop s + 5), and for N = 1..3 loops whose closed loops are
+// d_L + n_L = (s + 1)^(N+1).
+std::vector<TypeExample> type_examples() {
+  return {{0, ctl::tf(v({4}), v({1, 1}))},
+          {1, ctl::tf(v({1}), v({1, 2, 0}))},
+          {2, ctl::tf(v({3, 1}), v({1, 3, 0, 0}))},
+          {3, ctl::tf(v({6, 4, 1}), v({1, 4, 0, 0, 0}))}};
+}
+
+// Table 10-1: the type N of L = P C_b and the steady-state errors for R = 1/s, 1/s², 1/s³.
+void table_10_1(Report& r) {
+  r.text({"Table 10-1 reproduced: the errors for a unit step (R = 1/s), ramp (R = 1/s², r = t) and parabola "
+          "(R = 1/s³, r = t²/2), computed exactly from the polynomials by steady_state_error. The loops of type 1-3 "
+          "are chosen so that the closed loop is (s + 1)^(N+1); the type-0 loop 4/(s + 1) closes to s + 5. K_N = lim s^N L(s) is the error constant of the diagonal "
+          "(K_p, K_v, K_a): e = 1/(1 + K_p), 1/K_v, 1/K_a.",
+          "表 10-1 の数値による再現: 単位ステップ (R = 1/s)、ランプ (R = 1/s², r = t)、二次関数 (R = 1/s³, r = t²/2) "
+          "に対する定常偏差を steady_state_error で多項式から厳密に計算する。形 1-3 のループは閉ループが (s + 1)^(N+1) となるように"
+          "選んだ。形 0 のループ 4/(s + 1) の閉ループは s + 5。K_N = lim s^N L(s) は対角成分の偏差定数 (K_p, K_v, K_a): e = 1/(1 + K_p), 1/K_v, 1/K_a。"});
+  std::vector<std::vector<std::string>> rows;
+  const std::vector<TypeExample> ex = type_examples();
+  VectorXd types(4), step(4), ramp(4), parabola(4), constants(4);
+  bool agrees = true;
+  for (std::size_t k = 0; k < ex.size(); ++k) {
+    const auto kk = static_cast<Eigen::Index>(k);
+    const TransferFunction& L = ex[k].L;
+    const int N = ctl::system_type(L);
+    types(kk) = N;
+    step(kk) = ctl::steady_state_error(L, v({1}), s_power(1));
+    ramp(kk) = ctl::steady_state_error(L, v({1}), s_power(2));
+    parabola(kk) = ctl::steady_state_error(L, v({1}), s_power(3));
+    constants(kk) = ctl::dcgain(ctl::series(ctl::tf(s_power(N), v({1})), L));  // lim s^N L
+    // Table 10-1: 0 above the diagonal (k < N + 1), a nonzero constant on it, ∞ below.
+    const VectorXd e = (VectorXd(3) << step(kk), ramp(kk), parabola(kk)).finished();
+    for (int j = 0; j < 3; ++j) {
+      const int reference_order = j + 1;  // s^j in R·s: step 1, ramp 2, parabola 3
+      const bool ok = reference_order <= N       ? e(j) == 0.0
+                      : reference_order == N + 1 ? std::isfinite(e(j)) && e(j) != 0.0
+                                                 : std::isinf(e(j));
+      agrees = agrees && ok;
+    }
+    chapter::json_vector(r, L.num, "table10_1_type" + std::to_string(N) + "_num");
+    chapter::json_vector(r, L.den, "table10_1_type" + std::to_string(N) + "_den");
+    rows.push_back({std::to_string(N), chapter::ratio(L.num, L.den), fmt(constants(kk)), fmt(step(kk)), fmt(ramp(kk)),
+                    fmt(parabola(kk))});
+  }
+  r.table({tr(r, {"type N", "システムの形"}), "L(s) = P(s)C_b(s)", "K_N", tr(r, {"step (position)", "定常位置偏差"}),
+           tr(r, {"ramp (velocity)", "定常速度偏差"}), tr(r, {"parabola (acceleration)", "定常加速度偏差"})},
+          rows);
+  chapter::json_vector(r, types, "table10_1_types");
+  chapter::json_vector(r, constants, "table10_1_constants");
+  chapter::json_vector(r, step, "table10_1_step");
+  chapter::json_vector(r, ramp, "table10_1_ramp");
+  chapter::json_vector(r, parabola, "table10_1_parabola");
+  r.flag({"pattern of table 10-1 (0 / constant ≠ 0 / ∞)", "表 10-1 のパターン (0 / 0 以外の定数 / ∞)"}, agrees,
+         {"reproduced", "再現された"}, {"NOT reproduced", "再現されない"}, "table10_1_agrees");
+  r.conclusion({"each integrator in P C_b removes the error of one more polynomial order of the reference: type N follows "
+                "t^(N-1) exactly, t^N with the constant error 1/K_N, and t^(N+1) not at all",
+                "P C_b の積分器が一つ増えるごとに、一次高い多項式の目標値まで定常偏差が 0 になる: 形 N のシステムは "
+                "t^(N-1) に偏差なく、t^N に一定偏差 1/K_N で追従し、t^(N+1) には追従できない"});
+}
+
+// --- 10-2 ---------------------------------------------------------------------------------------
+
+// The servo design of this program: the internal model r(s) and placed closed-loop poles.
+VectorXcd chosen_poles(Eigen::Index N) {
+  VectorXcd p(N);
+  for (Eigen::Index k = 0; k < N; ++k) p(k) = -2.0 - static_cast<double>(k);
+  return p;
+}
+
+// E(s)/R(s): the transfer function from r to the second output e of the servo's closed loop.
+TransferFunction error_tf(const ctl::ServoDesign& d) {
+  const TransferFunction E = ctl::ss2tf(d.closed_loop, 0, 1);
+  return ctl::tf(chapter::tidy(chop(E.num, 1e-10), 1e-9), chapter::tidy(E.den, 1e-9));
+}
+
+void internal_model_section(Report& r) {
+  r.section("10-2", {"The internal model principle (10-5)-(10-7)", "内部モデル原理 (internal model principle)"});
+  r.text({"For a reference R(s) = p(s)/r(s) (10-5) and P = b/a, C_b = d/c (10-6), all coprime, the error is (10-7)\n"
+          "  e(s) = a(s)c(s)/(a(s)c(s) + b(s)d(s)) · p(s)/r(s).\n"
+          "It tends to 0 when ① a c + b d is a stable polynomial and ② a(s)c(s) contains the unstable modes r(s) of the "
+          "reference (the internal model), which is impossible when b(s) shares a root with r(s).",
+          "目標値 R(s) = p(s)/r(s) (10-5)、P = b/a, C_b = d/c (10-6) (それぞれ互いに素) に対し偏差は (10-7)\n"
+          "  e(s) = a(s)c(s)/(a(s)c(s) + b(s)d(s)) · p(s)/r(s)\n"
+          "となる。① a c + b d を安定多項式にし、② a(s)c(s) が目標値の不安定モード r(s) を含めば (内部モデル原理)、"
+          "偏差は 0 に収束する。b(s) が r(s) と共通の根を持つときは不可能。"},
+         true);
+  r.text({"State-space form used here (MATLAB signs, u = -Kz): every output gets the companion realisation of 1/r(s), "
+          "driven by the error, ξ' = A_r ξ + b_r (r - y); the augmented plant z = (x, ξ) is\n"
+          "  z' = [A 0; -b_r C A_r] z + [B; -b_r D] u + [0; b_r] r,\n"
+          "and u = -K_x x - K_ξ ξ places the poles of A_a - B_a K (condition ①) while the controller contains r(s) "
+          "(condition ②). The lecture's gain (u = Kx, 8-2) is -K.",
+          "ここでの状態空間表現 (MATLAB の符号 u = -Kz): 各出力に 1/r(s) の可制御正準形を置き、偏差で駆動する: "
+          "ξ' = A_r ξ + b_r (r - y)。拡大系 z = (x, ξ) は\n"
+          "  z' = [A 0; -b_r C A_r] z + [B; -b_r D] u + [0; b_r] r\n"
+          "となり、u = -K_x x - K_ξ ξ で A_a - B_a K の極を配置する (条件 ①)。コントローラは r(s) を含む (条件 ②)。"
+          "講義の符号 (u = Kx, 8-2) ではゲインは -K。"});
+  const ctl::StateSpace P = ctl::tf2ss(ctl::tf(v({2}), v({1, 1, 1})));
+  r.text({"Example: the plant 2/(s² + s + 1) of 演習10 (controllable canonical form (7-7)) and r(s) = s² + 1 (y_d = sin t):",
+          "例: 演習10 の制御対象 2/(s² + s + 1) (可制御正準形 (7-7)) と r(s) = s² + 1 (y_d = sin t):"});
+  const ctl::ServoPlant sp = ctl::servo_augment(P, v({1, 0, 1}));
+  if (!r.options().brief) {
+    r.matrix("A_a", chop(sp.A_a), "eq10_7_Aa");
+    r.matrix("B_a", chop(sp.B_a), "eq10_7_Ba");
+    r.matrix("B_r", chop(sp.B_r), "eq10_7_Br");
+  }
+  const ctl::ServoDesign d = ctl::servo_place(P, v({1, 0, 1}), chosen_poles(4));
+  const TransferFunction E = error_tf(d);
+  r.transfer_function({"E(s)/R(s) of the servo (poles -2, -3, -4, -5)", "サーボ系の E(s)/R(s) (極 -2, -3, -4, -5)"}, E, "eq10_7_E");
+  const ctl::PolyDivision qr = ctl::deconv(E.num, v({1, 0, 1}));
+  r.polynomial({"numerator / r(s): quotient", "分子 / r(s) の商"}, chapter::tidy(qr.quotient, 1e-9), "eq10_7_quotient");
+  const double remainder = qr.remainder.cwiseAbs().maxCoeff();
+  r.value({"remainder (max |coefficient|)", "余り (係数の最大絶対値)"}, sig(remainder), "", "eq10_7_remainder");
+  r.conclusion({"the numerator a(s)c(s) of E/R contains r(s) = s² + 1: it cancels the reference's poles ±j and e → 0 (10-7)",
+                "E/R の分子 a(s)c(s) は r(s) = s² + 1 を含み、目標値の極 ±j を打ち消すので e → 0 (10-7)"});
+
+  r.text({"A plant whose numerator shares a root with r(s), here s/(s² + s + 1) with r(s) = s (a step), is refused:",
+          "制御対象の分子が r(s) と共通の根を持つ場合 (ここでは s/(s² + s + 1) と r(s) = s) は構成できない:"});
+  bool refused = false;
+  std::string message;
+  try {
+    ctl::servo_augment(ctl::tf2ss(ctl::tf(v({1, 0}), v({1, 1, 1}))), v({1, 0}));
+  } catch (const ctl::StructureError& e) {
+    refused = true;
+    message = e.what();
+  }
+  r.string({"refused", "拒否"}, refused ? message : tr(r, {"(accepted)", "(受理された)"}));
+  chapter::json_flag(r, refused, "eq10_7_shared_root_refused");
+  r.conclusion({"b(s) = s cancels the integrator of the controller: a c + b d then has the factor s and the error cannot vanish",
+                "b(s) = s がコントローラの積分器と約分され、a c + b d が因子 s を持つので偏差は 0 にならない"});
+}
+
+// 10-3: only mentioned here.
+void other_methods_section(Report& r) {
+  r.section("10-3", {"Other methods: computed torque (10-8)-(10-12)", "その他 (計算トルク法)"});
+  r.text({"For robot arms, τ = M(q)u + h + Vq̇ + g with u = q̈_d + K_v(q̇_d - q̇) + K_p(q_d - q) gives the error equation "
+          "(10-12) directly, without an internal model. This part comes with the mechanics case study (Lagrange's "
+          "equations (2-18), mechanics.hpp), not with this program.",
+          "ロボットアームでは τ = M(q)u + h + Vq̇ + g、u = q̈_d + K_v(q̇_d - q̇) + K_p(q_d - q) により内部モデルを考えずに"
+          "誤差方程式 (10-12) が得られる。この部分は力学のケーススタディ (ラグランジュの運動方程式 (2-18)、mechanics.hpp) "
+          "で扱い、本プログラムには含めない。"},
+         true);
+}
+
+// --- 演習10 --------------------------------------------------------------------------------------
+
+struct Target {
+  std::string key;  // step, ramp, sine
+  Text name;
+  VectorXd model;   // r(s)
+  double (*yd)(double t);
+};
+
+double yd_step(double) { return 3.0; }
+double yd_ramp(double t) { return 2.0 * t; }
+double yd_sine(double t) { return std::sin(t); }
+
+const std::vector<Target>& targets() {
+  static const std::vector<Target> list{
+      {"step", {"① constant position y_d = 3", "① 一定位置 y_d = 3"}, v({1, 0}), yd_step},
+      {"ramp", {"② constant velocity y_d = 2t", "② 一定速度 y_d = 2t"}, v({1, 0, 0}), yd_ramp},
+      {"sine", {"③ periodic motion y_d = sin t", "③ 周期運動 y_d = sin t"}, v({1, 0, 1}), yd_sine}};
+  return list;
+}
+
+// One plant of 演習10: servo designs for the three references, simulated to t = 20 s.
+void exercise(Report& r, const std::string& number, const Text& title, const VectorXd& den) {
+  r.section(number, title);
+  const TransferFunction G = ctl::tf(v({2}), den);
+  const ctl::StateSpace P = ctl::tf2ss(G);
+  const bool first = number == "演習10-1";
+  const std::string key = first ? "ex10_1" : "ex10_2";
+  r.transfer_function({"plant y = P(s)u", "制御対象 y = P(s)u"}, G, key + "_plant");
+  r.complex_vector({"its poles", "その極"}, chop(ctl::pole(G)));
+  r.text({"Design: u = -K_x x - K_ξ ξ with the internal model r(s) of each reference, closed-loop poles placed at "
+          "-2, -3, -4 (, -5) (place on the augmented plant). Simulated with lsim (first-order hold, exact for the "
+          "step and the ramp) to t = 20 s with dt = 1 ms; |e| is the largest error over the last 5 s.",
+          "設計: 各目標値の内部モデル r(s) を持つ u = -K_x x - K_ξ ξ。閉ループ極を -2, -3, -4 (, -5) に配置 "
+          "(拡大系に place)。lsim (一次ホールド、ステップとランプでは厳密) で t = 20 s まで dt = 1 ms で"
+          "シミュレーションし、|e| は最後の 5 s の偏差の最大値。"});
+  const double t_end = 20.0, dt = 1e-3, t_tail = 15.0;
+  const VectorXd t = uniform(t_end, dt);
+  const auto tail = static_cast<Eigen::Index>(std::lround(t_tail / dt));
+  std::vector<std::vector<std::string>> rows;
+  ctl::Figure fig{first ? "ex10-1_servo_stable_plant" : "ex10-2_servo_unstable_plant", tr(r, {title.en + ": y and y_d", title.ja + ": y と y_d"}), {}};
+  const ctl::ServoDesign integral = ctl::servo_place(P, v({1, 0}), chosen_poles(3));
+  double ramp_predicted = 0.0, ramp_simulated = 0.0;
+  for (const Target& target : targets()) {
+    const ctl::ServoDesign d = ctl::servo_place(P, target.model, chosen_poles(2 + target.model.size() - 1));
+    VectorXd u(t.size());
+    for (Eigen::Index k = 0; k < t.size(); ++k) u(k) = target.yd(t(k));
+    const ctl::Response res = ctl::lsim(d.closed_loop, u, t, {}, ctl::Hold::FOH);
+    const double e_end = res.y(t.size() - 1, 1);
+    const double e_tail = res.y.col(1).tail(t.size() - tail).cwiseAbs().maxCoeff();
+    const std::string k = key + "_" + target.key;
+    rows.push_back({tr(r, target.name), ctl::format_polynomial(d.plant.reference_poly), ctl::format_matrix(chop(d.K), ""),
+                    ctl::format_matrix(chop(-d.K), ""), fmt(sig(e_tail, 2), 2)});
+    chapter::json_vector(r, d.plant.reference_poly, k + "_model");
+    chapter::json_vector(r, d.K.row(0).transpose(), k + "_K");
+    chapter::json_complex(r, chop(d.poles), k + "_poles");
+    chapter::json_value(r, e_end, k + "_final_error");
+    chapter::json_value(r, e_tail, k + "_tail_error");
+
+    ctl::Axes ax;
+    ax.title = tr(r, target.name);
+    ax.xlabel = "t [s]";
+    ax.ylabel = "y";
+    const Eigen::Index step = 20;
+    const VectorXd tp = every(t, step);
+    ax.add(tr(r, {"y (internal model ", "y (内部モデル "}) + ctl::format_polynomial(d.plant.reference_poly) + ")", tp,
+           every(res.y.col(0), step));
+    if (target.key != "step") {
+      // For comparison: the integrator-only design of ① on this reference.
+      const ctl::Response ri = ctl::lsim(integral.closed_loop, u, t, {}, ctl::Hold::FOH);
+      ax.add(tr(r, {"y (integrator s only)", "y (積分器 s のみ)"}), tp, every(ri.y.col(0), step), "dashed");
+      const double ei_end = ri.y(t.size() - 1, 1);
+      const double ei_tail = ri.y.col(1).tail(t.size() - tail).cwiseAbs().maxCoeff();
+      chapter::json_value(r, ei_end, k + "_integrator_final_error");
+      chapter::json_value(r, ei_tail, k + "_integrator_tail_error");
+      rows.push_back({"  " + tr(r, {"(integrator s only)", "(積分器 s のみ)"}), "s", ctl::format_matrix(chop(integral.K), ""),
+                      ctl::format_matrix(chop(-integral.K), ""), fmt(sig(ei_tail, 4), 4)});
+      if (target.key == "ramp") {
+        // The classical prediction of table 10-1: the servo with u = -K_x x - K_ξ ξ, ξ' = e, is the
+        // unity-feedback loop L = P'(s)·(-K_ξ/s) around the inner loop P' = C(sI - A + BK_x)⁻¹B.
+        const ctl::StateSpace inner = ctl::ss(P.A - P.B * integral.Kx, P.B, P.C, P.D);
+        const TransferFunction L = ctl::series(ctl::tf(-integral.Kxi.row(0).transpose(), v({1, 0})), ctl::ss2tf(inner));
+        const double predicted = ctl::steady_state_error(L, v({2}), v({1, 0, 0}));
+        chapter::json_value(r, predicted, k + "_integrator_predicted_error");
+        chapter::json_vector(r, integral.K.row(0).transpose(), key + "_integrator_K");
+        ramp_predicted = predicted;
+        ramp_simulated = ei_end;
+      }
+    }
+    ax.add("y_d", tp, every(u, step), "dashed");
+    fig.axes.push_back(ax);
+  }
+  r.table({tr(r, {"reference", "目標値"}), "r(s)", "K (u = -Kz)", tr(r, {"lecture's K (u = Kz)", "講義の K (u = Kz)"}),
+           tr(r, {"|e| over 15-20 s", "15-20 s の |e|"})},
+          rows);
+  const std::string hold = fmt(dt * dt / 12.0, 2);
+  r.text({"The residual for sin t is the interpolation error of the first-order hold (≈ dt²/12 = " + hold +
+              "), not a tracking error; the step and the ramp are simulated exactly.",
+          "sin t の残差は一次ホールドの補間誤差 (≈ dt²/12 = " + hold + ") であり、追従誤差ではない。"
+          "ステップとランプは厳密にシミュレーションされる。"});
+  r.value({"ramp, integrator only: e(∞) = 2/K_v by steady_state_error (type 1, table 10-1)",
+           "ランプ、積分器のみ: steady_state_error による e(∞) = 2/K_v (形 1、表 10-1)"},
+          sig(ramp_predicted, 6));
+  r.value({"ramp, integrator only: simulated e(20)", "ランプ、積分器のみ: シミュレーション e(20)"}, sig(ramp_simulated, 6));
+  r.figure(fig);
+}
+
+void exercise_10(Report& r) {
+  exercise(r, "演習10-1", {"Servo for the plant 2/(s² + s + 1)", "サーボ系の構成 (安定な制御対象)"}, v({1, 1, 1}));
+  r.conclusion({"with the model r(s) of each reference in the controller the error vanishes (to rounding); the "
+                "integrator alone leaves a constant error for the ramp and an oscillating one for sin t",
+                "各目標値の内部モデル r(s) をコントローラに入れると偏差は (丸め誤差まで) 0 になる。積分器だけでは"
+                "ランプに一定偏差、sin t に振動する偏差が残る"});
+  exercise(r, "演習10-2", {"Servo for the unstable plant 2/(s² - s + 1)", "サーボ系の構成 (不安定な制御対象)"}, v({1, -1, 1}));
+  r.conclusion({"the unstable poles 0.5 ± 0.866j are moved with the others: stabilisation (①) and the internal model (②) "
+                "are achieved together, so the unstable plant follows all three references as well",
+                "不安定極 0.5 ± 0.866j も他の極と同時に配置される: 安定化 (①) と内部モデル (②) を同時に満たすので、"
+                "不安定な制御対象も三つの目標値すべてに追従する"});
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const ctl::ProgramInfo info{
+      "ch10_servo",
+      {"Servo systems", "サーボ系"},
+      "10-1 .. 10-3, (10-1)-(10-7), table 10-1, 演習10",
+      {{"eq10_3_rd, eq10_3_K", "(10-3) example: r_d and the P gain for 2/(s^2+s+1)"},
+       {"eq10_3_error_formula, eq10_3_error, eq10_3_error_simulated",
+        "steady-state errors [P, PID]: closed form, steady_state_error, simulation"},
+       {"table10_1_type<N>_num, table10_1_type<N>_den", "the example loop of type N = 0..3"},
+       {"table10_1_types, table10_1_constants", "their types and K_N = lim s^N L(s)"},
+       {"table10_1_step, table10_1_ramp, table10_1_parabola", "errors for R = 1/s, 1/s^2, 1/s^3 (\"inf\": diverges)"},
+       {"table10_1_agrees", "the 0 / constant / inf pattern of table 10-1 is reproduced"},
+       {"eq10_7_Aa, eq10_7_Ba, eq10_7_Br", "augmented plant of 2/(s^2+s+1) with r(s) = s^2 + 1"},
+       {"eq10_7_E, eq10_7_quotient, eq10_7_remainder", "E(s)/R(s) of its servo; numerator / r(s)"},
+       {"eq10_7_shared_root_refused", "s/(s^2+s+1) with r(s) = s is refused"},
+       {"ex10_<i>_plant", "演習10-i plant (i = 1: 2/(s^2+s+1), i = 2: 2/(s^2-s+1))"},
+       {"ex10_<i>_<ref>_model, ex10_<i>_<ref>_K, ex10_<i>_<ref>_poles",
+        "ref = step (y_d = 3), ramp (2t), sine (sin t): r(s), K on z = (x, xi) for u = -Kz, closed-loop poles"},
+       {"ex10_<i>_<ref>_final_error, ex10_<i>_<ref>_tail_error", "simulated e(20) and max |e| over 15-20 s"},
+       {"ex10_<i>_integrator_K", "the integrator-only design (r(s) = s)"},
+       {"ex10_<i>_<ref>_integrator_final_error, ex10_<i>_<ref>_integrator_tail_error",
+        "the same with the integrator only (ref = ramp, sine)"},
+       {"ex10_<i>_ramp_integrator_predicted_error", "2/K_v from steady_state_error of the equivalent loop"}}};
+  return ctl::run_program(argc, argv, info, [](Report& r) {
+    r.chapter("10", {"Servo systems", "サーボ系"});
+    r.text({"Of the structures of 図 10-1 (feedforward, feedback, two degrees of freedom) this chapter uses feedback: "
+            "the inverse system 1/P(s) of feedforward control is improper and unstable for unstable zeros, and "
+            "feedback corrects for disturbances.",
+            "図 10-1 の構成 (フィードフォワード、フィードバック、2 自由度) のうち本章ではフィードバック制御系を扱う: "
+            "フィードフォワードの逆システム 1/P(s) は非プロパーで、不安定零点があれば不安定になり、"
+            "フィードバックは外乱を補正できる。"});
+    steady_state_error_section(r);
+    table_10_1(r);
+    internal_model_section(r);
+    other_methods_section(r);
+    exercise_10(r);
+  });
+}
