@@ -6,6 +6,7 @@ The figure format is documented in lib/include/ctl/figure.hpp. This script only 
 number in a figure was computed in C++.
 """
 import json
+import os
 import math
 import pathlib
 import sys
@@ -23,11 +24,30 @@ STYLES = {
     "step": dict(linestyle="-", marker=None, drawstyle="steps-post"),
 }
 
-# Japanese labels: use a CJK font when one is installed, otherwise matplotlib's default.
-for family in ("Noto Sans CJK JP", "IPAexGothic", "IPAGothic", "TakaoGothic"):
-    if any(family in f.name for f in matplotlib.font_manager.fontManager.ttflist):
-        plt.rcParams["font.family"] = family
-        break
+# Japanese labels: use a CJK font when one is installed, otherwise matplotlib's default. A font
+# installed after matplotlib built its font cache is not in the cache: register the usual Debian
+# files (fonts-ipafont-gothic, fonts-noto-cjk) directly.
+_CJK_FILES = ("/usr/share/fonts/opentype/ipafont-gothic/ipag.ttf",
+              "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc")
+_CJK_FAMILIES = ("Noto Sans CJK JP", "IPAexGothic", "IPAGothic", "TakaoGothic")
+
+
+def _use_cjk_font():
+    manager = matplotlib.font_manager.fontManager
+    for attempt in range(2):
+        for family in _CJK_FAMILIES:
+            if any(family in f.name for f in manager.ttflist):
+                # Latin text and digits in matplotlib's own font, Japanese glyphs from the CJK one
+                # (per-glyph fallback, matplotlib >= 3.6; older versions use the first family).
+                plt.rcParams["font.family"] = ["DejaVu Sans", family]
+                return
+        if attempt == 0:
+            for path in _CJK_FILES:
+                if os.path.exists(path):
+                    manager.addfont(path)
+
+
+_use_cjk_font()
 
 
 def values(v):

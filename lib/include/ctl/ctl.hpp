@@ -19,3 +19,4 @@
 #include "ctl/observer.hpp"
 #include "ctl/regulator.hpp"
 #include "ctl/kalman.hpp"
+#include "ctl/servo.hpp"
