@@ -1,0 +1,584 @@
+// The chapter programs 8 (regulator) and 9 (observer) run with --json, and their output holds the
+// lecture's numbers and the exercise results. Every expected value is computed here on its own
+// route: closed forms from the lecture, characteristic polynomials by the Faddeev-LeVerrier
+// recursion, matrix exponentials by Eigen's MatrixFunctions module, Riccati residuals of the JSON
+// matrices — never the program's route through the ctl library.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <unsupported/Eigen/MatrixFunctions>
+#include <vector>
+
+#include "run_program.hpp"
+
+namespace {
+
+using nlohmann::json;
+using cd = std::complex<double>;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+// --- reading the JSON ------------------------------------------------------------------------------
+
+double num(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
+
+std::vector<double> vec(const json& j) {
+  std::vector<double> out;
+  for (const auto& x : j) out.push_back(num(x));
+  return out;
+}
+
+std::vector<cd> cvec(const json& j) {
+  std::vector<cd> out;
+  for (const auto& x : j) out.emplace_back(num(x[0]), num(x[1]));
+  return out;
+}
+
+MatrixXd mat(const json& j) {
+  MatrixXd M(static_cast<Eigen::Index>(j.size()), j.empty() ? 0 : static_cast<Eigen::Index>(j[0].size()));
+  for (Eigen::Index i = 0; i < M.rows(); ++i)
+    for (Eigen::Index k = 0; k < M.cols(); ++k) M(i, k) = num(j[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)]);
+  return M;
+}
+
+// --- independent computations ---------------------------------------------------------------------
+
+// det(sI - M) in descending powers by the Faddeev-LeVerrier recursion
+// N₁ = I, c_{n-k} = -tr(M N_k)/k, N_{k+1} = M N_k + c_{n-k} I.
+std::vector<double> charpoly(const MatrixXd& M) {
+  const Eigen::Index n = M.rows();
+  std::vector<double> c(static_cast<std::size_t>(n + 1), 0.0);
+  c[0] = 1.0;
+  MatrixXd N = MatrixXd::Identity(n, n);
+  for (Eigen::Index k = 1; k <= n; ++k) {
+    const MatrixXd MN = M * N;
+    c[static_cast<std::size_t>(k)] = -MN.trace() / static_cast<double>(k);
+    N = MN + c[static_cast<std::size_t>(k)] * MatrixXd::Identity(n, n);
+  }
+  return c;
+}
+
+std::vector<double> conv(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> out(a.size() + b.size() - 1, 0.0);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t k = 0; k < b.size(); ++k) out[i + k] += a[i] * b[k];
+  return out;
+}
+
+// (s - p)^n.
+std::vector<double> repeated_root(double p, int n) {
+  std::vector<double> out{1.0};
+  for (int k = 0; k < n; ++k) out = conv(out, {1.0, -p});
+  return out;
+}
+
+// Coefficient-wise comparison relative to max(1, |want_k|).
+void expect_poly(const std::vector<double>& got, const std::vector<double>& want, double tol, const std::string& what) {
+  ASSERT_EQ(got.size(), want.size()) << what;
+  for (std::size_t k = 0; k < want.size(); ++k)
+    EXPECT_NEAR(got[k], want[k], tol * std::max(1.0, std::abs(want[k]))) << what << ", coefficient " << k;
+}
+
+cd polyval(const std::vector<double>& p, cd s) {
+  cd y = 0.0;
+  for (double c : p) y = y * s + c;
+  return y;
+}
+
+void expect_same_set(std::vector<cd> got, const std::vector<cd>& want, double tol) {
+  ASSERT_EQ(got.size(), want.size());
+  for (const cd& w : want) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < got.size(); ++k)
+      if (std::abs(got[k] - w) < std::abs(got[best] - w)) best = k;
+    EXPECT_LE(std::abs(got[best] - w), tol) << "expected value " << w << " not found";
+    got.erase(got.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+}
+
+double max_abs(const MatrixXd& M) { return M.cwiseAbs().maxCoeff(); }
+
+MatrixXd plant4_A() {
+  MatrixXd A(4, 4);
+  A << 0, 1, 3, -1, 0, -1, -2, 2, -1, 0, -2, -1, -1, 0, -3, 0;
+  return A;
+}
+const Eigen::Vector4d kB4(0, 0, 1, 0);
+const Eigen::RowVector4d kC4(1, 0, 0, 0);
+
+// The initial state of the 4-state exercises: it excites the unstable mode e^t, whose left
+// eigenvector is w = (0 0 1 -1).
+const Eigen::Vector4d kX0(1, 0, 1, 0);
+
+// Ackermann's formula written out: K = e_nᵀ ctrb(A, b)⁻¹ ∏(A - pᵢI).
+MatrixXd ackermann(const MatrixXd& A, const VectorXd& b, const std::vector<double>& poles) {
+  const Eigen::Index n = A.rows();
+  MatrixXd Ct(n, n), phi = MatrixXd::Identity(n, n);
+  VectorXd x = b;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Ct.col(k) = x;
+    x = A * x;
+  }
+  for (double p : poles) phi = phi * (A - p * MatrixXd::Identity(n, n));
+  return Ct.transpose().fullPivLu().solve(VectorXd::Unit(n, n - 1)).transpose() * phi;
+}
+
+// ∫₀^∞ x'Wx dt along x' = Fx from x0 (F stable): x0'Xx0 with F'X + XF + W = 0, solved as the
+// Kronecker system (I ⊗ F' + F' ⊗ I) vec X = -vec W.
+double quadratic_integral(const MatrixXd& F, const MatrixXd& W, const VectorXd& x0) {
+  const Eigen::Index n = F.rows();
+  MatrixXd Kr = MatrixXd::Zero(n * n, n * n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index k = 0; k < n; ++k) {
+      Kr.block(i * n, k * n, n, n) += (i == k ? 1.0 : 0.0) * F.transpose();
+      Kr.block(i * n, k * n, n, n) += F(k, i) * MatrixXd::Identity(n, n);
+    }
+  const VectorXd w = Eigen::Map<const VectorXd>(W.data(), n * n);
+  const VectorXd xv = Kr.fullPivLu().solve(-w);
+  const MatrixXd X = Eigen::Map<const MatrixXd>(xv.data(), n, n);
+  return x0.dot(X * x0);
+}
+
+// Samples of e^{Ft}x0 on t = 0, dt, ..., t_end (by powers of e^{F dt}).
+std::vector<VectorXd> trajectory(const MatrixXd& F, const VectorXd& x0, double t_end, double dt) {
+  const MatrixXd Phi = (F * dt).exp();
+  std::vector<VectorXd> xs{x0};
+  const auto n = static_cast<int>(std::lround(t_end / dt));
+  for (int k = 0; k < n; ++k) xs.push_back(Phi * xs.back());
+  return xs;
+}
+
+// --- chapter 8 ------------------------------------------------------------------------------------
+
+class Chapter8 : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { j_ = new json(ctl_test::run_json("ch08_regulator")); }
+  static void TearDownTestSuite() {
+    delete j_;
+    j_ = nullptr;
+  }
+  static const json& j() { return *j_; }
+  static json* j_;
+};
+json* Chapter8::j_ = nullptr;
+
+TEST_F(Chapter8, PolePlacementExample) {
+  const MatrixXd A = mat(j()["eq8_6_A"]);
+  EXPECT_EQ(A, (MatrixXd(2, 2) << 0, 1, 1, 2).finished());
+  // |sI - A| = s(s - 2) - 1 = s² - 2s - 1, roots 1 ± √2
+  expect_poly(vec(j()["eq8_9_charpoly_open"]), {1, -2, -1}, 1e-14, "(8-9) with k = 0");
+  expect_same_set(cvec(j()["eq8_6_poles"]), {1.0 + std::sqrt(2.0), 1.0 - std::sqrt(2.0)}, 1e-14);
+  // (8-9) = (8-10): s² - (2 + k₂)s - (1 + k₁) = s² + α₁s + α₀ with (s + 1)² = s² + 2s + 1
+  const std::vector<double> alpha = repeated_root(-1.0, 2);
+  expect_poly(vec(j()["eq8_10_desired"]), alpha, 0.0, "(8-10)");
+  const double k2 = -(alpha[1] + 2.0), k1 = -(alpha[2] + 1.0);
+  EXPECT_EQ(k1, -2.0);
+  EXPECT_EQ(k2, -4.0);
+  const MatrixXd K_lecture = mat(j()["eq8_11_K_lecture"]);
+  EXPECT_NEAR(K_lecture(0), k1, 1e-14);  // (8-11): u = (-2 -4)x
+  EXPECT_NEAR(K_lecture(1), k2, 1e-14);
+  EXPECT_LT(max_abs(mat(j()["eq8_8_closed_loop"]) - (MatrixXd(2, 2) << 0, 1, 1 + k1, 2 + k2).finished()), 1e-14);
+  // MATLAB's sign: u = -Kx, K = (2 4), from acker and place alike
+  for (const char* key : {"eq8_11_K_acker", "eq8_11_K_place"}) {
+    const MatrixXd K = mat(j()[key]);
+    EXPECT_NEAR(K(0), -k1, 1e-12) << key;
+    EXPECT_NEAR(K(1), -k2, 1e-12) << key;
+    const MatrixXd F = A - Eigen::Vector2d(0, 1) * K;
+    expect_poly(charpoly(F), alpha, 1e-12, std::string("eig(A - bK) of ") + key);
+  }
+  expect_poly(vec(j()["eq8_11_closed_loop_charpoly"]), alpha, 1e-12, "printed |sI - (A - bK)|");
+  expect_same_set(cvec(j()["eq8_11_closed_loop_poles"]), {-1.0, -1.0}, 1e-10);
+  EXPECT_LT(num(j()["eq8_11_place_charpoly_error"]), 1e-12);
+}
+
+TEST_F(Chapter8, LargerGainFasterButLargerInput) {
+  const std::vector<double> k = vec(j()["eq8_15_k"]);
+  ASSERT_EQ(k, (std::vector<double>{2, 3, 5, 10}));
+  const std::vector<double> pole = vec(j()["eq8_15_pole"]), settle = vec(j()["eq8_15_settling_time"]),
+                            peak = vec(j()["eq8_15_peak_u"]), cost = vec(j()["eq8_15_cost"]);
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    EXPECT_EQ(pole[i], 1.0 - k[i]);                                            // (8-14)
+    EXPECT_NEAR(settle[i], std::log(50.0) / (k[i] - 1.0), 1e-6);               // e^{(1-k)t} = 0.02
+    EXPECT_NEAR(peak[i], k[i], 1e-12);                                         // |u(0)| = k|x(0)|
+    EXPECT_NEAR(cost[i], (1.0 + k[i] * k[i]) / (2.0 * (k[i] - 1.0)), 1e-9);   // ∫(1 + k²)e^{2(1-k)t}dt
+    if (i > 0) {
+      EXPECT_LT(settle[i], settle[i - 1]);
+      EXPECT_GT(peak[i], peak[i - 1]);
+    }
+  }
+}
+
+TEST_F(Chapter8, ScalarLqrClosedFormAndCost) {
+  const std::vector<double> q = vec(j()["eq8_18_q"]), r = vec(j()["eq8_18_r"]), P = vec(j()["eq8_18_P"]),
+                            Pf = vec(j()["eq8_18_P_closed_form"]), k = vec(j()["eq8_17_k"]), pole = vec(j()["eq8_17_pole"]),
+                            res = vec(j()["eq8_18_residual"]), Jf = vec(j()["eq8_19_J_formula"]),
+                            Js = vec(j()["eq8_19_J_simulated"]);
+  ASSERT_EQ(q.size(), 3u);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    // (8-18) for a = b = 1: 2P - P²/r + q = 0, the positive root
+    const double want = r[i] + std::sqrt(r[i] * r[i] + q[i] * r[i]);
+    EXPECT_NEAR(P[i], want, 1e-13 * want);
+    EXPECT_NEAR(Pf[i], want, 1e-13 * want);
+    EXPECT_NEAR(2.0 * P[i] - P[i] * P[i] / r[i] + q[i], 0.0, 1e-12 * want * want / r[i]);
+    EXPECT_NEAR(k[i], want / r[i], 1e-13 * k[i]);              // (8-17)
+    EXPECT_NEAR(k[i], 1.0 + std::sqrt(1.0 + q[i] / r[i]), 1e-13 * k[i]);
+    EXPECT_NEAR(pole[i], 1.0 - k[i], 1e-13 * k[i]);
+    EXPECT_LT(res[i], 1e-14);
+    EXPECT_NEAR(Jf[i], want, 1e-13 * want);                    // (8-19) with x(0) = 1
+    EXPECT_NEAR(Js[i], want, 1e-8 * want);                     // the integrated cost
+  }
+  EXPECT_LT(num(j()["eq8_19_relative_difference"]), 1e-8);
+  // q = r = 1: the optimal k = 1 + √2 beats every gain of the table (8-15)
+  EXPECT_EQ(q[0], 1.0);
+  EXPECT_EQ(r[0], 1.0);
+  for (double c : vec(j()["eq8_15_cost"])) EXPECT_LT(Jf[0], c);
+}
+
+TEST_F(Chapter8, Exercise81UndampedModeUnobservable) {
+  MatrixXd A(3, 3);
+  A << 0, 1, 0, 0, 0, 1, -9, -9, -1;
+  const Eigen::Vector3d b(0, 0, 1);
+  const Eigen::RowVector3d c(9, 0, 1);
+  const std::vector<double> p = charpoly(A);  // (s + 1)(s² + 9)
+  expect_poly(p, {1, 1, 9, 9}, 1e-14, "Faddeev-LeVerrier");
+  expect_poly(vec(j()["ex8_1_charpoly"]), p, 1e-14, "printed |sI - A|");
+  expect_same_set(cvec(j()["ex8_1_poles"]), {-1.0, cd(0, 3), cd(0, -3)}, 1e-12);
+  // c(sI - A)⁻¹b = (s² + 9)/((s + 1)(s² + 9)) = 1/(s + 1)
+  for (cd s : {cd(0.3, 0.7), cd(-1.7, 2.1), cd(2.5, -0.4)}) {
+    const json& G = j()["ex8_1_G_minreal"];
+    EXPECT_NEAR(std::abs(polyval(vec(G["num"]), s) / polyval(vec(G["den"]), s) - 1.0 / (s + 1.0)), 0.0, 1e-10);
+  }
+  EXPECT_EQ(vec(j()["ex8_1_G_minreal"]["den"]).size(), 2u);
+  EXPECT_EQ(j()["ex8_1_obsv_rank"].get<int>(), 1);
+  EXPECT_LT(max_abs(mat(j()["ex8_1_cA"]) + c), 1e-15);  // cA = -c
+  // Responses at t = 1, 2, 5, 10: y in closed form (ẏ = -y + u), x₁ by e^{At} or partial fractions.
+  const std::vector<double> t = vec(j()["ex8_1_t"]);
+  ASSERT_EQ(t, (std::vector<double>{1, 2, 5, 10}));
+  MatrixXd Ab = MatrixXd::Zero(5, 5);  // [x; sin t; cos t] for u = 5 sin t
+  Ab.topLeftCorner(3, 3) = A;
+  Ab.block(0, 3, 3, 1) = 5.0 * b;
+  Ab(3, 4) = 1.0;
+  Ab(4, 3) = -1.0;
+  VectorXd z0 = VectorXd::Zero(5);
+  z0(4) = 1.0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double s = t[i];
+    const MatrixXd E = (A * s).exp();
+    EXPECT_NEAR(vec(j()["ex8_1_initial_100_y"])[i], 9.0 * std::exp(-s), 1e-11);
+    EXPECT_NEAR(vec(j()["ex8_1_initial_100_x1"])[i], E(0, 0), 1e-11);
+    EXPECT_NEAR(vec(j()["ex8_1_initial_010_y"])[i], 0.0, 1e-11);
+    EXPECT_NEAR(vec(j()["ex8_1_initial_010_x1"])[i], E(0, 1), 1e-11);
+    EXPECT_NEAR(vec(j()["ex8_1_step_y"])[i], 1.0 - std::exp(-s), 1e-11);
+    // X₁ = 1/(s(s + 1)(s² + 9)) = 1/9·1/s - 1/10·1/(s + 1) + (-s/90 - 1/10)/(s² + 9)
+    EXPECT_NEAR(vec(j()["ex8_1_step_x1"])[i], 1.0 / 9 - std::exp(-s) / 10 - std::cos(3 * s) / 90 - std::sin(3 * s) / 30, 1e-11);
+    EXPECT_NEAR(vec(j()["ex8_1_sine_y"])[i], 2.5 * (std::sin(s) - std::cos(s) + std::exp(-s)), 1e-6);
+    EXPECT_NEAR(vec(j()["ex8_1_sine_x1"])[i], ((Ab * s).exp() * z0)(0), 1e-6);
+  }
+  // the undamped part -cos(3t)/90 - sin(3t)/30 of the step response: amplitude √10/90
+  EXPECT_NEAR(num(j()["ex8_1_step_x1_swing"]), 2.0 * std::sqrt(10.0) / 90.0, 1e-5);
+}
+
+TEST_F(Chapter8, Exercise82PolePlacement) {
+  const MatrixXd A = plant4_A();
+  expect_poly(vec(j()["ex8_2_charpoly_open"]), charpoly(A), 1e-13, "|sI - A|");
+  EXPECT_TRUE(j()["ex8_2_controllable"].get<bool>());
+  const Eigen::RowVector4d w(0, 0, 1, -1);
+  EXPECT_EQ(max_abs(w * A - w), 0.0);
+  EXPECT_EQ(num(j()["ex8_2_left_eigenvector_residual"]), 0.0);
+  EXPECT_EQ(num(j()["ex8_2_unstable_mode_in_x0"]), w.dot(kX0));
+  const VectorXd x0 = kX0;
+  std::vector<double> settle;
+  for (const auto& [d, pole] : std::vector<std::pair<std::string, double>>{{"m1", -1.0}, {"m3", -3.0}}) {
+    const MatrixXd K = mat(j()["ex8_2_" + d + "_K_acker"]);
+    ASSERT_EQ(K.rows(), 1);
+    ASSERT_EQ(K.cols(), 4);
+    // The single-input gain is unique: |sI - (A - bK)| = (s - p)⁴ decides it.
+    const std::vector<double> want = repeated_root(pole, 4);
+    expect_poly(charpoly(A - kB4 * K), want, 1e-10, d + ": eig(A - bK) from the acker gain");
+    expect_poly(charpoly(A - kB4 * mat(j()["ex8_2_" + d + "_K_place"])), want, 1e-9, d + ": place gain");
+    expect_poly(vec(j()["ex8_2_" + d + "_charpoly"]), want, 1e-10, d + ": printed polynomial");
+    EXPECT_LT(max_abs(mat(j()["ex8_2_" + d + "_K_lecture"]) + K), 1e-12) << d;  // u = Kx with K = -K_MATLAB
+    EXPECT_LT(num(j()["ex8_2_" + d + "_acker_charpoly_error"]), 1e-10);
+    EXPECT_LT(num(j()["ex8_2_" + d + "_place_charpoly_error"]), 1e-10);
+    // 演習8-3: the regulated response e^{(A - bK)t}x0 on the program's grid (0 .. 15 s, dt = 0.005)
+    const MatrixXd F = A - kB4 * K;
+    const auto xs = trajectory(F, x0, 15.0, 0.005);
+    double peak_u = 0.0, peak_y = 0.0;
+    for (const VectorXd& x : xs) {
+      peak_u = std::max(peak_u, std::abs((K * x)(0)));
+      peak_y = std::max(peak_y, std::abs(x(0)));
+    }
+    EXPECT_NEAR(num(j()["ex8_3_" + d + "_peak_u"]), peak_u, 1e-9 * peak_u) << d;
+    EXPECT_NEAR(num(j()["ex8_3_" + d + "_peak_y"]), peak_y, 1e-9) << d;
+    EXPECT_GE(peak_u, std::abs((K * x0)(0)) - 1e-12);  // |u(0)| = |K x0|
+    // the settling measure: ‖x(t)‖ = 2 % of ‖x0‖ there and below it afterwards
+    const double ts = num(j()["ex8_3_" + d + "_settling_time"]), level = 0.02 * x0.norm();
+    EXPECT_NEAR(((F * ts).exp() * x0).norm(), level, 1e-4) << d;
+    for (double s = ts + 0.05; s < 15.0; s += 0.05) EXPECT_LT(((F * s).exp() * x0).norm(), level) << d << " at t = " << s;
+    settle.push_back(ts);
+  }
+  EXPECT_LT(settle[1], settle[0]);  // poles at -3 settle faster
+  EXPECT_GT(num(j()["ex8_3_m3_peak_u"]), num(j()["ex8_3_m1_peak_u"]));
+}
+
+TEST_F(Chapter8, Exercise84LqrWeights) {
+  const MatrixXd A = plant4_A();
+  const VectorXd x0 = kX0;
+  std::vector<double> peak_u, state_energy, input_energy;
+  for (const std::string w : {"w1", "w2", "w3"}) {
+    const std::vector<double> qr = vec(j()["ex8_4_" + w + "_q_r"]);
+    ASSERT_EQ(qr.size(), 2u);
+    const MatrixXd Q = qr[0] * MatrixXd::Identity(4, 4);
+    const double r = qr[1];
+    const MatrixXd P = mat(j()["ex8_4_" + w + "_P"]), K = mat(j()["ex8_4_" + w + "_K"]);
+    // (8-18): PA + A'P - Pbr⁻¹b'P + Q = 0, relative to the size of its terms
+    const MatrixXd res = P * A + A.transpose() * P - P * kB4 * kB4.transpose() * P / r + Q;
+    const double scale = Q.norm() + 2.0 * A.norm() * P.norm() + P.norm() * P.norm() / r;
+    EXPECT_LT(res.norm() / scale, 1e-13) << w;
+    EXPECT_LT(num(j()["ex8_4_" + w + "_residual"]), 1e-13) << w;
+    EXPECT_LT(max_abs(P - P.transpose()), 1e-12 * P.norm()) << w;
+    EXPECT_EQ(Eigen::LLT<MatrixXd>(P).info(), Eigen::Success) << w << ": P positive definite";
+    EXPECT_LT(max_abs(K - kB4.transpose() * P / r), 1e-12 * std::max(1.0, max_abs(K))) << w;  // (8-17)
+    // 演習8-5: the closed-loop poles are stable and are the eigenvalues of A - bK
+    const Eigen::VectorXcd eig = (A - kB4 * K).eigenvalues();
+    std::vector<cd> want(eig.data(), eig.data() + eig.size());
+    for (const cd& z : want) EXPECT_LT(z.real(), 0.0) << w;
+    expect_same_set(cvec(j()["ex8_5_" + w + "_poles"]), want, 1e-8 * std::max(1.0, std::abs(want[0])));
+    // 演習8-6: J = x0'Px0 (8-19) equals the integrated cost
+    const double J = x0.dot(P * x0);
+    EXPECT_NEAR(num(j()["ex8_6_" + w + "_J_formula"]), J, 1e-13 * J) << w;
+    EXPECT_NEAR(num(j()["ex8_6_" + w + "_J_simulated"]), J, 1e-7 * J) << w;
+    const MatrixXd F = A - kB4 * K;
+    EXPECT_NEAR(J, quadratic_integral(F, Q + K.transpose() * K * r, x0), 1e-10 * J) << w;  // (8-19) by Lyapunov
+    const double ts = num(j()["ex8_6_" + w + "_settling_time"]);
+    EXPECT_NEAR(((F * ts).exp() * x0).norm(), 0.02 * x0.norm(), 1e-4) << w;
+    peak_u.push_back(num(j()["ex8_6_" + w + "_peak_u"]));
+    EXPECT_GE(peak_u.back(), std::abs((K * x0)(0)) - 1e-12) << w;  // |u(0)| = |K x0|
+    // ∫x'x dt and ∫u² dt, by Lyapunov equations
+    const double ex = quadratic_integral(F, MatrixXd::Identity(4, 4), x0), eu = quadratic_integral(F, K.transpose() * K, x0);
+    EXPECT_NEAR(num(j()["ex8_6_" + w + "_state_energy"]), ex, 1e-7 * ex) << w;
+    EXPECT_NEAR(num(j()["ex8_6_" + w + "_input_energy"]), eu, 1e-7 * eu) << w;
+    state_energy.push_back(ex);
+    input_energy.push_back(eu);
+  }
+  // r = 1000: the least input and the most state energy; Q = 1000 I: the reverse
+  EXPECT_LT(peak_u[1], peak_u[0]);
+  EXPECT_GT(peak_u[2], peak_u[0]);
+  EXPECT_LT(input_energy[1], input_energy[0]);
+  EXPECT_GT(input_energy[2], input_energy[0]);
+  EXPECT_GT(state_energy[1], state_energy[0]);
+  EXPECT_LT(state_energy[2], state_energy[0]);
+}
+
+// --- chapter 9 ------------------------------------------------------------------------------------
+
+class Chapter9 : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { j_ = new json(ctl_test::run_json("ch09_observer")); }
+  static void TearDownTestSuite() {
+    delete j_;
+    j_ = nullptr;
+  }
+  static const json& j() { return *j_; }
+  static json* j_;
+};
+json* Chapter9::j_ = nullptr;
+
+TEST_F(Chapter9, FullOrderObserverAndErrorConvergence) {
+  const MatrixXd A = plant4_A();
+  EXPECT_TRUE(j()["eq9_1_observable"].get<bool>());
+  const VectorXd e0 = kX0;  // x(0) - x̂(0) with x̂(0) = 0
+  const std::vector<double> t{1, 2, 5, 10};
+  // (9-2) without correction: e' = Ae
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double want = ((A * t[i]).exp() * e0).norm();
+    EXPECT_NEAR(vec(j()["eq9_2_error_norm"])[i], want, 1e-3 * want);  // printed to 4 digits
+  }
+  for (const auto& [d, pole] : std::vector<std::pair<std::string, double>>{{"m1", -1.0}, {"m3", -3.0}}) {
+    const MatrixXd L = mat(j()["eq9_4_" + d + "_L"]);
+    ASSERT_EQ(L.rows(), 4);
+    ASSERT_EQ(L.cols(), 1);
+    const std::vector<double> want = repeated_root(pole, 4);
+    expect_poly(charpoly(A - L * kC4), want, 1e-10, d + ": eig(A - Lc)");
+    expect_poly(charpoly(A - mat(j()["eq9_4_" + d + "_L_acker"]) * kC4), want, 1e-10, d + ": acker");
+    expect_poly(vec(j()["eq9_5_" + d + "_charpoly"]), want, 1e-10, d + ": printed");
+    // (9-4), (9-5) in the lecture's sign: eig(A + L_lecture c) = the same poles
+    const MatrixXd Ll = mat(j()["eq9_4_" + d + "_L_lecture"]);
+    EXPECT_LT(max_abs(Ll + L), 1e-12);
+    expect_poly(charpoly(A + Ll * kC4), want, 1e-10, d + ": lecture's A + Lc");
+    // 演習9-1: ‖e(t)‖ = ‖e^{(A - Lc)t}e(0)‖
+    const MatrixXd F = A - L * kC4;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double e = ((F * t[i]).exp() * e0).norm();
+      EXPECT_NEAR(vec(j()["eq9_5_" + d + "_error_norm"])[i], e, 1e-7 * e + 1e-13) << d << " t = " << t[i];
+    }
+    EXPECT_LT(num(j()["eq9_5_" + d + "_error_law_gap"]), 1e-9);
+    const double ts = num(j()["eq9_5_" + d + "_settling_time"]);
+    EXPECT_NEAR(((F * ts).exp() * e0).norm(), 0.02 * e0.norm(), 1e-4) << d;
+  }
+  EXPECT_LT(num(j()["eq9_5_m3_settling_time"]), num(j()["eq9_5_m1_settling_time"]));
+}
+
+TEST_F(Chapter9, MinimalOrderObserver) {
+  const MatrixXd A = plant4_A();
+  const MatrixXd T = mat(j()["eq9_8_T"]), V = mat(j()["eq9_6_V"]), L = mat(j()["eq9_8_L"]);
+  ASSERT_EQ(T.rows(), 3);
+  ASSERT_EQ(V.rows(), 3);
+  ASSERT_EQ(V.cols(), 4);
+  EXPECT_LT(max_abs(V * (A - L * kC4) - T * V), 1e-10);  // (9-8)
+  EXPECT_LT(num(j()["eq9_8_residual"]), 1e-10);
+  EXPECT_LT(max_abs(mat(j()["eq9_10_VL"]) - V * L), 1e-12);
+  EXPECT_LT(max_abs(mat(j()["eq9_10_VB"]) - V * kB4), 1e-12);
+  expect_poly(charpoly(T), repeated_root(-3.0, 3), 1e-10, "eig(T)");
+  expect_poly(vec(j()["eq9_13_charpoly_T"]), repeated_root(-3.0, 3), 1e-10, "printed |sI - T|");
+  // (9-6), (9-9): [C; V] invertible with inverse (Ψ Θ)
+  MatrixXd CV(4, 4), inv(4, 4);
+  CV << kC4, V;
+  inv << mat(j()["eq9_9_Psi"]), mat(j()["eq9_9_Theta"]);
+  EXPECT_EQ(j()["eq9_6_rank"].get<int>(), 4);
+  EXPECT_LT(max_abs(CV * inv - MatrixXd::Identity(4, 4)), 1e-10);
+  // From x(0) = (1, 0, 1, 0), ẑ(0) = 0: x - x̂ = Θ(z - ẑ) = Θe^{Tt}Vx(0) (9-13)
+  const VectorXd x0 = kX0;
+  const MatrixXd Theta = mat(j()["eq9_9_Theta"]);
+  EXPECT_NEAR(num(j()["eq9_9_initial_error"]), (Theta * V * x0).norm(), 1e-5 * (Theta * V * x0).norm());
+  const std::vector<double> t{1, 2, 5, 10};
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double want = (Theta * (T * t[i]).exp() * V * x0).norm();
+    EXPECT_NEAR(vec(j()["eq9_13_error_norm"])[i], want, 1e-3 * want + 1e-12);
+  }
+  EXPECT_LT(num(j()["eq9_13_error_law_gap"]), 1e-9);
+}
+
+TEST_F(Chapter9, SeparationPrinciple) {
+  const MatrixXd A = plant4_A();
+  const MatrixXd K = mat(j()["eq9_15_K"]), L = mat(j()["eq9_15_L"]), M = mat(j()["eq9_15_A"]);
+  ASSERT_EQ(M.rows(), 8);
+  // K places the regulator poles at -1, L the observer poles at -3
+  expect_poly(charpoly(A - kB4 * K), repeated_root(-1.0, 4), 1e-10, "A - bK");
+  expect_poly(charpoly(A - L * kC4), repeated_root(-3.0, 4), 1e-10, "A - Lc");
+  // (9-15) in the lecture's signs (K_l = -K, L_l = -L): [A, BK_l; -L_lC, A + BK_l + L_lC]
+  MatrixXd lecture(8, 8);
+  lecture << A, kB4 * (-K), L * kC4, A + kB4 * (-K) + (-L) * kC4;
+  EXPECT_LT(max_abs(M - lecture), 1e-12);
+  EXPECT_LT(num(j()["eq9_15_difference"]), 1e-12);
+  // (9-16): |sI - (9-15)| = |sI - (A + BK)||sI - (A + LC)| = (s + 1)⁴(s + 3)⁴
+  const std::vector<double> want = conv(repeated_root(-1.0, 4), repeated_root(-3.0, 4));
+  expect_poly(charpoly(M), want, 1e-9, "|sI - (9-15)|");
+  expect_poly(vec(j()["eq9_16_charpoly"]), want, 1e-9, "printed |sI - (9-15)|");
+  expect_poly(vec(j()["eq9_16_charpoly_product"]), want, 1e-10, "printed product");
+  EXPECT_LT(num(j()["eq9_16_difference"]), 1e-9);
+}
+
+TEST_F(Chapter9, Exercise92ObserverRegulatorResponses) {
+  const MatrixXd A = plant4_A();
+  // the gains of 演習8-2 by Ackermann's formula written out, the observers of 9-1 from the JSON
+  // (their poles are checked in FullOrderObserverAndErrorConvergence)
+  const MatrixXd K1 = ackermann(A, kB4, {-1, -1, -1, -1}), K3 = ackermann(A, kB4, {-3, -3, -3, -3});
+  expect_poly(charpoly(A - kB4 * K1), repeated_root(-1.0, 4), 1e-10, "test's own Ackermann gain");
+  EXPECT_LT(max_abs(K1 - mat(j()["eq9_15_K"])), 1e-10);
+  const MatrixXd L1 = mat(j()["eq9_4_m1_L"]), L3 = mat(j()["eq9_4_m3_L"]);
+  struct Pair {
+    const char* key;
+    MatrixXd K, L;
+  };
+  for (const Pair& p : {Pair{"K1_L1", K1, L1}, Pair{"K1_L3", K1, L3}, Pair{"K3_L1", K3, L1}, Pair{"K3_L3", K3, L3}}) {
+    // (9-15) from x(0) = (1, 0, 1, 0), x̂(0) = 0 on the program's grid (0 .. 30 s, dt = 0.005)
+    MatrixXd M(8, 8);
+    M << A, -kB4 * p.K, p.L * kC4, A - kB4 * p.K - p.L * kC4;
+    VectorXd z0 = VectorXd::Zero(8);
+    z0.head(4) = kX0;
+    const auto zs = trajectory(M, z0, 30.0, 0.005);
+    double peak_y = 0.0, peak_u = 0.0;
+    for (const VectorXd& z : zs) {
+      peak_y = std::max(peak_y, std::abs(z(0)));
+      peak_u = std::max(peak_u, std::abs((p.K * z.tail(4))(0)));
+    }
+    const std::string key = std::string("ex9_2_") + p.key;
+    EXPECT_NEAR(num(j()[key + "_peak_y"]), peak_y, 1e-9 * peak_y) << key;
+    EXPECT_NEAR(num(j()[key + "_peak_u"]), peak_u, 1e-9 * peak_u) << key;
+    const double ts = num(j()[key + "_settling_time"]);
+    EXPECT_LT(ts, 30.0) << key;
+    EXPECT_NEAR(((M * ts).exp() * z0).head(4).norm(), 0.02 * kX0.norm(), 1e-4) << key;
+  }
+  // the faster observer recovers from x̂(0) = 0 sooner
+  EXPECT_LT(num(j()["ex9_2_K1_L3_peak_y"]), num(j()["ex9_2_K1_L1_peak_y"]));
+  EXPECT_LT(num(j()["ex9_2_K1_L3_settling_time"]), num(j()["ex9_2_K1_L1_settling_time"]));
+  // C(s) = K(sI - A + bK + Lc)⁻¹L: the same for (K1, L3) and (K3, L1), the printed ratio of polynomials
+  for (cd s : {cd(0.3, 0.8), cd(-0.7, 1.9), cd(2.2, -0.5)}) {
+    const auto C_of = [&](const MatrixXd& K, const MatrixXd& L) {
+      const Eigen::MatrixXcd Ms = s * Eigen::MatrixXcd::Identity(4, 4) - (A - kB4 * K - L * kC4).cast<cd>();
+      return (K.cast<cd>() * Ms.partialPivLu().solve(L.cast<cd>()))(0, 0);
+    };
+    const cd c13 = C_of(K1, L3), c31 = C_of(K3, L1);
+    EXPECT_NEAR(std::abs(c13 - c31), 0.0, 1e-9 * std::abs(c13));
+    for (const char* key : {"ex9_2_controller_K1_L3", "ex9_2_controller_K3_L1"}) {
+      const json& G = j()[key];
+      EXPECT_NEAR(std::abs(polyval(vec(G["num"]), s) / polyval(vec(G["den"]), s) - c13), 0.0, 1e-9 * std::abs(c13)) << key;
+    }
+  }
+  EXPECT_NEAR(num(j()["ex9_2_K1_L3_peak_y"]), num(j()["ex9_2_K3_L1_peak_y"]), 1e-9);
+}
+
+TEST_F(Chapter9, KalmanFilter) {
+  const std::vector<double> qr = vec(j()["eq9_17_q_r"]);
+  ASSERT_EQ(qr.size(), 2u);
+  const double q = qr[0], r = qr[1];
+  MatrixXd A(2, 2);
+  A << 0, 1, 0, 0;
+  const Eigen::RowVector2d C(1, 0);
+  // (9-20) for the double integrator, G = I: p₂ = √(qr), p₁ = √(r(q + 2p₂)), p₃ = p₁p₂/r
+  const double p2 = std::sqrt(q * r), p1 = std::sqrt(r * (q + 2.0 * p2));
+  const MatrixXd P = mat(j()["eq9_20_P"]);
+  EXPECT_LT(max_abs(P - (MatrixXd(2, 2) << p1, p2, p2, p1 * p2 / r).finished()), 1e-13);
+  const MatrixXd res = P * A.transpose() + A * P - P * C.transpose() * C * P / r + q * MatrixXd::Identity(2, 2);
+  EXPECT_LT(max_abs(res), 1e-13);
+  EXPECT_LT(num(j()["eq9_20_residual"]), 1e-14);
+  const MatrixXd L = mat(j()["eq9_19_L"]);
+  EXPECT_LT(max_abs(L - P * C.transpose() / r), 1e-13);  // (9-19)
+  // eig(A - LC): s² + l₁s + l₂
+  const double l1 = p1 / r, l2 = p2 / r, disc = l1 * l1 - 4 * l2;
+  ASSERT_LT(disc, 0.0);
+  expect_same_set(cvec(j()["eq9_19_poles"]), {cd(-l1 / 2, std::sqrt(-disc) / 2), cd(-l1 / 2, -std::sqrt(-disc) / 2)}, 1e-12);
+  // the plant of 演習8-2 with G = I, Q = I, R = 1
+  const MatrixXd A4 = plant4_A(), P4 = mat(j()["eq9_20_plant4_P"]), L4 = mat(j()["eq9_19_plant4_L"]);
+  const MatrixXd res4 = P4 * A4.transpose() + A4 * P4 - P4 * kC4.transpose() * kC4 * P4 + MatrixXd::Identity(4, 4);
+  EXPECT_LT(res4.norm() / (1.0 + 2.0 * A4.norm() * P4.norm() + P4.norm() * P4.norm()), 1e-13);
+  EXPECT_EQ(Eigen::LLT<MatrixXd>(P4).info(), Eigen::Success);
+  EXPECT_LT(max_abs(L4 - P4 * kC4.transpose()), 1e-12 * std::max(1.0, max_abs(L4)));
+  for (const cd& z : cvec(j()["eq9_19_plant4_poles"])) EXPECT_LT(z.real(), 0.0);
+  EXPECT_LT(num(j()["eq9_20_plant4_residual"]), 1e-13);
+
+  // The sampled run: Φ = e^{A Ts}, discrete Riccati equation of the a-priori covariance
+  const double Ts = num(j()["kalman_Ts"]);
+  const MatrixXd Phi = mat(j()["kalman_Phi"]), Qd = mat(j()["kalman_Qd"]), Rd = mat(j()["kalman_Rd"]);
+  EXPECT_LT(max_abs(Phi - (MatrixXd(2, 2) << 1, Ts, 0, 1).finished()), 1e-15);
+  EXPECT_LT(max_abs(Qd - q * Ts * MatrixXd::Identity(2, 2)), 1e-15);
+  EXPECT_NEAR(Rd(0, 0), r / Ts, 1e-12);
+  const MatrixXd Pd = mat(j()["kalman_P"]), Zd = mat(j()["kalman_Z"]), M = mat(j()["kalman_M"]);
+  const double S = (C * Pd * C.transpose())(0, 0) + Rd(0, 0);
+  const MatrixXd dare = Phi * Pd * Phi.transpose() - Phi * Pd * C.transpose() * C * Pd * Phi.transpose() / S + Qd - Pd;
+  EXPECT_LT(max_abs(dare), 1e-12 * max_abs(Pd));
+  EXPECT_LT(max_abs(M - Pd * C.transpose() / S), 1e-13);
+  EXPECT_LT(max_abs(Zd - (MatrixXd::Identity(2, 2) - M * C) * Pd), 1e-13);
+  EXPECT_NEAR(num(j()["kalman_innovation_variance"]), S, 1e-12 * S);
+  // what the seeded run measured: within the sampling error of 19800 correlated samples
+  const MatrixXd Pm = mat(j()["kalman_measured_P"]), Zm = mat(j()["kalman_measured_Z"]);
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_NEAR(Pm(i, k), Pd(i, k), 0.1 * std::sqrt(Pd(i, i) * Pd(k, k))) << "P(" << i << "," << k << ")";
+      EXPECT_NEAR(Zm(i, k), Zd(i, k), 0.1 * std::sqrt(Zd(i, i) * Zd(k, k))) << "Z(" << i << "," << k << ")";
+    }
+  EXPECT_NEAR(num(j()["kalman_measured_innovation_variance"]), S, 0.1 * S);
+  EXPECT_LT(num(j()["kalman_max_relative_deviation"]), 0.1);
+  // the filtered position error is close to Z(1,1), far below the measurement noise r/Ts
+  EXPECT_NEAR(num(j()["kalman_position_mse_filter"]), Zd(0, 0), 0.1 * Zd(0, 0));
+  EXPECT_NEAR(num(j()["kalman_position_mse_measurement"]), Rd(0, 0), 0.1 * Rd(0, 0));
+  EXPECT_LT(num(j()["kalman_position_mse_filter"]), 0.5 * num(j()["kalman_position_mse_measurement"]));
+}
+
+}  // namespace
