@@ -1,6 +1,6 @@
 #pragma once
 /// \file riccati.hpp
-/// Algebraic Riccati equations (the LQR equation (8-14)/(8-17) and its Kalman dual (9-19)),
+/// Algebraic Riccati equations (the LQR equation (8-18) and its Kalman dual (9-20)),
 /// Lyapunov and Sylvester equations, and the Gramians. MATLAB names and signs throughout.
 ///
 /// Accuracy: every Riccati solver returns the stabilising solution and can report its relative
@@ -17,7 +17,7 @@ namespace ctl {
 /// The stabilising solution of a continuous-time algebraic Riccati equation with its diagnostics.
 struct CareResult {
   Eigen::MatrixXd X;        ///< stabilising solution, symmetric
-  Eigen::MatrixXd K;        ///< LQR gain K = R⁻¹(B'X + N') for u = -Kx (8-16)
+XX
   Eigen::VectorXcd poles;   ///< closed-loop eigenvalues eig(A - BK), sorted by real part
   double residual = 0;      ///< relative residual (see the file comment; with N, of the reduced equation)
   double condition = 0;     ///< Kenney-Hewer first-order relative condition estimate of X
@@ -27,7 +27,7 @@ struct CareResult {
 };
 
 /// Continuous-time algebraic Riccati equation A'X + XA - XBR⁻¹B'X + Q = 0 (the LQR equation
-/// (8-14), (8-17)): returns the stabilising solution X (A - BR⁻¹B'X Hurwitz). MATLAB `care` /
+/// (8-18), gain (8-17)): returns the stabilising solution X (A - BR⁻¹B'X Hurwitz). MATLAB `care` /
 /// `icare` (same signs).
 ///
 /// Method: Laub's (1979) ordered Schur method on the Hamiltonian H = [A -G; -Q -A'] after a
