@@ -17,7 +17,7 @@ namespace ctl {
 /// The stabilising solution of a continuous-time algebraic Riccati equation with its diagnostics.
 struct CareResult {
   Eigen::MatrixXd X;        ///< stabilising solution, symmetric
-XX
+  Eigen::MatrixXd K;        ///< LQR gain K = R⁻¹(B'X + N') for u = -Kx (8-17)
   Eigen::VectorXcd poles;   ///< closed-loop eigenvalues eig(A - BK), sorted by real part
   double residual = 0;      ///< relative residual (see the file comment; with N, of the reduced equation)
   double condition = 0;     ///< Kenney-Hewer first-order relative condition estimate of X
