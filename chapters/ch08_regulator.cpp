@@ -16,7 +16,11 @@
 
 #include "chapter_tools.hpp"
 
+using chapter::add_columns;
+using chapter::axes;
 using chapter::chop;
+using chapter::plot;
+using chapter::settling_time;
 using chapter::sig;
 using chapter::tidy;
 using chapter::tr;
@@ -46,40 +50,8 @@ double simpson(const VectorXd& t, const VectorXd& f) {
   return s * (t(1) - t(0)) / 3.0;
 }
 
-// The last time at which s(t) is above `level` (linear interpolation to the crossing below it):
-// the settling time of a decaying magnitude. NaN when the last sample is still above.
-double settling_time(const VectorXd& t, const VectorXd& s, double level) {
-  const Eigen::Index n = s.size();
-  if (s(n - 1) > level) return std::numeric_limits<double>::quiet_NaN();
-  for (Eigen::Index k = n - 1; k > 0; --k)
-    if (s(k - 1) > level) return t(k - 1) + (t(k) - t(k - 1)) * (s(k - 1) - level) / (s(k - 1) - s(k));
-  return t(0);
-}
-
 // Euclidean norm of each row of X (‖x(t)‖ for the states of a response).
 VectorXd row_norms(const MatrixXd& X) { return X.rowwise().norm(); }
-
-// A time series on the axes, thinned to at most about 1000 intervals (the figure files stay small;
-// every kept point is a computed sample).
-void plot(ctl::Axes& ax, const std::string& label, const VectorXd& t, const VectorXd& y, const std::string& style = "line") {
-  const Eigen::Index stride = std::max<Eigen::Index>(1, (t.size() - 1) / 1000), m = (t.size() - 1) / stride + 1;
-  VectorXd ts(m), ys(m);
-  for (Eigen::Index k = 0; k < m; ++k) {
-    ts(k) = t(k * stride);
-    ys(k) = y(k * stride);
-  }
-  ax.add(label, ts, ys, style);
-}
-
-// Every column of X as one series "<prefix>1", "<prefix>2", ...
-void add_columns(ctl::Axes& ax, const VectorXd& t, const MatrixXd& X, const std::string& prefix,
-                 const std::string& style = "line") {
-  for (Eigen::Index k = 0; k < X.cols(); ++k) plot(ax, prefix + std::to_string(k + 1), t, X.col(k), style);
-}
-
-ctl::Axes axes(const std::string& title, const std::string& ylabel) {
-  return ctl::Axes{title, "t [s]", ylabel, false, false, false, {}, {}, {}, {}};
-}
 
 // The regulated system x' = (A - BK)x from x0 (the lecture's (8-3) with its K = -ours): states,
 // input u = -Kx, the output y = Cx, and what the exercises compare.

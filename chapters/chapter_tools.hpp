@@ -229,4 +229,36 @@ inline void json_flag(ctl::Report& r, bool x, const std::string& key) {
 // A label in the report's language.
 inline std::string tr(const ctl::Report& r, const ctl::Text& t) { return t.in(r.lang()); }
 
+// The last time at which s(t) is above `level` (linear interpolation to the crossing below it):
+// the settling time of a decaying magnitude. NaN when the last sample is still above.
+inline double settling_time(const Eigen::VectorXd& t, const Eigen::VectorXd& s, double level) {
+  const Eigen::Index n = s.size();
+  if (s(n - 1) > level) return std::numeric_limits<double>::quiet_NaN();
+  for (Eigen::Index k = n - 1; k > 0; --k)
+    if (s(k - 1) > level) return t(k - 1) + (t(k) - t(k - 1)) * (s(k - 1) - level) / (s(k - 1) - s(k));
+  return t(0);
+}
+
+// A time series on the axes, thinned to at most about 1000 intervals (the figure files stay small;
+// every kept point is a computed sample).
+inline void plot(ctl::Axes& ax, const std::string& label, const Eigen::VectorXd& t, const Eigen::VectorXd& y, const std::string& style = "line") {
+  const Eigen::Index stride = std::max<Eigen::Index>(1, (t.size() - 1) / 1000), m = (t.size() - 1) / stride + 1;
+  Eigen::VectorXd ts(m), ys(m);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    ts(k) = t(k * stride);
+    ys(k) = y(k * stride);
+  }
+  ax.add(label, ts, ys, style);
+}
+
+// Every column of X as one series "<prefix>1", "<prefix>2", ...
+inline void add_columns(ctl::Axes& ax, const Eigen::VectorXd& t, const Eigen::MatrixXd& X, const std::string& prefix,
+                        const std::string& style = "line") {
+  for (Eigen::Index k = 0; k < X.cols(); ++k) plot(ax, prefix + std::to_string(k + 1), t, X.col(k), style);
+}
+
+inline ctl::Axes axes(const std::string& title, const std::string& ylabel) {
+  return ctl::Axes{title, "t [s]", ylabel, false, false, false, {}, {}, {}, {}};
+}
+
 }  // namespace chapter

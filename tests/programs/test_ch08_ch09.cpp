@@ -14,37 +14,22 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
+#include "json_values.hpp"
 #include "run_program.hpp"
 
 namespace {
 
 using nlohmann::json;
 using cd = std::complex<double>;
+using ctl_test::cvec;
+using ctl_test::mat;
+using ctl_test::num;
+using ctl_test::polyval;
+using ctl_test::vec;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 // --- reading the JSON ------------------------------------------------------------------------------
-
-double num(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
-
-std::vector<double> vec(const json& j) {
-  std::vector<double> out;
-  for (const auto& x : j) out.push_back(num(x));
-  return out;
-}
-
-std::vector<cd> cvec(const json& j) {
-  std::vector<cd> out;
-  for (const auto& x : j) out.emplace_back(num(x[0]), num(x[1]));
-  return out;
-}
-
-MatrixXd mat(const json& j) {
-  MatrixXd M(static_cast<Eigen::Index>(j.size()), j.empty() ? 0 : static_cast<Eigen::Index>(j[0].size()));
-  for (Eigen::Index i = 0; i < M.rows(); ++i)
-    for (Eigen::Index k = 0; k < M.cols(); ++k) M(i, k) = num(j[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)]);
-  return M;
-}
 
 // --- independent computations ---------------------------------------------------------------------
 
@@ -82,12 +67,6 @@ void expect_poly(const std::vector<double>& got, const std::vector<double>& want
   ASSERT_EQ(got.size(), want.size()) << what;
   for (std::size_t k = 0; k < want.size(); ++k)
     EXPECT_NEAR(got[k], want[k], tol * std::max(1.0, std::abs(want[k]))) << what << ", coefficient " << k;
-}
-
-cd polyval(const std::vector<double>& p, cd s) {
-  cd y = 0.0;
-  for (double c : p) y = y * s + c;
-  return y;
 }
 
 void expect_same_set(std::vector<cd> got, const std::vector<cd>& want, double tol) {

@@ -12,42 +12,20 @@
 #include <string>
 #include <vector>
 
+#include "json_values.hpp"
 #include "run_program.hpp"
 
 namespace {
 
 using nlohmann::json;
 using cd = std::complex<double>;
+using ctl_test::cvec;
+using ctl_test::mat;
+using ctl_test::num;
+using ctl_test::polyval;
+using ctl_test::vec;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-
-double num(const json& j) {
-  if (j.is_string()) {
-    const std::string s = j.get<std::string>();
-    if (s == "inf") return INFINITY;
-    if (s == "-inf") return -INFINITY;
-    return NAN;
-  }
-  return j.get<double>();
-}
-
-std::vector<double> vec(const json& j) {
-  std::vector<double> out;
-  for (const auto& x : j) out.push_back(num(x));
-  return out;
-}
-
-std::vector<cd> cvec(const json& j) {
-  std::vector<cd> out;
-  for (const auto& x : j) out.emplace_back(num(x[0]), num(x[1]));
-  return out;
-}
-
-cd polyval(const std::vector<double>& p, cd s) {
-  cd y = 0.0;
-  for (double c : p) y = y * s + c;
-  return y;
-}
 
 int trailing_zeros(const std::vector<double>& p) {
   int k = 0;

@@ -15,50 +15,21 @@
 #include <string>
 #include <vector>
 
+#include "json_values.hpp"
 #include "run_program.hpp"
 
 namespace {
 
 using nlohmann::json;
 using cd = std::complex<double>;
+using ctl_test::cvec;
+using ctl_test::mat;
+using ctl_test::num;
+using ctl_test::polyval;
+using ctl_test::vec;
 const double kPi = std::acos(-1.0);
 
 // --- reading the JSON -------------------------------------------------------------------------
-
-double num(const json& j) {
-  if (j.is_string()) {
-    const std::string s = j.get<std::string>();
-    if (s == "inf") return INFINITY;
-    if (s == "-inf") return -INFINITY;
-    return NAN;
-  }
-  return j.get<double>();
-}
-
-std::vector<double> vec(const json& j) {
-  std::vector<double> out;
-  for (const auto& x : j) out.push_back(num(x));
-  return out;
-}
-
-std::vector<cd> cvec(const json& j) {
-  std::vector<cd> out;
-  for (const auto& x : j) out.emplace_back(num(x[0]), num(x[1]));
-  return out;
-}
-
-Eigen::MatrixXd mat(const json& j) {
-  Eigen::MatrixXd M(static_cast<Eigen::Index>(j.size()), j.empty() ? 0 : static_cast<Eigen::Index>(j[0].size()));
-  for (Eigen::Index i = 0; i < M.rows(); ++i)
-    for (Eigen::Index k = 0; k < M.cols(); ++k) M(i, k) = num(j[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)]);
-  return M;
-}
-
-cd polyval(const std::vector<double>& p, cd s) {
-  cd y = 0.0;
-  for (double c : p) y = y * s + c;
-  return y;
-}
 
 // G(s) from a {"num", "den"} object.
 cd tf_at(const json& G, cd s) { return polyval(vec(G["num"]), s) / polyval(vec(G["den"]), s); }
