@@ -87,32 +87,6 @@ void check_controllable(const char* function, const char* pair, const MatrixXd& 
                          " < " + std::to_string(A.rows()) + ")");
 }
 
-// Exact power-of-2 diagonal balancing D⁻¹FD (Parlett-Reinsch, as LAPACK xGEBAL without
-// permutations); returns diag(D). Used only for the verification eigenvalue problem.
-VectorXd balance_matrix(MatrixXd& F) {
-  const Index n = F.rows();
-  VectorXd d = VectorXd::Ones(n);
-  bool converged = false;
-  for (int sweep = 0; sweep < 100 && !converged; ++sweep) {
-    converged = true;
-    for (Index i = 0; i < n; ++i) {
-      const double c = F.col(i).cwiseAbs().sum() - std::abs(F(i, i));
-      const double r = F.row(i).cwiseAbs().sum() - std::abs(F(i, i));
-      if (c == 0.0 || r == 0.0) continue;
-      double f = 1.0, cc = c, rr = r;
-      while (cc < rr / 2.0) { cc *= 2.0; rr /= 2.0; f *= 2.0; }
-      while (cc >= rr * 2.0) { cc /= 2.0; rr *= 2.0; f /= 2.0; }
-      if ((cc + rr) < 0.95 * (c + r)) {
-        converged = false;
-        d(i) *= f;
-        F.col(i) *= f;
-        F.row(i) /= f;
-      }
-    }
-  }
-  return d;
-}
-
 // Exact power-of-2 state scaling for the pair: A ← D⁻¹AD, B ← D⁻¹B with the row norms of
 // [A B] balanced against the column norms of A (Osborne's iteration, as SLICOT TB01ID with no
 // outputs). Returns diag(D). Gains computed for the scaled pair map back as K = K_s D⁻¹.
@@ -139,6 +113,14 @@ VectorXd balance_pair(MatrixXd& A, MatrixXd& B) {
     }
   }
   return d;
+}
+
+// Exact power-of-2 diagonal balancing D⁻¹FD (Parlett-Reinsch, as LAPACK xGEBAL without
+// permutations): balance_pair with no inputs. Returns diag(D). Used only for the verification
+// eigenvalue problem.
+VectorXd balance_matrix(MatrixXd& F) {
+  MatrixXd no_inputs(F.rows(), 0);
+  return balance_pair(F, no_inputs);
 }
 
 // ---------------------------------------------------------------------------------------------
