@@ -1,17 +1,19 @@
 // Chapter 10 サーボ系 (servo systems): the type of the loop and the steady-state error (10-1)-(10-4)
 // with table 10-1 reproduced numerically, the internal model principle (10-5)-(10-7) as a servo
 // design on the plant augmented by the reference model, and 演習10 (a stable and an unstable plant
-// following a step, a ramp and a sinusoid). The computed-torque method of 10-3, (10-8)-(10-12),
-// comes with the mechanics case study.
+// following a step, a ramp and a sinusoid); 10-3: the computed-torque method (10-8)-(10-12) on a
+// two-link arm whose equations of motion come from its Lagrangian (chapters/two_link_arm.hpp).
 // A readable script over the ctl library: what a student would type in MATLAB, line by line.
 #include <ctl/ctl.hpp>
 #include <ctl/servo.hpp>
 
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "chapter_tools.hpp"
+#include "two_link_arm.hpp"
 
 using chapter::chop;
 using chapter::sig;
@@ -244,16 +246,125 @@ void internal_model_section(Report& r) {
                 "b(s) = s がコントローラの積分器と約分され、a c + b d が因子 s を持つので偏差は 0 にならない"});
 }
 
-// 10-3: only mentioned here.
-void other_methods_section(Report& r) {
-  r.section("10-3", {"Other methods: computed torque (10-8)-(10-12)", "その他 (計算トルク法)"});
-  r.text({"For robot arms, τ = M(q)u + h + Vq̇ + g with u = q̈_d + K_v(q̇_d - q̇) + K_p(q_d - q) gives the error equation "
-          "(10-12) directly, without an internal model. This part comes with the mechanics case study (Lagrange's "
-          "equations (2-18), mechanics.hpp), not with this program.",
-          "ロボットアームでは τ = M(q)u + h + Vq̇ + g、u = q̈_d + K_v(q̇_d - q̇) + K_p(q_d - q) により内部モデルを考えずに"
-          "誤差方程式 (10-12) が得られる。この部分は力学のケーススタディ (ラグランジュの運動方程式 (2-18)、mechanics.hpp) "
-          "で扱い、本プログラムには含めない。"},
+// --- 10-3 computed torque (10-8)-(10-12) on the two-link arm --------------------------------------
+
+// The reference motion q_d(t) of both joints and its first two derivatives.
+struct Reference {
+  Eigen::Vector2d q, qd, qdd;
+};
+Reference reference(double t) {
+  Reference r;
+  r.q << 0.5 + 0.5 * std::sin(t), 0.8 * std::sin(1.5 * t);
+  r.qd << 0.5 * std::cos(t), 1.2 * std::cos(1.5 * t);
+  r.qdd << -0.5 * std::sin(t), -1.8 * std::sin(1.5 * t);
+  return r;
+}
+
+constexpr double kArmOmega = 10.0;  // K_p = ω² I, K_v = 2ω I: the error dynamics (10-12) have a double pole at -ω
+
+struct ArmRun {
+  std::string key;
+  Text law, model, start;
+  bool feedback;      // (10-11) with PD feedback, or the feedforward of q̈_d alone
+  bool payload;       // the plant carries a payload the controller does not know
+  bool offset;        // x(0) = x_d(0) + (0.1, -0.1, 0, 0), or x(0) = x_d(0)
+};
+
+void computed_torque_section(Report& r) {
+  r.section("10-3", {"Other methods: computed torque for a robot arm (10-8)-(10-12)", "その他 (計算トルク法)"});
+  r.text({"A two-link arm in the vertical plane (chapters/two_link_arm.hpp), its equations of motion (10-8) "
+          "M(q)q̈ + h(q, q̇) + Vq̇ + g(q) = τ derived from its Lagrangian by automatic differentiation (mechanics.hpp). "
+          "The law (10-9) needs the measured q̈; with q̈ replaced by the reference q̈_d it is the pure cancellation "
+          "(inverse-dynamics feedforward) τ = M q̈_d + h + Vq̇ + g, which gives q̈ = q̈_d and so q = q_d (10-10) only when "
+          "the model is exact and the arm starts on the reference. The law (10-11) adds PD feedback.",
+          "鉛直面内で動く 2 リンクアーム (chapters/two_link_arm.hpp) の運動方程式 (10-8) M(q)q̈ + h(q, q̇) + Vq̇ + g(q) = τ を、"
+          "ラグランジアンから自動微分で求める (mechanics.hpp)。(10-9) は q̈ の測定を必要とする。q̈ を目標値の q̈_d に置き換えると、"
+          "純粋な打ち消し (逆動力学のフィードフォワード) τ = M q̈_d + h + Vq̇ + g となり、q̈ = q̈_d、すなわち q = q_d (10-10) が"
+          "成り立つのはモデルが正確で、アームが目標軌道上から動き始める場合だけである。(10-11) は PD フィードバックを加える。"});
+  r.text({"Sign: with u = q̈_d + K_v(q̇ - q̇_d) + K_p(q - q_d) as printed in (10-11), M q̈ = M u gives "
+          "ë - K_v ė - K_p e = 0 for e = q_d - q, unstable for positive definite K_v, K_p. The error equation (10-12) "
+          "needs u = q̈_d + K_v(q̇_d - q̇) + K_p(q_d - q), which is simulated here (ERRATA.md).",
+          "符号: (10-11) のとおり u = q̈_d + K_v(q̇ - q̇_d) + K_p(q - q_d) とすると、e = q_d - q に対して "
+          "ë - K_v ė - K_p e = 0 となり、正定な K_v, K_p では不安定である。誤差方程式 (10-12) を得るには "
+          "u = q̈_d + K_v(q̇_d - q̇) + K_p(q_d - q) とする必要があり、ここではこれを用いる (ERRATA.md)。"},
          true);
+  const double Kp = kArmOmega * kArmOmega, Kv = 2 * kArmOmega;
+  r.value({"gains K_p = ω² I, K_v = 2ω I (double pole at -ω) with ω", "ゲイン K_p = ω² I、K_v = 2ω I (-ω に重根) の ω"}, kArmOmega, "rad/s", "eq10_11_omega");
+  r.value({"K_p (each joint)", "K_p (各関節)"}, Kp, "1/s²", "eq10_11_Kp");
+  r.value({"K_v (each joint)", "K_v (各関節)"}, Kv, "1/s", "eq10_11_Kv");
+  r.complex_vector({"poles of (10-12), s² + K_v s + K_p", "(10-12) の極 s² + K_v s + K_p"},
+                   chop(ctl::roots(v({1, Kv, Kp}))), "eq10_12_poles");
+  r.complex_vector({"poles with the sign printed in (10-11), s² - K_v s - K_p", "(10-11) の印刷どおりの符号での極 s² - K_v s - K_p"},
+                   chop(ctl::roots(v({1, -Kv, -Kp}))), "eq10_11_printed_sign_poles");
+
+  two_link_arm::Parameters nominal_p, loaded_p;
+  loaded_p.payload = 0.1 * (nominal_p.m1 + nominal_p.m2);  // 10 % of the arm's mass, at the tip
+  const auto nominal = two_link_arm::model(nominal_p);
+  const auto loaded = two_link_arm::model(loaded_p);
+  r.value({"payload unknown to the controller (10 % of the arm's mass)", "制御器が知らない先端の負荷 (アーム質量の 10 %)"},
+          loaded_p.payload, "kg", "eq10_11_payload");
+
+  const std::vector<ArmRun> runs{
+      {"ff_exact", {"cancellation (10-9) with q̈_d", "打ち消し (10-9)、q̈_d を使用"}, {"exact", "正確"}, {"on q_d", "q_d 上"}, false, false, false},
+      {"ff_offset", {"cancellation (10-9) with q̈_d", "打ち消し (10-9)、q̈_d を使用"}, {"exact", "正確"}, {"offset", "ずれあり"}, false, false, true},
+      {"ff_payload", {"cancellation (10-9) with q̈_d", "打ち消し (10-9)、q̈_d を使用"}, {"+ payload", "負荷あり"}, {"on q_d", "q_d 上"}, false, true, false},
+      {"pd_offset", {"computed torque (10-11)", "計算トルク法 (10-11)"}, {"exact", "正確"}, {"offset", "ずれあり"}, true, false, true},
+      {"pd_payload", {"computed torque (10-11)", "計算トルク法 (10-11)"}, {"+ payload", "負荷あり"}, {"on q_d", "q_d 上"}, true, true, false}};
+  const double T = 10.0;
+  ctl::OdeOptions opt;
+  opt.rtol = 1e-10;
+  opt.atol = 1e-12;
+  opt.t_out = uniform(T, 0.01);
+  std::vector<std::vector<std::string>> rows;
+  std::map<std::string, double> max_error;
+  ctl::Axes ax = chapter::axes(tr(r, {"tracking error ‖q_d - q‖", "追従誤差 ‖q_d - q‖"}), "‖e‖ [rad]");
+  ax.ylog = true;
+  for (const ArmRun& run : runs) {
+    const auto& plant = run.payload ? loaded : nominal;
+    // τ = M(q) u + h + Vq̇ + g from the controller's (nominal) model; bias() is h + Vq̇ + g.
+    const ctl::OdeRhs f = [&](double t, const VectorXd& x) {
+      const Reference ref = reference(t);
+      const VectorXd q = x.head(2), qd = x.tail(2);
+      VectorXd u = ref.qdd;
+      if (run.feedback) u += Kv * (ref.qd - qd) + Kp * (ref.q - q);
+      const VectorXd tau = nominal.mass_matrix(q, qd) * u + nominal.bias(q, qd);
+      return plant.derivative(x, tau);
+    };
+    const Reference r0 = reference(0.0);
+    VectorXd x0(4);
+    x0 << r0.q, r0.qd;
+    if (run.offset) x0.head(2) += v({0.1, -0.1});
+    const ctl::Trajectory traj = ctl::dopri45(f, x0, 0.0, T, opt);
+    VectorXd e(traj.t.size());
+    double closed_form_gap = 0.0;
+    for (Eigen::Index k = 0; k < traj.t.size(); ++k) {
+      const Reference ref = reference(traj.t[k]);
+      const Eigen::Vector2d ek = ref.q - traj.x.row(k).head(2).transpose();
+      e[k] = ek.norm();
+      // (10-12) with a double pole at -ω, e(0) = e0, ė(0) = 0: e(t) = (1 + ωt) e^{-ωt} e0.
+      const double w = kArmOmega, t = traj.t[k];
+      closed_form_gap = std::max(closed_form_gap, (ek - (1 + w * t) * std::exp(-w * t) * Eigen::Vector2d(-0.1, 0.1)).norm());
+    }
+    const Eigen::Index half = e.size() / 2;
+    const double max_e = e.maxCoeff(), tail_e = e.tail(e.size() - half).maxCoeff(), final_e = e[e.size() - 1];
+    max_error[run.key] = max_e;
+    rows.push_back({tr(r, run.law), tr(r, run.model), tr(r, run.start), fmt(max_e, 3), fmt(tail_e, 3), fmt(final_e, 3)});
+    chapter::json_value(r, max_e, "eq10_11_" + run.key + "_max_error");
+    chapter::json_value(r, tail_e, "eq10_11_" + run.key + "_tail_error");
+    if (run.key == "pd_offset") chapter::json_value(r, closed_form_gap, "eq10_12_closed_form_gap");
+    VectorXd shown = e.cwiseMax(1e-12);  // log axis
+    chapter::plot(ax, run.key, traj.t, shown);
+  }
+  r.table({tr(r, {"law", "制御則"}), tr(r, {"model", "モデル"}), "x(0)", "max ‖e‖", "max ‖e‖ (5-10 s)", "‖e(10)‖"}, rows);
+  r.figure(ctl::Figure{"fig10-3_computed_torque",
+                       tr(r, {"10-3 computed torque on a two-link arm: tracking error", "10-3 2 リンクアームの計算トルク法: 追従誤差"}), {ax}});
+  const double ff_payload = max_error["ff_payload"], pd_payload = max_error["pd_payload"];
+  r.conclusion({"cancellation alone tracks only with a perfect model and start; with PD feedback (10-11) the error obeys "
+                "(10-12), (1 + ωt)e^{-ωt} from an offset, and the unknown payload leaves an error of " + fmt(pd_payload, 2) +
+                    " rad instead of " + fmt(ff_payload, 2) + " rad (larger gains or integral action shrink it further)",
+                "打ち消しだけではモデルと初期値が正確な場合しか追従しない。PD フィードバック (10-11) を加えると誤差は (10-12) に従い"
+                "初期のずれからは (1 + ωt)e^{-ωt} で減衰する。未知の負荷による誤差は " + fmt(ff_payload, 2) + " rad から " +
+                    fmt(pd_payload, 2) + " rad に減る (ゲインを上げるか積分動作を加えるとさらに小さくなる)"});
 }
 
 // --- 演習10 --------------------------------------------------------------------------------------
@@ -382,7 +493,7 @@ int main(int argc, char** argv) {
   const ctl::ProgramInfo info{
       "ch10_servo",
       {"Servo systems", "サーボ系"},
-      "10-1 .. 10-3, (10-1)-(10-7), table 10-1, 演習10",
+      "10-1 .. 10-3, (10-1)-(10-12), table 10-1, 演習10",
       {{"eq10_3_rd, eq10_3_K", "(10-3) example: r_d and the P gain for 2/(s^2+s+1)"},
        {"eq10_3_error_formula, eq10_3_error, eq10_3_error_simulated",
         "steady-state errors [P, PID]: closed form, steady_state_error, simulation"},
@@ -393,6 +504,12 @@ int main(int argc, char** argv) {
        {"eq10_7_Aa, eq10_7_Ba, eq10_7_Br", "augmented plant of 2/(s^2+s+1) with r(s) = s^2 + 1"},
        {"eq10_7_E, eq10_7_quotient, eq10_7_remainder", "E(s)/R(s) of its servo; numerator / r(s)"},
        {"eq10_7_shared_root_refused", "s/(s^2+s+1) with r(s) = s is refused"},
+       {"eq10_11_omega, eq10_11_Kp, eq10_11_Kv", "computed torque (10-11): K_p = omega^2, K_v = 2 omega per joint"},
+       {"eq10_12_poles, eq10_11_printed_sign_poles", "error-equation poles with the corrected and the printed sign"},
+       {"eq10_11_payload", "tip payload [kg] unknown to the controller"},
+       {"eq10_11_<run>_max_error, eq10_11_<run>_tail_error",
+        "max ||q_d - q|| over 0-10 s and 5-10 s; run = ff_exact, ff_offset, ff_payload, pd_offset, pd_payload"},
+       {"eq10_12_closed_form_gap", "pd_offset: max ||e(t) - (1 + omega t)e^{-omega t} e0||"},
        {"ex10_<i>_plant", "演習10-i plant (i = 1: 2/(s^2+s+1), i = 2: 2/(s^2-s+1))"},
        {"ex10_<i>_<ref>_model, ex10_<i>_<ref>_K, ex10_<i>_<ref>_poles",
         "ref = step (y_d = 3), ramp (2t), sine (sin t): r(s), K on z = (x, xi) for u = -Kz, closed-loop poles"},
@@ -412,7 +529,7 @@ int main(int argc, char** argv) {
     steady_state_error_section(r);
     table_10_1(r);
     internal_model_section(r);
-    other_methods_section(r);
+    computed_torque_section(r);
     exercise_10(r);
   });
 }

@@ -17,6 +17,11 @@
 
 namespace chapter {
 
+// A std::vector collected in a loop, as an Eigen vector.
+inline Eigen::VectorXd to_vector(const std::vector<double>& xs) {
+  return Eigen::Map<const Eigen::VectorXd>(xs.data(), static_cast<Eigen::Index>(xs.size()));
+}
+
 inline Eigen::VectorXd v(std::initializer_list<double> xs) {
   Eigen::VectorXd out(static_cast<Eigen::Index>(xs.size()));
   Eigen::Index i = 0;

@@ -4,7 +4,8 @@ include(GoogleTest)
 # Helpers shared by the test suites: running a program as a child process, reading its JSON.
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(ctl_test_support STATIC ${SUPPORT_SOURCES})
-target_include_directories(ctl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+# Tests also read the models the programs share (chapters/*.hpp), e.g. the capstone's cart-pole.
+target_include_directories(ctl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/chapters)
 target_link_libraries(ctl_test_support PUBLIC ctl GTest::gtest nlohmann_json::nlohmann_json ctl_warnings)
 target_compile_definitions(ctl_test_support PUBLIC
   CTL_BIN_DIR="${CMAKE_BINARY_DIR}/bin" CTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -50,5 +51,6 @@ if(CTL_BUILD_BENCHMARKS)
   if(BENCH_SOURCES)
     add_executable(ctl_bench ${BENCH_SOURCES})
     target_link_libraries(ctl_bench PRIVATE ctl benchmark::benchmark_main ctl_warnings)
+    target_include_directories(ctl_bench PRIVATE ${PROJECT_SOURCE_DIR}/chapters)
   endif()
 endif()

@@ -231,3 +231,39 @@ TEST(Chapter10, JapaneseTitlesAndInfinitySymbol) {
 }
 
 }  // namespace
+
+namespace {
+
+// 10-3 computed torque: the error-equation poles of both signs, and the simulated tracking
+// errors: the pure cancellation tracks only with an exact model and start, PD feedback (10-11)
+// follows the closed form (1 + ωt)e^{-ωt}e₀ of (10-12) and stays small under the payload.
+TEST(Chapter10, ComputedTorque_10_11_10_12) {
+  const json& j = program();
+  const double w = num(j["eq10_11_omega"]), Kp = num(j["eq10_11_Kp"]), Kv = num(j["eq10_11_Kv"]);
+  EXPECT_DOUBLE_EQ(Kp, w * w);
+  EXPECT_DOUBLE_EQ(Kv, 2 * w);
+  for (const cd& p : cvec(j["eq10_12_poles"])) EXPECT_NEAR(std::abs(p - cd(-w, 0)), 0.0, 1e-6);
+  // s² - K_v s - K_p: roots (K_v ± √(K_v² + 4K_p))/2, one positive.
+  std::vector<cd> printed = cvec(j["eq10_11_printed_sign_poles"]);
+  ASSERT_EQ(printed.size(), 2u);
+  std::sort(printed.begin(), printed.end(), [](cd a, cd b) { return a.real() < b.real(); });
+  const double disc = std::sqrt(Kv * Kv + 4 * Kp);
+  EXPECT_NEAR(printed[0].real(), (Kv - disc) / 2, 1e-12);
+  EXPECT_NEAR(printed[1].real(), (Kv + disc) / 2, 1e-12);
+  EXPECT_GT(printed[1].real(), 0.0);
+  EXPECT_GT(num(j["eq10_11_payload"]), 0.0);
+  // Exact model and start: q = q_d (10-10) to integration accuracy.
+  EXPECT_LT(num(j["eq10_11_ff_exact_max_error"]), 1e-6);
+  // Without feedback an initial offset is never corrected, and the payload makes the arm drift.
+  EXPECT_GT(num(j["eq10_11_ff_offset_tail_error"]), 0.05);
+  EXPECT_GT(num(j["eq10_11_ff_payload_max_error"]), 0.05);
+  // PD: the offset 0.1·√2 decays as (1 + ωt)e^{-ωt} (checked sample by sample in the program
+  // against the closed form; the gap is integration error).
+  EXPECT_NEAR(num(j["eq10_11_pd_offset_max_error"]), 0.1 * std::sqrt(2.0), 1e-9);
+  EXPECT_LT(num(j["eq10_12_closed_form_gap"]), 1e-7);
+  EXPECT_LT(num(j["eq10_11_pd_offset_tail_error"]), 1e-7);
+  // Payload: the error stays bounded and far below the feedforward's.
+  EXPECT_LT(num(j["eq10_11_pd_payload_max_error"]), 0.1 * num(j["eq10_11_ff_payload_max_error"]));
+}
+
+}  // namespace

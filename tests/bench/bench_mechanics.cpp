@@ -1,0 +1,33 @@
+// Lagrange's equations by automatic differentiation: the cost of one forward-dynamics evaluation
+// q̈ = M⁻¹(F − h) of the capstone's cart-pole (target: under 2 µs), and of its linearisation.
+#include <benchmark/benchmark.h>
+
+#include "cart_pole.hpp"
+
+namespace {
+
+void BM_lagrange_cartpole(benchmark::State& state) {
+  const auto model = cart_pole::model();
+  Eigen::VectorXd q(2), qd(2), u(1);
+  q << 0.1, 0.3;
+  qd << -0.2, 1.0;
+  u << 2.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q.data());
+    Eigen::VectorXd a = model.accelerations(q, qd, u);
+    benchmark::DoNotOptimize(a.data());
+  }
+}
+BENCHMARK(BM_lagrange_cartpole);
+
+void BM_lagrange_cartpole_linearize(benchmark::State& state) {
+  const auto model = cart_pole::model();
+  const Eigen::VectorXd x = Eigen::VectorXd::Zero(4), u = Eigen::VectorXd::Zero(1);
+  for (auto _ : state) {
+    ctl::Jacobians J = model.jacobians(x, u);
+    benchmark::DoNotOptimize(J.A.data());
+  }
+}
+BENCHMARK(BM_lagrange_cartpole_linearize);
+
+}  // namespace

@@ -1,0 +1,111 @@
+// The capstone (inverted pendulum) runs as a student runs it and its --json is consistent with
+// independent computations: the upright linearisation from the parameters by hand, the printed
+// poles as eigenvalues of A - BK and A - LC (Eigen), the LQR gain as the Riccati solution's
+// (S from the Hamiltonian's stable invariant subspace, computed here), and the simulations'
+// outcomes (recovered, bounded force, recovery limits ordered as saturation implies).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "json_values.hpp"
+#include "run_program.hpp"
+
+namespace {
+
+using cd = std::complex<double>;
+using ctl_test::cvec;
+using ctl_test::mat;
+using ctl_test::num;
+using Eigen::MatrixXd;
+const double kPi = std::acos(-1.0);
+
+const nlohmann::json& program() {
+  static const nlohmann::json j = ctl_test::run_json("capstone_inverted_pendulum");
+  return j;
+}
+
+std::vector<cd> eigenvalues(const MatrixXd& M) {
+  const Eigen::VectorXcd e = M.eigenvalues();
+  return std::vector<cd>(e.data(), e.data() + e.size());
+}
+
+void expect_same_set(std::vector<cd> got, std::vector<cd> want, double tol) {
+  ASSERT_EQ(got.size(), want.size());
+  for (const cd& w : want) {
+    auto best = std::min_element(got.begin(), got.end(), [&](cd a, cd b) { return std::abs(a - w) < std::abs(b - w); });
+    EXPECT_LT(std::abs(*best - w), tol * std::max(1.0, std::abs(w))) << w;
+    got.erase(best);
+  }
+}
+
+TEST(Capstone, LinearisationMatchesTheHandDerivation) {
+  const auto& j = program();
+  const double M = num(j["cart_mass"]), m = num(j["pole_mass"]), l = num(j["pole_length"]), b = num(j["friction"]), g = 9.81;
+  MatrixXd A = MatrixXd::Zero(4, 4);
+  A(0, 2) = A(1, 3) = 1;
+  A(2, 1) = -m * g / M;
+  A(2, 2) = -b / M;
+  A(3, 1) = (M + m) * g / (M * l);
+  A(3, 2) = b / (M * l);
+  MatrixXd B(4, 1);
+  B << 0, 0, 1 / M, -1 / (M * l);
+  EXPECT_LT((mat(j["A"]) - A).norm(), 1e-12);
+  EXPECT_LT((mat(j["B"]) - B).norm(), 1e-12);
+  EXPECT_TRUE(j["controllable"].get<bool>());
+  EXPECT_TRUE(j["observable"].get<bool>());
+}
+
+TEST(Capstone, PrintedPolesAreTheClosedLoopEigenvalues) {
+  const auto& j = program();
+  const MatrixXd A = mat(j["A"]), B = mat(j["B"]), K = mat(j["K"]), L = mat(j["L"]);
+  MatrixXd C = MatrixXd::Zero(2, 4);
+  C(0, 0) = C(1, 1) = 1;
+  expect_same_set(cvec(j["regulator_poles"]), eigenvalues(A - B * K), 1e-9);
+  expect_same_set(cvec(j["observer_poles"]), eigenvalues(A - L * C), 1e-9);
+  for (const cd& p : cvec(j["regulator_poles"])) EXPECT_LT(p.real(), 0.0);
+  for (const cd& p : cvec(j["observer_poles"])) EXPECT_LT(p.real(), 0.0);
+}
+
+// K = R⁻¹B'S with S from the stable invariant subspace of the Hamiltonian [A -BR⁻¹B'; -Q -A'],
+// for the program's stated weights Q = diag(10, 50, 1, 1), R = 1.
+TEST(Capstone, LqrGainSolvesTheRiccatiEquation) {
+  const auto& j = program();
+  const MatrixXd A = mat(j["A"]), B = mat(j["B"]), K = mat(j["K"]);
+  const MatrixXd Q = Eigen::Vector4d(10, 50, 1, 1).asDiagonal();
+  MatrixXd H(8, 8);
+  H.topLeftCorner(4, 4) = A;
+  H.topRightCorner(4, 4) = -B * B.transpose();
+  H.bottomLeftCorner(4, 4) = -Q;
+  H.bottomRightCorner(4, 4) = -A.transpose();
+  Eigen::ComplexEigenSolver<MatrixXd> es(H);
+  Eigen::MatrixXcd V(8, 4);
+  int k = 0;
+  for (int i = 0; i < 8; ++i)
+    if (es.eigenvalues()[i].real() < 0) V.col(k++) = es.eigenvectors().col(i);
+  ASSERT_EQ(k, 4);
+  const MatrixXd S = (V.bottomRows(4) * V.topRows(4).inverse()).real();
+  EXPECT_LT((K - B.transpose() * S).norm(), 1e-8 * K.norm());
+}
+
+TEST(Capstone, SimulationsRecoverAndRespectTheForceLimit) {
+  const auto& j = program();
+  const double umax = num(j["force_limit"]);
+  EXPECT_LE(num(j["balance_max_force"]), umax + 1e-12);
+  EXPECT_LT(num(j["balance_final_angle"]), 0.01);
+  EXPECT_LT(num(j["balance_final_position"]), 0.05);
+  EXPECT_LT(num(j["balance_estimation_error"]), 0.02);
+  const double sat = num(j["recovery_angle"]), free = num(j["recovery_angle_unsaturated"]);
+  EXPECT_GT(sat, 0.2);  // the balancing run starts at 0.2 rad and recovers
+  EXPECT_LE(sat, free + 1e-3);
+  EXPECT_LT(free, kPi / 2);
+  EXPECT_NEAR(num(j["recovery_angle_deg"]), sat * 180 / kPi, 1e-9);
+  EXPECT_GT(num(j["recovery_grid_ok"]), 0);
+  EXPECT_LT(num(j["recovery_grid_ok"]), num(j["recovery_grid_total"]));
+}
+
+}  // namespace
