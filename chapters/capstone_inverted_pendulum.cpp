@@ -206,7 +206,6 @@ void recovery_section(Report& r, const Design& d) {
       ++count;
     }
   }
-  auto series = [](const std::vector<double>& a) { return to_vector(a); };
   ax.add(tr(r, {"recovers", "回復"}), to_vector(ok_t), to_vector(ok_w), "markers");
   ax.add(tr(r, {"fails", "失敗"}), to_vector(bad_t), to_vector(bad_w), "x");
   r.integer({"grid points that recover", "回復した格子点"}, static_cast<long long>(ok_t.size()), "recovery_grid_ok");
