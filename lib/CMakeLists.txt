@@ -5,7 +5,7 @@ add_library(ctl::ctl ALIAS ctl)
 target_include_directories(ctl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(ctl PUBLIC Eigen3::Eigen PRIVATE ${LAPACK_LIBRARIES} $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+target_link_libraries(ctl PUBLIC Eigen3::Eigen PRIVATE ${LAPACK_LIBRARIES} PkgConfig::IPOPT $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                       $<BUILD_INTERFACE:ctl_warnings>)
 set_target_properties(ctl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # --plot renders figure files with this script (override with the CTL_PLOT_SCRIPT environment variable).
