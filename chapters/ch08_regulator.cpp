@@ -5,7 +5,9 @@
 // A readable script over the ctl library: what a student would type in MATLAB, line by line.
 // Signs: the library (and MATLAB's acker/place/lqr) returns K for u = -Kx; the lecture writes
 // u = Kx (8-2), (8-7), so its gain is -K. Both are printed where the lecture prints a gain.
+#include <ctl/collocation.hpp>
 #include <ctl/ctl.hpp>
+#include <ctl/optimize.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -503,6 +505,80 @@ void exercise_8_4(Report& r) {
                     fmt(chapter::max_real(closed[2]), 3) + ")、2 % 整定時間は短くならない"});
 }
 
+// 8-2, (8-16)-(8-19) once more: the LQ problem on a finite horizon T as a nonlinear program,
+// transcribed by Hermite-Simpson collocation and solved by Ipopt, against the LQR of 演習8-4 (w1).
+void lq_as_nlp(Report& r) {
+  r.section("8-2", {"The finite-horizon LQ problem as an NLP (Ipopt)", "有限時間 LQ 問題を非線形計画問題として解く (Ipopt)"});
+  r.text({"A first check of optimisation by NLP: minimise ∫₀ᵀ (x'Qx + u'Ru)dt for ẋ = Ax + Bu, x(0) = x0, x(T) free, "
+          "by direct collocation (Hermite-Simpson, h = 0.025, the states and inputs at the grid points are the unknowns, "
+          "the dynamics are equality constraints) and Ipopt's interior-point method. The finite-horizon optimum "
+          "J_T = x0'P(0)x0 grows with T towards the infinite-horizon cost x0'Sx0 (8-19), and u(0) tends to the LQR's "
+          "-Kx0 (8-17). The 4-state system of 演習8-2 with Q = I, r = 1, x(0) = (1, 0, 1, 0):",
+          "NLP による最適化の最初の確認: ẋ = Ax + Bu, x(0) = x0, x(T) 自由のもとで ∫₀ᵀ (x'Qx + u'Ru)dt を最小化する。"
+          "直接コロケーション (Hermite-Simpson 法、h = 0.025、格子点の状態と入力が未知数、状態方程式が等式制約) と Ipopt "
+          "の内点法で解く。有限時間の最適値 J_T = x0'P(0)x0 は T とともに無限時間の評価関数値 x0'Sx0 (8-19) に近づき、"
+          "u(0) は LQR の -Kx0 (8-17) に近づく。演習8-2 の 4 次系、Q = I, r = 1, x(0) = (1, 0, 1, 0):"});
+  const Plant4 P = plant4();
+  const MatrixXd Q = MatrixXd::Identity(4, 4), R = MatrixXd::Ones(1, 1);
+  const VectorXd x0 = v({1, 0, 1, 0});
+  const ctl::LqrResult d = ctl::lqr(P.A, P.b, Q, R);
+  const double J_inf = x0.dot(d.S * x0);
+  const double u_inf = -(d.K * x0)(0);
+  const MatrixXd A = P.A, B = P.b;
+  auto dynamics = [A, B](const auto& x, const auto& u) {
+    using S = typename std::decay_t<decltype(x)>::Scalar;
+    return Eigen::Matrix<S, Eigen::Dynamic, 1>(A.cast<S>() * x + B.cast<S>() * u);
+  };
+  auto cost = [Q, R](const auto& x, const auto& u) {
+    using S = typename std::decay_t<decltype(x)>::Scalar;
+    return S((x.transpose() * Q.cast<S>() * x).value() + (u.transpose() * R.cast<S>() * u).value());
+  };
+  const VectorXd horizons = v({2, 5, 10});
+  const Eigen::Index nh = horizons.size();
+  VectorXd J(nh), gap(nh), u0(nh), iterations(nh), seconds(nh);
+  bool solved = true;
+  std::vector<std::vector<std::string>> rows;
+  for (Eigen::Index i = 0; i < nh; ++i) {
+    ctl::OcpProblem p;
+    p.x0 = x0;
+    p.nu = 1;
+    p.T = horizons(i);
+    p.N = static_cast<int>(std::lround(horizons(i) / 0.025));  // h = 0.025: the O(h⁴) cost error stays below the gap
+    p.method = ctl::Collocation::hermite_simpson;
+    p.exact_hessian = true;  // a QP: Newton's method on it needs a handful of iterations
+    p.nlp.tolerance = 1e-10;
+    const ctl::OcpResult res = ctl::solve_ocp(p, dynamics, cost);
+    solved = solved && res.nlp.status == ctl::NlpStatus::solved;
+    J(i) = res.cost;
+    gap(i) = (J_inf - res.cost) / J_inf;
+    u0(i) = res.U(0, 0);
+    iterations(i) = res.nlp.iterations;
+    seconds(i) = res.nlp.solve_seconds;
+    rows.push_back({fmt(horizons(i)), std::to_string(p.N), ctl::format_number(J(i), 10), ctl::format_number(J_inf, 10),
+                    ctl::format_number(sig(gap(i)), 2), ctl::format_number(u0(i), 8), ctl::format_number(u_inf, 8),
+                    std::to_string(res.nlp.iterations) + " (" + ctl::status_name(res.nlp.status) + ")"});
+  }
+  r.table({tr(r, {"horizon T", "区間 T"}), "N", tr(r, {"NLP cost J_T", "NLP の評価関数値 J_T"}), "x0'Sx0 (8-19)",
+           tr(r, {"relative gap", "相対差"}), "u(0)", "-Kx0 (8-17)", tr(r, {"Ipopt iterations", "Ipopt 反復回数"})},
+          rows);
+  chapter::json_vector(r, horizons, "lq_nlp_T");
+  chapter::json_vector(r, J, "lq_nlp_cost");
+  chapter::json_value(r, J_inf, "lq_nlp_J_lqr");
+  chapter::json_vector(r, gap, "lq_nlp_gap");
+  chapter::json_vector(r, u0, "lq_nlp_u0");
+  chapter::json_value(r, u_inf, "lq_nlp_minus_Kx0");
+  chapter::json_vector(r, iterations, "lq_nlp_iterations");
+  chapter::json_flag(r, solved, "lq_nlp_solved");
+  if (!solved)
+    r.conclusion({"Ipopt did not solve every horizon: see the last column", "Ipopt がすべての T で解けたわけではない: 最後の列を参照"});
+  r.conclusion({"the gap (x0'Sx0 - J_T)/x0'Sx0 falls from " + ctl::format_number(sig(gap(0)), 2) + " (T = 2) to " +
+                    ctl::format_number(sig(gap(nh - 1)), 2) + " (T = 10), about as e^{2 max Re λ T} of the slowest closed-loop "
+                    "pole: on a long horizon the optimal control is the LQR u = -Kx",
+                "相対差 (x0'Sx0 - J_T)/x0'Sx0 は " + ctl::format_number(sig(gap(0)), 2) + " (T = 2) から " +
+                    ctl::format_number(sig(gap(nh - 1)), 2) + " (T = 10) に減る (最も遅い閉ループ極で e^{2 max Re λ T} 程度): "
+                    "長い区間の最適制御は LQR の u = -Kx になる"});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -535,7 +611,12 @@ int main(int argc, char** argv) {
        {"ex8_5_<w>_poles", "演習8-5 closed-loop poles"},
        {"ex8_6_<w>_peak_u, ex8_6_<w>_peak_y, ex8_6_<w>_settling_time, ex8_6_<w>_state_energy, ex8_6_<w>_input_energy",
         "演習8-6 from x(0) = (1, 0, 1, 0): max |u|, max |y|, settling, integrals of x'x and u^2"},
-       {"ex8_6_<w>_J_formula, ex8_6_<w>_J_simulated", "x(0)'Px(0) (8-19) and the integrated cost"}}};
+       {"ex8_6_<w>_J_formula, ex8_6_<w>_J_simulated", "x(0)'Px(0) (8-19) and the integrated cost"},
+       {"lq_nlp_T, lq_nlp_cost, lq_nlp_J_lqr, lq_nlp_gap",
+        "finite-horizon LQ as an NLP (Hermite-Simpson, h = 0.025, Ipopt), 4-state system, Q = I, r = 1: horizons T, "
+        "NLP costs J_T, x0'Sx0, relative gaps (x0'Sx0 - J_T)/x0'Sx0"},
+       {"lq_nlp_u0, lq_nlp_minus_Kx0, lq_nlp_iterations, lq_nlp_solved",
+        "the NLP's u(0) for each T, the LQR's -Kx0, Ipopt iterations, all solved"}}};
   return ctl::run_program(argc, argv, info, [](Report& r) {
     r.chapter("8", {"Regulators", "レギュレータ"});
     pole_placement(r);
@@ -544,5 +625,6 @@ int main(int argc, char** argv) {
     exercise_8_1(r);
     exercise_8_2(r);
     exercise_8_4(r);
+    lq_as_nlp(r);
   });
 }

@@ -354,6 +354,58 @@ TEST_F(Chapter8, Exercise84LqrWeights) {
   EXPECT_LT(state_energy[2], state_energy[0]);
 }
 
+// P(0) of the Riccati differential equation -P' = A'P + PA - Pbb'P/r + Q, P(T) = 0, by classical
+// RK4 in τ = T - t with 1000 steps per unit time: the finite-horizon optimum is x0'P(0)x0.
+MatrixXd finite_horizon_P0(const MatrixXd& A, const VectorXd& b, const MatrixXd& Q, double r, double T) {
+  auto rhs = [&](const MatrixXd& P) {
+    return MatrixXd(A.transpose() * P + P * A - P * b * b.transpose() * P / r + Q);
+  };
+  const int steps = static_cast<int>(std::lround(1000 * T));
+  const double h = T / steps;
+  MatrixXd P = MatrixXd::Zero(A.rows(), A.cols());
+  for (int k = 0; k < steps; ++k) {
+    const MatrixXd k1 = rhs(P), k2 = rhs(P + h / 2 * k1), k3 = rhs(P + h / 2 * k2), k4 = rhs(P + h * k3);
+    P += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return P;
+}
+
+TEST_F(Chapter8, FiniteHorizonLqAsNlpApproachesTheLqr) {
+  ASSERT_TRUE(j().contains("lq_nlp_solved"));
+  EXPECT_TRUE(j()["lq_nlp_solved"].get<bool>());
+  const std::vector<double> T = vec(j()["lq_nlp_T"]), J = vec(j()["lq_nlp_cost"]), gap = vec(j()["lq_nlp_gap"]),
+                            u0 = vec(j()["lq_nlp_u0"]), iterations = vec(j()["lq_nlp_iterations"]);
+  ASSERT_GE(T.size(), 3u);
+  ASSERT_EQ(J.size(), T.size());
+  ASSERT_EQ(gap.size(), T.size());
+  ASSERT_EQ(u0.size(), T.size());
+  ASSERT_EQ(iterations.size(), T.size());
+  const MatrixXd A = plant4_A(), Q = MatrixXd::Identity(4, 4);
+  const VectorXd b = kB4, x0 = kX0;
+  // x0'Sx0 and -Kx0 of the LQR with Q = I, r = 1 (w1 of 演習8-4, whose P and K are checked above).
+  const MatrixXd S = mat(j()["ex8_4_w1_P"]), K = mat(j()["ex8_4_w1_K"]);
+  const double J_inf = x0.dot(S * x0);
+  EXPECT_NEAR(num(j()["lq_nlp_J_lqr"]), J_inf, 1e-12 * J_inf);
+  EXPECT_NEAR(num(j()["lq_nlp_minus_Kx0"]), -(K * x0)(0), 1e-12);
+  for (std::size_t i = 0; i < T.size(); ++i) {
+    // The NLP's optimum is the finite-horizon optimum to the collocation's O(h⁴) accuracy.
+    const MatrixXd P0 = finite_horizon_P0(A, b, Q, 1.0, T[i]);
+    const double J_T = x0.dot(P0 * x0);
+    EXPECT_NEAR(J[i], J_T, 1e-6 * J_T) << "T = " << T[i];
+    EXPECT_NEAR(u0[i], -b.dot(P0 * x0), 1e-3) << "T = " << T[i];  // the end node's control: O(h²), h = 0.025
+    EXPECT_NEAR(gap[i], (J_inf - J[i]) / J_inf, 1e-12) << "T = " << T[i];
+    EXPECT_LE(iterations[i], 30) << "T = " << T[i];  // a convex QP with the exact Hessian
+    if (i > 0) {
+      EXPECT_GT(T[i], T[i - 1]);
+      EXPECT_LT(gap[i], gap[i - 1]) << "the gap shrinks as the horizon grows";
+    }
+  }
+  EXPECT_GT(gap.front(), 1e-3);      // T = 2 is visibly short of the infinite horizon
+  EXPECT_LT(gap.back(), 1e-4);       // T = 10: the LQR's cost
+  EXPECT_GT(gap.back(), -1e-6);      // and not below it (J_T <= x0'Sx0 up to the discretisation)
+  EXPECT_NEAR(u0.back(), -(K * x0)(0), 1e-3);
+}
+
 // --- chapter 9 ------------------------------------------------------------------------------------
 
 class Chapter9 : public ::testing::Test {
