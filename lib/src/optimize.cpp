@@ -411,6 +411,8 @@ NlpResult solve_nlp(const Nlp& p, const NlpOptions& o) {
     }
   } catch (const std::exception& e) {
     return failed_at_x0(e.what());
+  } catch (...) {
+    return failed_at_x0("a non-standard exception");
   }
   if (!wrong.empty()) dimension(wrong);
   if (o.derivative_check) {
@@ -419,6 +421,8 @@ NlpResult solve_nlp(const Nlp& p, const NlpOptions& o) {
       r.derivative_error = derivative_error(p, p.x0, m, exact);
     } catch (const std::exception& e) {
       return failed_at_x0(e.what());
+    } catch (...) {
+      return failed_at_x0("a non-standard exception");
     }
   }
 
@@ -453,7 +457,7 @@ NlpResult solve_nlp(const Nlp& p, const NlpOptions& o) {
     if (!tnlp->finalized()) r.objective = p.f(r.x);
     if (r.g.size() != m) r.g = m > 0 ? p.g(r.x) : Eigen::VectorXd(0);
     r.constraint_violation = violation(r.x, xl, xu, r.g, p.g_lower, p.g_upper);
-  } catch (const std::exception&) {
+  } catch (...) {  // the failure is already in the status; the violation stays NaN
   }
   r.message = "solve_nlp: " + describe(r.status, raw, o);
   if (r.status == NlpStatus::callback_error) r.message += ": " + tnlp->failure();

@@ -95,7 +95,10 @@ struct NlpResult {
   std::string message;                 ///< one line for a human: what happened and why
   Eigen::VectorXd x;                   ///< final iterate (x0 if Ipopt never started)
   double objective = std::numeric_limits<double>::quiet_NaN();  ///< f(x)
-  double constraint_violation = std::numeric_limits<double>::quiet_NaN();  ///< max violation of all bounds at x
+  /// max violation of all bounds (of x and of g(x)) at x, against the bounds as given. Ipopt
+  /// relaxes inequality bounds by its bound_relax_factor 1e-8 (relative), so an active
+  /// inequality may end up to 1e-8·max(1, |bound|) outside.
+  double constraint_violation = std::numeric_limits<double>::quiet_NaN();
   int iterations = 0;                  ///< Ipopt iterations
   Eigen::VectorXd g;                   ///< g(x)
   Eigen::VectorXd lambda;              ///< constraint multipliers (Ipopt's sign, see the file comment)
