@@ -3,8 +3,8 @@
 // the upright equilibrium, stabilised by LQR (8-16)-(8-18) with a Kalman filter (9-17)-(9-20) that
 // sees only the cart position and the pole angle; the nonlinear plant is simulated with sensor
 // noise and input saturation, the initial angles it recovers from are found, and the pendulum is
-// swung up from hanging down along a minimum-effort trajectory computed by Ipopt, handing over to
-// the LQR near the top.
+// swung up from hanging down along a minimum-effort trajectory computed by Ipopt (collocation.hpp),
+// handing over to the LQR near the top.
 #include <ctl/ctl.hpp>
 
 #include <cmath>
@@ -222,6 +222,76 @@ void recovery_section(Report& r, const Design& d) {
   }
 }
 
+// 5: swing-up from hanging down by a minimum-effort trajectory (Ipopt), then the LQR.
+void swing_up_section(Report& r, const Design& d) {
+  r.section("5", {"Swing-up by trajectory optimisation (Ipopt), hand-over to the LQR", "軌道最適化による振り上げと LQR への切り替え"});
+  const cart_pole::SwingUp s;
+  r.text({"min ∫u² dt from x(0) = (0, π, 0, 0) to x(T) = 0 with |u| <= u_max and |p| <= " + ctl::format_number(s.rail) +
+              " m, T = " + ctl::format_number(s.T) + " s fixed; Hermite-Simpson collocation on " + std::to_string(s.N) +
+              " intervals solved by Ipopt. The plant then runs open loop on u*(t) and hands over to u = -Kx once |θ| < 0.3 rad "
+              "and |θ̇| < 3 rad/s (full state measured during the swing-up).",
+          "x(0) = (0, π, 0, 0) から x(T) = 0 へ、|u| <= u_max、|p| <= " + ctl::format_number(s.rail) + " m、T = " +
+              ctl::format_number(s.T) + " s (固定) のもとで ∫u² dt を最小化する。" + std::to_string(s.N) +
+              " 区間の Hermite-Simpson 選点法で離散化し Ipopt で解く。プラントは u*(t) で開ループに動かし、|θ| < 0.3 rad かつ "
+              "|θ̇| < 3 rad/s になったら u = -Kx に切り替える (振り上げ中は全状態を測定)。"},
+         true);
+  const ctl::OcpResult opt = cart_pole::swing_up(d.p, s);
+  r.string({"Ipopt status", "Ipopt の結果"}, ctl::status_name(opt.nlp.status), "swingup_status");
+  r.integer({"iterations", "反復回数"}, opt.nlp.iterations, "swingup_iterations");
+  r.integer({"NLP variables / constraints", "NLP の変数 / 制約"}, opt.variables);
+  r.value({"effort ∫u² dt", "入力エネルギー ∫u² dt"}, opt.cost, "N² s", "swingup_cost");
+  r.value({"final time T", "終端時刻 T"}, opt.T, "s", "swingup_time");
+  r.value({"largest |u*|", "|u*| の最大値"}, opt.U.cwiseAbs().maxCoeff(), "N", "swingup_max_force");
+  r.value({"largest |p*|", "|p*| の最大値"}, opt.X.col(0).cwiseAbs().maxCoeff(), "m", "swingup_max_position");
+  chapter::json_vector(r, opt.t, "swingup_t");
+  r.matrix({"", ""}, opt.X, "swingup_X");
+  chapter::json_vector(r, opt.U.col(0), "swingup_U");
+  if (!opt.nlp.success()) {
+    r.conclusion({"Ipopt did not converge: " + opt.nlp.message, "Ipopt は収束しなかった: " + opt.nlp.message});
+    return;
+  }
+  // Simulation of the nonlinear plant: u*(t) until the hand-over, then the saturated LQR.
+  const auto model = cart_pole::model(d.p);
+  const double dt = 1e-3, t_end = s.T + 3.0;
+  const Eigen::Index N = static_cast<Eigen::Index>(std::lround(t_end / dt));
+  VectorXd t = VectorXd::LinSpaced(N + 1, 0.0, N * dt), u(N + 1);
+  MatrixXd X(N + 1, 4);
+  VectorXd x = opt.X.row(0).transpose();
+  double handover = -1.0;
+  for (Eigen::Index k = 0; k <= N; ++k) {
+    const double tk = t[k];
+    if (handover < 0 && std::abs(std::remainder(x(1), 2 * kPi)) < 0.3 && std::abs(x(3)) < 3.0 && tk > 0.5 * s.T) handover = tk;
+    if (handover < 0 && tk >= s.T) handover = tk;
+    VectorXd xe = x;
+    xe(1) = std::remainder(x(1), 2 * kPi);
+    const double uk = handover < 0 ? ctl::ocp_control(opt, tk)(0) : saturate(-(d.lqr.K * xe)(0), kForceLimit);
+    X.row(k) = x.transpose();  // θ as it moves (not wrapped), to compare with θ*
+    u(k) = uk;
+    if (k == N) break;
+    x = ctl::rk4([&](double, const VectorXd& z) { return model.derivative(z, v({uk})); }, x, 0.0, dt, 1).x.row(1).transpose();
+  }
+  r.value({"hand-over to the LQR at t", "LQR への切り替え時刻 t"}, handover, "s", "swingup_handover_time");
+  const double final_angle = std::abs(std::remainder(X(N, 1), 2 * kPi));
+  r.value({"|θ| at the end (modulo 2π)", "終了時の |θ| (2π を法として)"}, final_angle, "rad", "swingup_final_angle");
+  r.value({"|p| at the end", "終了時の |p|"}, std::abs(X(N, 0)), "m", "swingup_final_position");
+  // Plots: the optimal trajectory (nodes) and the simulated motion.
+  ctl::Axes ta = axes(tr(r, {"pole angle", "振子の角度"}), "θ [rad]");
+  plot(ta, tr(r, {"simulated", "シミュレーション"}), t, X.col(1));
+  ta.add(tr(r, {"optimal θ* (nodes)", "最適軌道 θ* (節点)"}), opt.t, opt.X.col(1), "markers");
+  ta.vlines.push_back({handover, tr(r, {"hand-over", "切り替え"})});
+  ctl::Axes pa = axes(tr(r, {"cart position", "台車の位置"}), "p [m]");
+  plot(pa, tr(r, {"simulated", "シミュレーション"}), t, X.col(0));
+  pa.add(tr(r, {"optimal p* (nodes)", "最適軌道 p* (節点)"}), opt.t, opt.X.col(0), "markers");
+  ctl::Axes ua = axes(tr(r, {"force", "入力"}), "u [N]");
+  plot(ua, "u", t, u);
+  ua.add("u* (nodes)", opt.t, opt.U.col(0), "markers");
+  r.figure(ctl::Figure{"swing_up", tr(r, {"Swing-up by Ipopt and hand-over to the LQR", "Ipopt による振り上げと LQR への切り替え"}), {ta, pa, ua}});
+  const bool balanced = final_angle < 0.01;
+  r.conclusion({balanced ? "the pendulum swings up within the force limit and the LQR holds it upright"
+                         : "the hand-over failed: the LQR does not catch the pendulum",
+                balanced ? "振子は入力の制限内で振り上がり、LQR が直立に保つ" : "切り替えに失敗し、LQR は振子を捕捉できない"});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -237,7 +307,11 @@ int main(int argc, char** argv) {
         "the noisy saturated run from theta(0) = 0.2 rad"},
        {"recovery_angle, recovery_angle_deg", "largest initial angle at rest the loop recovers from"},
        {"recovery_angle_unsaturated", "the same without the force limit"},
-       {"recovery_grid_ok, recovery_grid_total", "recovered points of the (theta, theta') grid"}}};
+       {"recovery_grid_ok, recovery_grid_total", "recovered points of the (theta, theta') grid"},
+       {"swingup_status, swingup_iterations", "Ipopt's outcome and iterations for the swing-up"},
+       {"swingup_cost, swingup_time, swingup_max_force, swingup_max_position", "effort, final time, max |u*|, max |p*|"},
+       {"swingup_t, swingup_X, swingup_U", "the optimal trajectory at the collocation nodes (rows of X: x at t_k)"},
+       {"swingup_handover_time, swingup_final_angle, swingup_final_position", "the simulated swing-up with the LQR hand-over"}}};
   return ctl::run_program(argc, argv, info, [](Report& r) {
     r.chapter("capstone", {"The inverted pendulum", "倒立振り子"});
     Design d;
@@ -245,5 +319,6 @@ int main(int argc, char** argv) {
     design_section(r, d);
     balancing_section(r, d);
     recovery_section(r, d);
+    swing_up_section(r, d);
   });
 }

@@ -5,9 +5,11 @@
 // angle from the upright [rad], positive when the pole leans toward +p.
 //
 //   T = ½ (M + m) ṗ² + m l cos θ ṗ θ̇ + ½ m l² θ̇²,   U = m g l cos θ,   D = ½ b ṗ²,   F = (u, 0).
+#include <ctl/collocation.hpp>
 #include <ctl/mechanics.hpp>
 
 #include <cmath>
+#include <limits>
 
 namespace cart_pole {
 
@@ -52,6 +54,36 @@ struct Push {
 
 inline auto model(const Parameters& p = {}) {
   return ctl::lagrangian_system(2, 1, Lagrangian{p}, Push{}, Friction{p.friction});
+}
+
+// The swing-up as an optimal-control problem: from hanging at rest, x(0) = (0, π, 0, 0), to
+// upright at rest at the origin, x(T) = 0, minimising the effort ∫u² dt, with |u| <= force_limit
+// and the cart on its rail |p| <= rail; Hermite-Simpson collocation on N intervals, Ipopt
+// (collocation.hpp), the dynamics straight from the Lagrangian (state_derivative).
+struct SwingUp {
+  double T = 2.5;            // final time [s] (fixed)
+  int N = 50;                // collocation intervals
+  double force_limit = 10.0; // [N]
+  double rail = 1.5;         // [m]
+};
+
+inline ctl::OcpResult swing_up(const Parameters& p, const SwingUp& s) {
+  const auto plant = model(p);
+  const double pi = std::acos(-1.0), inf = std::numeric_limits<double>::infinity();
+  ctl::OcpProblem ocp;
+  ocp.x0 = (Eigen::VectorXd(4) << 0.0, pi, 0.0, 0.0).finished();
+  ocp.nu = 1;
+  ocp.xf_lower = ocp.xf_upper = Eigen::VectorXd::Zero(4);
+  ocp.x_lower = (Eigen::VectorXd(4) << -s.rail, -inf, -inf, -inf).finished();
+  ocp.x_upper = (Eigen::VectorXd(4) << s.rail, inf, inf, inf).finished();
+  ocp.u_lower = Eigen::VectorXd::Constant(1, -s.force_limit);
+  ocp.u_upper = Eigen::VectorXd::Constant(1, s.force_limit);
+  ocp.T = s.T;
+  ocp.N = s.N;
+  ocp.method = ctl::Collocation::hermite_simpson;
+  return ctl::solve_ocp(
+      ocp, [plant](const auto& x, const auto& u) { return plant.state_derivative(x, u); },
+      [](const auto&, const auto& u) { return u[0] * u[0]; });
 }
 
 }  // namespace cart_pole

@@ -31,3 +31,20 @@ void BM_lagrange_cartpole_linearize(benchmark::State& state) {
 BENCHMARK(BM_lagrange_cartpole_linearize);
 
 }  // namespace
+
+namespace {
+
+// The capstone's swing-up: the whole Ipopt solve of the Hermite-Simpson transcription (N = 50,
+// 4 states, 1 input; target: under 2 s on one core).
+void BM_swingup_solve(benchmark::State& state) {
+  const cart_pole::Parameters p;
+  const cart_pole::SwingUp s;
+  for (auto _ : state) {
+    const ctl::OcpResult r = cart_pole::swing_up(p, s);
+    if (!r.nlp.success()) state.SkipWithError(r.nlp.message.c_str());
+    benchmark::DoNotOptimize(r.cost);
+  }
+}
+BENCHMARK(BM_swingup_solve)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace

@@ -109,3 +109,62 @@ TEST(Capstone, SimulationsRecoverAndRespectTheForceLimit) {
 }
 
 }  // namespace
+
+namespace {
+
+// The swing-up: Ipopt converges, the trajectory respects its bounds and boundary conditions, it
+// obeys the cart-pole's equations of motion derived here by Newton (free bodies of cart and pole,
+// independent of the program's Lagrangian and of the library): the trapezoidal defect of every
+// interval is O(h³); its cost is ∫u² dt of the printed nodes (Simpson's rule); and the simulated
+// plant ends upright after the hand-over to the LQR.
+Eigen::Vector4d newton_rhs(const nlohmann::json& j, const Eigen::Vector4d& x, double u) {
+  const double M = num(j["cart_mass"]), m = num(j["pole_mass"]), l = num(j["pole_length"]), b = num(j["friction"]), g = 9.81;
+  const double s = std::sin(x[1]), c = std::cos(x[1]);
+  Eigen::Matrix2d A;
+  A << M + m, m * l * c, m * l * c, m * l * l;
+  const Eigen::Vector2d rhs(u + m * l * s * x[3] * x[3] - b * x[2], m * g * l * s);
+  const Eigen::Vector2d a = A.ldlt().solve(rhs);
+  return Eigen::Vector4d(x[2], x[3], a[0], a[1]);
+}
+
+TEST(Capstone, SwingUpByIpoptAndHandOver) {
+  const auto& j = program();
+  EXPECT_EQ(j["swingup_status"].get<std::string>(), "solved");
+  const double umax = num(j["force_limit"]);
+  EXPECT_LE(num(j["swingup_max_force"]), umax * (1 + 1e-6));
+  EXPECT_LE(num(j["swingup_max_position"]), 1.5 * (1 + 1e-6));
+  EXPECT_GT(num(j["swingup_cost"]), 0.0);
+  EXPECT_GT(num(j["swingup_iterations"]), 0);
+  EXPECT_DOUBLE_EQ(num(j["swingup_time"]), 2.5);
+  const double handover = num(j["swingup_handover_time"]);
+  EXPECT_GT(handover, 0.0);
+  EXPECT_LE(handover, 2.5 + 1e-9);
+  EXPECT_LT(num(j["swingup_final_angle"]), 0.01);
+  EXPECT_LT(num(j["swingup_final_position"]), 0.05);
+
+  const std::vector<double> t = ctl_test::vec(j["swingup_t"]), U = ctl_test::vec(j["swingup_U"]);
+  const MatrixXd X = mat(j["swingup_X"]);
+  ASSERT_EQ(X.rows(), static_cast<Eigen::Index>(t.size()));
+  ASSERT_EQ(U.size(), t.size());
+  ASSERT_EQ(X.cols(), 4);
+  const Eigen::Index N = X.rows() - 1;
+  EXPECT_LT((X.row(0) - Eigen::RowVector4d(0, kPi, 0, 0)).norm(), 1e-8);
+  EXPECT_LT(X.row(N).norm(), 1e-8);
+  EXPECT_NEAR(t.back(), 2.5, 1e-12);
+  double worst = 0, scale = 0;
+  for (Eigen::Index k = 0; k < N; ++k) {
+    const double h = t[k + 1] - t[k];
+    const Eigen::Vector4d xk = X.row(k).transpose(), xk1 = X.row(k + 1).transpose();
+    const Eigen::Vector4d defect = xk1 - xk - h / 2 * (newton_rhs(j, xk, U[k]) + newton_rhs(j, xk1, U[k + 1]));
+    worst = std::max(worst, defect.norm());
+    scale = std::max(scale, (xk1 - xk).norm());
+  }
+  EXPECT_LT(worst, 0.05 * scale) << "the optimal trajectory does not obey the cart-pole's equations of motion";
+  ASSERT_EQ(N % 2, 0);
+  double J = U[0] * U[0] + U[N] * U[N];
+  for (Eigen::Index k = 1; k < N; ++k) J += (k % 2 ? 4.0 : 2.0) * U[k] * U[k];
+  J *= (t[1] - t[0]) / 3;
+  EXPECT_NEAR(J, num(j["swingup_cost"]), 0.02 * num(j["swingup_cost"]));
+}
+
+}  // namespace

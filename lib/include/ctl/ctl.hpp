@@ -14,6 +14,8 @@
 #include "ctl/autodiff.hpp"
 #include "ctl/mechanics.hpp"
 #include "ctl/lyapunov_function.hpp"
+#include "ctl/optimize.hpp"
+#include "ctl/collocation.hpp"
 #include "ctl/frequency.hpp"
 #include "ctl/figure.hpp"
 #include "ctl/report.hpp"
