@@ -190,6 +190,14 @@ TEST(RiccatiCare, CarexBenchmark) {
       std::printf("%-22s %4d %10.2e %10.2e %10.2e %10.2e %10.2e  %s\n", name.c_str(), static_cast<int>(A.rows()),
                   err, scipy_err, r.residual, scipy_res, r.condition, r.method.c_str());
       EXPECT_NE(expect, "no_solution") << name << ": expected a StructureError";
+      // "either": no stabilising solution exists for the data as stored (Hamiltonian eigenvalues
+      // on the imaginary axis up to rounding), and a solver must fail or warn. Spectrally these
+      // cases cannot be told apart from solvable neighbours (carex_2.5 with eps = 0 scatters its
+      // double eigenvalues ±i by √eps, exactly as eps = 1e-8 places them), so care() solves and
+      // the report warns: its condition estimate says at most about 8 digits are left.
+      if (expect == "either") {
+        EXPECT_GT(r.condition, 1e8) << name << ": the report must flag the ill-posed case";
+      }
       // Forward error: no worse than twice SciPy's, or within a first-order bound from the
       // reference condition estimate (cond · n · eps).
       const double bound = std::max(scipy_ok ? 2 * scipy_err : 0.0, cond * static_cast<double>(A.rows()) * kEps);
