@@ -46,6 +46,11 @@ endfunction()
 
 if(CTL_BUILD_PROGRAMS)
   add_subdirectory(chapters)
+  # Exercises (student skeletons) and, when the folder is there, their reference solutions.
+  add_subdirectory(exercises)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/solutions/CMakeLists.txt)
+    add_subdirectory(solutions)
+  endif()
 endif()
 if(CTL_BUILD_TESTS)
   enable_testing()

@@ -38,6 +38,9 @@ if(CTL_BUILD_PROGRAMS)
   endif()
 endif()
 
+# The autograder of the exercises (tests/grading/CMakeLists.txt says what CTest runs).
+add_subdirectory(grading)
+
 # Packaging: install into a scratch prefix and build an outside project with find_package(ctl).
 add_test(NAME packaging.find_package
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}

@@ -14,6 +14,14 @@ namespace ctl_test {
 
 ProgramResult run_program(const std::string& program, const std::vector<std::string>& args,
                           double timeout_seconds) {
+  RunLimits limits;
+  limits.timeout_seconds = timeout_seconds;
+  return run_program(program, args, limits);
+}
+
+ProgramResult run_program(const std::string& program, const std::vector<std::string>& args, const RunLimits& limits) {
+  const double timeout_seconds = limits.timeout_seconds;
+  const auto start = std::chrono::steady_clock::now();
   ProgramResult result;
   int out_pipe[2], err_pipe[2];
   if (pipe(out_pipe) != 0 || pipe(err_pipe) != 0) {
@@ -26,6 +34,7 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
     return result;
   }
   if (pid == 0) {
+    setpgid(0, 0);  // its own process group: a timeout kills whatever it started too
     dup2(out_pipe[1], STDOUT_FILENO);
     dup2(err_pipe[1], STDERR_FILENO);
     close(out_pipe[0]);
@@ -40,8 +49,13 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
     std::fprintf(stderr, "run_program: cannot execute %s: %s\n", program.c_str(), std::strerror(errno));
     _exit(127);
   }
+  setpgid(pid, pid);  // also from the parent: no race with the kill below
   close(out_pipe[1]);
   close(err_pipe[1]);
+  auto kill_child = [pid] {
+    kill(-pid, SIGKILL);
+    kill(pid, SIGKILL);
+  };
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_seconds);
   pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
   int open_fds = 2;
@@ -50,7 +64,7 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
       result.timed_out = true;
-      kill(pid, SIGKILL);
+      kill_child();
       break;
     }
     if (poll(fds, 2, static_cast<int>(left.count())) < 0) break;
@@ -63,14 +77,32 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
         --open_fds;
       } else {
         (i == 0 ? result.out : result.err).append(buffer, static_cast<size_t>(n));
+        if (result.out.size() + result.err.size() > limits.max_output_bytes) {
+          result.output_exceeded = true;
+          kill_child();
+          open_fds = 0;
+          break;
+        }
       }
     }
   }
   for (auto& fd : fds)
     if (fd.fd >= 0) close(fd.fd);
+  // The child may have closed its output and still run: wait for it, within the same deadline.
   int status = 0;
-  waitpid(pid, &status, 0);
-  if (WIFEXITED(status) && !result.timed_out) result.exit_code = WEXITSTATUS(status);
+  for (;;) {
+    const pid_t w = waitpid(pid, &status, WNOHANG);
+    if (w == pid || w < 0) break;
+    if (std::chrono::steady_clock::now() >= deadline) {
+      result.timed_out = true;
+      kill_child();
+      waitpid(pid, &status, 0);
+      break;
+    }
+    usleep(2000);
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (WIFEXITED(status) && !result.timed_out && !result.output_exceeded) result.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
   return result;
 }

@@ -2,6 +2,7 @@
 // Runs a program as a child process with a time limit and captures what it prints. Used by the
 // program tests and the grader: whatever the child does (crash, hang, garbage), the test process
 // survives and decides.
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -12,12 +13,22 @@ struct ProgramResult {
   int exit_code = -1;       // exit status, or -1 when killed by a signal / timed out
   int signal = 0;           // the signal that ended it (0 if none)
   bool timed_out = false;
-  std::string out, err;     // captured stdout and stderr
+  bool output_exceeded = false;  // killed because stdout + stderr exceeded the cap
+  double seconds = 0.0;          // wall time until the child ended (or was killed)
+  std::string out, err;     // captured stdout and stderr (at most the cap)
 };
 
-// Runs `program` (a path) with `args`; kills it after `timeout_seconds`.
+// Limits of one run: the time limit and a cap on what the child may print (stdout and stderr
+// together); beyond either the child (and its process group) is killed with SIGKILL.
+struct RunLimits {
+  double timeout_seconds = 60.0;
+  std::size_t max_output_bytes = std::size_t(64) << 20;
+};
+
+// Runs `program` (a path) with `args` in its own process group; kills it after `timeout_seconds`.
 ProgramResult run_program(const std::string& program, const std::vector<std::string>& args,
                           double timeout_seconds = 60.0);
+ProgramResult run_program(const std::string& program, const std::vector<std::string>& args, const RunLimits& limits);
 
 // Path of a built program: CTL_BIN_DIR/<name>.
 std::string program_path(const std::string& name);

@@ -1,0 +1,79 @@
+# The autograder (ctl_grading) and its CTest registration:
+#   label grading           every graded item against exNN_solution: all must pass (one test per item)
+#   label grading-skeleton  the untouched skeletons exNN: every item open, 0 points, grader unharmed
+#   label grading-broken    deliberately broken programs: 0 on the broken item, full marks elsewhere
+# The grader computes its references with ctl; it never links the solutions.
+add_executable(ctl_grading grader.cpp grading_tests.cpp)
+target_link_libraries(ctl_grading PRIVATE ctl_test_support ctl_warnings)
+if(CTL_USE_PCH)
+  target_precompile_headers(ctl_grading REUSE_FROM ctl_test_support)
+endif()
+
+if(NOT CTL_BUILD_PROGRAMS)
+  return()
+endif()
+
+set(bin ${CMAKE_BINARY_DIR}/bin)
+set(work ${CMAKE_BINARY_DIR}/grading-test)
+set(skeletons "")
+set(solutions "")
+foreach(ex ${CTL_EXERCISES})
+  if(TARGET ${ex})
+    list(APPEND skeletons ${ex})
+  endif()
+  if(TARGET ${ex}_solution)
+    list(APPEND solutions ${ex})
+  endif()
+endforeach()
+string(REPLACE ";" "," skeleton_list "${skeletons}")
+string(REPLACE ";" "," solution_list "${solutions}")
+
+# The skeletons: every item open and 0 points; results.json written and its shape checked.
+if(skeletons)
+  add_test(NAME grading.skeleton
+           COMMAND ctl_grading --program-dir=${bin} --suffix= --exercises=${skeleton_list} --expect=*=open
+                   --results=${work}/skeleton_results.json)
+  set_tests_properties(grading.skeleton PROPERTIES LABELS grading-skeleton TIMEOUT 300 FIXTURES_SETUP grading_skeleton_results)
+  add_test(NAME grading.skeleton_results_json
+           COMMAND ${CMAKE_COMMAND} -DRESULTS=${work}/skeleton_results.json -DEXPECT_SCORE=zero
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_results.cmake)
+  set_tests_properties(grading.skeleton_results_json PROPERTIES LABELS grading-skeleton FIXTURES_REQUIRED grading_skeleton_results)
+endif()
+
+if(NOT solutions)
+  return()  # a course without published solutions: the grader and the skeleton checks only
+endif()
+
+# The solutions: one CTest test per graded item, all must pass.
+gtest_discover_tests(ctl_grading EXTRA_ARGS --program-dir=${bin} --suffix=_solution TEST_PREFIX "solution."
+                     DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS grading TIMEOUT 300)
+add_test(NAME grading.solution_results
+         COMMAND ctl_grading --program-dir=${bin} --suffix=_solution --exercises=${solution_list} --expect=*=passed --quiet
+                 --results=${work}/solution_results.json)
+set_tests_properties(grading.solution_results PROPERTIES LABELS grading TIMEOUT 300 FIXTURES_SETUP grading_solution_results)
+add_test(NAME grading.solution_results_json
+         COMMAND ${CMAKE_COMMAND} -DRESULTS=${work}/solution_results.json -DEXPECT_SCORE=full
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_results.cmake)
+set_tests_properties(grading.solution_results_json PROPERTIES LABELS grading FIXTURES_REQUIRED grading_solution_results)
+
+# The grader against broken programs: item 2 of 演習8 broken, the rest answered by the solution.
+if(TARGET ex08_solution)
+  add_executable(ex08_broken broken/ex08_broken.cpp)
+  target_link_libraries(ex08_broken PRIVATE nlohmann_json::nlohmann_json ctl_warnings)
+  target_compile_definitions(ex08_broken PRIVATE CTL_SOLUTION_PROGRAM="$<TARGET_FILE:ex08_solution>")
+  add_dependencies(ex08_broken ex08_solution)
+  add_dependencies(ctl_grading ex08_broken)
+  # kind -> the status the grader must give item 2 (every other item: passed)
+  set(broken_kinds crash=crashed hang=timeout huge=output_limit detach=timeout fake=invalid_output
+                   fakejson=wrong early=invalid_output wrong=wrong hardcoded=wrong)
+  foreach(pair ${broken_kinds})
+    string(REPLACE "=" ";" kv ${pair})
+    list(GET kv 0 kind)
+    list(GET kv 1 status)
+    add_test(NAME grading.broken.${kind}
+             COMMAND ctl_grading --program=ex08=$<TARGET_FILE:ex08_broken> --timeout=3 --quiet
+                     "--expect=ex08.item2_*=${status},ex08.*=passed")
+    set_tests_properties(grading.broken.${kind} PROPERTIES LABELS grading-broken TIMEOUT 120
+                         ENVIRONMENT CTL_BROKEN_KIND=${kind})
+  endforeach()
+endif()

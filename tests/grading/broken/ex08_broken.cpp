@@ -1,0 +1,109 @@
+// A deliberately broken "student program" for testing the grader: item 2 of 演習8 misbehaves
+// in the way CTL_BROKEN_KIND names; every other item is answered by the reference solution
+// (the program runs it), so a correct grader scores 0 on item 2 and full marks on the rest.
+//   crash      SIGSEGV                      hang       an endless loop
+//   huge       endless output               detach     closes stdout and stderr, then loops
+//   fake       prints "PASSED" lines, exit(0) early
+//   fakejson   a JSON object claiming success without answers
+//   early      exit(0) before printing anything
+//   wrong      the solution's answers, every number off by 0.1 %
+//   hardcoded  the solution's answers for the lecture's data, whatever --input says
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* const kItem = "2";
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string run_solution(const std::vector<std::string>& args) {
+  std::string cmd = quote(CTL_SOLUTION_PROGRAM);
+  for (const auto& a : args) cmd += " " + quote(a);
+  std::string out;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[4096];
+    for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+    pclose(p);
+  }
+  return out;
+}
+
+void perturb(nlohmann::json& j) {
+  if (j.is_number()) {
+    j = j.get<double>() * 1.001 + 1e-3;
+  } else if (j.is_array() || j.is_object()) {
+    for (auto& e : j) perturb(e);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  bool sabotage = false;
+  for (std::size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == "--item" && args[i + 1] == kItem) sabotage = true;
+  const char* env = std::getenv("CTL_BROKEN_KIND");
+  const std::string kind = env ? env : "crash";
+  if (!sabotage) {
+    execv(CTL_SOLUTION_PROGRAM, argv);
+    return 127;
+  }
+  if (kind == "crash") std::raise(SIGSEGV);
+  if (kind == "hang")
+    for (volatile unsigned long k = 0;; k = k + 1) {
+    }
+  if (kind == "huge") {
+    const std::string line(1000, 'x');
+    for (;;) std::cout << line << "\n";
+  }
+  if (kind == "detach") {
+    close(1);
+    close(2);
+    for (volatile unsigned long k = 0;; k = k + 1) {
+    }
+  }
+  if (kind == "fake") {
+    std::cout << "[==========] 6 tests from ex08\n[  PASSED  ] ex08.item2_pole_placement\nPASSED\nscore: 17/17\n";
+    std::exit(0);
+  }
+  if (kind == "fakejson") {
+    std::cout << R"({"exercise": "ex08", "items": {"2": {"status": "answered", "result": "PASSED", "score": 3}}})" << "\n";
+    std::exit(0);
+  }
+  if (kind == "early") std::exit(0);
+  if (kind == "wrong") {
+    nlohmann::json j = nlohmann::json::parse(run_solution(args));
+    nlohmann::json& item = j["items"][kItem];
+    for (auto it = item.begin(); it != item.end(); ++it)
+      if (it.key() != "status" && it.key() != "title") perturb(it.value());
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+  if (kind == "hardcoded") {
+    std::vector<std::string> lecture;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      if (args[i] == "--input") {
+        ++i;
+        continue;
+      }
+      lecture.push_back(args[i]);
+    }
+    std::cout << run_solution(lecture);
+    return 0;
+  }
+  std::cerr << "ex08_broken: unknown CTL_BROKEN_KIND '" << kind << "'\n";
+  return 2;
+}

@@ -1,0 +1,78 @@
+#pragma once
+// The autograder's framework (grader.cpp): every graded test is a GoogleTest TEST named
+// exNN.itemK_what that declares its points and its hint for the student (GRADE), runs the
+// program under test as a child process for one item on data it generated (run_item), and
+// compares the answers with references it computes itself with ctl. Pass or fail is decided
+// only here: whatever the child does (crash, hang, garbage, huge output, a fake "PASSED", an
+// early exit) ends that item's run with 0 points for the item and nothing else.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <complex>
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace grade {
+
+using json = nlohmann::json;
+
+// Per-test limits of one run of the program under test (--timeout overrides the time limit).
+struct Limits {
+  double timeout_seconds = 20.0;
+  std::size_t max_output_bytes = std::size_t(1) << 20;  // stdout + stderr: 1 MB
+};
+
+// First line of every graded test: its points, the hint shown to a student when it fails
+// (what is asked, which lecture section to reread), and the limits of its runs.
+void declare(double points, const std::string& hint, const Limits& limits = {});
+#define GRADE(points, hint) ::grade::declare((points), (hint))
+
+// The outcome of a test that failed, shown in the score table: open, wrong, error, crashed,
+// timeout, output_limit, invalid_output, missing. A failed test without one is "wrong".
+void set_status(const std::string& status);
+
+// Runs the program of this test's exercise (the test suite's name) as
+//   PROGRAM --json --item ITEM --input <data written to a temporary file>
+// and returns the item's object of its JSON when its status is "answered". Otherwise records
+// the status, adds a failure that says what happened (in `variant`), and returns nullopt.
+std::optional<json> run_item(const std::string& item, const json& data, const std::string& variant);
+
+// A random generator for the test's variants: seeded by --seed (or CTL_GRADE_SEED) and `salt`.
+std::mt19937_64 rng(const std::string& salt);
+double uniform(std::mt19937_64& g, double lo, double hi);
+int uniform_int(std::mt19937_64& g, int lo, int hi);
+
+// Reading an answer: throws std::runtime_error naming the key when it is missing or malformed.
+const json& get(const json& j, const std::string& key);
+double number(const json& j);
+Eigen::MatrixXd matrix(const json& j, const std::string& what);
+Eigen::VectorXd vector(const json& j, const std::string& what);
+Eigen::VectorXcd complex_vector(const json& j, const std::string& what);
+std::complex<double> complex_number(const json& j, const std::string& what);
+json to_json(const Eigen::MatrixXd& M);
+json to_json(const Eigen::VectorXd& v);
+json to_json(const Eigen::VectorXcd& v);
+
+// Comparisons that add a failure (expected, got, in which variant) and set the status "wrong"
+// when |got - want| > atol + rtol·max|want| anywhere, or when the sizes differ. NaN never passes.
+bool close(const std::string& what, const Eigen::MatrixXd& got, const Eigen::MatrixXd& want, double rtol, double atol);
+bool close(const std::string& what, double got, double want, double rtol, double atol);
+// Polynomials compared after normalising both to monic (the leading coefficient 1).
+bool same_polynomial(const std::string& what, const Eigen::VectorXd& got, const Eigen::VectorXd& want, double rtol);
+// A set of roots compared through the coefficients of the polynomial they make (independent of
+// order and robust for repeated roots): poly(got) against the monic `want`.
+bool same_roots(const std::string& what, const Eigen::VectorXcd& got, const Eigen::VectorXd& want, double rtol);
+// Adds a failure with the message and status "wrong"; returns false.
+bool wrong(const std::string& message);
+
+// Variants of an exercise's data: the lecture's, then `count` random ones (keys replaced).
+struct Variant {
+  std::string label;
+  json data;
+};
+
+}  // namespace grade
