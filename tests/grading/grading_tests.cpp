@@ -113,6 +113,248 @@ bool check_run(const std::string& what, const json& run, const MatrixXd& X, cons
 }
 
 // ---------------------------------------------------------------------------------------------
+// 演習1
+// ---------------------------------------------------------------------------------------------
+
+json ex01_lecture() {
+  return json::parse(R"({"base": 2, "exponent": 100, "digits": 2, "pi_divisor": 2, "z": [1, 1],
+    "polynomials": [[1, 1, 0, 1], [1, 0, 0, 1, 0, 1]], "ode": {"a": 1, "u": 1, "x0": 0, "t_end": 5, "steps": 50}})");
+}
+
+json ex01_random(std::mt19937_64& g) {
+  json polys = json::array();
+  for (int k = 0; k < 2; ++k) {
+    const int degree = grade::uniform_int(g, 3, 7);
+    VectorXd p = random_matrix(g, degree + 1, 1, -3.0, 3.0).col(0);
+    p(0) = grade::uniform_int(g, 1, 3);
+    polys.push_back(grade::to_json(p));
+  }
+  int zr = 0, zi = 0;
+  while (zr == 0 && zi == 0) zr = grade::uniform_int(g, -3, 3), zi = grade::uniform_int(g, -3, 3);
+  return {{"base", grade::uniform_int(g, 2, 9)},
+          {"exponent", grade::uniform_int(g, 10, 150)},
+          {"digits", grade::uniform_int(g, 1, 6)},
+          {"pi_divisor", grade::uniform_int(g, 1, 12)},
+          {"z", json::array({zr, zi})},
+          {"polynomials", polys},
+          {"ode", {{"a", std::round(grade::uniform(g, 0.2, 3.0) * 10) / 10},
+                   {"u", std::round(grade::uniform(g, -2.0, 2.0) * 10) / 10},
+                   {"x0", std::round(grade::uniform(g, -1.0, 1.0) * 10) / 10},
+                   {"t_end", grade::uniform_int(g, 2, 8)},
+                   {"steps", grade::uniform_int(g, 20, 100)}}}};
+}
+
+// base^exponent in decimal, exactly (schoolbook multiplication, most significant digit first).
+std::string exact_power(int base, int exponent) {
+  std::vector<int> digits{1};  // least significant first
+  for (int k = 0; k < exponent; ++k) {
+    int carry = 0;
+    for (int& d : digits) {
+      const int v = d * base + carry;
+      d = v % 10;
+      carry = v / 10;
+    }
+    for (; carry; carry /= 10) digits.push_back(carry % 10);
+  }
+  std::string s;
+  for (auto it = digits.rbegin(); it != digits.rend(); ++it) s += static_cast<char>('0' + *it);
+  return s;
+}
+
+bool close_complex(const std::string& what, const json& got, std::complex<double> want, double tol) {
+  const std::complex<double> z = grade::complex_number(got, what);
+  MatrixXd g(1, 2), w(1, 2);
+  g << z.real(), z.imag();
+  w << want.real(), want.imag();
+  return grade::close(what + " [re, im]", g, w, 0.0, tol);
+}
+
+TEST(ex01, item1_exact_and_approximate) {
+  GRADE(2, "演習1-1: base^exponent exactly (every decimal digit, as a string), as a double, and rounded to `digits` "
+           "significant digits (N[x, n]); π/divisor; I·I, I³ and z² as complex numbers. Reread 演習1 (厳密値と近似値).");
+  for (const grade::Variant& v : variants(ex01_lecture(), "ex01.item1", ex01_random)) {
+    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    const auto a = grade::run_item("1", v.data, v.label);
+    if (!a) return;
+    const int base = v.data["base"], exponent = v.data["exponent"], digits = v.data["digits"], divisor = v.data["pi_divisor"];
+    const json& exact = grade::get(*a, "power_exact");
+    const std::string want = exact_power(base, exponent);
+    if (!exact.is_string() || exact.get<std::string>() != want) {
+      grade::wrong(v.label + ": " + std::to_string(base) + "^" + std::to_string(exponent) + " exactly is " + want + " (" +
+                   std::to_string(want.size()) + " digits), got " + exact.dump() +
+                   " — a double holds only about 16 significant digits");
+      return;
+    }
+    const double power = std::pow(static_cast<double>(base), exponent);
+    if (!grade::close(v.label + ": base^exponent as a double", grade::number(grade::get(*a, "power")), power, 1e-14, 0.0)) return;
+    const double unit = std::pow(10.0, std::floor(std::log10(power)) - digits + 1);
+    if (!grade::close(v.label + ": base^exponent to " + std::to_string(digits) + " significant digits",
+                      grade::number(grade::get(*a, "power_rounded")), std::round(power / unit) * unit, 1e-12, 0.0))
+      return;
+    if (!grade::close(v.label + ": π / " + std::to_string(divisor), grade::number(grade::get(*a, "pi_over")), std::acos(-1.0) / divisor,
+                      1e-15, 0.0))
+      return;
+    const std::complex<double> I(0.0, 1.0);
+    const std::complex<double> z(grade::number(v.data["z"][0]), grade::number(v.data["z"][1]));
+    if (!close_complex(v.label + ": I·I", grade::get(*a, "i_squared"), I * I, 1e-15)) return;
+    if (!close_complex(v.label + ": I³", grade::get(*a, "i_cubed"), I * I * I, 1e-15)) return;
+    if (!close_complex(v.label + ": z²", grade::get(*a, "z_squared"), z * z, 1e-12)) return;
+  }
+}
+
+TEST(ex01, item2_roots) {
+  GRADE(2, "演習1-2: all roots (complex ones included) of each polynomial. Reread 演習1-2 (Solve, NSolve); ctl::roots(p).");
+  for (const grade::Variant& v : variants(ex01_lecture(), "ex01.item2", ex01_random)) {
+    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    const auto a = grade::run_item("2", v.data, v.label);
+    if (!a) return;
+    const json& roots = grade::get(*a, "roots");
+    if (!roots.is_array() || roots.size() != v.data["polynomials"].size()) {
+      grade::wrong(v.label + ": expected one list of roots per polynomial");
+      return;
+    }
+    for (std::size_t k = 0; k < roots.size(); ++k) {
+      const VectorXd p = grade::vector(v.data["polynomials"][k], "polynomial");
+      if (!grade::same_roots(v.label + ": roots of polynomial " + std::to_string(k + 1), grade::complex_vector(roots[k], "roots"), p, 1e-8))
+        return;
+    }
+  }
+}
+
+TEST(ex01, item3_ode) {
+  GRADE(2, "演習1-2 (DSolve): x' + a x = u, x(0) = x0: the closed-form solution and the RK4 solution on the grid "
+           "t_k = k t_end/steps, and their largest difference. Reread 演習1-2; ctl::rk4 (ode.hpp).");
+  for (const grade::Variant& v : variants(ex01_lecture(), "ex01.item3", ex01_random)) {
+    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const json& o = v.data["ode"];
+    const double ca = grade::number(o["a"]), u = grade::number(o["u"]), x0 = grade::number(o["x0"]), t_end = grade::number(o["t_end"]);
+    const int steps = o["steps"];
+    const ctl::Trajectory ref = ctl::rk4([&](double, const VectorXd& x) { return VectorXd((u - ca * x.array()).matrix()); },
+                                         VectorXd::Constant(1, x0), 0.0, t_end, steps);
+    const VectorXd exact = (u / ca + (x0 - u / ca) * (-ca * ref.t.array()).exp()).matrix();
+    if (!grade::close(v.label + ": t", grade::vector(grade::get(*a, "t"), "t"), ref.t, 1e-12, 1e-12)) return;
+    if (!grade::close(v.label + ": closed form x(t)", grade::vector(grade::get(*a, "closed_form"), "closed_form"), exact, 1e-10, 1e-12))
+      return;
+    if (!grade::close(v.label + ": RK4 x(t)", grade::vector(grade::get(*a, "rk4"), "rk4"), VectorXd(ref.x.col(0)), 1e-10, 1e-12)) return;
+    const double err = (VectorXd(ref.x.col(0)) - exact).cwiseAbs().maxCoeff();
+    if (!grade::close(v.label + ": max |RK4 - closed form|", grade::number(grade::get(*a, "max_error")), err, 1e-3, 1e-14)) return;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 演習2
+// ---------------------------------------------------------------------------------------------
+
+json ex02_lecture() {
+  return json::parse(R"({"pendulum": {"m": 1, "l": 1, "g": 9.81},
+    "states": [[0.1, 0], [1, 0.5], [3, -1]], "times": [0.5, 1, 2], "mass": 2,
+    "v": [1, 0, 0], "x": [1, 0, 0, 0], "y": [0, 0, 1, 0]})");
+}
+
+json ex02_random(std::mt19937_64& g) {
+  json states = json::array();
+  for (int k = 0; k < 4; ++k) states.push_back(json::array({grade::uniform(g, -3.0, 3.0), grade::uniform(g, -3.0, 3.0)}));
+  json times = json::array();
+  for (int k = 0; k < 3; ++k) times.push_back(grade::uniform(g, 0.2, 3.0));
+  auto poly = [&g] { return grade::to_json(VectorXd(random_matrix(g, grade::uniform_int(g, 2, 4), 1, -2.0, 2.0).col(0))); };
+  return {{"pendulum", {{"m", grade::uniform(g, 0.5, 3.0)}, {"l", grade::uniform(g, 0.3, 2.0)}, {"g", grade::uniform(g, 9.0, 10.0)}}},
+          {"states", states},
+          {"times", times},
+          {"mass", grade::uniform(g, 0.5, 3.0)},
+          {"v", poly()},
+          {"x", poly()},
+          {"y", poly()}};
+}
+
+// θ̈ of the pendulum (θ from the downward vertical) by ctl's Lagrange equations (2-18).
+double pendulum_acceleration(double m, double l, double g, double theta, double theta_dot) {
+  auto L = [m, l, g](const auto& q, const auto& qd) {
+    using std::cos;
+    return 0.5 * m * l * l * qd[0] * qd[0] + m * g * l * cos(q[0]);
+  };
+  return ctl::lagrangian_system(1, 0, L).accelerations(VectorXd::Constant(1, theta), VectorXd::Constant(1, theta_dot), VectorXd())(0);
+}
+
+void check_pendulum(const std::string& item) {
+  for (const grade::Variant& v : variants(ex02_lecture(), "ex02.item" + item, ex02_random)) {
+    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    const auto a = grade::run_item(item, v.data, v.label);
+    if (!a) return;
+    const json& p = v.data["pendulum"];
+    const double m = grade::number(p["m"]), l = grade::number(p["l"]), g = grade::number(p["g"]);
+    const json& states = v.data["states"];
+    VectorXd want(static_cast<Eigen::Index>(states.size()));
+    for (std::size_t k = 0; k < states.size(); ++k)
+      want(static_cast<Eigen::Index>(k)) = pendulum_acceleration(m, l, g, grade::number(states[k][0]), grade::number(states[k][1]));
+    const VectorXd got = grade::vector(grade::get(*a, "theta_ddot"), "theta_ddot");
+    if (got.size() == want.size() && (got + want).cwiseAbs().maxCoeff() <= 1e-9 * want.cwiseAbs().maxCoeff()) {
+      grade::wrong(v.label + ": θ̈ has the opposite sign: θ is measured from the downward vertical (θ = 0 at rest), so "
+                             "gravity pulls back: θ̈ = -(g/l) sin θ near rest");
+      return;
+    }
+    if (!grade::close(v.label + ": θ̈ at the states", got, want, 1e-9, 1e-12)) return;
+  }
+}
+
+TEST(ex02, item1_newton) {
+  GRADE(2, "演習2 1 ①: the pendulum's θ̈(θ, θ̇) from Newton's law (2-1) along the circle (θ from the downward vertical). "
+           "Reread 2 (2-1) and draw the forces on the mass.");
+  check_pendulum("1");
+}
+
+TEST(ex02, item2_lagrange) {
+  GRADE(2, "演習2 1 ②: the pendulum's θ̈(θ, θ̇) from Lagrange's equation (2-8) with L = T - U (2-11). Reread 2-2, 2-3; "
+           "ctl::lagrangian_system(1, 0, L).accelerations (mechanics.hpp).");
+  check_pendulum("2");
+}
+
+TEST(ex02, item3_derivatives) {
+  GRADE(2, "演習2 2-1: the derivatives of t², eᵗ, log t, 1/(t + 1), sin t and ½ m v(t)² at each t. "
+           "Reread 演習2 2-1; ctl::derivative (autodiff.hpp) with the functions as generic lambdas.");
+  for (const grade::Variant& v : variants(ex02_lecture(), "ex02.item3", ex02_random)) {
+    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const VectorXd t = grade::vector(v.data["times"], "times"), p = grade::vector(v.data["v"], "v");
+    const double m = grade::number(v.data["mass"]);
+    const Eigen::ArrayXd ta = t.array();
+    VectorXd kinetic(t.size());
+    for (Eigen::Index k = 0; k < t.size(); ++k) kinetic(k) = m * ctl::polyval(p, t(k)) * ctl::polyval(ctl::polyder(p), t(k));
+    const std::vector<std::pair<std::string, VectorXd>> want{{"t_squared", (2.0 * ta).matrix()},
+                                                             {"exp", ta.exp().matrix()},
+                                                             {"log", ta.inverse().matrix()},
+                                                             {"inverse", (-1.0 / ((ta + 1.0) * (ta + 1.0))).matrix()},
+                                                             {"sin", ta.cos().matrix()},
+                                                             {"kinetic", kinetic}};
+    for (const auto& [key, ref] : want)
+      if (!grade::close(v.label + ": d/dt of " + key, grade::vector(grade::get(*a, key), key), ref, 1e-10, 1e-12)) return;
+  }
+}
+
+TEST(ex02, item4_lagrangian_partials) {
+  GRADE(2, "演習2 2-2: ∂L/∂ẋ and ∂L/∂ẏ of L = ½ m (ẋ + ẏ)² along x(t), y(t), and their time derivatives. "
+           "Reread 演習2 2-2 and (2-8); ctl::gradient and ctl::hessian (autodiff.hpp).");
+  for (const grade::Variant& v : variants(ex02_lecture(), "ex02.item4", ex02_random)) {
+    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    const auto a = grade::run_item("4", v.data, v.label);
+    if (!a) return;
+    const VectorXd t = grade::vector(v.data["times"], "times"), x = grade::vector(v.data["x"], "x"), y = grade::vector(v.data["y"], "y");
+    const double m = grade::number(v.data["mass"]);
+    const VectorXd dx = ctl::polyder(x), dy = ctl::polyder(y);
+    VectorXd p(t.size()), dp(t.size());
+    for (Eigen::Index k = 0; k < t.size(); ++k) {
+      p(k) = m * (ctl::polyval(dx, t(k)) + ctl::polyval(dy, t(k)));
+      dp(k) = m * (ctl::polyval(ctl::polyder(dx), t(k)) + ctl::polyval(ctl::polyder(dy), t(k)));
+    }
+    for (const auto& [key, ref] : std::vector<std::pair<std::string, VectorXd>>{
+             {"dL_dxdot", p}, {"dL_dydot", p}, {"ddt_dL_dxdot", dp}, {"ddt_dL_dydot", dp}})
+      if (!grade::close(v.label + ": " + key, grade::vector(grade::get(*a, key), key), ref, 1e-10, 1e-12)) return;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
 // 演習8
 // ---------------------------------------------------------------------------------------------
 

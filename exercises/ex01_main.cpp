@@ -1,0 +1,93 @@
+// The program of 演習1 (ex01 with the skeleton exercises/ex01.cpp, ex01_solution with
+// solutions/ex01.cpp): reads the data, calls the item functions of ex01.hpp, prints the answers.
+#include <ctl/ctl.hpp>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "ex01.hpp"
+#include "exercise_driver.hpp"
+
+using Eigen::VectorXd;
+using exercise::Answers;
+using exercise::json;
+
+namespace {
+
+void item1(const json& d, Answers& out) {
+  const int base = exercise::integer(d, "base"), exponent = exercise::integer(d, "exponent"), digits = exercise::integer(d, "digits"),
+            divisor = exercise::integer(d, "pi_divisor");
+  const std::complex<double> z = exercise::complex_number(d.at("z"), "'z'");
+  const ex01::Values v = ex01::item1_exact_and_approximate(base, exponent, digits, divisor, z);
+  const std::string p = std::to_string(base) + "^" + std::to_string(exponent);
+  out.string(p + " (exact)", v.power_exact, "power_exact");
+  out.value(std::to_string(base) + ".^" + std::to_string(exponent), v.power, "power");
+  if (out.text()) out.string(std::to_string(base) + ".^" + std::to_string(exponent) + " to 17 digits", ctl::format_number(v.power, 17), "");
+  out.value("N[" + p + ", " + std::to_string(digits) + "]", v.power_rounded, "power_rounded");
+  out.value("Pi/" + std::to_string(divisor) + ".", v.pi_over, "pi_over");
+  out.complex("I*I", v.i_squared, "i_squared");
+  out.complex("I^3", v.i_cubed, "i_cubed");
+  out.complex("z^2 (z = " + ctl::format_complex(z) + ")", v.z_squared, "z_squared");
+  out.conclusion({"the exact value has every digit; a double keeps about 16 significant digits",
+                  "厳密値はすべての桁を持つ。double (近似値) は有効数字約 16 桁"});
+}
+
+void item2(const json& d, Answers& out) {
+  json roots = json::array();
+  for (const VectorXd& p : exercise::vector_list(d, "polynomials")) {
+    const Eigen::VectorXcd r = ex01::item2_roots(p);
+    out.complex_vector("roots of " + ctl::format_polynomial(p, "x"), r, "");
+    roots.push_back(exercise::to_json(r));
+  }
+  out.put("roots", roots);
+}
+
+void item3(const json& d, Answers& out) {
+  const json& o = d.at("ode");
+  const ex01::OdeComparison c = ex01::item3_ode(exercise::number(o, "a"), exercise::number(o, "u"), exercise::number(o, "x0"),
+                                                exercise::number(o, "t_end"), exercise::integer(o, "steps"));
+  const int steps = exercise::integer(o, "steps");
+  if (c.t.size() != steps + 1 || c.closed_form.size() != steps + 1 || c.rk4.size() != steps + 1)
+    throw ctl::DimensionError("item 3: t, closed_form and rk4 must have steps + 1 entries");
+  out.put("t", exercise::to_json(c.t));
+  out.put("closed_form", exercise::to_json(c.closed_form));
+  out.put("rk4", exercise::to_json(c.rk4));
+  std::vector<std::vector<std::string>> rows;
+  const int stride = std::max(1, steps / 10);
+  for (int k = 0; k <= steps; k += stride)
+    rows.push_back({ctl::format_number(c.t(k)), ctl::format_number(c.closed_form(k), 10), ctl::format_number(c.rk4(k), 10),
+                    ctl::format_number(c.rk4(k) - c.closed_form(k), 3)});
+  out.table({"t", out.tr({"closed form", "厳密解"}), "RK4", out.tr({"difference", "差"})}, rows);
+  out.value({"max |RK4 - closed form|", "max |RK4 - 厳密解|"}, c.max_error, "max_error");
+  ctl::Axes ax = exercise::time_axes("x' + a x = u", "x");
+  exercise::plot(ax, out.tr({"closed form", "厳密解"}), c.t, c.closed_form);
+  ax.add("RK4", c.t, c.rk4, "markers");
+  out.figure(ctl::Figure{"ex1-2_dsolve", "x' + a x = u", {ax}});
+}
+
+exercise::Exercise ex01_exercise() {
+  exercise::Exercise ex;
+  ex.info.name = "ex01";
+  ex.info.title = {"Exact and approximate values, equations (Mathematica in C++)", "数式処理ソフトを使ってみよう"};
+  ex.info.sections = "演習1-1, 1-2";
+  ex.info.json_keys = {{"items.1", "power_exact (string), power, power_rounded, pi_over, i_squared, i_cubed, z_squared ([re, im])"},
+                       {"items.2", "roots: one list of [re, im] per polynomial"},
+                       {"items.3", "t, closed_form, rk4, max_error"}};
+  ex.input_schema =
+      "  base, exponent, digits   1-1: base^exponent exact, as a double, and to `digits` significant digits\n"
+      "  pi_divisor               1-1: Pi/pi_divisor\n"
+      "  z                        1-1: [re, im] of z for z^2\n"
+      "  polynomials              1-2: list of coefficient lists (descending powers)\n"
+      "  ode                      1-2: {a, u, x0, t_end, steps} for x' + a x = u, x(0) = x0\n";
+  ex.lecture_data = json::parse(R"({"base": 2, "exponent": 100, "digits": 2, "pi_divisor": 2, "z": [1, 1],
+    "polynomials": [[1, 1, 0, 1], [1, 0, 0, 1, 0, 1]], "ode": {"a": 1, "u": 1, "x0": 0, "t_end": 5, "steps": 50}})");
+  ex.items = {{"1", "演習1-1", {"Exact and approximate values", "厳密値と近似値"}, item1},
+              {"2", "演習1-2", {"Roots of equations (Solve, NSolve)", "方程式を解く (Solve, NSolve)"}, item2},
+              {"3", "演習1-2", {"x' + x = 1 in closed form and by RK4 (DSolve)", "微分方程式 (DSolve) と数値解"}, item3}};
+  return ex;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return exercise::run(argc, argv, ex01_exercise()); }

@@ -1,0 +1,118 @@
+// The program of 演習2 (ex02 with the skeleton exercises/ex02.cpp, ex02_solution with
+// solutions/ex02.cpp): reads the data, calls the item functions of ex02.hpp, prints the answers.
+#include <ctl/ctl.hpp>
+
+#include <string>
+#include <vector>
+
+#include "ex02.hpp"
+#include "exercise_driver.hpp"
+
+using Eigen::VectorXd;
+using exercise::Answers;
+using exercise::json;
+
+namespace {
+
+std::string fmt(double x) { return ctl::format_number(x, 6); }
+
+ex02::Pendulum pendulum(const json& d) {
+  const json& p = d.at("pendulum");
+  ex02::Pendulum out{exercise::number(p, "m"), exercise::number(p, "l"), exercise::number(p, "g")};
+  if (!(out.m > 0) || !(out.l > 0)) throw ctl::ValueError("input: pendulum m and l must be positive");
+  return out;
+}
+
+// θ̈ at every (θ, θ̇) of the data by one of the two methods.
+void accelerations(const json& d, Answers& out, double (*method)(const ex02::Pendulum&, double, double)) {
+  const ex02::Pendulum p = pendulum(d);
+  const std::vector<VectorXd> states = exercise::vector_list(d, "states");
+  VectorXd acc(static_cast<Eigen::Index>(states.size()));
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    if (states[k].size() != 2) throw ctl::DimensionError("input: every state is [theta, theta_dot]");
+    acc(static_cast<Eigen::Index>(k)) = method(p, states[k](0), states[k](1));
+    rows.push_back({fmt(states[k](0)), fmt(states[k](1)), fmt(acc(static_cast<Eigen::Index>(k)))});
+  }
+  out.text("m = " + fmt(p.m) + ", l = " + fmt(p.l) + ", g = " + fmt(p.g) + ":");
+  out.table({"θ [rad]", "θ̇ [rad/s]", "θ̈ [rad/s²]"}, rows);
+  out.vector("", acc, "theta_ddot");
+}
+
+void item1(const json& d, Answers& out) { accelerations(d, out, ex02::item1_newton); }
+void item2(const json& d, Answers& out) { accelerations(d, out, ex02::item2_lagrange); }
+
+void item3(const json& d, Answers& out) {
+  const VectorXd times = exercise::vector(d, "times"), v = exercise::vector(d, "v");
+  const double m = exercise::number(d, "mass");
+  const Eigen::Index n = times.size();
+  VectorXd t2(n), e(n), lg(n), inv(n), sn(n), kin(n);
+  std::vector<std::vector<std::string>> rows;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (!(times(k) > 0)) throw ctl::ValueError("input: times must be positive (log t)");
+    const ex02::Derivatives r = ex02::item3_derivatives(times(k), m, v);
+    t2(k) = r.t_squared, e(k) = r.exp, lg(k) = r.log, inv(k) = r.inverse, sn(k) = r.sin, kin(k) = r.kinetic;
+    rows.push_back({fmt(times(k)), fmt(t2(k)), fmt(e(k)), fmt(lg(k)), fmt(inv(k)), fmt(sn(k)), fmt(kin(k))});
+  }
+  out.text("v(t) = " + ctl::format_polynomial(v, "t") + ", m = " + fmt(m) + ":");
+  out.table({"t", "d t²/dt", "d eᵗ/dt", "d log t/dt", "d 1/(t+1)/dt", "d sin t/dt", "d ½mv²/dt"}, rows);
+  out.put("t", exercise::to_json(times));
+  out.put("t_squared", exercise::to_json(t2));
+  out.put("exp", exercise::to_json(e));
+  out.put("log", exercise::to_json(lg));
+  out.put("inverse", exercise::to_json(inv));
+  out.put("sin", exercise::to_json(sn));
+  out.put("kinetic", exercise::to_json(kin));
+}
+
+void item4(const json& d, Answers& out) {
+  const VectorXd times = exercise::vector(d, "times"), x = exercise::vector(d, "x"), y = exercise::vector(d, "y");
+  const double m = exercise::number(d, "mass");
+  const Eigen::Index n = times.size();
+  Eigen::MatrixXd g(n, 2), dg(n, 2);
+  std::vector<std::vector<std::string>> rows;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const ex02::LagrangianPartials r = ex02::item4_lagrangian_partials(m, x, y, times(k));
+    g.row(k) = r.dL_dqdot.transpose();
+    dg.row(k) = r.ddt_dL_dqdot.transpose();
+    rows.push_back({fmt(times(k)), fmt(g(k, 0)), fmt(g(k, 1)), fmt(dg(k, 0)), fmt(dg(k, 1))});
+  }
+  out.text("L = ½ m (ẋ + ẏ)², m = " + fmt(m) + ", x(t) = " + ctl::format_polynomial(x, "t") + ", y(t) = " +
+           ctl::format_polynomial(y, "t") + ":");
+  out.table({"t", "∂L/∂ẋ", "∂L/∂ẏ", "d/dt ∂L/∂ẋ", "d/dt ∂L/∂ẏ"}, rows);
+  out.put("t", exercise::to_json(times));
+  out.put("dL_dxdot", exercise::to_json(VectorXd(g.col(0))));
+  out.put("dL_dydot", exercise::to_json(VectorXd(g.col(1))));
+  out.put("ddt_dL_dxdot", exercise::to_json(VectorXd(dg.col(0))));
+  out.put("ddt_dL_dydot", exercise::to_json(VectorXd(dg.col(1))));
+  out.conclusion({"∂L/∂ẋ = ∂L/∂ẏ = m(ẋ + ẏ), and d/dt of both is m(ẍ + ÿ)", "∂L/∂ẋ = ∂L/∂ẏ = m(ẋ + ẏ)、その時間微分は m(ẍ + ÿ)"});
+}
+
+exercise::Exercise ex02_exercise() {
+  exercise::Exercise ex;
+  ex.info.name = "ex02";
+  ex.info.title = {"Equations of motion", "運動方程式をたてる"};
+  ex.info.sections = "演習2 1 (Newton, Lagrange), 2 (2-1, 2-2); sections 2-1 .. 2-3, (2-8), (2-11), (2-18)";
+  ex.info.json_keys = {{"items.1, items.2", "theta_ddot: θ̈ at each state (Newton, Lagrange)"},
+                       {"items.3", "t, t_squared, exp, log, inverse, sin, kinetic: the derivatives at each t"},
+                       {"items.4", "t, dL_dxdot, dL_dydot, ddt_dL_dxdot, ddt_dL_dydot at each t"}};
+  ex.input_schema =
+      "  pendulum   {m, l, g} (θ from the downward vertical)\n"
+      "  states     list of [theta, theta_dot] at which θ̈ is reported (items 1, 2)\n"
+      "  times      times t > 0 (items 3, 4)\n"
+      "  mass       m of ½ m v(t)² and of L = ½ m (ẋ + ẏ)²\n"
+      "  v          v(t) as polynomial coefficients (item 3)\n"
+      "  x, y       x(t), y(t) as polynomial coefficients (item 4)\n";
+  ex.lecture_data = json::parse(R"({"pendulum": {"m": 1, "l": 1, "g": 9.81},
+    "states": [[0.1, 0], [1, 0.5], [3, -1]], "times": [0.5, 1, 2], "mass": 2,
+    "v": [1, 0, 0], "x": [1, 0, 0, 0], "y": [0, 0, 1, 0]})");
+  ex.items = {{"1", "演習2 1 ①", {"The pendulum by Newton's equation", "ニュートンの運動方程式"}, item1},
+              {"2", "演習2 1 ②", {"The pendulum by Lagrange's equation", "ラグランジュの運動方程式"}, item2},
+              {"3", "演習2 2-1", {"Derivatives", "微分"}, item3},
+              {"4", "演習2 2-2", {"Partial derivatives of L = ½m(ẋ + ẏ)² and their time derivatives", "L の偏微分とその時間微分"}, item4}};
+  return ex;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return exercise::run(argc, argv, ex02_exercise()); }
