@@ -38,6 +38,15 @@ if(CTL_BUILD_PROGRAMS)
   endif()
 endif()
 
+# The exercise programs as a student runs them, and the solutions on the lecture's data.
+if(CTL_BUILD_PROGRAMS)
+  ctl_add_suite(ctl_exercise_tests exercise exercises)
+  if(TARGET ctl_exercise_tests)
+    get_property(programs GLOBAL PROPERTY CTL_PROGRAMS)
+    add_dependencies(ctl_exercise_tests ${programs})
+  endif()
+endif()
+
 # The autograder of the exercises (tests/grading/CMakeLists.txt says what CTest runs).
 add_subdirectory(grading)
 

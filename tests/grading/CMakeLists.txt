@@ -62,7 +62,6 @@ if(TARGET ex08_solution)
   target_link_libraries(ex08_broken PRIVATE nlohmann_json::nlohmann_json ctl_warnings)
   target_compile_definitions(ex08_broken PRIVATE CTL_SOLUTION_PROGRAM="$<TARGET_FILE:ex08_solution>")
   add_dependencies(ex08_broken ex08_solution)
-  add_dependencies(ctl_grading ex08_broken)
   # kind -> the status the grader must give item 2 (every other item: passed)
   set(broken_kinds crash=crashed hang=timeout huge=output_limit detach=timeout fake=invalid_output
                    fakejson=wrong early=invalid_output wrong=wrong hardcoded=wrong)

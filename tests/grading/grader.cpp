@@ -168,7 +168,7 @@ void print_table() {
     std::cout << pad(r.name, w) << "  " << pad(pts, 6) << "  " << pad(r.status, 14) << "  "
               << (r.status == "passed" ? "" : clip_width(r.hint, 70)) << "\n";
     // a failed item: its first message (what was expected, what came back) under the row
-    if (r.status != "passed" && !r.messages.empty() && !g_config.brief_table)
+    if (r.status != "passed" && r.status != "open" && !r.messages.empty() && !g_config.brief_table)
       std::cout << "    " << clip_width(r.messages.substr(0, r.messages.find('\n')), 150) << "\n";
   }
   std::cout << std::string(w, '-') << "\n"

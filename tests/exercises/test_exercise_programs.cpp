@@ -1,0 +1,137 @@
+// The exercise programs as a student runs them: the skeletons show every item open with its
+// hint, the driver's options (--item, --input, --json, --help) behave, one item's error does not
+// stop the others; and the reference solutions on the lecture's data reproduce the lecture's
+// numbers for 演習8 — the closed forms of 8-1 and the values the chapter program ch08_regulator
+// prints for 演習8-2 .. 8-6 (the program tests hold those to the lecture).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "json_values.hpp"
+#include "run_program.hpp"
+
+using ctl_test::mat;
+using ctl_test::num;
+using ctl_test::vec;
+using Eigen::MatrixXd;
+using nlohmann::json;
+
+namespace {
+
+bool have(const std::string& program) { return std::filesystem::exists(ctl_test::program_path(program)); }
+
+double max_abs(const MatrixXd& M) { return M.cwiseAbs().maxCoeff(); }
+
+class Skeleton : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Skeleton, EveryItemOpenWithAHint) {
+  const json j = ctl_test::run_json(GetParam());
+  ASSERT_TRUE(j.contains("items"));
+  EXPECT_EQ(j["exercise"], GetParam());
+  EXPECT_EQ(j["program"], GetParam());
+  ASSERT_GE(j["items"].size(), 3u);
+  for (const auto& [id, item] : j["items"].items()) {
+    EXPECT_EQ(item["status"], "open") << id;
+    const std::string hint = item["hint"];
+    EXPECT_NE(hint.find("演習"), std::string::npos) << id << ": the hint names the lecture section: " << hint;
+    // the function to use: ctl's, or the standard library's where ctl has none (演習1-1, 演習2 1 ①)
+    EXPECT_TRUE(hint.find("ctl::") != std::string::npos || hint.find("std::") != std::string::npos)
+        << id << ": the hint names the function to use: " << hint;
+  }
+  const auto text = ctl_test::run_program(ctl_test::program_path(GetParam()), {});
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("open: "), std::string::npos);
+}
+
+TEST_P(Skeleton, OptionsOfTheDriver) {
+  const std::string path = ctl_test::program_path(GetParam());
+  const auto help = ctl_test::run_program(path, {"--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* part : {"--item K", "--input FILE", "Items:", "Input (--input FILE.json", "The lecture's data:", "--json"})
+    EXPECT_NE(help.out.find(part), std::string::npos) << part;
+  const json one = ctl_test::run_json(GetParam(), {"--item", "2"});
+  ASSERT_TRUE(one.contains("items"));
+  EXPECT_EQ(one["items"].size(), 1u);
+  EXPECT_TRUE(one["items"].contains("2"));
+  EXPECT_EQ(ctl_test::run_program(path, {"--item", "99"}).exit_code, 2);
+  EXPECT_EQ(ctl_test::run_program(path, {"--input", "/nonexistent/data.json"}).exit_code, 2);
+  const std::filesystem::path bad = std::filesystem::temp_directory_path() / ("ctl_" + GetParam() + "_not_json.json");
+  std::ofstream(bad) << "{ not json";
+  EXPECT_EQ(ctl_test::run_program(path, {"--input", bad.string()}).exit_code, 2);
+  std::filesystem::remove(bad);
+}
+
+INSTANTIATE_TEST_SUITE_P(Exercises, Skeleton, ::testing::Values("ex01", "ex02", "ex08"));
+
+// 演習8-1 on the lecture's data: |sI - A| = (s + 1)(s² + 9); cA = -c, so y = e^{-t} y(0): from
+// x(0) = (1, 0, 0) y = 9e^{-t}, from (0, 1, 0) y = 0; the step gives y = 1 - e^{-t}, u = 5 sin t
+// gives y = 2.5(sin t - cos t + e^{-t}) (G(s) = 1/(s + 1)).
+TEST(Ex08Solution, Exercise81ClosedForms) {
+  if (!have("ex08_solution")) GTEST_SKIP() << "no solutions/ in this course";
+  const json j = ctl_test::run_json("ex08_solution", {"--item", "1"})["items"]["1"];
+  ASSERT_EQ(j["status"], "answered");
+  const std::vector<double> p = vec(j["charpoly"]), want{1, 1, 9, 9};
+  ASSERT_EQ(p.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(p[i], want[i], 1e-13);
+  const std::vector<double> t = vec(j["t"]);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const double s = t[k];
+    EXPECT_NEAR(vec(j["initial"][0]["y"])[k], 9.0 * std::exp(-s), 1e-10);
+    EXPECT_NEAR(vec(j["initial"][1]["y"])[k], 0.0, 1e-10);
+    EXPECT_NEAR(vec(j["step"]["y"])[k], 1.0 - std::exp(-s), 1e-10);
+    EXPECT_NEAR(vec(j["sine"]["y"])[k], 2.5 * (std::sin(s) - std::cos(s) + std::exp(-s)), 1e-5);
+  }
+}
+
+// 演習8-2 .. 8-6: the same gains, Riccati solutions and poles as the chapter program.
+TEST(Ex08Solution, SameNumbersAsTheChapterProgram) {
+  if (!have("ex08_solution")) GTEST_SKIP() << "no solutions/ in this course";
+  const json ch = ctl_test::run_json("ch08_regulator");
+  const json ex = ctl_test::run_json("ex08_solution")["items"];
+  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
+  const char* sets[] = {"m1", "m3"};
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_LT(max_abs(mat(ex["2"]["gains"][k]["K"]) - mat(ch[std::string("ex8_2_") + sets[k] + "_K_acker"])), 1e-9) << sets[k];
+    EXPECT_NEAR(num(ex["3"]["runs"][k]["peak_u"]), num(ch[std::string("ex8_3_") + sets[k] + "_peak_u"]), 1e-9) << sets[k];
+    EXPECT_NEAR(num(ex["3"]["runs"][k]["peak_y"]), num(ch[std::string("ex8_3_") + sets[k] + "_peak_y"]), 1e-9) << sets[k];
+  }
+  const char* weights[] = {"w1", "w2", "w3"};
+  for (int k = 0; k < 3; ++k) {
+    const std::string w = weights[k];
+    EXPECT_LT(max_abs(mat(ex["4"]["designs"][k]["K"]) - mat(ch["ex8_4_" + w + "_K"])), 1e-9 * std::max(1.0, max_abs(mat(ch["ex8_4_" + w + "_K"]))));
+    EXPECT_LT(max_abs(mat(ex["4"]["designs"][k]["P"]) - mat(ch["ex8_4_" + w + "_P"])), 1e-9 * std::max(1.0, max_abs(mat(ch["ex8_4_" + w + "_P"]))));
+    const auto got = ctl_test::cvec(ex["5"]["designs"][k]["poles"]), want = ctl_test::cvec(ch["ex8_5_" + w + "_poles"]);
+    ASSERT_EQ(got.size(), want.size());
+    for (const auto& z : want) {
+      double best = INFINITY;
+      for (const auto& g : got) best = std::min(best, std::abs(g - z));
+      EXPECT_LT(best, 1e-8 * std::max(1.0, std::abs(z))) << w;
+    }
+    // the chapter program integrates on a longer grid; on 0 .. 15 s the peak of |u| is at t = 0 for both
+    EXPECT_NEAR(num(ex["6"]["runs"][k]["peak_u"]), num(ch["ex8_6_" + w + "_peak_u"]), 1e-9 * num(ch["ex8_6_" + w + "_peak_u"])) << w;
+  }
+}
+
+// An item whose data is wrong reports an error; the other items still answer.
+TEST(Ex08Solution, AnErrorStaysInItsItem) {
+  if (!have("ex08_solution")) GTEST_SKIP() << "no solutions/ in this course";
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "ctl_ex08_bad_weights.json";
+  std::ofstream(file) << R"({"weights": [[1, -1]]})";
+  const json j = ctl_test::run_json("ex08_solution", {"--input", file.string()});
+  std::filesystem::remove(file);
+  ASSERT_TRUE(j.contains("items"));
+  for (const char* id : {"4", "5", "6"}) {
+    EXPECT_EQ(j["items"][id]["status"], "error") << id;
+    EXPECT_NE(j["items"][id]["message"].get<std::string>().find("weight"), std::string::npos) << id;
+  }
+  for (const char* id : {"1", "2", "3"}) EXPECT_EQ(j["items"][id]["status"], "answered") << id;
+}
+
+}  // namespace
