@@ -100,6 +100,16 @@ class Collector : public ::testing::EmptyTestEventListener {
     if (!r.failed() || g_current.messages.size() >= 4000) return;
     std::string m = r.message();
     if (m.rfind("Failed\n", 0) == 0) m = m.substr(7);  // ADD_FAILURE's prefix
+    // SCOPED_TRACE lines ("Google Test trace:\n<file>:<line>: <text>") read as "<text>" for a student
+    if (const auto at = m.find("\nGoogle Test trace:\n"); at != std::string::npos) {
+      std::string traces, line;
+      std::stringstream in(m.substr(at + 20));
+      while (std::getline(in, line)) {
+        const auto colon = line.find(": ");
+        traces += "\n" + (colon == std::string::npos ? line : line.substr(colon + 2));
+      }
+      m = m.substr(0, at) + traces;
+    }
     g_current.messages += clip(m, 1500) + "\n";
   }
   void OnTestEnd(const ::testing::TestInfo& info) override {
@@ -267,8 +277,9 @@ std::optional<json> run_item(const std::string& item, const json& data, const st
   const std::string program = program_for(exercise);
   if (!executable(program)) {
     set_status("missing");
-    ADD_FAILURE() << "no program to grade for " << exercise << " (looked for '" << program
-                  << "'; build it: ./workbench grade " << exercise << ")";
+    ADD_FAILURE() << "no program to grade for " << exercise << ": '" << program
+                  << "' does not exist (did exercises/" << exercise << ".cpp compile? ./workbench grade " << exercise
+                  << " shows the compiler's messages)";
     return std::nullopt;
   }
   const std::filesystem::path file =

@@ -173,7 +173,7 @@ TEST(ex01, item1_exact_and_approximate) {
   GRADE(2, "演習1-1: base^exponent exactly (every decimal digit, as a string), as a double, and rounded to `digits` "
            "significant digits (N[x, n]); π/divisor; I·I, I³ and z² as complex numbers. Reread 演習1 (厳密値と近似値).");
   for (const grade::Variant& v : variants(ex01_lecture(), "ex01.item1", ex01_random)) {
-    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
     const auto a = grade::run_item("1", v.data, v.label);
     if (!a) return;
     const int base = v.data["base"], exponent = v.data["exponent"], digits = v.data["digits"], divisor = v.data["pi_divisor"];
@@ -205,7 +205,7 @@ TEST(ex01, item1_exact_and_approximate) {
 TEST(ex01, item2_roots) {
   GRADE(2, "演習1-2: all roots (complex ones included) of each polynomial. Reread 演習1-2 (Solve, NSolve); ctl::roots(p).");
   for (const grade::Variant& v : variants(ex01_lecture(), "ex01.item2", ex01_random)) {
-    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
     const auto a = grade::run_item("2", v.data, v.label);
     if (!a) return;
     const json& roots = grade::get(*a, "roots");
@@ -225,7 +225,7 @@ TEST(ex01, item3_ode) {
   GRADE(2, "演習1-2 (DSolve): x' + a x = u, x(0) = x0: the closed-form solution and the RK4 solution on the grid "
            "t_k = k t_end/steps, and their largest difference. Reread 演習1-2; ctl::rk4 (ode.hpp).");
   for (const grade::Variant& v : variants(ex01_lecture(), "ex01.item3", ex01_random)) {
-    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
     const auto a = grade::run_item("3", v.data, v.label);
     if (!a) return;
     const json& o = v.data["ode"];
@@ -279,7 +279,7 @@ double pendulum_acceleration(double m, double l, double g, double theta, double 
 
 void check_pendulum(const std::string& item) {
   for (const grade::Variant& v : variants(ex02_lecture(), "ex02.item" + item, ex02_random)) {
-    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
     const auto a = grade::run_item(item, v.data, v.label);
     if (!a) return;
     const json& p = v.data["pendulum"];
@@ -314,7 +314,7 @@ TEST(ex02, item3_derivatives) {
   GRADE(2, "演習2 2-1: the derivatives of t², eᵗ, log t, 1/(t + 1), sin t and ½ m v(t)² at each t. "
            "Reread 演習2 2-1; ctl::derivative (autodiff.hpp) with the functions as generic lambdas.");
   for (const grade::Variant& v : variants(ex02_lecture(), "ex02.item3", ex02_random)) {
-    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
     const auto a = grade::run_item("3", v.data, v.label);
     if (!a) return;
     const VectorXd t = grade::vector(v.data["times"], "times"), p = grade::vector(v.data["v"], "v");
@@ -337,7 +337,7 @@ TEST(ex02, item4_lagrangian_partials) {
   GRADE(2, "演習2 2-2: ∂L/∂ẋ and ∂L/∂ẏ of L = ½ m (ẋ + ẏ)² along x(t), y(t), and their time derivatives. "
            "Reread 演習2 2-2 and (2-8); ctl::gradient and ctl::hessian (autodiff.hpp).");
   for (const grade::Variant& v : variants(ex02_lecture(), "ex02.item4", ex02_random)) {
-    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
     const auto a = grade::run_item("4", v.data, v.label);
     if (!a) return;
     const VectorXd t = grade::vector(v.data["times"], "times"), x = grade::vector(v.data["x"], "x"), y = grade::vector(v.data["y"], "y");
@@ -415,7 +415,7 @@ TEST(ex08, item1_responses) {
            "response (u = 1) and the response to u = a sin(ωt) from x(0) = 0, sampled at sample_times. Reread 4-2 "
            "(responses) and 5-1 (poles); ctl::charpoly, ctl::pole, ctl::initial, ctl::step, ctl::lsim.");
   for (const grade::Variant& v : variants(ex08_lecture(), "ex08.item1", ex08_random_1)) {
-    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
     const auto a = grade::run_item("1", v.data, v.label);
     if (!a) return;
     const MatrixXd A = grade::matrix(v.data["A1"], "A1"), b = grade::vector(v.data["b1"], "b1"),
@@ -471,7 +471,7 @@ TEST(ex08, item2_pole_placement) {
   GRADE(3, "演習8-2: for each pole set, the gain K (1 x n) for u = -Kx such that A - bK has exactly those poles. "
            "Reread 8-1, (8-5) (Ackermann); ctl::acker(A, b, poles) or ctl::place.");
   for (const grade::Variant& v : variants(ex08_lecture(), "ex08.item2", ex08_random)) {
-    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
     const auto a = grade::run_item("2", v.data, v.label);
     if (!a) return;
     const Ex08Data d = ex08_data(v.data);
@@ -512,7 +512,7 @@ TEST(ex08, item3_closed_loop_responses) {
            "y = cx and the input u = -Kx at sample_times (and their peaks). Reread 8-1 (8-3); ctl::initial on "
            "ctl::ss(A - b*K, b, c, 0), u = -x K'.");
   for (const grade::Variant& v : variants(ex08_lecture(), "ex08.item3", ex08_random)) {
-    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
     const auto a = grade::run_item("3", v.data, v.label);
     if (!a) return;
     const Ex08Data d = ex08_data(v.data);
@@ -535,7 +535,7 @@ TEST(ex08, item4_lqr) {
   GRADE(3, "演習8-4: for each weighting Q = qI, R = r, the optimal gain K (u = -Kx) and the positive definite solution "
            "P of the Riccati equation. Reread 8-2 (8-16)-(8-18); ctl::lqr(A, b, Q, R) returns {K, S, poles}.");
   for (const grade::Variant& v : variants(ex08_lecture(), "ex08.item4", ex08_random)) {
-    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
     const auto a = grade::run_item("4", v.data, v.label);
     if (!a) return;
     const Ex08Data d = ex08_data(v.data);
@@ -558,7 +558,7 @@ TEST(ex08, item5_lqr_poles) {
   GRADE(2, "演習8-5: for each weighting, the closed-loop poles: the eigenvalues of A - bK with the optimal K of item 4. "
            "Reread 8-2 and 5-1; (A - b*K).eigenvalues() or ctl::lqr(...).poles.");
   for (const grade::Variant& v : variants(ex08_lecture(), "ex08.item5", ex08_random)) {
-    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
     const auto a = grade::run_item("5", v.data, v.label);
     if (!a) return;
     const Ex08Data d = ex08_data(v.data);
@@ -582,7 +582,7 @@ TEST(ex08, item6_lqr_initial_responses) {
   GRADE(3, "演習8-6: for each weighting, the initial response of the optimal regulator from x0: x, y = cx and u = -Kx "
            "at sample_times (and their peaks). Reread 8-2; ctl::lqr, then ctl::initial on ctl::ss(A - b*K, b, c, 0).");
   for (const grade::Variant& v : variants(ex08_lecture(), "ex08.item6", ex08_random)) {
-    SCOPED_TRACE("the data of " + v.label + " (what --input got): " + v.data.dump());
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
     const auto a = grade::run_item("6", v.data, v.label);
     if (!a) return;
     const Ex08Data d = ex08_data(v.data);
