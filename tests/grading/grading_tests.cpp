@@ -1,0 +1,605 @@
+// The graded tests of the exercises: one TEST per item, named exNN.itemK_what, each with its
+// points and a hint for the student (GRADE). Every test runs the program on the lecture's data
+// and on seeded random variants (so an answer typed in from the lecture fails) and compares with
+// references computed here by ctl from the data it generated — never with numbers of the
+// program under test, and never with numbers written into this file (the lecture's data is data).
+#include <ctl/ctl.hpp>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "grader.hpp"
+
+using Eigen::MatrixXd;
+using Eigen::VectorXcd;
+using Eigen::VectorXd;
+using grade::json;
+
+namespace {
+
+constexpr int kRandomVariants = 3;
+
+// The lecture's data and `count` random variants (the keys `random` returns replace the lecture's).
+std::vector<grade::Variant> variants(const json& lecture, const std::string& salt,
+                                     const std::function<json(std::mt19937_64&)>& random) {
+  std::vector<grade::Variant> out{{"the lecture's data", lecture}};
+  std::mt19937_64 g = grade::rng(salt);
+  for (int k = 1; k <= kRandomVariants; ++k) {
+    json d = lecture;
+    const json r = random(g);
+    for (auto it = r.begin(); it != r.end(); ++it) d[it.key()] = it.value();
+    out.push_back({"random variant " + std::to_string(k), d});
+  }
+  return out;
+}
+
+MatrixXd random_matrix(std::mt19937_64& g, Eigen::Index n, Eigen::Index m, double lo = -2.0, double hi = 2.0) {
+  MatrixXd M(n, m);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < m; ++j) M(i, j) = std::round(grade::uniform(g, lo, hi) * 100.0) / 100.0;
+  return M;
+}
+
+// A random controllable (A, b) with n states, reasonably conditioned (the answers of any correct
+// method then agree to far better than the tolerances).
+void random_controllable(std::mt19937_64& g, Eigen::Index n, MatrixXd& A, MatrixXd& b) {
+  for (;;) {
+    A = random_matrix(g, n, n);
+    b = random_matrix(g, n, 1);
+    const Eigen::JacobiSVD<MatrixXd> svd(ctl::ctrb(A, b));
+    const VectorXd s = svd.singularValues();
+    if (s(n - 1) > 0 && s(0) / s(n - 1) < 1e3 && A.cwiseAbs().maxCoeff() > 0.5) return;
+  }
+}
+
+// A random 3-state system with a real pole and a lightly damped (or slightly unstable) pair.
+MatrixXd random_oscillator(std::mt19937_64& g) {
+  for (;;) {
+    const double lambda = grade::uniform(g, -2.0, -0.2), sigma = grade::uniform(g, -0.3, 0.05), omega = grade::uniform(g, 0.5, 3.0);
+    MatrixXd J = MatrixXd::Zero(3, 3);
+    J(0, 0) = lambda;
+    J(1, 1) = J(2, 2) = sigma;
+    J(1, 2) = omega;
+    J(2, 1) = -omega;
+    const MatrixXd T = random_matrix(g, 3, 3, -1.0, 1.0) + 1.5 * MatrixXd::Identity(3, 3);
+    const Eigen::JacobiSVD<MatrixXd> svd(T);
+    if (svd.singularValues()(0) / svd.singularValues()(2) > 10.0) continue;
+    return T * J * T.inverse();
+  }
+}
+
+VectorXd x_at(const MatrixXd& A, const VectorXd& x0, double t) { return ctl::expm(A * t) * x0; }
+
+// x(t) of x' = Ax + b·1 from 0: the upper block of e^{[A b; 0 0]t}[0; 1].
+VectorXd step_state(const MatrixXd& A, const MatrixXd& b, double t) {
+  const Eigen::Index n = A.rows();
+  MatrixXd M = MatrixXd::Zero(n + 1, n + 1);
+  M.topLeftCorner(n, n) = A;
+  M.topRightCorner(n, 1) = b;
+  VectorXd z = VectorXd::Zero(n + 1);
+  z(n) = 1.0;
+  return (ctl::expm(M * t) * z).head(n);
+}
+
+// x(t) for u = a sin(ωt) from 0: the exosystem w = (a sin ωt, a cos ωt) appended to the state.
+VectorXd sine_state(const MatrixXd& A, const MatrixXd& b, double amp, double omega, double t) {
+  const Eigen::Index n = A.rows();
+  MatrixXd M = MatrixXd::Zero(n + 2, n + 2);
+  M.topLeftCorner(n, n) = A;
+  M.block(0, n, n, 1) = b;
+  M(n, n + 1) = omega;
+  M(n + 1, n) = -omega;
+  VectorXd z = VectorXd::Zero(n + 2);
+  z(n + 1) = amp;
+  return (ctl::expm(M * t) * z).head(n);
+}
+
+// The samples of a run in the answer, checked against states X (one row per sample time).
+bool check_run(const std::string& what, const json& run, const MatrixXd& X, const MatrixXd& c, const MatrixXd* K,
+               double rtol) {
+  const double scale = std::max(1.0, X.cwiseAbs().maxCoeff());
+  bool ok = grade::close(what + ": x at the sample times", grade::matrix(grade::get(run, "x"), "x"), X, 0.0, rtol * scale);
+  const VectorXd y = X * c.transpose();
+  ok = ok && grade::close(what + ": y = cx at the sample times", grade::vector(grade::get(run, "y"), "y"), y, 0.0,
+                          rtol * std::max(1.0, y.cwiseAbs().maxCoeff()));
+  if (K && ok) {
+    const VectorXd u = -X * K->transpose();
+    ok = grade::close(what + ": u = -Kx at the sample times", grade::vector(grade::get(run, "u"), "u"), u, 0.0,
+                      rtol * std::max(1.0, u.cwiseAbs().maxCoeff()));
+  }
+  return ok;
+}
+
+// ---------------------------------------------------------------------------------------------
+// 演習1
+// ---------------------------------------------------------------------------------------------
+
+json ex01_lecture() {
+  return json::parse(R"({"base": 2, "exponent": 100, "digits": 2, "pi_divisor": 2, "z": [1, 1],
+    "polynomials": [[1, 1, 0, 1], [1, 0, 0, 1, 0, 1]], "ode": {"a": 1, "u": 1, "x0": 0, "t_end": 5, "steps": 50}})");
+}
+
+json ex01_random(std::mt19937_64& g) {
+  json polys = json::array();
+  for (int k = 0; k < 2; ++k) {
+    const int degree = grade::uniform_int(g, 3, 7);
+    VectorXd p = random_matrix(g, degree + 1, 1, -3.0, 3.0).col(0);
+    p(0) = grade::uniform_int(g, 1, 3);
+    polys.push_back(grade::to_json(p));
+  }
+  int zr = 0, zi = 0;
+  while (zr == 0 && zi == 0) zr = grade::uniform_int(g, -3, 3), zi = grade::uniform_int(g, -3, 3);
+  return {{"base", grade::uniform_int(g, 2, 9)},
+          {"exponent", grade::uniform_int(g, 10, 150)},
+          {"digits", grade::uniform_int(g, 1, 6)},
+          {"pi_divisor", grade::uniform_int(g, 1, 12)},
+          {"z", json::array({zr, zi})},
+          {"polynomials", polys},
+          {"ode", {{"a", std::round(grade::uniform(g, 0.2, 3.0) * 10) / 10},
+                   {"u", std::round(grade::uniform(g, -2.0, 2.0) * 10) / 10},
+                   {"x0", std::round(grade::uniform(g, -1.0, 1.0) * 10) / 10},
+                   {"t_end", grade::uniform_int(g, 2, 8)},
+                   {"steps", grade::uniform_int(g, 20, 100)}}}};
+}
+
+// base^exponent in decimal, exactly (schoolbook multiplication, most significant digit first).
+std::string exact_power(int base, int exponent) {
+  std::vector<int> digits{1};  // least significant first
+  for (int k = 0; k < exponent; ++k) {
+    int carry = 0;
+    for (int& d : digits) {
+      const int v = d * base + carry;
+      d = v % 10;
+      carry = v / 10;
+    }
+    for (; carry; carry /= 10) digits.push_back(carry % 10);
+  }
+  std::string s;
+  for (auto it = digits.rbegin(); it != digits.rend(); ++it) s += static_cast<char>('0' + *it);
+  return s;
+}
+
+bool close_complex(const std::string& what, const json& got, std::complex<double> want, double tol) {
+  const std::complex<double> z = grade::complex_number(got, what);
+  MatrixXd g(1, 2), w(1, 2);
+  g << z.real(), z.imag();
+  w << want.real(), want.imag();
+  return grade::close(what + " [re, im]", g, w, 0.0, tol);
+}
+
+TEST(ex01, item1_exact_and_approximate) {
+  GRADE(2, "演習1-1: base^exponent exactly (every decimal digit, as a string), as a double, and rounded to `digits` "
+           "significant digits (N[x, n]); π/divisor; I·I, I³ and z² as complex numbers. Reread 演習1 (厳密値と近似値).");
+  for (const grade::Variant& v : variants(ex01_lecture(), "ex01.item1", ex01_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("1", v.data, v.label);
+    if (!a) return;
+    const int base = v.data["base"], exponent = v.data["exponent"], digits = v.data["digits"], divisor = v.data["pi_divisor"];
+    const json& exact = grade::get(*a, "power_exact");
+    const std::string want = exact_power(base, exponent);
+    if (!exact.is_string() || exact.get<std::string>() != want) {
+      grade::wrong(v.label + ": " + std::to_string(base) + "^" + std::to_string(exponent) + " exactly is " + want + " (" +
+                   std::to_string(want.size()) + " digits), got " + exact.dump() +
+                   " — a double holds only about 16 significant digits");
+      return;
+    }
+    const double power = std::pow(static_cast<double>(base), exponent);
+    if (!grade::close(v.label + ": base^exponent as a double", grade::number(grade::get(*a, "power")), power, 1e-14, 0.0)) return;
+    const double unit = std::pow(10.0, std::floor(std::log10(power)) - digits + 1);
+    if (!grade::close(v.label + ": base^exponent to " + std::to_string(digits) + " significant digits",
+                      grade::number(grade::get(*a, "power_rounded")), std::round(power / unit) * unit, 1e-12, 0.0))
+      return;
+    if (!grade::close(v.label + ": π / " + std::to_string(divisor), grade::number(grade::get(*a, "pi_over")), std::acos(-1.0) / divisor,
+                      1e-15, 0.0))
+      return;
+    const std::complex<double> I(0.0, 1.0);
+    const std::complex<double> z(grade::number(v.data["z"][0]), grade::number(v.data["z"][1]));
+    if (!close_complex(v.label + ": I·I", grade::get(*a, "i_squared"), I * I, 1e-15)) return;
+    if (!close_complex(v.label + ": I³", grade::get(*a, "i_cubed"), I * I * I, 1e-15)) return;
+    if (!close_complex(v.label + ": z²", grade::get(*a, "z_squared"), z * z, 1e-12)) return;
+  }
+}
+
+TEST(ex01, item2_roots) {
+  GRADE(2, "演習1-2: all roots (complex ones included) of each polynomial. Reread 演習1-2 (Solve, NSolve); ctl::roots(p).");
+  for (const grade::Variant& v : variants(ex01_lecture(), "ex01.item2", ex01_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("2", v.data, v.label);
+    if (!a) return;
+    const json& roots = grade::get(*a, "roots");
+    if (!roots.is_array() || roots.size() != v.data["polynomials"].size()) {
+      grade::wrong(v.label + ": expected one list of roots per polynomial");
+      return;
+    }
+    for (std::size_t k = 0; k < roots.size(); ++k) {
+      const VectorXd p = grade::vector(v.data["polynomials"][k], "polynomial");
+      if (!grade::same_roots(v.label + ": roots of polynomial " + std::to_string(k + 1), grade::complex_vector(roots[k], "roots"), p, 1e-8))
+        return;
+    }
+  }
+}
+
+TEST(ex01, item3_ode) {
+  GRADE(2, "演習1-2 (DSolve): x' + a x = u, x(0) = x0: the closed-form solution and the RK4 solution on the grid "
+           "t_k = k t_end/steps, and their largest difference. Reread 演習1-2; ctl::rk4 (ode.hpp).");
+  for (const grade::Variant& v : variants(ex01_lecture(), "ex01.item3", ex01_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const json& o = v.data["ode"];
+    const double ca = grade::number(o["a"]), u = grade::number(o["u"]), x0 = grade::number(o["x0"]), t_end = grade::number(o["t_end"]);
+    const int steps = o["steps"];
+    const ctl::Trajectory ref = ctl::rk4([&](double, const VectorXd& x) { return VectorXd((u - ca * x.array()).matrix()); },
+                                         VectorXd::Constant(1, x0), 0.0, t_end, steps);
+    const VectorXd exact = (u / ca + (x0 - u / ca) * (-ca * ref.t.array()).exp()).matrix();
+    if (!grade::close(v.label + ": t", grade::vector(grade::get(*a, "t"), "t"), ref.t, 1e-12, 1e-12)) return;
+    if (!grade::close(v.label + ": closed form x(t)", grade::vector(grade::get(*a, "closed_form"), "closed_form"), exact, 1e-10, 1e-12))
+      return;
+    if (!grade::close(v.label + ": RK4 x(t)", grade::vector(grade::get(*a, "rk4"), "rk4"), VectorXd(ref.x.col(0)), 1e-10, 1e-12)) return;
+    const double err = (VectorXd(ref.x.col(0)) - exact).cwiseAbs().maxCoeff();
+    if (!grade::close(v.label + ": max |RK4 - closed form|", grade::number(grade::get(*a, "max_error")), err, 1e-3, 1e-14)) return;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 演習2
+// ---------------------------------------------------------------------------------------------
+
+json ex02_lecture() {
+  return json::parse(R"({"pendulum": {"m": 1, "l": 1, "g": 9.81},
+    "states": [[0.1, 0], [1, 0.5], [3, -1]], "times": [0.5, 1, 2], "mass": 2,
+    "v": [1, 0, 0], "x": [1, 0, 0, 0], "y": [0, 0, 1, 0]})");
+}
+
+json ex02_random(std::mt19937_64& g) {
+  json states = json::array();
+  for (int k = 0; k < 4; ++k) states.push_back(json::array({grade::uniform(g, -3.0, 3.0), grade::uniform(g, -3.0, 3.0)}));
+  json times = json::array();
+  for (int k = 0; k < 3; ++k) times.push_back(grade::uniform(g, 0.2, 3.0));
+  auto poly = [&g] { return grade::to_json(VectorXd(random_matrix(g, grade::uniform_int(g, 2, 4), 1, -2.0, 2.0).col(0))); };
+  return {{"pendulum", {{"m", grade::uniform(g, 0.5, 3.0)}, {"l", grade::uniform(g, 0.3, 2.0)}, {"g", grade::uniform(g, 9.0, 10.0)}}},
+          {"states", states},
+          {"times", times},
+          {"mass", grade::uniform(g, 0.5, 3.0)},
+          {"v", poly()},
+          {"x", poly()},
+          {"y", poly()}};
+}
+
+// θ̈ of the pendulum (θ from the downward vertical) by ctl's Lagrange equations (2-18).
+double pendulum_acceleration(double m, double l, double g, double theta, double theta_dot) {
+  auto L = [m, l, g](const auto& q, const auto& qd) {
+    using std::cos;
+    return 0.5 * m * l * l * qd[0] * qd[0] + m * g * l * cos(q[0]);
+  };
+  return ctl::lagrangian_system(1, 0, L).accelerations(VectorXd::Constant(1, theta), VectorXd::Constant(1, theta_dot), VectorXd())(0);
+}
+
+void check_pendulum(const std::string& item) {
+  for (const grade::Variant& v : variants(ex02_lecture(), "ex02.item" + item, ex02_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item(item, v.data, v.label);
+    if (!a) return;
+    const json& p = v.data["pendulum"];
+    const double m = grade::number(p["m"]), l = grade::number(p["l"]), g = grade::number(p["g"]);
+    const json& states = v.data["states"];
+    VectorXd want(static_cast<Eigen::Index>(states.size()));
+    for (std::size_t k = 0; k < states.size(); ++k)
+      want(static_cast<Eigen::Index>(k)) = pendulum_acceleration(m, l, g, grade::number(states[k][0]), grade::number(states[k][1]));
+    const VectorXd got = grade::vector(grade::get(*a, "theta_ddot"), "theta_ddot");
+    if (got.size() == want.size() && (got + want).cwiseAbs().maxCoeff() <= 1e-9 * want.cwiseAbs().maxCoeff()) {
+      grade::wrong(v.label + ": θ̈ has the opposite sign: θ is measured from the downward vertical (θ = 0 at rest), so "
+                             "gravity pulls back: θ̈ = -(g/l) sin θ near rest");
+      return;
+    }
+    if (!grade::close(v.label + ": θ̈ at the states", got, want, 1e-9, 1e-12)) return;
+  }
+}
+
+TEST(ex02, item1_newton) {
+  GRADE(2, "演習2 1 ①: the pendulum's θ̈(θ, θ̇) from Newton's law (2-1) along the circle (θ from the downward vertical). "
+           "Reread 2 (2-1) and draw the forces on the mass.");
+  check_pendulum("1");
+}
+
+TEST(ex02, item2_lagrange) {
+  GRADE(2, "演習2 1 ②: the pendulum's θ̈(θ, θ̇) from Lagrange's equation (2-8) with L = T - U (2-11). Reread 2-2, 2-3; "
+           "ctl::lagrangian_system(1, 0, L).accelerations (mechanics.hpp).");
+  check_pendulum("2");
+}
+
+TEST(ex02, item3_derivatives) {
+  GRADE(2, "演習2 2-1: the derivatives of t², eᵗ, log t, 1/(t + 1), sin t and ½ m v(t)² at each t. "
+           "Reread 演習2 2-1; ctl::derivative (autodiff.hpp) with the functions as generic lambdas.");
+  for (const grade::Variant& v : variants(ex02_lecture(), "ex02.item3", ex02_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const VectorXd t = grade::vector(v.data["times"], "times"), p = grade::vector(v.data["v"], "v");
+    const double m = grade::number(v.data["mass"]);
+    const Eigen::ArrayXd ta = t.array();
+    VectorXd kinetic(t.size());
+    for (Eigen::Index k = 0; k < t.size(); ++k) kinetic(k) = m * ctl::polyval(p, t(k)) * ctl::polyval(ctl::polyder(p), t(k));
+    const std::vector<std::pair<std::string, VectorXd>> want{{"t_squared", (2.0 * ta).matrix()},
+                                                             {"exp", ta.exp().matrix()},
+                                                             {"log", ta.inverse().matrix()},
+                                                             {"inverse", (-1.0 / ((ta + 1.0) * (ta + 1.0))).matrix()},
+                                                             {"sin", ta.cos().matrix()},
+                                                             {"kinetic", kinetic}};
+    for (const auto& [key, ref] : want)
+      if (!grade::close(v.label + ": d/dt of " + key, grade::vector(grade::get(*a, key), key), ref, 1e-10, 1e-12)) return;
+  }
+}
+
+TEST(ex02, item4_lagrangian_partials) {
+  GRADE(2, "演習2 2-2: ∂L/∂ẋ and ∂L/∂ẏ of L = ½ m (ẋ + ẏ)² along x(t), y(t), and their time derivatives. "
+           "Reread 演習2 2-2 and (2-8); ctl::gradient and ctl::hessian (autodiff.hpp).");
+  for (const grade::Variant& v : variants(ex02_lecture(), "ex02.item4", ex02_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("4", v.data, v.label);
+    if (!a) return;
+    const VectorXd t = grade::vector(v.data["times"], "times"), x = grade::vector(v.data["x"], "x"), y = grade::vector(v.data["y"], "y");
+    const double m = grade::number(v.data["mass"]);
+    const VectorXd dx = ctl::polyder(x), dy = ctl::polyder(y);
+    VectorXd p(t.size()), dp(t.size());
+    for (Eigen::Index k = 0; k < t.size(); ++k) {
+      p(k) = m * (ctl::polyval(dx, t(k)) + ctl::polyval(dy, t(k)));
+      dp(k) = m * (ctl::polyval(ctl::polyder(dx), t(k)) + ctl::polyval(ctl::polyder(dy), t(k)));
+    }
+    for (const auto& [key, ref] : std::vector<std::pair<std::string, VectorXd>>{
+             {"dL_dxdot", p}, {"dL_dydot", p}, {"ddt_dL_dxdot", dp}, {"ddt_dL_dydot", dp}})
+      if (!grade::close(v.label + ": " + key, grade::vector(grade::get(*a, key), key), ref, 1e-10, 1e-12)) return;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 演習8
+// ---------------------------------------------------------------------------------------------
+
+json ex08_lecture() {
+  return json::parse(R"({
+    "A1": [[0, 1, 0], [0, 0, 1], [-9, -9, -1]], "b1": [0, 0, 1], "c1": [9, 0, 1],
+    "x0s1": [[1, 0, 0], [0, 1, 0]], "sine_amplitude": 5, "sine_omega": 1, "t_end1": 20, "dt1": 0.001,
+    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]], "b": [0, 0, 1, 0], "c": [1, 0, 0, 0],
+    "pole_sets": [[-1, -1, -1, -1], [-3, -3, -3, -3]], "x0": [1, 0, 1, 0],
+    "weights": [[1, 1], [1, 1000], [1000, 1]], "t_end": 15, "dt": 0.005, "sample_times": [1, 2, 5, 10]})");
+}
+
+struct Ex08Data {
+  MatrixXd A, b, c;
+  VectorXd x0, times;
+};
+Ex08Data ex08_data(const json& d) {
+  Ex08Data p{grade::matrix(d["A"], "A"), grade::vector(d["b"], "b"), grade::vector(d["c"], "c").transpose(),
+             grade::vector(d["x0"], "x0"), grade::vector(d["sample_times"], "sample_times")};
+  return p;
+}
+
+// Random variants of the 4-state data: a random controllable system, pole sets (distinct real,
+// a complex pair, a repeated pole), a random x0 and weights over five decades.
+json ex08_random(std::mt19937_64& g) {
+  MatrixXd A, b;
+  random_controllable(g, 4, A, b);
+  json d{{"A", grade::to_json(A)}, {"b", grade::to_json(VectorXd(b.col(0)))}, {"c", grade::to_json(VectorXd(random_matrix(g, 4, 1).col(0)))},
+         {"x0", grade::to_json(VectorXd(random_matrix(g, 4, 1, -1.0, 1.0).col(0)))}};
+  json sets = json::array();
+  sets.push_back(json::array());
+  for (int k = 0; k < 4; ++k) sets.back().push_back(-0.5 - k * grade::uniform(g, 0.5, 1.0));
+  const double s = grade::uniform(g, 0.5, 2.0), w = grade::uniform(g, 0.5, 2.0);
+  sets.push_back(json::array({json::array({-s, w}), json::array({-s, -w}), -grade::uniform(g, 1.0, 3.0), -grade::uniform(g, 1.0, 3.0)}));
+  const double p = grade::uniform(g, 1.0, 3.0);
+  sets.push_back(json::array({-p, -p, -p, -p}));
+  d["pole_sets"] = sets;
+  json ws = json::array();
+  for (int k = 0; k < 3; ++k) ws.push_back(json::array({std::pow(10.0, grade::uniform(g, -1.0, 3.0)), std::pow(10.0, grade::uniform(g, -1.0, 3.0))}));
+  d["weights"] = ws;
+  return d;
+}
+
+json ex08_random_1(std::mt19937_64& g) {
+  const MatrixXd A = random_oscillator(g);
+  json x0s = json::array();
+  for (int k = 0; k < 2; ++k) x0s.push_back(grade::to_json(VectorXd(random_matrix(g, 3, 1, -1.0, 1.0).col(0))));
+  return {{"A1", grade::to_json(A)},
+          {"b1", grade::to_json(VectorXd(random_matrix(g, 3, 1).col(0)))},
+          {"c1", grade::to_json(VectorXd(random_matrix(g, 3, 1).col(0)))},
+          {"x0s1", x0s},
+          {"sine_amplitude", std::round(grade::uniform(g, 1.0, 6.0))},
+          {"sine_omega", std::round(grade::uniform(g, 0.5, 3.0) * 10.0) / 10.0}};
+}
+
+TEST(ex08, item1_responses) {
+  GRADE(3, "演習8-1: |sI - A| (descending coefficients), its roots, and x, y of the free responses (u = 0), the step "
+           "response (u = 1) and the response to u = a sin(ωt) from x(0) = 0, sampled at sample_times. Reread 4-2 "
+           "(responses) and 5-1 (poles); ctl::charpoly, ctl::pole, ctl::initial, ctl::step, ctl::lsim.");
+  for (const grade::Variant& v : variants(ex08_lecture(), "ex08.item1", ex08_random_1)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("1", v.data, v.label);
+    if (!a) return;
+    const MatrixXd A = grade::matrix(v.data["A1"], "A1"), b = grade::vector(v.data["b1"], "b1"),
+                   c = grade::vector(v.data["c1"], "c1").transpose();
+    const VectorXd times = grade::vector(v.data["sample_times"], "sample_times");
+    const VectorXd p = ctl::charpoly(A);
+    if (!grade::same_polynomial(v.label + ": |sI - A|", grade::vector(grade::get(*a, "charpoly"), "charpoly"), p, 1e-9)) return;
+    if (!grade::same_roots(v.label + ": poles", grade::complex_vector(grade::get(*a, "poles"), "poles"), p, 1e-8)) return;
+    const json& initial = grade::get(*a, "initial");
+    const auto x0s = v.data["x0s1"];
+    if (!initial.is_array() || initial.size() != x0s.size()) {
+      grade::wrong(v.label + ": expected one initial response per x0 (" + std::to_string(x0s.size()) + ")");
+      return;
+    }
+    auto states = [&](const std::function<VectorXd(double)>& f) {
+      MatrixXd X(times.size(), 3);
+      for (Eigen::Index k = 0; k < times.size(); ++k) X.row(k) = f(times(k)).transpose();
+      return X;
+    };
+    for (std::size_t k = 0; k < x0s.size(); ++k) {
+      const VectorXd x0 = grade::vector(x0s[k], "x0");
+      if (!check_run(v.label + ": initial response from x0 #" + std::to_string(k + 1), initial[k],
+                     states([&](double t) { return x_at(A, x0, t); }), c, nullptr, 1e-8))
+        return;
+    }
+    if (!check_run(v.label + ": step response", grade::get(*a, "step"), states([&](double t) { return step_state(A, b, t); }), c,
+                   nullptr, 1e-8))
+      return;
+    // u = a sin ωt is smooth, not piecewise constant: a zero-order hold (lsim's default) is first
+    // order in dt, a first-order hold second order; both are within this tolerance at dt = 1e-3.
+    const double amp = grade::number(v.data["sine_amplitude"]), omega = grade::number(v.data["sine_omega"]);
+    if (!check_run(v.label + ": response to u = " + std::to_string(amp) + " sin(" + std::to_string(omega) + " t)",
+                   grade::get(*a, "sine"), states([&](double t) { return sine_state(A, b, amp, omega, t); }), c, nullptr, 5e-3))
+      return;
+  }
+}
+
+// K for u = -Kx: |sI - (A - bK)| must be the polynomial of the poles. The coefficients are
+// compared (not eigenvalues: a repeated pole's computed eigenvalues scatter by eps^(1/4)).
+bool check_placed_gain(const std::string& what, const MatrixXd& A, const MatrixXd& b, const MatrixXd& K, const VectorXcd& poles) {
+  if (K.rows() != 1 || K.cols() != A.rows()) return grade::wrong(what + ": K must be 1 x " + std::to_string(A.rows()));
+  const VectorXd want = ctl::poly(poles);
+  const VectorXd got = ctl::charpoly(A - b * K);
+  const double tol = 1e-7 * std::max(1.0, want.cwiseAbs().maxCoeff());
+  if ((got - want).cwiseAbs().maxCoeff() <= tol) return true;
+  if ((ctl::charpoly(A + b * K) - want).cwiseAbs().maxCoeff() <= tol)
+    return grade::wrong(what + ": your K places the poles for u = +Kx (the lecture's sign); the answer is the gain for "
+                               "u = -Kx, as MATLAB's acker returns it (符号に注意)");
+  return grade::same_polynomial(what + ": |sI - (A - bK)| against the polynomial of the poles", got, want, 1e-7);
+}
+
+TEST(ex08, item2_pole_placement) {
+  GRADE(3, "演習8-2: for each pole set, the gain K (1 x n) for u = -Kx such that A - bK has exactly those poles. "
+           "Reread 8-1, (8-5) (Ackermann); ctl::acker(A, b, poles) or ctl::place.");
+  for (const grade::Variant& v : variants(ex08_lecture(), "ex08.item2", ex08_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("2", v.data, v.label);
+    if (!a) return;
+    const Ex08Data d = ex08_data(v.data);
+    const json& gains = grade::get(*a, "gains");
+    if (!gains.is_array() || gains.size() != v.data["pole_sets"].size()) {
+      grade::wrong(v.label + ": expected one gain per pole set");
+      return;
+    }
+    for (std::size_t k = 0; k < gains.size(); ++k) {
+      const VectorXcd poles = grade::complex_vector(v.data["pole_sets"][k], "pole_sets");
+      if (!check_placed_gain(v.label + ", pole set " + std::to_string(k + 1), d.A, d.b,
+                             grade::matrix(grade::get(gains[k], "K"), "K"), poles))
+        return;
+    }
+  }
+}
+
+// The states of x' = Fx from x0 at the sample times.
+MatrixXd free_states(const MatrixXd& F, const VectorXd& x0, const VectorXd& times) {
+  MatrixXd X(times.size(), F.rows());
+  for (Eigen::Index k = 0; k < times.size(); ++k) X.row(k) = x_at(F, x0, times(k)).transpose();
+  return X;
+}
+
+// The peaks of |y| and |u| over the grid 0:dt:t_end, by ctl on the same grid.
+bool check_peaks(const std::string& what, const json& run, const MatrixXd& F, const MatrixXd& b, const MatrixXd& c,
+                 const MatrixXd& K, const VectorXd& x0, const json& data) {
+  const double t_end = grade::number(data["t_end"]), dt = grade::number(data["dt"]);
+  const VectorXd t = VectorXd::LinSpaced(static_cast<Eigen::Index>(std::round(t_end / dt)) + 1, 0.0, t_end);
+  const ctl::Response r = ctl::initial(ctl::ss(F, b, c, MatrixXd::Zero(1, 1)), x0, t);
+  const double peak_y = r.y.cwiseAbs().maxCoeff(), peak_u = (r.x * K.transpose()).cwiseAbs().maxCoeff();
+  return grade::close(what + ": max |y| over the grid", grade::number(grade::get(run, "peak_y")), peak_y, 1e-6, 1e-9) &&
+         grade::close(what + ": max |u| over the grid", grade::number(grade::get(run, "peak_u")), peak_u, 1e-6, 1e-9);
+}
+
+TEST(ex08, item3_closed_loop_responses) {
+  GRADE(3, "演習8-3: for each pole set, the response of x' = (A - bK)x from x0 with the gain of item 2: x, the output "
+           "y = cx and the input u = -Kx at sample_times (and their peaks). Reread 8-1 (8-3); ctl::initial on "
+           "ctl::ss(A - b*K, b, c, 0), u = -x K'.");
+  for (const grade::Variant& v : variants(ex08_lecture(), "ex08.item3", ex08_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const Ex08Data d = ex08_data(v.data);
+    const json& runs = grade::get(*a, "runs");
+    if (!runs.is_array() || runs.size() != v.data["pole_sets"].size()) {
+      grade::wrong(v.label + ": expected one response per pole set");
+      return;
+    }
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const MatrixXd K = ctl::acker(d.A, d.b, grade::complex_vector(v.data["pole_sets"][k], "pole_sets"));
+      const MatrixXd F = d.A - d.b * K;
+      const std::string what = v.label + ", pole set " + std::to_string(k + 1);
+      if (!check_run(what, runs[k], free_states(F, d.x0, d.times), d.c, &K, 1e-6)) return;
+      if (!check_peaks(what, runs[k], F, d.b, d.c, K, d.x0, v.data)) return;
+    }
+  }
+}
+
+TEST(ex08, item4_lqr) {
+  GRADE(3, "演習8-4: for each weighting Q = qI, R = r, the optimal gain K (u = -Kx) and the positive definite solution "
+           "P of the Riccati equation. Reread 8-2 (8-16)-(8-18); ctl::lqr(A, b, Q, R) returns {K, S, poles}.");
+  for (const grade::Variant& v : variants(ex08_lecture(), "ex08.item4", ex08_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("4", v.data, v.label);
+    if (!a) return;
+    const Ex08Data d = ex08_data(v.data);
+    const json& designs = grade::get(*a, "designs");
+    if (!designs.is_array() || designs.size() != v.data["weights"].size()) {
+      grade::wrong(v.label + ": expected one design per weighting");
+      return;
+    }
+    for (std::size_t k = 0; k < designs.size(); ++k) {
+      const double q = grade::number(v.data["weights"][k][0]), r = grade::number(v.data["weights"][k][1]);
+      const ctl::LqrResult ref = ctl::lqr(d.A, d.b, q * MatrixXd::Identity(4, 4), MatrixXd::Constant(1, 1, r));
+      const std::string what = v.label + ", Q = " + std::to_string(q) + " I, r = " + std::to_string(r);
+      if (!grade::close(what + ": K", grade::matrix(grade::get(designs[k], "K"), "K"), ref.K, 1e-6, 1e-9)) return;
+      if (!grade::close(what + ": P", grade::matrix(grade::get(designs[k], "P"), "P"), ref.S, 1e-6, 1e-9)) return;
+    }
+  }
+}
+
+TEST(ex08, item5_lqr_poles) {
+  GRADE(2, "演習8-5: for each weighting, the closed-loop poles: the eigenvalues of A - bK with the optimal K of item 4. "
+           "Reread 8-2 and 5-1; (A - b*K).eigenvalues() or ctl::lqr(...).poles.");
+  for (const grade::Variant& v : variants(ex08_lecture(), "ex08.item5", ex08_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("5", v.data, v.label);
+    if (!a) return;
+    const Ex08Data d = ex08_data(v.data);
+    const json& designs = grade::get(*a, "designs");
+    if (!designs.is_array() || designs.size() != v.data["weights"].size()) {
+      grade::wrong(v.label + ": expected one pole list per weighting");
+      return;
+    }
+    for (std::size_t k = 0; k < designs.size(); ++k) {
+      const double q = grade::number(v.data["weights"][k][0]), r = grade::number(v.data["weights"][k][1]);
+      const MatrixXd K = ctl::lqr(d.A, d.b, q * MatrixXd::Identity(4, 4), MatrixXd::Constant(1, 1, r)).K;
+      const std::string what = v.label + ", Q = " + std::to_string(q) + " I, r = " + std::to_string(r);
+      if (!grade::same_roots(what + ": closed-loop poles", grade::complex_vector(grade::get(designs[k], "poles"), "poles"),
+                             ctl::charpoly(d.A - d.b * K), 1e-7))
+        return;
+    }
+  }
+}
+
+TEST(ex08, item6_lqr_initial_responses) {
+  GRADE(3, "演習8-6: for each weighting, the initial response of the optimal regulator from x0: x, y = cx and u = -Kx "
+           "at sample_times (and their peaks). Reread 8-2; ctl::lqr, then ctl::initial on ctl::ss(A - b*K, b, c, 0).");
+  for (const grade::Variant& v : variants(ex08_lecture(), "ex08.item6", ex08_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("6", v.data, v.label);
+    if (!a) return;
+    const Ex08Data d = ex08_data(v.data);
+    const json& runs = grade::get(*a, "runs");
+    if (!runs.is_array() || runs.size() != v.data["weights"].size()) {
+      grade::wrong(v.label + ": expected one response per weighting");
+      return;
+    }
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const double q = grade::number(v.data["weights"][k][0]), r = grade::number(v.data["weights"][k][1]);
+      const MatrixXd K = ctl::lqr(d.A, d.b, q * MatrixXd::Identity(4, 4), MatrixXd::Constant(1, 1, r)).K;
+      const MatrixXd F = d.A - d.b * K;
+      const std::string what = v.label + ", Q = " + std::to_string(q) + " I, r = " + std::to_string(r);
+      if (!check_run(what, runs[k], free_states(F, d.x0, d.times), d.c, &K, 1e-6)) return;
+      if (!check_peaks(what, runs[k], F, d.b, d.c, K, d.x0, v.data)) return;
+    }
+  }
+}
+
+}  // namespace
