@@ -1,5 +1,5 @@
 // Lagrange's equations by automatic differentiation (2-18) against equations derived by hand
-// with Newton's law: the falling mass (2-20)-(2-26), the pendulum of 演習2, the spring-mass-damper
+// with Newton's law (the cart-pole's in tests/support/cart_pole_newton): the falling mass (2-20)-(2-26), the pendulum of 演習2, the spring-mass-damper
 // (3-1), the cart-pole and a two-link planar arm in the form (10-8).
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 #include "ctl/mechanics.hpp"
 #include "ctl/ode.hpp"
 #include "cart_pole.hpp"
+#include "cart_pole_newton.hpp"
 #include "two_link_arm.hpp"
 
 namespace {
@@ -94,18 +95,6 @@ TEST(Mechanics, SpringMassDamper_3_1) {
   EXPECT_TRUE(lin.C.isIdentity());
 }
 
-// Newton's equations of the capstone's cart-pole (chapters/cart_pole.hpp), derived by hand from
-// the free bodies of cart and pole with the pivot reaction eliminated:
-//   (M + m) p̈ + m l cos θ θ̈ − m l sin θ θ̇² + b ṗ = u
-//   m l cos θ p̈ + m l² θ̈ − m g l sin θ = 0
-Vector2d cart_pole_newton(const cart_pole::Parameters& p, const Vector2d& q, const Vector2d& qd, double u) {
-  const double s = std::sin(q[1]), c = std::cos(q[1]), m = p.pole_mass, l = p.length;
-  Matrix2d M;
-  M << p.cart_mass + m, m * l * c, m * l * c, m * l * l;
-  const Vector2d rhs(u + m * l * s * qd[1] * qd[1] - p.friction * qd[0], m * p.gravity * l * s);
-  return M.ldlt().solve(rhs);
-}
-
 TEST(Mechanics, CartPoleMatchesNewtonAtRandomStates) {
   const cart_pole::Parameters p;
   const auto model = cart_pole::model(p);
@@ -115,7 +104,7 @@ TEST(Mechanics, CartPoleMatchesNewtonAtRandomStates) {
     const Vector2d q(rate(rng), angle(rng)), qd(rate(rng), rate(rng));
     const double u = force(rng);
     const VectorXd a = model.accelerations(q, qd, vec({u}));
-    EXPECT_LT((a - cart_pole_newton(p, q, qd, u)).norm(), 1e-12 * (1 + a.norm())) << trial;
+    EXPECT_LT((a - ctl_test::cart_pole_newton({p.cart_mass, p.pole_mass, p.length, p.friction, p.gravity}, q, qd, u)).norm(), 1e-12 * (1 + a.norm())) << trial;
   }
 }
 

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "cart_pole_newton.hpp"
 #include "json_values.hpp"
 #include "run_program.hpp"
 
@@ -76,11 +77,10 @@ TEST(Capstone, PrintedPolesAreTheClosedLoopEigenvalues) {
 TEST(Capstone, LqrGainSolvesTheRiccatiEquation) {
   const auto& j = program();
   const MatrixXd A = mat(j["A"]), B = mat(j["B"]), K = mat(j["K"]);
-  const MatrixXd Q = Eigen::Vector4d(10, 50, 1, 1).asDiagonal();
-  MatrixXd H(8, 8);
+  MatrixXd H = MatrixXd::Zero(8, 8);
   H.topLeftCorner(4, 4) = A;
   H.topRightCorner(4, 4) = -B * B.transpose();
-  H.bottomLeftCorner(4, 4) = -Q;
+  H.bottomLeftCorner(4, 4).diagonal() << -10, -50, -1, -1;  // -Q, Q = diag(10, 50, 1, 1)
   H.bottomRightCorner(4, 4) = -A.transpose();
   Eigen::ComplexEigenSolver<MatrixXd> es(H);
   Eigen::MatrixXcd V(8, 4);
@@ -118,12 +118,8 @@ namespace {
 // interval is O(h³); its cost is ∫u² dt of the printed nodes (Simpson's rule); and the simulated
 // plant ends upright after the hand-over to the LQR.
 Eigen::Vector4d newton_rhs(const nlohmann::json& j, const Eigen::Vector4d& x, double u) {
-  const double M = num(j["cart_mass"]), m = num(j["pole_mass"]), l = num(j["pole_length"]), b = num(j["friction"]), g = 9.81;
-  const double s = std::sin(x[1]), c = std::cos(x[1]);
-  Eigen::Matrix2d A;
-  A << M + m, m * l * c, m * l * c, m * l * l;
-  const Eigen::Vector2d rhs(u + m * l * s * x[3] * x[3] - b * x[2], m * g * l * s);
-  const Eigen::Vector2d a = A.ldlt().solve(rhs);
+  const ctl_test::CartPoleData c{num(j["cart_mass"]), num(j["pole_mass"]), num(j["pole_length"]), num(j["friction"])};
+  const Eigen::Vector2d a = ctl_test::cart_pole_newton(c, x.head(2), x.tail(2), u);
   return Eigen::Vector4d(x[2], x[3], a[0], a[1]);
 }
 
