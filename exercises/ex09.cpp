@@ -1,0 +1,41 @@
+// 演習9「オブザーバ」: your answers. Replace each `throw` by the computation; the program ex09
+// shows every item (open ones with their hint), `ex09 --item 2` one of them, and
+// `./workbench grade ex09` grades them (on the lecture's data and on random variants).
+// Declarations and the meaning of every argument and result: ex09.hpp.
+#include "ex09.hpp"
+
+#include <ctl/ctl.hpp>
+
+namespace ex09 {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXcd;
+using Eigen::VectorXd;
+
+MatrixXd item1_observer_gain(const MatrixXd& A, const MatrixXd& c, const VectorXcd& poles) {
+  (void)A, (void)c, (void)poles;
+  throw ctl::NotImplemented(
+      "演習9-1: by duality (7-21) L = place(A', c', poles)': ctl::observer_gain(A, c, poles) (9-4), (9-5); it is the "
+      "gain of x̂' = Ax̂ + bu + L(y - cx̂), the lecture's -L");
+}
+
+MatrixXd item2_estimation_error(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c, const VectorXcd& poles,
+                                const VectorXd& x0, const VectorXd& xhat0, const VectorXd& t) {
+  (void)A, (void)b, (void)c, (void)poles, (void)x0, (void)xhat0, (void)t;
+  throw ctl::NotImplemented(
+      "演習9-1: with L from item 1 the error obeys e' = (A - Lc)e (9-5) from e(0) = x0 - xhat0: "
+      "ctl::initial(ctl::ss(A - L * c, b, c, D), x0 - xhat0, t).x (or simulate the plant with "
+      "ctl::full_order_observer and subtract)");
+}
+
+ctl::Response item3_observer_regulator(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c, const VectorXcd& k_poles,
+                                       const VectorXcd& l_poles, const VectorXd& x0, const VectorXd& xhat0,
+                                       const VectorXd& t) {
+  (void)A, (void)b, (void)c, (void)k_poles, (void)l_poles, (void)x0, (void)xhat0, (void)t;
+  throw ctl::NotImplemented(
+      "演習9-2: K = ctl::acker(A, b, k_poles) (演習8-2), L from item 1 with l_poles; the loop (9-15) is "
+      "ctl::observer_regulator(ctl::ss(A, b, c, D), K, L) with state [x; x̂]: ctl::initial(it, [x0; xhat0], t), "
+      "then u = -x̂ K' (response.u = -response.x.rightCols(n) * K.transpose())");
+}
+
+}  // namespace ex09
