@@ -1,0 +1,188 @@
+// The program of 演習10 (ex10 with the skeleton exercises/ex10.cpp, ex10_solution with
+// solutions/ex10.cpp): reads the data, calls the item functions of ex10.hpp, prints the answers.
+#include <ctl/ctl.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "ex10.hpp"
+#include "exercise_driver.hpp"
+
+using Eigen::MatrixXd;
+using Eigen::VectorXcd;
+using Eigen::VectorXd;
+using exercise::Answers;
+using exercise::json;
+
+namespace {
+
+std::string fmt(double x) { return ctl::format_number(x, 6); }
+
+struct Plant {
+  VectorXd num, den;
+};
+std::vector<Plant> plants(const json& d) {
+  if (!d.contains("plants") || !d["plants"].is_array() || d["plants"].empty())
+    throw ctl::ValueError("input: 'plants' must be a non-empty list of {num, den}");
+  std::vector<Plant> out;
+  for (const json& p : d["plants"]) {
+    if (!p.is_object()) throw ctl::ValueError("input: every plant must be {\"num\": [...], \"den\": [...]}");
+    Plant q{exercise::vector(p, "num"), exercise::vector(p, "den")};
+    if (q.den.size() < 2 || q.den(0) == 0.0 || q.num.size() > q.den.size())
+      throw ctl::ValueError("input: every plant must be proper with deg den >= 1 and a nonzero leading coefficient");
+    out.push_back(q);
+  }
+  return out;
+}
+
+std::vector<ex10::Reference> references(const json& d) {
+  if (!d.contains("references") || !d["references"].is_array() || d["references"].empty())
+    throw ctl::ValueError("input: 'references' must be a non-empty list of {kind, amplitude[, omega]}");
+  std::vector<ex10::Reference> out;
+  for (const json& r : d["references"]) {
+    if (!r.is_object() || !r.contains("kind") || !r["kind"].is_string())
+      throw ctl::ValueError("input: every reference must be {\"kind\": \"step\" | \"ramp\" | \"sine\", \"amplitude\": a[, \"omega\": w]}");
+    ex10::Reference ref{r["kind"].get<std::string>(), exercise::number(r, "amplitude"), 1.0};
+    if (ref.kind == "sine") {
+      ref.omega = exercise::number(r, "omega");
+      if (!(ref.omega > 0)) throw ctl::ValueError("input: omega of a sine reference must be > 0");
+    } else if (ref.kind != "step" && ref.kind != "ramp") {
+      throw ctl::ValueError("input: unknown reference kind '" + ref.kind + "' (step, ramp, sine)");
+    }
+    out.push_back(ref);
+  }
+  return out;
+}
+
+// y_d(t) in words.
+std::string describe(const ex10::Reference& r) {
+  if (r.kind == "step") return "y_d = " + fmt(r.amplitude);
+  if (r.kind == "ramp") return "y_d = " + fmt(r.amplitude) + " t";
+  return "y_d = " + fmt(r.amplitude) + " sin " + fmt(r.omega) + "t";
+}
+
+Eigen::Index model_degree(const ex10::Reference& r) { return r.kind == "step" ? 1 : 2; }
+
+// The first n + q of the data's poles.
+VectorXcd design_poles(const json& d, Eigen::Index count) {
+  const VectorXcd all = exercise::complex_vector(d.at("poles"), "'poles'");
+  if (all.size() < count)
+    throw ctl::DimensionError("input: 'poles' must have at least n + q = " + std::to_string(count) + " entries");
+  return all.head(count);
+}
+
+std::string plant_label(const Plant& p) {
+  return ctl::format_polynomial(p.num) + " / (" + ctl::format_polynomial(p.den) + ")";
+}
+
+void item1(const json& d, Answers& out) {
+  json models = json::array();
+  std::vector<std::vector<std::string>> rows;
+  const std::vector<ex10::Reference> refs = references(d);
+  for (std::size_t j = 0; j < refs.size(); ++j) {
+    const VectorXd r = ex10::item1_internal_model(refs[j]);
+    if (r.size() != model_degree(refs[j]) + 1)
+      throw ctl::DimensionError("item 1: r(s) for " + describe(refs[j]) + " must have degree " + std::to_string(model_degree(refs[j])));
+    models.push_back({{"reference", j}, {"model", exercise::to_json(r)}});
+    rows.push_back({describe(refs[j]), ctl::format_polynomial(r)});
+  }
+  out.put("models", models);
+  out.table({out.tr({"reference", "目標値"}), "r(s)"}, rows);
+}
+
+void item2(const json& d, Answers& out) {
+  json designs = json::array();
+  std::vector<std::vector<std::string>> rows;
+  const std::vector<ex10::Reference> refs = references(d);
+  const std::vector<Plant> ps = plants(d);
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    for (std::size_t j = 0; j < refs.size(); ++j) {
+      const Eigen::Index n = ps[i].den.size() - 1, q = model_degree(refs[j]);
+      const VectorXcd poles = design_poles(d, n + q);
+      const ex10::ServoAnswer a = ex10::item2_servo_design(ps[i].num, ps[i].den, refs[j], poles);
+      if (a.K.rows() != 1 || a.K.cols() != n + q)
+        throw ctl::DimensionError("item 2: K must be 1 x (n + q) = 1 x " + std::to_string(n + q));
+      if (a.poles.size() != n + q) throw ctl::DimensionError("item 2: n + q closed-loop poles expected");
+      designs.push_back({{"plant", i}, {"reference", j}, {"K", exercise::to_json(a.K)}, {"poles", exercise::to_json(a.poles)}});
+      rows.push_back({plant_label(ps[i]), describe(refs[j]), ctl::format_matrix(a.K, ""), ctl::format_matrix(MatrixXd(-a.K), "")});
+      if (out.text()) out.complex_vector({plant_label(ps[i]) + ", " + describe(refs[j]) + ": closed-loop poles",
+                                          plant_label(ps[i]) + "、" + describe(refs[j]) + ": 閉ループ極"},
+                                         a.poles, "");
+    }
+  out.put("designs", designs);
+  out.table({out.tr({"plant", "制御対象"}), out.tr({"reference", "目標値"}), "K (u = -Kz)",
+             out.tr({"lecture's K (u = Kz)", "講義の K (u = Kz)"})},
+            rows);
+}
+
+void item3(const json& d, Answers& out) {
+  const VectorXd t = exercise::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
+  const double t_tail = exercise::number(d, "t_tail");
+  const VectorXd times = exercise::vector(d, "sample_times");
+  const Eigen::Index tail = exercise::grid_index(t, t_tail);
+  json runs = json::array();
+  std::vector<std::vector<std::string>> rows;
+  const std::vector<ex10::Reference> refs = references(d);
+  const std::vector<Plant> ps = plants(d);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    std::vector<ctl::Axes> axes;
+    for (std::size_t j = 0; j < refs.size(); ++j) {
+      const Eigen::Index n = ps[i].den.size() - 1, q = model_degree(refs[j]);
+      const ex10::Tracking r = ex10::item3_tracking(ps[i].num, ps[i].den, refs[j], design_poles(d, n + q), t);
+      if (r.y.size() != t.size() || r.e.size() != t.size())
+        throw ctl::DimensionError("item 3: y and e must have one entry per time of t (" + std::to_string(t.size()) + ")");
+      VectorXd ys(times.size()), es(times.size());
+      for (Eigen::Index k = 0; k < times.size(); ++k) {
+        const Eigen::Index at = exercise::grid_index(t, times(k));
+        ys(k) = r.y(at);
+        es(k) = r.e(at);
+      }
+      const double final_error = r.e(t.size() - 1), tail_error = r.e.tail(t.size() - tail).cwiseAbs().maxCoeff();
+      runs.push_back({{"plant", i}, {"reference", j}, {"y", exercise::to_json(ys)}, {"e", exercise::to_json(es)},
+                      {"final_error", exercise::to_json(final_error)}, {"tail_error", exercise::to_json(tail_error)}});
+      rows.push_back({plant_label(ps[i]), describe(refs[j]), fmt(final_error), fmt(tail_error)});
+      ctl::Axes ax = exercise::time_axes(describe(refs[j]), "y");
+      exercise::plot(ax, "y", t, r.y);
+      exercise::plot(ax, "y_d", t, r.y + r.e);
+      axes.push_back(ax);
+    }
+    out.figure(ctl::Figure{"ex10_plant_" + std::to_string(i + 1), "10 " + plant_label(ps[i]) + ": y and y_d", axes});
+  }
+  out.put("t", exercise::to_json(times));
+  out.put("runs", runs);
+  out.table({out.tr({"plant", "制御対象"}), out.tr({"reference", "目標値"}), "e(t_end)",
+             "max |e| (t >= " + fmt(t_tail) + ")"},
+            rows);
+}
+
+exercise::Exercise ex10_exercise() {
+  exercise::Exercise ex;
+  ex.info.name = "ex10";
+  ex.info.title = {"Servo systems", "サーボ系"};
+  ex.info.sections = "演習10-1, 10-2 (10-2, (10-5)-(10-7))";
+  ex.info.json_keys = {
+      {"items.1", "models [{reference, model}] (index into references; r(s) in descending powers)"},
+      {"items.2", "designs [{plant, reference, K, poles}] (indices into plants and references; K for u = -Kz)"},
+      {"items.3", "t (= sample_times), runs [{plant, reference, y, e, final_error, tail_error}]"}};
+  ex.input_schema =
+      "  plants          list of {num, den}: y = num(s)/den(s) u (realised by ctl::tf2ss)\n"
+      "  references      list of {kind: step | ramp | sine, amplitude, omega (sine)}: y_d = a, a t, a sin(omega t)\n"
+      "  poles           closed-loop poles of the augmented system; a design uses the first n + q\n"
+      "  t_end, dt       time grid 0:dt:t_end (from rest)\n"
+      "  t_tail          tail_error = max |e(t)| for t >= t_tail (a grid point)\n"
+      "  sample_times    times (grid points) at which y and e are reported\n";
+  ex.lecture_data = json::parse(R"({
+    "plants": [{"num": [2], "den": [1, 1, 1]}, {"num": [2], "den": [1, -1, 1]}],
+    "references": [{"kind": "step", "amplitude": 3}, {"kind": "ramp", "amplitude": 2}, {"kind": "sine", "amplitude": 1, "omega": 1}],
+    "poles": [-2, -3, -4, -5], "t_end": 20, "dt": 0.001, "t_tail": 15, "sample_times": [1, 2, 5, 10, 20]})");
+  ex.items = {
+      {"1", "演習10-1, 10-2", {"Internal models of y_d = 3, 2t, sin t", "目標値 3, 2t, sin t の内部モデル"}, item1},
+      {"2", "演習10-1, 10-2", {"Servo designs: gains and closed-loop poles", "サーボ系の設計 (ゲイン, 閉ループ極)"}, item2},
+      {"3", "演習10-1, 10-2", {"Tracking of y_d = 3, 2t, sin t", "目標値 3, 2t, sin t への追従"}, item3}};
+  return ex;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return exercise::run(argc, argv, ex10_exercise()); }
