@@ -602,4 +602,376 @@ TEST(ex08, item6_lqr_initial_responses) {
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// 演習9
+// ---------------------------------------------------------------------------------------------
+
+json ex09_lecture() {
+  return json::parse(R"({
+    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]], "b": [0, 0, 1, 0], "c": [1, 0, 0, 0],
+    "observer_pole_sets": [[-1, -1, -1, -1], [-3, -3, -3, -3]], "pole_sets": [[-1, -1, -1, -1], [-3, -3, -3, -3]],
+    "x0": [1, 0, 1, 0], "xhat0": [0, 0, 0, 0], "t_end": 30, "dt": 0.005, "sample_times": [1, 2, 5, 10]})");
+}
+
+struct Ex09Data {
+  MatrixXd A, b, c;
+  VectorXd x0, xhat0, times;
+};
+Ex09Data ex09_data(const json& d) {
+  return {grade::matrix(d["A"], "A"), grade::vector(d["b"], "b"), grade::vector(d["c"], "c").transpose(),
+          grade::vector(d["x0"], "x0"), grade::vector(d["xhat0"], "xhat0"), grade::vector(d["sample_times"], "sample_times")};
+}
+
+// Four poles: distinct real, a complex pair with two real, or one repeated pole.
+json ex09_pole_set(std::mt19937_64& g, int kind) {
+  if (kind == 0) {
+    json s = json::array();
+    for (int k = 0; k < 4; ++k) s.push_back(-0.5 - k * grade::uniform(g, 0.5, 1.0));
+    return s;
+  }
+  if (kind == 1) {
+    const double s = grade::uniform(g, 0.5, 2.0), w = grade::uniform(g, 0.5, 2.0);
+    return json::array({json::array({-s, w}), json::array({-s, -w}), -grade::uniform(g, 1.0, 3.0), -grade::uniform(g, 1.0, 3.0)});
+  }
+  const double p = grade::uniform(g, 1.0, 4.0);
+  return json::array({-p, -p, -p, -p});
+}
+
+// Random variants: a random controllable and observable 4-state system, two observer pole sets
+// and two regulator pole sets of different kinds, random x0 and x̂(0).
+json ex09_random(std::mt19937_64& g) {
+  MatrixXd A, b, c;
+  for (;;) {
+    random_controllable(g, 4, A, b);
+    c = random_matrix(g, 1, 4);
+    const Eigen::JacobiSVD<MatrixXd> svd(ctl::obsv(A, c));
+    const VectorXd s = svd.singularValues();
+    if (s(3) > 0 && s(0) / s(3) < 1e3) break;
+  }
+  const int lk = grade::uniform_int(g, 0, 2), kk = grade::uniform_int(g, 0, 2);
+  return {{"A", grade::to_json(A)},
+          {"b", grade::to_json(VectorXd(b.col(0)))},
+          {"c", grade::to_json(VectorXd(c.row(0).transpose()))},
+          {"observer_pole_sets", json::array({ex09_pole_set(g, lk), ex09_pole_set(g, (lk + 1) % 3)})},
+          {"pole_sets", json::array({ex09_pole_set(g, kk), ex09_pole_set(g, (kk + 2) % 3)})},
+          {"x0", grade::to_json(VectorXd(random_matrix(g, 4, 1, -1.0, 1.0).col(0)))},
+          {"xhat0", grade::to_json(VectorXd(random_matrix(g, 4, 1, -1.0, 1.0).col(0)))}};
+}
+
+// L for x̂' = Ax̂ + bu + L(y - cx̂): |sI - (A - Lc)| must be the polynomial of the poles
+// (coefficients, not eigenvalues: repeated poles).
+bool check_observer_gain(const std::string& what, const MatrixXd& A, const MatrixXd& c, const MatrixXd& L, const VectorXcd& poles) {
+  if (L.rows() != A.rows() || L.cols() != 1) return grade::wrong(what + ": L must be " + std::to_string(A.rows()) + " x 1");
+  const VectorXd want = ctl::poly(poles);
+  const VectorXd got = ctl::charpoly(A - L * c);
+  const double tol = 1e-7 * std::max(1.0, want.cwiseAbs().maxCoeff());
+  if ((got - want).cwiseAbs().maxCoeff() <= tol) return true;
+  if ((ctl::charpoly(A + L * c) - want).cwiseAbs().maxCoeff() <= tol)
+    return grade::wrong(what + ": your L places the poles of A + Lc (the lecture's sign, (9-4) with -L); the answer is the "
+                               "gain of x̂' = Ax̂ + bu + L(y - cx̂), MATLAB's place(A', c', p)' (符号に注意)");
+  return grade::same_polynomial(what + ": |sI - (A - Lc)| against the polynomial of the poles", got, want, 1e-7);
+}
+
+TEST(ex09, item1_observer_gain) {
+  GRADE(3, "演習9-1: for each observer pole set, the gain L (n x 1) of x̂' = Ax̂ + bu + L(y - cx̂) such that A - Lc has "
+           "exactly those poles. Reread 9-1 (9-4), (9-5) and the duality (7-21); ctl::observer_gain(A, c, poles).");
+  for (const grade::Variant& v : variants(ex09_lecture(), "ex09.item1", ex09_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("1", v.data, v.label);
+    if (!a) return;
+    const Ex09Data d = ex09_data(v.data);
+    const json& gains = grade::get(*a, "gains");
+    if (!gains.is_array() || gains.size() != v.data["observer_pole_sets"].size()) {
+      grade::wrong(v.label + ": expected one gain per observer pole set");
+      return;
+    }
+    for (std::size_t k = 0; k < gains.size(); ++k) {
+      const VectorXcd poles = grade::complex_vector(v.data["observer_pole_sets"][k], "observer_pole_sets");
+      if (!check_observer_gain(v.label + ", observer pole set " + std::to_string(k + 1), d.A, d.c,
+                               grade::matrix(grade::get(gains[k], "L"), "L"), poles))
+        return;
+    }
+  }
+}
+
+TEST(ex09, item2_estimation_error) {
+  GRADE(3, "演習9-1: for each observer pole set, the estimation error e = x - x̂ and its norm at sample_times, from x(0) = x0 "
+           "and x̂(0) = xhat0: e' = (A - Lc)e. Reread 9-1 (9-5); ctl::initial on ctl::ss(A - L*c, b, c, 0) from x0 - xhat0.");
+  for (const grade::Variant& v : variants(ex09_lecture(), "ex09.item2", ex09_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("2", v.data, v.label);
+    if (!a) return;
+    const Ex09Data d = ex09_data(v.data);
+    const json& runs = grade::get(*a, "runs");
+    if (!runs.is_array() || runs.size() != v.data["observer_pole_sets"].size()) {
+      grade::wrong(v.label + ": expected one error run per observer pole set");
+      return;
+    }
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const MatrixXd L = ctl::observer_gain(d.A, d.c, grade::complex_vector(v.data["observer_pole_sets"][k], "observer_pole_sets"));
+      const MatrixXd E = free_states(d.A - L * d.c, d.x0 - d.xhat0, d.times);
+      const VectorXd norms = E.rowwise().norm();
+      const std::string what = v.label + ", observer pole set " + std::to_string(k + 1);
+      const double scale = std::max(1.0, E.cwiseAbs().maxCoeff());
+      if (!grade::close(what + ": e = x - x̂ at the sample times", grade::matrix(grade::get(runs[k], "e"), "e"), E, 0.0, 1e-6 * scale))
+        return;
+      if (!grade::close(what + ": ‖e‖ at the sample times", grade::vector(grade::get(runs[k], "error_norm"), "error_norm"), norms,
+                        0.0, 1e-6 * scale))
+        return;
+    }
+  }
+}
+
+TEST(ex09, item3_observer_regulator) {
+  GRADE(4, "演習9-2: for every pairing of a regulator pole set (K of 演習8-2, u = -Kx̂) and an observer pole set (L of item 1), "
+           "the response of the loop (9-15) from x(0) = x0, x̂(0) = xhat0: [x, x̂], y = cx and u = -Kx̂ at sample_times, "
+           "and the peaks of |y| and |u|. Reread 9-3 (9-14)-(9-16); ctl::observer_regulator(ctl::ss(A, b, c, 0), K, L), "
+           "ctl::initial from [x0; xhat0].");
+  for (const grade::Variant& v : variants(ex09_lecture(), "ex09.item3", ex09_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const Ex09Data d = ex09_data(v.data);
+    const Eigen::Index n = d.A.rows();
+    const json& runs = grade::get(*a, "runs");
+    const std::size_t nk = v.data["pole_sets"].size(), nl = v.data["observer_pole_sets"].size();
+    if (!runs.is_array() || runs.size() != nk * nl) {
+      grade::wrong(v.label + ": expected one response per pairing (regulator set, observer set), " + std::to_string(nk * nl));
+      return;
+    }
+    const double t_end = grade::number(v.data["t_end"]), dt = grade::number(v.data["dt"]);
+    const VectorXd t = VectorXd::LinSpaced(static_cast<Eigen::Index>(std::round(t_end / dt)) + 1, 0.0, t_end);
+    VectorXd z0(2 * n);
+    z0 << d.x0, d.xhat0;
+    for (std::size_t i = 0; i < nk; ++i)
+      for (std::size_t j = 0; j < nl; ++j) {
+        const MatrixXd K = ctl::acker(d.A, d.b, grade::complex_vector(v.data["pole_sets"][i], "pole_sets"));
+        const MatrixXd L = ctl::observer_gain(d.A, d.c, grade::complex_vector(v.data["observer_pole_sets"][j], "observer_pole_sets"));
+        // (9-15) in MATLAB's signs: [x'; x̂'] = [A, -bK; Lc, A - bK - Lc][x; x̂]
+        MatrixXd M(2 * n, 2 * n);
+        M << d.A, -d.b * K, L * d.c, d.A - d.b * K - L * d.c;
+        const MatrixXd Z = free_states(M, z0, d.times);
+        MatrixXd C2 = MatrixXd::Zero(1, 2 * n), K2 = MatrixXd::Zero(1, 2 * n);
+        C2.leftCols(n) = d.c;
+        K2.rightCols(n) = K;
+        const std::string what = v.label + ", regulator set " + std::to_string(i + 1) + ", observer set " + std::to_string(j + 1);
+        const json& run = runs[i * nl + j];
+        // 1e-5 relative to the largest state: a repeated pole with a large transient amplifies the
+        // rounding of a simulation over thousands of steps to about 1e-6 of the peak
+        if (!check_run(what, run, Z, C2, &K2, 1e-5)) return;
+        const ctl::Response r = ctl::initial(ctl::ss(M, MatrixXd::Zero(2 * n, 1), C2, MatrixXd::Zero(1, 1)), z0, t);
+        const double peak_y = r.y.cwiseAbs().maxCoeff(), peak_u = (r.x * K2.transpose()).cwiseAbs().maxCoeff();
+        if (!grade::close(what + ": max |y| over the grid", grade::number(grade::get(run, "peak_y")), peak_y, 1e-5, 1e-9) ||
+            !grade::close(what + ": max |u| over the grid", grade::number(grade::get(run, "peak_u")), peak_u, 1e-5, 1e-9))
+          return;
+      }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 演習10
+// ---------------------------------------------------------------------------------------------
+
+json ex10_lecture() {
+  return json::parse(R"({
+    "plants": [{"num": [2], "den": [1, 1, 1]}, {"num": [2], "den": [1, -1, 1]}],
+    "references": [{"kind": "step", "amplitude": 3}, {"kind": "ramp", "amplitude": 2}, {"kind": "sine", "amplitude": 1, "omega": 1}],
+    "poles": [-2, -3, -4, -5], "t_end": 20, "dt": 0.001, "t_tail": 15, "sample_times": [1, 2, 5, 10, 20]})");
+}
+
+// Random variants: a second-order plant without zeros (stable or not) and one with a stable real
+// zero, the three kinds of reference with random amplitudes and frequency, five distinct poles.
+json ex10_random(std::mt19937_64& g) {
+  auto r2 = [&](double lo, double hi) { return std::round(grade::uniform(g, lo, hi) * 100.0) / 100.0; };
+  json plants = json::array();
+  plants.push_back({{"num", json::array({r2(0.5, 3.0)})}, {"den", json::array({1.0, r2(-1.5, 1.5), r2(0.3, 2.0)})}});
+  const double g1 = r2(0.5, 2.0);
+  plants.push_back({{"num", json::array({g1, g1 * r2(0.5, 3.0)})}, {"den", json::array({1.0, r2(-1.5, 1.5), r2(0.3, 2.0)})}});
+  json refs = json::array({json{{"kind", "step"}, {"amplitude", r2(1.0, 4.0)}}, json{{"kind", "ramp"}, {"amplitude", r2(0.5, 3.0)}},
+                           json{{"kind", "sine"}, {"amplitude", r2(0.5, 2.0)}, {"omega", std::round(grade::uniform(g, 0.5, 2.0) * 10.0) / 10.0}}});
+  json poles = json::array();
+  double p = -1.5;
+  for (int k = 0; k < 5; ++k) {
+    poles.push_back(p);
+    p -= r2(0.5, 1.0);
+  }
+  return {{"plants", plants}, {"references", refs}, {"poles", poles}};
+}
+
+// The internal model of a reference of the data (10-5): s, s² or s² + ω².
+VectorXd ex10_model(const json& ref) {
+  const std::string kind = ref["kind"].get<std::string>();
+  if (kind == "step") return (VectorXd(2) << 1, 0).finished();
+  if (kind == "ramp") return (VectorXd(3) << 1, 0, 0).finished();
+  const double w = grade::number(ref["omega"]);
+  return (VectorXd(3) << 1, 0, w * w).finished();
+}
+
+ctl::StateSpace ex10_plant(const json& p) {
+  return ctl::tf2ss(ctl::tf(grade::vector(p["num"], "num"), grade::vector(p["den"], "den")));
+}
+
+VectorXcd ex10_poles(const json& data, Eigen::Index count) {
+  return grade::complex_vector(data["poles"], "poles").head(count);
+}
+
+TEST(ex10, item1_internal_model) {
+  GRADE(2, "演習10: for each reference, its internal model r(s), the unstable modes of R(s): s for a step, s² for a ramp, "
+           "s² + ω² for a sine (monic, descending powers). Reread 10-2 (10-5).");
+  for (const grade::Variant& v : variants(ex10_lecture(), "ex10.item1", ex10_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("1", v.data, v.label);
+    if (!a) return;
+    const json& models = grade::get(*a, "models");
+    if (!models.is_array() || models.size() != v.data["references"].size()) {
+      grade::wrong(v.label + ": expected one internal model per reference");
+      return;
+    }
+    for (std::size_t j = 0; j < models.size(); ++j) {
+      const json& ref = v.data["references"][j];
+      if (!grade::same_polynomial(v.label + ", reference " + ref.dump() + ": r(s)", grade::vector(grade::get(models[j], "model"), "model"),
+                                  ex10_model(ref), 1e-12))
+        return;
+    }
+  }
+}
+
+TEST(ex10, item2_servo_design) {
+  GRADE(3, "演習10: for each plant and reference, the gain K (1 x (n + q)) for u = -Kz on the augmented state z = (x, ξ) of "
+           "the plant realised by ctl::tf2ss with the internal model of item 1, placing the first n + q poles, and the "
+           "closed-loop poles. Reread 10-2 (10-5)-(10-7); ctl::servo_place.");
+  for (const grade::Variant& v : variants(ex10_lecture(), "ex10.item2", ex10_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("2", v.data, v.label);
+    if (!a) return;
+    const json& designs = grade::get(*a, "designs");
+    const std::size_t np = v.data["plants"].size(), nr = v.data["references"].size();
+    if (!designs.is_array() || designs.size() != np * nr) {
+      grade::wrong(v.label + ": expected one design per plant and reference (" + std::to_string(np * nr) + ")");
+      return;
+    }
+    for (std::size_t i = 0; i < np; ++i)
+      for (std::size_t j = 0; j < nr; ++j) {
+        const json& ref = v.data["references"][j];
+        const json& got = designs[i * nr + j];
+        const std::string what = v.label + ", plant " + std::to_string(i + 1) + ", reference " + ref.dump();
+        const VectorXd model = ex10_model(ref);
+        const ctl::ServoPlant sp = ctl::servo_augment(ex10_plant(v.data["plants"][i]), model);
+        const Eigen::Index N = sp.A_a.rows();
+        const VectorXcd poles = ex10_poles(v.data, N);
+        const MatrixXd K = grade::matrix(grade::get(got, "K"), "K");
+        if (K.rows() != 1 || K.cols() != N) {
+          grade::wrong(what + ": K must be 1 x " + std::to_string(N));
+          return;
+        }
+        const VectorXd want = ctl::poly(poles), cp = ctl::charpoly(sp.A_a - sp.B_a * K);
+        const double tol = 1e-7 * std::max(1.0, want.cwiseAbs().maxCoeff());
+        if ((cp - want).cwiseAbs().maxCoeff() > tol) {
+          if ((ctl::charpoly(sp.A_a + sp.B_a * K) - want).cwiseAbs().maxCoeff() <= tol) {
+            grade::wrong(what + ": your K places the poles for u = +Kz (the lecture's sign); the answer is the gain for u = -Kz (符号に注意)");
+            return;
+          }
+          if (!grade::same_polynomial(what + ": |sI - (A_a - B_a K)| on the augmented plant of ctl::tf2ss and servo_augment "
+                                             "against the polynomial of the poles",
+                                      cp, want, 1e-7))
+            return;
+        }
+        if (!grade::same_roots(what + ": closed-loop poles", grade::complex_vector(grade::get(got, "poles"), "poles"), want, 1e-7))
+          return;
+      }
+  }
+}
+
+// The closed loop of the servo (placed by ctl) driven by its reference, exactly: the reference is
+// the output of an exosystem w' = Sw (a step: S = 0; a ramp: the double integrator; a sine: the
+// oscillator), appended to the closed loop z' = Fz + B_r r. Returns y and e = r - y at the times.
+struct Ex10Ref {
+  MatrixXd M, C;  // state (z, w); rows of C: y, r
+  VectorXd s0;
+};
+Ex10Ref ex10_exact(const ctl::ServoDesign& d, const json& ref) {
+  const std::string kind = ref["kind"].get<std::string>();
+  const double a = grade::number(ref["amplitude"]);
+  const Eigen::Index N = d.closed_loop.states();
+  const Eigen::Index q = kind == "step" ? 1 : 2;
+  MatrixXd S = MatrixXd::Zero(q, q);
+  VectorXd w0(q);
+  if (kind == "step") {
+    w0 << a;
+  } else if (kind == "ramp") {
+    S(0, 1) = 1.0;  // (r, r')
+    w0 << 0.0, a;
+  } else {
+    const double w = grade::number(ref["omega"]);
+    S(0, 1) = w;  // (a sin wt, a cos wt)
+    S(1, 0) = -w;
+    w0 << 0.0, a;
+  }
+  Ex10Ref e;
+  e.M = MatrixXd::Zero(N + q, N + q);
+  e.M.topLeftCorner(N, N) = d.closed_loop.A;
+  e.M.block(0, N, N, 1) = d.closed_loop.B.col(0);
+  e.M.bottomRightCorner(q, q) = S;
+  e.C = MatrixXd::Zero(2, N + q);
+  e.C.block(0, 0, 1, N) = d.closed_loop.C.row(0);
+  e.C(0, N) = d.closed_loop.D(0, 0);
+  e.C(1, N) = 1.0;
+  e.s0 = VectorXd::Zero(N + q);
+  e.s0.tail(q) = w0;
+  return e;
+}
+
+TEST(ex10, item3_tracking) {
+  GRADE(4, "演習10: for each plant and reference, the servo of item 2 driven by y_d from rest: y and e = y_d - y at "
+           "sample_times, the final error e(t_end) and the largest |e| for t >= t_tail (the error must vanish: the "
+           "internal model). Reread 10-2 (10-7); ctl::lsim on the design's closed_loop (outputs y, e), first-order hold.");
+  for (const grade::Variant& v : variants(ex10_lecture(), "ex10.item3", ex10_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const json& runs = grade::get(*a, "runs");
+    const std::size_t np = v.data["plants"].size(), nr = v.data["references"].size();
+    if (!runs.is_array() || runs.size() != np * nr) {
+      grade::wrong(v.label + ": expected one run per plant and reference (" + std::to_string(np * nr) + ")");
+      return;
+    }
+    const double t_end = grade::number(v.data["t_end"]), dt = grade::number(v.data["dt"]), t_tail = grade::number(v.data["t_tail"]);
+    const VectorXd times = grade::vector(v.data["sample_times"], "sample_times");
+    const auto steps = static_cast<Eigen::Index>(std::round(t_end / dt)), tail = static_cast<Eigen::Index>(std::round(t_tail / dt));
+    for (std::size_t i = 0; i < np; ++i)
+      for (std::size_t j = 0; j < nr; ++j) {
+        const json& ref = v.data["references"][j];
+        const std::string what = v.label + ", plant " + std::to_string(i + 1) + ", reference " + ref.dump();
+        const VectorXd model = ex10_model(ref);
+        const ctl::StateSpace P = ex10_plant(v.data["plants"][i]);
+        const ctl::ServoDesign d = ctl::servo_place(P, model, ex10_poles(v.data, P.states() + model.size() - 1));
+        const Ex10Ref e = ex10_exact(d, ref);
+        VectorXd y(times.size()), err(times.size());
+        for (Eigen::Index k = 0; k < times.size(); ++k) {
+          const VectorXd o = e.C * ctl::expm(e.M * times(k)) * e.s0;
+          y(k) = o(0);
+          err(k) = o(1) - o(0);
+        }
+        // the tail on the grid: from t_tail, one step of e^{M dt} at a time
+        const MatrixXd Phi = ctl::expm(e.M * dt);
+        VectorXd s = ctl::expm(e.M * (tail * dt)) * e.s0;
+        double tail_error = 0.0, final_error = 0.0;
+        for (Eigen::Index k = tail; k <= steps; ++k) {
+          const VectorXd o = e.C * s;
+          final_error = o(1) - o(0);
+          tail_error = std::max(tail_error, std::abs(final_error));
+          s = Phi * s;
+        }
+        const json& run = runs[i * nr + j];
+        // a zero-order hold (lsim's default) lags the ramp and the sine by about dt/2: allowed
+        const double scale = std::max(1.0, y.cwiseAbs().maxCoeff());
+        if (!grade::close(what + ": y at the sample times", grade::vector(grade::get(run, "y"), "y"), y, 0.0, 5e-3 * scale) ||
+            !grade::close(what + ": e = y_d - y at the sample times", grade::vector(grade::get(run, "e"), "e"), err, 0.0, 5e-3 * scale) ||
+            !grade::close(what + ": e(t_end)", grade::number(grade::get(run, "final_error")), final_error, 1e-3, 5e-3) ||
+            !grade::close(what + ": max |e| for t >= t_tail", grade::number(grade::get(run, "tail_error")), tail_error, 1e-3, 5e-3))
+          return;
+      }
+  }
+}
+
 }  // namespace
