@@ -6,7 +6,9 @@
 #include <ctl/ctl.hpp>
 
 #include <cmath>
+#include <complex>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -969,6 +971,260 @@ TEST(ex10, item3_tracking) {
             !grade::close(what + ": e = y_d - y at the sample times", grade::vector(grade::get(run, "e"), "e"), err, 0.0, 5e-3 * scale) ||
             !grade::close(what + ": e(t_end)", grade::number(grade::get(run, "final_error")), final_error, 1e-3, 5e-3) ||
             !grade::close(what + ": max |e| for t >= t_tail", grade::number(grade::get(run, "tail_error")), tail_error, 1e-3, 5e-3))
+          return;
+      }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 演習7
+// ---------------------------------------------------------------------------------------------
+
+json ex07_lecture() {
+  return json::parse(R"({
+    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]],
+    "bs": [[1, 0, 0, 0], [0, 0, 1, 0]], "cs": [[0, 1, 0, 0], [1, 0, 0, 0]]})");
+}
+
+// Random variants: A = T J T⁻¹ with modes λ₁, λ₂ (real) and σ ± jω; b₁ reaches every mode, b₂
+// misses one (a real mode or the pair), c₁ sees every mode, c₂ misses another one — so the
+// answers are a mix of full and deficient ranks and of cancelled and kept modes.
+json ex07_random(std::mt19937_64& g) {
+  for (;;) {
+    const double l1 = grade::uniform(g, -3.0, -0.3), l2 = grade::uniform(g, 0.2, 1.5), s = grade::uniform(g, -1.0, 0.5),
+                 w = grade::uniform(g, 0.8, 2.0);
+    MatrixXd J = MatrixXd::Zero(4, 4);
+    J(0, 0) = l1;
+    J(1, 1) = l2;
+    J(2, 2) = J(3, 3) = s;
+    J(2, 3) = w;
+    J(3, 2) = -w;
+    const MatrixXd T = random_matrix(g, 4, 4, -1.0, 1.0) + 1.5 * MatrixXd::Identity(4, 4);
+    const Eigen::JacobiSVD<MatrixXd> svd(T);
+    if (svd.singularValues()(0) / svd.singularValues()(3) > 10.0) continue;
+    const MatrixXd Ti = T.inverse();
+    VectorXd b1 = random_matrix(g, 4, 1, 0.5, 1.5).col(0), b2 = random_matrix(g, 4, 1, 0.5, 1.5).col(0);
+    VectorXd c1 = random_matrix(g, 4, 1, 0.5, 1.5).col(0), c2 = random_matrix(g, 4, 1, 0.5, 1.5).col(0);
+    const int hide_b = grade::uniform_int(g, 0, 2), hide_c = grade::uniform_int(g, 0, 2);
+    // 0: λ₁, 1: λ₂, 2: the pair
+    auto hide = [](VectorXd& v, int which) {
+      if (which == 2) v(2) = v(3) = 0.0;
+      else v(which) = 0.0;
+    };
+    hide(b2, hide_b);
+    hide(c2, (hide_b + 1 + hide_c % 2) % 3);  // another mode than b₂'s
+    const MatrixXd A = T * J * Ti;
+    return {{"A", grade::to_json(A)},
+            {"bs", json::array({grade::to_json(VectorXd(T * b1)), grade::to_json(VectorXd(T * b2))})},
+            {"cs", json::array({grade::to_json(VectorXd(Ti.transpose() * c1)), grade::to_json(VectorXd(Ti.transpose() * c2))})}};
+  }
+}
+
+struct Ex07Data {
+  MatrixXd A;
+  std::vector<MatrixXd> bs, cs;
+};
+Ex07Data ex07_data(const json& d) {
+  Ex07Data p{grade::matrix(d["A"], "A"), {}, {}};
+  for (const json& b : d["bs"]) p.bs.push_back(grade::vector(b, "b"));
+  for (const json& c : d["cs"]) p.cs.push_back(grade::vector(c, "c").transpose());
+  return p;
+}
+
+// An orthonormal basis of the range of M: its left singular vectors for the singular values
+// above 1e-10·scale (scale: the size of the unreduced matrix M comes from, so that rounding left
+// in a reduced block is not mistaken for a direction).
+MatrixXd ex07_range(const MatrixXd& M, double scale) {
+  const int r = ctl::rank(M, 1e-10 * std::max(scale, 1e-300));
+  const Eigen::JacobiSVD<MatrixXd> svd(M, Eigen::ComputeFullU);
+  return svd.matrixU().leftCols(r);
+}
+
+// The A of the controllable and observable part of (A, b, c) (Kalman decomposition by the SVD:
+// the controllable subspace range ctrb, then the part of it seen from c); 0 x 0 when G = 0.
+MatrixXd ex07_minimal_A(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c) {
+  const MatrixXd C = ctl::ctrb(A, b), Vc = ex07_range(C, C.norm());
+  if (Vc.cols() == 0) return MatrixXd(0, 0);
+  const MatrixXd Ac = Vc.transpose() * A * Vc, cc = c * Vc;
+  const MatrixXd Vo = ex07_range(ctl::obsv(Ac, cc).transpose(), ctl::obsv(A, c).norm());
+  return Vo.transpose() * Ac * Vo;
+}
+
+// The dimension of the controllable and observable part: the rank of the Hankel matrix obsv·ctrb,
+// with a threshold relative to ‖obsv‖·‖ctrb‖ (the rounding of the product is of that size, far
+// above eps·σ₁ of the product when obsv or ctrb is ill-conditioned).
+int ex07_order(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c) {
+  const MatrixXd O = ctl::obsv(A, c), C = ctl::ctrb(A, b);
+  return ctl::rank(O * C, 1e-10 * O.norm() * C.norm());
+}
+
+std::complex<double> polyval_c(const VectorXd& p, std::complex<double> s) {
+  std::complex<double> v = 0.0;
+  for (Eigen::Index k = 0; k < p.size(); ++k) v = v * s + p(k);
+  return v;
+}
+
+// A transfer function {num, den} of the answer against c(sI - A)⁻¹b at a few complex points away
+// from the poles.
+bool same_tf_values(const std::string& what, const json& tf, const MatrixXd& A, const MatrixXd& b, const MatrixXd& c) {
+  const VectorXd num = grade::vector(grade::get(tf, "num"), "num"), den = grade::vector(grade::get(tf, "den"), "den");
+  const Eigen::Index n = A.rows();
+  for (std::complex<double> s : {std::complex<double>(2.7, 0.9), std::complex<double>(-0.45, 2.9), std::complex<double>(0.9, 3.7),
+                                 std::complex<double>(3.1, -1.7)}) {
+    const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - A.cast<std::complex<double>>();
+    const std::complex<double> want = (c.cast<std::complex<double>>() * M.partialPivLu().solve(b.cast<std::complex<double>>()))(0, 0);
+    const std::complex<double> got = polyval_c(num, s) / polyval_c(den, s);
+    if (!(std::abs(got - want) <= 1e-7 * std::max(1.0, std::abs(want)))) {
+      std::ostringstream m;
+      m << what << ": G(" << s << ") = " << got << ", expected c(sI - A)^-1 b = " << want;
+      return grade::wrong(m.str());
+    }
+  }
+  return true;
+}
+
+// The degree of a polynomial once leading coefficients at rounding level (|p_k| <= 1e-9·max|p|) are dropped.
+Eigen::Index effective_degree(const VectorXd& p) {
+  const double big = p.cwiseAbs().maxCoeff();
+  Eigen::Index k = 0;
+  while (k < p.size() - 1 && std::abs(p(k)) <= 1e-9 * big) ++k;
+  return p.size() - 1 - k;
+}
+
+// The ranks accepted for a controllability/observability matrix M of the random variants, whose
+// modes are exactly hidden or well visible: the rank at 1e-10·‖M‖, or more when the extra singular
+// values are at rounding level (below 1e-12·σ₁: rank() with an eps-sized default tolerance, as
+// MATLAB's rank, may count those).
+bool ex07_rank_ok(const std::string& what, const json& got, const MatrixXd& M) {
+  const VectorXd sv = Eigen::JacobiSVD<MatrixXd>(M).singularValues();
+  const int want = ctl::rank(M, 1e-10 * M.norm());
+  const double r = grade::number(got);
+  for (int k = want; k <= static_cast<int>(sv.size()); ++k) {
+    if (k > want && !(sv(k - 1) <= 1e-12 * sv(0))) break;
+    if (r == k) return true;
+  }
+  return grade::close(what, r, want, 0.0, 0.0);
+}
+
+TEST(ex07, item1_controllability) {
+  GRADE(2, "演習7-1: for each b of bs, the rank of the controllability matrix [b, Ab, ..., A^(n-1)b] and whether (A, b) "
+           "is controllable (rank n). Reread 7-1 (7-5); ctl::ctrb and ctl::rank, or ctl::controllable_rank.");
+  for (const grade::Variant& v : variants(ex07_lecture(), "ex07.item1", ex07_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("1", v.data, v.label);
+    if (!a) return;
+    const Ex07Data d = ex07_data(v.data);
+    const json& pairs = grade::get(*a, "pairs");
+    if (!pairs.is_array() || pairs.size() != d.bs.size()) {
+      grade::wrong(v.label + ": expected one answer per b");
+      return;
+    }
+    for (std::size_t j = 0; j < d.bs.size(); ++j) {
+      const MatrixXd C = ctl::ctrb(d.A, d.bs[j]);
+      const std::string what = v.label + ", (A, b" + std::to_string(j + 1) + ")";
+      if (!ex07_rank_ok(what + ": rank of the controllability matrix", grade::get(pairs[j], "rank"), C)) return;
+      const int rank = static_cast<int>(grade::number(grade::get(pairs[j], "rank")));
+      const json& verdict = grade::get(pairs[j], "controllable");
+      if (!verdict.is_boolean() || verdict.get<bool>() != (rank == d.A.rows())) {
+        grade::wrong(what + ": controllable must be " + std::string(rank == d.A.rows() ? "true" : "false"));
+        return;
+      }
+    }
+  }
+}
+
+TEST(ex07, item2_observability) {
+  GRADE(2, "演習7-2: for each c of cs, the rank of the observability matrix [c; cA; ...; cA^(n-1)] and whether (c, A) "
+           "is observable (rank n). Reread 7-2 (7-12); ctl::obsv and ctl::rank, or ctl::observable_rank.");
+  for (const grade::Variant& v : variants(ex07_lecture(), "ex07.item2", ex07_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("2", v.data, v.label);
+    if (!a) return;
+    const Ex07Data d = ex07_data(v.data);
+    const json& pairs = grade::get(*a, "pairs");
+    if (!pairs.is_array() || pairs.size() != d.cs.size()) {
+      grade::wrong(v.label + ": expected one answer per c");
+      return;
+    }
+    for (std::size_t i = 0; i < d.cs.size(); ++i) {
+      const MatrixXd O = ctl::obsv(d.A, d.cs[i]);
+      const std::string what = v.label + ", (c" + std::to_string(i + 1) + ", A)";
+      if (!ex07_rank_ok(what + ": rank of the observability matrix", grade::get(pairs[i], "rank"), O)) return;
+      const int rank = static_cast<int>(grade::number(grade::get(pairs[i], "rank")));
+      const json& verdict = grade::get(pairs[i], "observable");
+      if (!verdict.is_boolean() || verdict.get<bool>() != (rank == d.A.rows())) {
+        grade::wrong(what + ": observable must be " + std::string(rank == d.A.rows() ? "true" : "false"));
+        return;
+      }
+    }
+  }
+}
+
+TEST(ex07, item3_transfer_functions) {
+  GRADE(4, "演習7-3: for every c of cs and b of bs, c(sI - A)^-1 b with the denominator |sI - A| (raw), and the same "
+           "function with the uncontrollable and unobservable modes cancelled (minimal: the denominator has the degree "
+           "of the controllable and observable part). Reread 3-3 (3-20) and 7-1, 7-2; ctl::ss2tf, ctl::minreal or "
+           "ctl::controllability_staircase.");
+  for (const grade::Variant& v : variants(ex07_lecture(), "ex07.item3", ex07_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const Ex07Data d = ex07_data(v.data);
+    const json& pairs = grade::get(*a, "pairs");
+    if (!pairs.is_array() || pairs.size() != d.bs.size() * d.cs.size()) {
+      grade::wrong(v.label + ": expected one answer per pair (c, b)");
+      return;
+    }
+    for (std::size_t i = 0; i < d.cs.size(); ++i)
+      for (std::size_t j = 0; j < d.bs.size(); ++j) {
+        const json& p = pairs[i * d.bs.size() + j];
+        const std::string what = v.label + ", (c" + std::to_string(i + 1) + ", A, b" + std::to_string(j + 1) + ")";
+        const json& raw = grade::get(p, "raw");
+        if (!same_tf_values(what + ", raw", raw, d.A, d.bs[j], d.cs[i])) return;
+        if (!grade::same_polynomial(what + ", raw: the denominator |sI - A|", grade::vector(grade::get(raw, "den"), "den"),
+                                    ctl::charpoly(d.A), 1e-8))
+          return;
+        const json& minimal = grade::get(p, "minimal");
+        if (!same_tf_values(what + ", minimal", minimal, d.A, d.bs[j], d.cs[i])) return;
+        const int order = ex07_order(d.A, d.bs[j], d.cs[i]);
+        const Eigen::Index deg = effective_degree(grade::vector(grade::get(minimal, "den"), "den"));
+        if (deg != order) {
+          grade::wrong(what + ", minimal: the denominator has degree " + std::to_string(deg) + ", expected " +
+                       std::to_string(order) + " (the dimension of the controllable and observable part)");
+          return;
+        }
+      }
+  }
+}
+
+TEST(ex07, item4_poles) {
+  GRADE(2, "演習7-4: i) the n roots of |sI - A| = 0; ii) for every pair (c, b) the roots of the denominator of its minimal "
+           "transfer function (item 3). Reread 5-1 and 7-1, 7-2; ctl::roots(ctl::charpoly(A)), ctl::roots(G.den).");
+  for (const grade::Variant& v : variants(ex07_lecture(), "ex07.item4", ex07_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("4", v.data, v.label);
+    if (!a) return;
+    const Ex07Data d = ex07_data(v.data);
+    const json& pairs = grade::get(*a, "pairs");
+    if (!pairs.is_array() || pairs.size() != d.bs.size() * d.cs.size()) {
+      grade::wrong(v.label + ": expected one answer per pair (c, b)");
+      return;
+    }
+    for (std::size_t i = 0; i < d.cs.size(); ++i)
+      for (std::size_t j = 0; j < d.bs.size(); ++j) {
+        const json& p = pairs[i * d.bs.size() + j];
+        const std::string what = v.label + ", (c" + std::to_string(i + 1) + ", A, b" + std::to_string(j + 1) + ")";
+        if (!grade::same_roots(what + ": i) roots of |sI - A|", grade::complex_vector(grade::get(p, "from_A"), "from_A"),
+                               ctl::charpoly(d.A), 1e-7))
+          return;
+        const MatrixXd Am = ex07_minimal_A(d.A, d.bs[j], d.cs[i]);
+        const VectorXcd got = grade::complex_vector(grade::get(p, "from_tf"), "from_tf");
+        if (got.size() != Am.rows()) {
+          grade::wrong(what + ": ii) " + std::to_string(got.size()) + " poles of the minimal transfer function, expected " +
+                       std::to_string(Am.rows()));
+          return;
+        }
+        if (Am.rows() > 0 && !grade::same_roots(what + ": ii) poles of the minimal transfer function", got, ctl::charpoly(Am), 1e-6))
           return;
       }
   }

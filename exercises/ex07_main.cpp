@@ -1,0 +1,126 @@
+// The program of 演習7 (ex07 with the skeleton exercises/ex07.cpp, ex07_solution with
+// solutions/ex07.cpp): reads the data, calls the item functions of ex07.hpp, prints the answers.
+#include <ctl/ctl.hpp>
+
+#include <string>
+#include <vector>
+
+#include "ex07.hpp"
+#include "exercise_driver.hpp"
+
+using Eigen::MatrixXd;
+using Eigen::VectorXcd;
+using Eigen::VectorXd;
+using exercise::Answers;
+using exercise::json;
+
+namespace {
+
+struct Data {
+  MatrixXd A;
+  std::vector<MatrixXd> bs, cs;  // n x 1 columns, 1 x n rows
+};
+Data data(const json& d) {
+  Data p{exercise::matrix(d, "A"), {}, {}};
+  const Eigen::Index n = p.A.rows();
+  if (p.A.cols() != n) throw ctl::DimensionError("input: A must be n x n");
+  for (const VectorXd& b : exercise::vector_list(d, "bs")) {
+    if (b.size() != n) throw ctl::DimensionError("input: every b of bs must have n entries");
+    p.bs.push_back(b);
+  }
+  for (const VectorXd& c : exercise::vector_list(d, "cs")) {
+    if (c.size() != n) throw ctl::DimensionError("input: every c of cs must have n entries");
+    p.cs.push_back(c.transpose());
+  }
+  if (p.bs.empty() || p.cs.empty()) throw ctl::ValueError("input: bs and cs must not be empty");
+  return p;
+}
+
+void item1(const json& d, Answers& out) {
+  const Data p = data(d);
+  json pairs = json::array();
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t j = 0; j < p.bs.size(); ++j) {
+    const ex07::RankAnswer a = ex07::item1_controllability(p.A, p.bs[j]);
+    pairs.push_back({{"b", j}, {"rank", a.rank}, {"controllable", a.full}});
+    rows.push_back({"(A, b" + std::to_string(j + 1) + ")", std::to_string(a.rank),
+                    out.tr({a.full ? "controllable" : "not controllable", a.full ? "可制御" : "不可制御"})});
+  }
+  out.put("pairs", pairs);
+  out.table({out.tr({"pair", "組"}), "rank ctrb", out.tr({"verdict", "判定"})}, rows);
+}
+
+void item2(const json& d, Answers& out) {
+  const Data p = data(d);
+  json pairs = json::array();
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < p.cs.size(); ++i) {
+    const ex07::RankAnswer a = ex07::item2_observability(p.A, p.cs[i]);
+    pairs.push_back({{"c", i}, {"rank", a.rank}, {"observable", a.full}});
+    rows.push_back({"(c" + std::to_string(i + 1) + ", A)", std::to_string(a.rank),
+                    out.tr({a.full ? "observable" : "not observable", a.full ? "可観測" : "不可観測"})});
+  }
+  out.put("pairs", pairs);
+  out.table({out.tr({"pair", "組"}), "rank obsv", out.tr({"verdict", "判定"})}, rows);
+}
+
+json tf_json(const ctl::TransferFunction& G) { return {{"num", exercise::to_json(G.num)}, {"den", exercise::to_json(G.den)}}; }
+
+void item3(const json& d, Answers& out) {
+  const Data p = data(d);
+  json pairs = json::array();
+  for (std::size_t i = 0; i < p.cs.size(); ++i)
+    for (std::size_t j = 0; j < p.bs.size(); ++j) {
+      const ex07::TransferFunctions a = ex07::item3_transfer_functions(p.A, p.bs[j], p.cs[i]);
+      const std::string name = "(c" + std::to_string(i + 1) + ", A, b" + std::to_string(j + 1) + ")";
+      out.text(name + ":");
+      out.string({"  c(sI - A)^-1 b", "  c(sI - A)^-1 b"}, ctl::format_polynomial(a.raw.num) + "  /  " + ctl::format_polynomial(a.raw.den), "");
+      out.string({"  minimal", "  最小実現"}, ctl::format_polynomial(a.minimal.num) + "  /  " + ctl::format_polynomial(a.minimal.den), "");
+      pairs.push_back({{"c", i}, {"b", j}, {"raw", tf_json(a.raw)}, {"minimal", tf_json(a.minimal)}});
+    }
+  out.put("pairs", pairs);
+}
+
+void item4(const json& d, Answers& out) {
+  const Data p = data(d);
+  json pairs = json::array();
+  for (std::size_t i = 0; i < p.cs.size(); ++i)
+    for (std::size_t j = 0; j < p.bs.size(); ++j) {
+      const ex07::Poles a = ex07::item4_poles(p.A, p.bs[j], p.cs[i]);
+      if (a.from_A.size() != p.A.rows()) throw ctl::DimensionError("item 4: |sI - A| = 0 has n roots");
+      const std::string name = "(c" + std::to_string(i + 1) + ", A, b" + std::to_string(j + 1) + ")";
+      if (i == 0 && j == 0) out.complex_vector({"i) roots of |sI - A| = 0", "i) |sI - A| = 0 の根"}, a.from_A, "");
+      out.complex_vector({"ii) poles of the minimal G " + name, "ii) 最小実現の伝達関数の極 " + name}, a.from_tf, "");
+      pairs.push_back({{"c", i}, {"b", j}, {"from_A", exercise::to_json(a.from_A)}, {"from_tf", exercise::to_json(a.from_tf)}});
+    }
+  out.put("pairs", pairs);
+}
+
+exercise::Exercise ex07_exercise() {
+  exercise::Exercise ex;
+  ex.info.name = "ex07";
+  ex.info.title = {"Controllability and observability", "可制御性・可観測性"};
+  ex.info.sections = "演習7 1.-4. (7-5), (7-12), (3-20), 5-1";
+  ex.info.json_keys = {
+      {"items.1", "pairs [{b, rank, controllable}] (b: index into bs)"},
+      {"items.2", "pairs [{c, rank, observable}] (c: index into cs)"},
+      {"items.3", "pairs [{c, b, raw {num, den}, minimal {num, den}}] for every c of cs and b of bs"},
+      {"items.4", "pairs [{c, b, from_A, from_tf}]: roots of |sI - A| and of the minimal denominator"}};
+  ex.input_schema =
+      "  A     the n x n matrix\n"
+      "  bs    list of input vectors b (n entries each)\n"
+      "  cs    list of output rows c (n entries each)\n";
+  ex.lecture_data = json::parse(R"({
+    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]],
+    "bs": [[1, 0, 0, 0], [0, 0, 1, 0]], "cs": [[0, 1, 0, 0], [1, 0, 0, 0]]})");
+  ex.items = {
+      {"1", "演習7-1", {"Controllability of (A, b1), (A, b2)", "可制御性 (A, b1), (A, b2)"}, item1},
+      {"2", "演習7-2", {"Observability of (c1, A), (c2, A)", "可観測性 (c1, A), (c2, A)"}, item2},
+      {"3", "演習7-3", {"The four transfer functions, raw and minimal", "4 つの伝達関数 (そのまま / 最小実現)"}, item3},
+      {"4", "演習7-4", {"The poles from |sI - A| and from the transfer functions", "|sI - A| と伝達関数の分母からの極"}, item4}};
+  return ex;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return exercise::run(argc, argv, ex07_exercise()); }
