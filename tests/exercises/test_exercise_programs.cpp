@@ -68,7 +68,7 @@ TEST_P(Skeleton, OptionsOfTheDriver) {
   std::filesystem::remove(bad);
 }
 
-INSTANTIATE_TEST_SUITE_P(Exercises, Skeleton, ::testing::Values("ex01", "ex02", "ex07", "ex08", "ex09", "ex10"));
+INSTANTIATE_TEST_SUITE_P(Exercises, Skeleton, ::testing::Values("ex01", "ex02", "ex05", "ex07", "ex08", "ex09", "ex10"));
 
 // 演習8-1 on the lecture's data: |sI - A| = (s + 1)(s² + 9); cA = -c, so y = e^{-t} y(0): from
 // x(0) = (1, 0, 0) y = 9e^{-t}, from (0, 1, 0) y = 0; the step gives y = 1 - e^{-t}, u = 5 sin t
@@ -279,6 +279,50 @@ TEST(Ex07Solution, SameNumbersAsTheChapterProgram) {
         EXPECT_LT(best, 1e-7) << key;  // the double root -1 splits by about 1e-8
       }
     }
+}
+
+// 演習5 on the lecture's data: the poles and verdicts of the chapter program ch05_stability (the
+// six transfer functions, 1/(s + a) for a = 2, 0, -2 and 1/(s² + as + b) for six (a, b)), its
+// Routh counts for 演習5-2 and |sI - A| with its roots (1, -1, -1, -2) for 演習5-3.
+TEST(Ex05Solution, SameNumbersAsTheChapterProgram) {
+  if (!have("ex05_solution")) GTEST_SKIP() << "no solutions/ in this course";
+  const json ch = ctl_test::run_json("ch05_stability");
+  const json ex = ctl_test::run_json("ex05_solution")["items"];
+  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
+  const json& sys = ex["1"]["systems"];
+  ASSERT_EQ(sys.size(), 15u);
+  auto near_set = [](const std::vector<std::complex<double>>& got, const std::vector<std::complex<double>>& want, double tol) {
+    if (got.size() != want.size()) return false;
+    for (const auto& z : want) {
+      double best = INFINITY;
+      for (const auto& g : got) best = std::min(best, std::abs(g - z));
+      if (best > tol) return false;
+    }
+    return true;
+  };
+  for (int k = 0; k < 6; ++k) {
+    const std::string key = "ex5_1_" + std::to_string(k + 1);
+    EXPECT_TRUE(near_set(ctl_test::cvec(sys[k]["poles"]), ctl_test::cvec(ch[key + "_poles"]), 1e-9)) << key;
+    EXPECT_EQ(sys[k]["verdict"], ch[key + "_verdict"]) << key;
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(sys[6 + k]["verdict"], ch["ex5_1_first_order_" + std::to_string(k + 1) + "_verdict"]) << k;
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(sys[9 + k]["verdict"], ch["ex5_1_second_order_" + std::to_string(k + 1) + "_verdict"]) << k;
+  // the lecture: only 1/(s + 2) and 1/(s² + s + 2) of the six are stable, 1/(s² + 2) is marginal
+  EXPECT_EQ(sys[0]["verdict"], "stable");
+  EXPECT_EQ(sys[1]["verdict"], "marginal");
+  EXPECT_EQ(sys[2]["verdict"], "stable");
+  for (int k = 3; k < 6; ++k) EXPECT_EQ(sys[k]["verdict"], "unstable") << k;
+  for (int k = 0; k < 2; ++k) {
+    const std::string key = "ex5_2_" + std::to_string(k + 1);
+    EXPECT_EQ(ex["2"]["equations"][k]["right_half_plane"].get<int>(), ch[key + "_rhp_roots"].get<int>()) << key;
+    EXPECT_EQ(ex["2"]["equations"][k]["stable"].get<bool>(), ch[key + "_stable"].get<bool>()) << key;
+  }
+  EXPECT_EQ(ex["2"]["equations"][0]["right_half_plane"].get<int>(), 1);
+  EXPECT_EQ(ex["2"]["equations"][1]["right_half_plane"].get<int>(), 2);
+  const std::vector<double> p = vec(ex["3"]["charpoly"]), chp = vec(ch["ex5_3_charpoly"]);
+  ASSERT_EQ(p.size(), chp.size());
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NEAR(p[i], chp[i], 1e-12);
+  EXPECT_TRUE(near_set(ctl_test::cvec(ex["3"]["poles"]), {1.0, -1.0, -1.0, -2.0}, 1e-7));
 }
 
 }  // namespace

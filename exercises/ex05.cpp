@@ -1,0 +1,34 @@
+// 演習5「システムの極と時間応答をみる」: your answers. Replace each `throw` by the computation; the
+// program ex05 shows every item (open ones with their hint), `ex05 --item 2` one of them, and
+// `./workbench grade ex05` grades them (on the lecture's data and on random variants).
+// Declarations and the meaning of every argument and result: ex05.hpp.
+#include "ex05.hpp"
+
+#include <ctl/ctl.hpp>
+
+namespace ex05 {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+PoleAnswer item1_poles(const VectorXd& den) {
+  (void)den;
+  throw ctl::NotImplemented(
+      "演習5-1: the poles are the roots of the denominator, ctl::roots(den) (or ctl::pole(ctl::tf(1, den))); the "
+      "verdict from their real parts (5-1): all Re < 0 stable, simple poles on the imaginary axis marginal, else "
+      "unstable (ctl::is_stable decides the first case)");
+}
+
+StabilityAnswer item2_stability(const VectorXd& p) {
+  (void)p;
+  throw ctl::NotImplemented(
+      "演習5-2: the Routh array (5-3): ctl::routh(p).sign_changes is the number of roots with Re > 0 and "
+      "ctl::routh(p).stable the verdict; check with the real parts of ctl::roots(p)");
+}
+
+MatrixPoles item3_matrix_poles(const MatrixXd& A) {
+  (void)A;
+  throw ctl::NotImplemented("演習5-3: |sI - A| is ctl::charpoly(A) and the poles its roots, ctl::roots (or A.eigenvalues()) (5-1)");
+}
+
+}  // namespace ex05

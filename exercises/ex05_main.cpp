@@ -1,0 +1,93 @@
+// The program of 演習5 (ex05 with the skeleton exercises/ex05.cpp, ex05_solution with
+// solutions/ex05.cpp): reads the data, calls the item functions of ex05.hpp, prints the answers.
+#include <ctl/ctl.hpp>
+
+#include <string>
+#include <vector>
+
+#include "ex05.hpp"
+#include "exercise_driver.hpp"
+
+using Eigen::MatrixXd;
+using Eigen::VectorXcd;
+using Eigen::VectorXd;
+using exercise::Answers;
+using exercise::json;
+
+namespace {
+
+std::vector<VectorXd> polynomials(const json& d, const std::string& key) {
+  const std::vector<VectorXd> out = exercise::vector_list(d, key);
+  for (const VectorXd& p : out)
+    if (p.size() < 2 || p(0) == 0.0)
+      throw ctl::ValueError("input: every polynomial of '" + key + "' must have degree >= 1 and a nonzero leading coefficient");
+  return out;
+}
+
+void item1(const json& d, Answers& out) {
+  json list = json::array();
+  std::vector<std::vector<std::string>> rows;
+  for (const VectorXd& den : polynomials(d, "denominators")) {
+    const ex05::PoleAnswer a = ex05::item1_poles(den);
+    if (a.poles.size() != den.size() - 1) throw ctl::DimensionError("item 1: 1/den has deg den poles");
+    if (a.verdict != "stable" && a.verdict != "marginal" && a.verdict != "unstable")
+      throw ctl::ValueError("item 1: the verdict must be stable, marginal or unstable, not '" + a.verdict + "'");
+    list.push_back({{"den", exercise::to_json(den)}, {"poles", exercise::to_json(a.poles)}, {"verdict", a.verdict}});
+    std::string ps;
+    for (Eigen::Index k = 0; k < a.poles.size(); ++k) ps += (k ? ", " : "") + ctl::format_complex(a.poles(k), 4);
+    rows.push_back({"1/(" + ctl::format_polynomial(den) + ")", ps, a.verdict});
+  }
+  out.put("systems", list);
+  out.table({"G(s)", out.tr({"poles", "極"}), out.tr({"verdict", "判定"})}, rows);
+}
+
+void item2(const json& d, Answers& out) {
+  json list = json::array();
+  std::vector<std::vector<std::string>> rows;
+  for (const VectorXd& p : polynomials(d, "characteristic")) {
+    const ex05::StabilityAnswer a = ex05::item2_stability(p);
+    list.push_back({{"p", exercise::to_json(p)}, {"right_half_plane", a.right_half_plane}, {"stable", a.stable}});
+    rows.push_back({ctl::format_polynomial(p) + " = 0", std::to_string(a.right_half_plane),
+                    out.tr({a.stable ? "stable" : "unstable", a.stable ? "安定" : "不安定"})});
+  }
+  out.put("equations", list);
+  out.table({out.tr({"characteristic equation", "特性方程式"}), "Re > 0", out.tr({"verdict", "判定"})}, rows);
+}
+
+void item3(const json& d, Answers& out) {
+  const MatrixXd A = exercise::matrix(d, "A");
+  if (A.rows() != A.cols()) throw ctl::DimensionError("input: A must be square");
+  const ex05::MatrixPoles a = ex05::item3_matrix_poles(A);
+  if (a.charpoly.size() != A.rows() + 1 || a.poles.size() != A.rows())
+    throw ctl::DimensionError("item 3: |sI - A| has n + 1 coefficients and n roots");
+  out.polynomial("|sI - A|", a.charpoly, "charpoly");
+  out.complex_vector({"poles", "極"}, a.poles, "poles");
+}
+
+exercise::Exercise ex05_exercise() {
+  exercise::Exercise ex;
+  ex.info.name = "ex05";
+  ex.info.title = {"Poles and stability", "システムの極と時間応答をみる"};
+  ex.info.sections = "演習5-1 .. 5-3 (5-1, 5-3)";
+  ex.info.json_keys = {{"items.1", "systems [{den, poles, verdict}] (verdict: stable | marginal | unstable)"},
+                       {"items.2", "equations [{p, right_half_plane, stable}]"},
+                       {"items.3", "charpoly, poles"}};
+  ex.input_schema =
+      "  denominators     5-1: list of denominators of 1/den(s) (descending powers)\n"
+      "  characteristic   5-2: list of characteristic polynomials (no roots on the imaginary axis)\n"
+      "  A                5-3: the n x n matrix of x' = Ax\n";
+  ex.lecture_data = json::parse(R"({
+    "denominators": [[1, 2], [1, 0, 2], [1, 1, 2], [1, 1, 1, 2], [1, 1, 1, 1, 2], [1, 1, 1, 1, 1, 2],
+                     [1, 2], [1, 0], [1, -2], [1, 3, 2], [1, 2, 1], [1, 1, 1], [1, 0, 1], [1, -1, 1], [1, 1, -2]],
+    "characteristic": [[1, 1, 1, -1], [1, 1, 1, 1, 1, 1]],
+    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]]})");
+  ex.items = {
+      {"1", "演習5-1", {"Poles of the transfer functions (1/(s + a), 1/(s² + as + b) for a few a, b)", "伝達関数の極"}, item1},
+      {"2", "演習5-2", {"Stability of s³ + s² + s - 1 = 0 and s⁵ + ... + s + 1 = 0", "安定判別"}, item2},
+      {"3", "演習5-3", {"Poles of x' = Ax from |sI - A| = 0", "|sI - A| = 0 を解いて極を求める"}, item3}};
+  return ex;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return exercise::run(argc, argv, ex05_exercise()); }
