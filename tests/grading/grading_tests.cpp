@@ -641,7 +641,32 @@ json ex09_pole_set(std::mt19937_64& g, int kind) {
 
 // Random variants: a random controllable and observable 4-state system, two observer pole sets
 // and two regulator pole sets of different kinds, random x0 and x̂(0).
+json ex09_random_once(std::mt19937_64& g);
+
+// Variants whose observer-based loops stay moderate (‖[x; x̂](t)‖ below 100 at the sample times for
+// every pairing): a repeated pole of K and of L together on a random plant can give a transient of
+// 10⁴ whose simulation, by any correct method, is only good to about 1e-4 relative.
 json ex09_random(std::mt19937_64& g) {
+  for (;;) {
+    const json d = ex09_random_once(g);
+    const MatrixXd A = grade::matrix(d["A"], "A"), b = grade::vector(d["b"], "b"), c = grade::vector(d["c"], "c").transpose();
+    const Eigen::Index n = A.rows();
+    VectorXd z0(2 * n);
+    z0 << grade::vector(d["x0"], "x0"), grade::vector(d["xhat0"], "xhat0");
+    double peak = 0.0;
+    for (const json& kp : d["pole_sets"])
+      for (const json& lp : d["observer_pole_sets"]) {
+        const MatrixXd K = ctl::acker(A, b, grade::complex_vector(kp, "pole_sets"));
+        const MatrixXd L = ctl::observer_gain(A, c, grade::complex_vector(lp, "observer_pole_sets"));
+        MatrixXd M(2 * n, 2 * n);
+        M << A, -b * K, L * c, A - b * K - L * c;
+        for (double t : {0.5, 1.0, 2.0, 3.0, 5.0, 10.0}) peak = std::max(peak, (ctl::expm(M * t) * z0).norm());
+      }
+    if (peak < 100.0) return d;
+  }
+}
+
+json ex09_random_once(std::mt19937_64& g) {
   MatrixXd A, b, c;
   for (;;) {
     random_controllable(g, 4, A, b);
