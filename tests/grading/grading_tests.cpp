@@ -6,7 +6,9 @@
 #include <ctl/ctl.hpp>
 
 #include <cmath>
+#include <complex>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -639,7 +641,32 @@ json ex09_pole_set(std::mt19937_64& g, int kind) {
 
 // Random variants: a random controllable and observable 4-state system, two observer pole sets
 // and two regulator pole sets of different kinds, random x0 and x̂(0).
+json ex09_random_once(std::mt19937_64& g);
+
+// Variants whose observer-based loops stay moderate (‖[x; x̂](t)‖ below 100 at the sample times for
+// every pairing): a repeated pole of K and of L together on a random plant can give a transient of
+// 10⁴ whose simulation, by any correct method, is only good to about 1e-4 relative.
 json ex09_random(std::mt19937_64& g) {
+  for (;;) {
+    const json d = ex09_random_once(g);
+    const MatrixXd A = grade::matrix(d["A"], "A"), b = grade::vector(d["b"], "b"), c = grade::vector(d["c"], "c").transpose();
+    const Eigen::Index n = A.rows();
+    VectorXd z0(2 * n);
+    z0 << grade::vector(d["x0"], "x0"), grade::vector(d["xhat0"], "xhat0");
+    double peak = 0.0;
+    for (const json& kp : d["pole_sets"])
+      for (const json& lp : d["observer_pole_sets"]) {
+        const MatrixXd K = ctl::acker(A, b, grade::complex_vector(kp, "pole_sets"));
+        const MatrixXd L = ctl::observer_gain(A, c, grade::complex_vector(lp, "observer_pole_sets"));
+        MatrixXd M(2 * n, 2 * n);
+        M << A, -b * K, L * c, A - b * K - L * c;
+        for (double t : {0.5, 1.0, 2.0, 3.0, 5.0, 10.0}) peak = std::max(peak, (ctl::expm(M * t) * z0).norm());
+      }
+    if (peak < 100.0) return d;
+  }
+}
+
+json ex09_random_once(std::mt19937_64& g) {
   MatrixXd A, b, c;
   for (;;) {
     random_controllable(g, 4, A, b);
@@ -971,6 +998,398 @@ TEST(ex10, item3_tracking) {
             !grade::close(what + ": max |e| for t >= t_tail", grade::number(grade::get(run, "tail_error")), tail_error, 1e-3, 5e-3))
           return;
       }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 演習7
+// ---------------------------------------------------------------------------------------------
+
+json ex07_lecture() {
+  return json::parse(R"({
+    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]],
+    "bs": [[1, 0, 0, 0], [0, 0, 1, 0]], "cs": [[0, 1, 0, 0], [1, 0, 0, 0]]})");
+}
+
+// Random variants: A = T J T⁻¹ with modes λ₁, λ₂ (real) and σ ± jω; b₁ reaches every mode, b₂
+// misses one (a real mode or the pair), c₁ sees every mode, c₂ misses another one — so the
+// answers are a mix of full and deficient ranks and of cancelled and kept modes.
+json ex07_random(std::mt19937_64& g) {
+  for (;;) {
+    const double l1 = grade::uniform(g, -3.0, -0.3), l2 = grade::uniform(g, 0.2, 1.5), s = grade::uniform(g, -1.0, 0.5),
+                 w = grade::uniform(g, 0.8, 2.0);
+    MatrixXd J = MatrixXd::Zero(4, 4);
+    J(0, 0) = l1;
+    J(1, 1) = l2;
+    J(2, 2) = J(3, 3) = s;
+    J(2, 3) = w;
+    J(3, 2) = -w;
+    const MatrixXd T = random_matrix(g, 4, 4, -1.0, 1.0) + 1.5 * MatrixXd::Identity(4, 4);
+    const Eigen::JacobiSVD<MatrixXd> svd(T);
+    if (svd.singularValues()(0) / svd.singularValues()(3) > 10.0) continue;
+    const MatrixXd Ti = T.inverse();
+    VectorXd b1 = random_matrix(g, 4, 1, 0.5, 1.5).col(0), b2 = random_matrix(g, 4, 1, 0.5, 1.5).col(0);
+    VectorXd c1 = random_matrix(g, 4, 1, 0.5, 1.5).col(0), c2 = random_matrix(g, 4, 1, 0.5, 1.5).col(0);
+    const int hide_b = grade::uniform_int(g, 0, 2), hide_c = grade::uniform_int(g, 0, 2);
+    // 0: λ₁, 1: λ₂, 2: the pair
+    auto hide = [](VectorXd& v, int which) {
+      if (which == 2) v(2) = v(3) = 0.0;
+      else v(which) = 0.0;
+    };
+    hide(b2, hide_b);
+    hide(c2, (hide_b + 1 + hide_c % 2) % 3);  // another mode than b₂'s
+    const MatrixXd A = T * J * Ti;
+    return {{"A", grade::to_json(A)},
+            {"bs", json::array({grade::to_json(VectorXd(T * b1)), grade::to_json(VectorXd(T * b2))})},
+            {"cs", json::array({grade::to_json(VectorXd(Ti.transpose() * c1)), grade::to_json(VectorXd(Ti.transpose() * c2))})}};
+  }
+}
+
+struct Ex07Data {
+  MatrixXd A;
+  std::vector<MatrixXd> bs, cs;
+};
+Ex07Data ex07_data(const json& d) {
+  Ex07Data p{grade::matrix(d["A"], "A"), {}, {}};
+  for (const json& b : d["bs"]) p.bs.push_back(grade::vector(b, "b"));
+  for (const json& c : d["cs"]) p.cs.push_back(grade::vector(c, "c").transpose());
+  return p;
+}
+
+// An orthonormal basis of the range of M: its left singular vectors for the singular values
+// above 1e-10·scale (scale: the size of the unreduced matrix M comes from, so that rounding left
+// in a reduced block is not mistaken for a direction).
+MatrixXd ex07_range(const MatrixXd& M, double scale) {
+  const int r = ctl::rank(M, 1e-10 * std::max(scale, 1e-300));
+  const Eigen::JacobiSVD<MatrixXd> svd(M, Eigen::ComputeFullU);
+  return svd.matrixU().leftCols(r);
+}
+
+// The A of the controllable and observable part of (A, b, c) (Kalman decomposition by the SVD:
+// the controllable subspace range ctrb, then the part of it seen from c); 0 x 0 when G = 0.
+MatrixXd ex07_minimal_A(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c) {
+  const MatrixXd C = ctl::ctrb(A, b), Vc = ex07_range(C, C.norm());
+  if (Vc.cols() == 0) return MatrixXd(0, 0);
+  const MatrixXd Ac = Vc.transpose() * A * Vc, cc = c * Vc;
+  const MatrixXd Vo = ex07_range(ctl::obsv(Ac, cc).transpose(), ctl::obsv(A, c).norm());
+  return Vo.transpose() * Ac * Vo;
+}
+
+// The dimension of the controllable and observable part: the rank of the Hankel matrix obsv·ctrb,
+// with a threshold relative to ‖obsv‖·‖ctrb‖ (the rounding of the product is of that size, far
+// above eps·σ₁ of the product when obsv or ctrb is ill-conditioned).
+int ex07_order(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c) {
+  const MatrixXd O = ctl::obsv(A, c), C = ctl::ctrb(A, b);
+  return ctl::rank(O * C, 1e-10 * O.norm() * C.norm());
+}
+
+std::complex<double> polyval_c(const VectorXd& p, std::complex<double> s) {
+  std::complex<double> v = 0.0;
+  for (Eigen::Index k = 0; k < p.size(); ++k) v = v * s + p(k);
+  return v;
+}
+
+// A transfer function {num, den} of the answer against c(sI - A)⁻¹b at a few complex points away
+// from the poles.
+bool same_tf_values(const std::string& what, const json& tf, const MatrixXd& A, const MatrixXd& b, const MatrixXd& c) {
+  const VectorXd num = grade::vector(grade::get(tf, "num"), "num"), den = grade::vector(grade::get(tf, "den"), "den");
+  const Eigen::Index n = A.rows();
+  for (std::complex<double> s : {std::complex<double>(2.7, 0.9), std::complex<double>(-0.45, 2.9), std::complex<double>(0.9, 3.7),
+                                 std::complex<double>(3.1, -1.7)}) {
+    const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - A.cast<std::complex<double>>();
+    const std::complex<double> want = (c.cast<std::complex<double>>() * M.partialPivLu().solve(b.cast<std::complex<double>>()))(0, 0);
+    const std::complex<double> got = polyval_c(num, s) / polyval_c(den, s);
+    if (!(std::abs(got - want) <= 1e-7 * std::max(1.0, std::abs(want)))) {
+      std::ostringstream m;
+      m << what << ": G(" << s << ") = " << got << ", expected c(sI - A)^-1 b = " << want;
+      return grade::wrong(m.str());
+    }
+  }
+  return true;
+}
+
+// The degree of a polynomial once leading coefficients at rounding level (|p_k| <= 1e-9·max|p|) are dropped.
+Eigen::Index effective_degree(const VectorXd& p) {
+  const double big = p.cwiseAbs().maxCoeff();
+  Eigen::Index k = 0;
+  while (k < p.size() - 1 && std::abs(p(k)) <= 1e-9 * big) ++k;
+  return p.size() - 1 - k;
+}
+
+// The ranks accepted for a controllability/observability matrix M of the random variants, whose
+// modes are exactly hidden or well visible: the rank at 1e-10·‖M‖, or more when the extra singular
+// values are at rounding level (below 1e-12·σ₁: rank() with an eps-sized default tolerance, as
+// MATLAB's rank, may count those).
+bool ex07_rank_ok(const std::string& what, const json& got, const MatrixXd& M) {
+  const VectorXd sv = Eigen::JacobiSVD<MatrixXd>(M).singularValues();
+  const int want = ctl::rank(M, 1e-10 * M.norm());
+  const double r = grade::number(got);
+  for (int k = want; k <= static_cast<int>(sv.size()); ++k) {
+    if (k > want && !(sv(k - 1) <= 1e-12 * sv(0))) break;
+    if (r == k) return true;
+  }
+  return grade::close(what, r, want, 0.0, 0.0);
+}
+
+TEST(ex07, item1_controllability) {
+  GRADE(2, "演習7-1: for each b of bs, the rank of the controllability matrix [b, Ab, ..., A^(n-1)b] and whether (A, b) "
+           "is controllable (rank n). Reread 7-1 (7-5); ctl::ctrb and ctl::rank, or ctl::controllable_rank.");
+  for (const grade::Variant& v : variants(ex07_lecture(), "ex07.item1", ex07_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("1", v.data, v.label);
+    if (!a) return;
+    const Ex07Data d = ex07_data(v.data);
+    const json& pairs = grade::get(*a, "pairs");
+    if (!pairs.is_array() || pairs.size() != d.bs.size()) {
+      grade::wrong(v.label + ": expected one answer per b");
+      return;
+    }
+    for (std::size_t j = 0; j < d.bs.size(); ++j) {
+      const MatrixXd C = ctl::ctrb(d.A, d.bs[j]);
+      const std::string what = v.label + ", (A, b" + std::to_string(j + 1) + ")";
+      if (!ex07_rank_ok(what + ": rank of the controllability matrix", grade::get(pairs[j], "rank"), C)) return;
+      const int rank = static_cast<int>(grade::number(grade::get(pairs[j], "rank")));
+      const json& verdict = grade::get(pairs[j], "controllable");
+      if (!verdict.is_boolean() || verdict.get<bool>() != (rank == d.A.rows())) {
+        grade::wrong(what + ": controllable must be " + std::string(rank == d.A.rows() ? "true" : "false"));
+        return;
+      }
+    }
+  }
+}
+
+TEST(ex07, item2_observability) {
+  GRADE(2, "演習7-2: for each c of cs, the rank of the observability matrix [c; cA; ...; cA^(n-1)] and whether (c, A) "
+           "is observable (rank n). Reread 7-2 (7-12); ctl::obsv and ctl::rank, or ctl::observable_rank.");
+  for (const grade::Variant& v : variants(ex07_lecture(), "ex07.item2", ex07_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("2", v.data, v.label);
+    if (!a) return;
+    const Ex07Data d = ex07_data(v.data);
+    const json& pairs = grade::get(*a, "pairs");
+    if (!pairs.is_array() || pairs.size() != d.cs.size()) {
+      grade::wrong(v.label + ": expected one answer per c");
+      return;
+    }
+    for (std::size_t i = 0; i < d.cs.size(); ++i) {
+      const MatrixXd O = ctl::obsv(d.A, d.cs[i]);
+      const std::string what = v.label + ", (c" + std::to_string(i + 1) + ", A)";
+      if (!ex07_rank_ok(what + ": rank of the observability matrix", grade::get(pairs[i], "rank"), O)) return;
+      const int rank = static_cast<int>(grade::number(grade::get(pairs[i], "rank")));
+      const json& verdict = grade::get(pairs[i], "observable");
+      if (!verdict.is_boolean() || verdict.get<bool>() != (rank == d.A.rows())) {
+        grade::wrong(what + ": observable must be " + std::string(rank == d.A.rows() ? "true" : "false"));
+        return;
+      }
+    }
+  }
+}
+
+TEST(ex07, item3_transfer_functions) {
+  GRADE(4, "演習7-3: for every c of cs and b of bs, c(sI - A)^-1 b with the denominator |sI - A| (raw), and the same "
+           "function with the uncontrollable and unobservable modes cancelled (minimal: the denominator has the degree "
+           "of the controllable and observable part). Reread 3-3 (3-20) and 7-1, 7-2; ctl::ss2tf, ctl::minreal or "
+           "ctl::controllability_staircase.");
+  for (const grade::Variant& v : variants(ex07_lecture(), "ex07.item3", ex07_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const Ex07Data d = ex07_data(v.data);
+    const json& pairs = grade::get(*a, "pairs");
+    if (!pairs.is_array() || pairs.size() != d.bs.size() * d.cs.size()) {
+      grade::wrong(v.label + ": expected one answer per pair (c, b)");
+      return;
+    }
+    for (std::size_t i = 0; i < d.cs.size(); ++i)
+      for (std::size_t j = 0; j < d.bs.size(); ++j) {
+        const json& p = pairs[i * d.bs.size() + j];
+        const std::string what = v.label + ", (c" + std::to_string(i + 1) + ", A, b" + std::to_string(j + 1) + ")";
+        const json& raw = grade::get(p, "raw");
+        if (!same_tf_values(what + ", raw", raw, d.A, d.bs[j], d.cs[i])) return;
+        if (!grade::same_polynomial(what + ", raw: the denominator |sI - A|", grade::vector(grade::get(raw, "den"), "den"),
+                                    ctl::charpoly(d.A), 1e-8))
+          return;
+        const json& minimal = grade::get(p, "minimal");
+        if (!same_tf_values(what + ", minimal", minimal, d.A, d.bs[j], d.cs[i])) return;
+        const int order = ex07_order(d.A, d.bs[j], d.cs[i]);
+        const Eigen::Index deg = effective_degree(grade::vector(grade::get(minimal, "den"), "den"));
+        if (deg != order) {
+          grade::wrong(what + ", minimal: the denominator has degree " + std::to_string(deg) + ", expected " +
+                       std::to_string(order) + " (the dimension of the controllable and observable part)");
+          return;
+        }
+      }
+  }
+}
+
+TEST(ex07, item4_poles) {
+  GRADE(2, "演習7-4: i) the n roots of |sI - A| = 0; ii) for every pair (c, b) the roots of the denominator of its minimal "
+           "transfer function (item 3). Reread 5-1 and 7-1, 7-2; ctl::roots(ctl::charpoly(A)), ctl::roots(G.den).");
+  for (const grade::Variant& v : variants(ex07_lecture(), "ex07.item4", ex07_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("4", v.data, v.label);
+    if (!a) return;
+    const Ex07Data d = ex07_data(v.data);
+    const json& pairs = grade::get(*a, "pairs");
+    if (!pairs.is_array() || pairs.size() != d.bs.size() * d.cs.size()) {
+      grade::wrong(v.label + ": expected one answer per pair (c, b)");
+      return;
+    }
+    for (std::size_t i = 0; i < d.cs.size(); ++i)
+      for (std::size_t j = 0; j < d.bs.size(); ++j) {
+        const json& p = pairs[i * d.bs.size() + j];
+        const std::string what = v.label + ", (c" + std::to_string(i + 1) + ", A, b" + std::to_string(j + 1) + ")";
+        if (!grade::same_roots(what + ": i) roots of |sI - A|", grade::complex_vector(grade::get(p, "from_A"), "from_A"),
+                               ctl::charpoly(d.A), 1e-7))
+          return;
+        const MatrixXd Am = ex07_minimal_A(d.A, d.bs[j], d.cs[i]);
+        const VectorXcd got = grade::complex_vector(grade::get(p, "from_tf"), "from_tf");
+        if (got.size() != Am.rows()) {
+          grade::wrong(what + ": ii) " + std::to_string(got.size()) + " poles of the minimal transfer function, expected " +
+                       std::to_string(Am.rows()));
+          return;
+        }
+        if (Am.rows() > 0 && !grade::same_roots(what + ": ii) poles of the minimal transfer function", got, ctl::charpoly(Am), 1e-6))
+          return;
+      }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 演習5
+// ---------------------------------------------------------------------------------------------
+
+json ex05_lecture() {
+  return json::parse(R"({
+    "denominators": [[1, 2], [1, 0, 2], [1, 1, 2], [1, 1, 1, 2], [1, 1, 1, 1, 2], [1, 1, 1, 1, 1, 2],
+                     [1, 2], [1, 0], [1, -2], [1, 3, 2], [1, 2, 1], [1, 1, 1], [1, 0, 1], [1, -1, 1], [1, 1, -2]],
+    "characteristic": [[1, 1, 1, -1], [1, 1, 1, 1, 1, 1]],
+    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]]})");
+}
+
+// A polynomial from factors: (s + a) with a random sign, (s² + 2ζω s + ω²) stable or not, and, when
+// `axis`, possibly s or s² + w² (simple roots on the imaginary axis).
+struct Ex05Poly {
+  VectorXd p;
+  std::string verdict;
+};
+Ex05Poly ex05_polynomial(std::mt19937_64& g, bool axis) {
+  auto r1 = [&](double lo, double hi) { return std::round(grade::uniform(g, lo, hi) * 10.0) / 10.0; };
+  VectorXd p = VectorXd::Ones(1);
+  bool right = false, on_axis = false;
+  const int factors = grade::uniform_int(g, 1, 3);
+  for (int k = 0; k < factors; ++k) {
+    VectorXd f;
+    const int kind = grade::uniform_int(g, 0, axis ? 3 : 1);
+    if (kind == 0) {
+      const double a = r1(0.5, 3.0) * (grade::uniform(g, 0.0, 1.0) < 0.3 ? -1.0 : 1.0);
+      right = right || a < 0;
+      f = (VectorXd(2) << 1, a).finished();
+    } else if (kind == 1) {
+      const double b = r1(-2.0, 2.0), c = r1(0.5, 4.0);
+      if (b == 0.0) continue;
+      right = right || b < 0;
+      f = (VectorXd(3) << 1, b, c).finished();
+    } else if (!on_axis) {
+      on_axis = true;  // one factor on the axis at most: no repeated imaginary root
+      f = kind == 2 ? (VectorXd(2) << 1, 0).finished() : (VectorXd(3) << 1, 0, r1(0.5, 4.0)).finished();
+    } else {
+      continue;
+    }
+    p = ctl::conv(p, f);
+  }
+  if (p.size() < 2) p = (VectorXd(2) << 1, 1).finished();
+  return {p, right ? "unstable" : on_axis ? "marginal" : "stable"};
+}
+
+json ex05_random(std::mt19937_64& g) {
+  json dens = json::array(), chars = json::array();
+  for (int k = 0; k < 6; ++k) dens.push_back(grade::to_json(ex05_polynomial(g, true).p));
+  for (int k = 0; k < 3; ++k) chars.push_back(grade::to_json(ex05_polynomial(g, false).p));
+  return {{"denominators", dens}, {"characteristic", chars}, {"A", grade::to_json(random_matrix(g, 4, 4))}};
+}
+
+// The verdict of 1/p from its roots: the same rule as the lecture's 5-1, decided here.
+std::string ex05_verdict(const VectorXd& p) {
+  const VectorXcd z = ctl::roots(p);
+  auto on_axis = [](std::complex<double> s) { return std::abs(s.real()) <= 1e-7 * std::max(1.0, std::abs(s)); };
+  bool right = false, axis = false, repeated = false;
+  for (Eigen::Index i = 0; i < z.size(); ++i) {
+    if (on_axis(z(i))) {
+      axis = true;
+      for (Eigen::Index j = 0; j < i; ++j)
+        if (on_axis(z(j)) && std::abs(z(i) - z(j)) <= 1e-5 * std::max(1.0, std::abs(z(i)))) repeated = true;
+    } else if (z(i).real() > 0) {
+      right = true;
+    }
+  }
+  return right || repeated ? "unstable" : axis ? "marginal" : "stable";
+}
+
+TEST(ex05, item1_poles) {
+  GRADE(3, "演習5-1: for each denominator, the poles of 1/den(s) and the verdict: stable (all Re < 0), marginal (simple "
+           "poles on the imaginary axis, none with Re > 0) or unstable. Reread 5-1; ctl::roots(den) or ctl::pole.");
+  for (const grade::Variant& v : variants(ex05_lecture(), "ex05.item1", ex05_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("1", v.data, v.label);
+    if (!a) return;
+    const json& systems = grade::get(*a, "systems");
+    if (!systems.is_array() || systems.size() != v.data["denominators"].size()) {
+      grade::wrong(v.label + ": expected one answer per denominator");
+      return;
+    }
+    for (std::size_t k = 0; k < systems.size(); ++k) {
+      const VectorXd den = grade::vector(v.data["denominators"][k], "den");
+      const std::string what = v.label + ", 1/(" + ctl::format_polynomial(den) + ")";
+      if (!grade::same_roots(what + ": poles", grade::complex_vector(grade::get(systems[k], "poles"), "poles"), den, 1e-8)) return;
+      const json& verdict = grade::get(systems[k], "verdict");
+      const std::string want = ex05_verdict(den);
+      if (!verdict.is_string() || verdict.get<std::string>() != want) {
+        grade::wrong(what + ": the verdict is '" + want + "', your answer " + verdict.dump());
+        return;
+      }
+    }
+  }
+}
+
+TEST(ex05, item2_stability) {
+  GRADE(2, "演習5-2: for each characteristic equation, the number of roots with Re > 0 and whether the system is stable. "
+           "Reread 5-2, 5-3 (the Routh criterion); ctl::routh(p).sign_changes, or the real parts of ctl::roots(p).");
+  for (const grade::Variant& v : variants(ex05_lecture(), "ex05.item2", ex05_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("2", v.data, v.label);
+    if (!a) return;
+    const json& eqs = grade::get(*a, "equations");
+    if (!eqs.is_array() || eqs.size() != v.data["characteristic"].size()) {
+      grade::wrong(v.label + ": expected one answer per characteristic equation");
+      return;
+    }
+    for (std::size_t k = 0; k < eqs.size(); ++k) {
+      const VectorXd p = grade::vector(v.data["characteristic"][k], "p");
+      const VectorXcd z = ctl::roots(p);
+      int rhp = 0;
+      for (Eigen::Index i = 0; i < z.size(); ++i) rhp += z(i).real() > 0 ? 1 : 0;
+      const std::string what = v.label + ", " + ctl::format_polynomial(p) + " = 0";
+      if (!grade::close(what + ": roots with Re > 0", grade::number(grade::get(eqs[k], "right_half_plane")), rhp, 0.0, 0.0)) return;
+      const json& stable = grade::get(eqs[k], "stable");
+      if (!stable.is_boolean() || stable.get<bool>() != (rhp == 0)) {
+        grade::wrong(what + ": stable must be " + std::string(rhp == 0 ? "true" : "false"));
+        return;
+      }
+    }
+  }
+}
+
+TEST(ex05, item3_matrix_poles) {
+  GRADE(2, "演習5-3: |sI - A| (descending coefficients) and its roots, the poles of x' = Ax. Reread 5-1; ctl::charpoly(A), "
+           "ctl::roots or A.eigenvalues().");
+  for (const grade::Variant& v : variants(ex05_lecture(), "ex05.item3", ex05_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const VectorXd p = ctl::charpoly(grade::matrix(v.data["A"], "A"));
+    if (!grade::same_polynomial(v.label + ": |sI - A|", grade::vector(grade::get(*a, "charpoly"), "charpoly"), p, 1e-9)) return;
+    if (!grade::same_roots(v.label + ": poles", grade::complex_vector(grade::get(*a, "poles"), "poles"), p, 1e-7)) return;
   }
 }
 
