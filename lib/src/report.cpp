@@ -207,8 +207,14 @@ struct Report::Impl {
   /// A value with an empty label goes to --json only.
   bool shows(const Text& label) const { return text_mode() && !label.in(options.lang).empty(); }
   std::ostream& out() { return std::cout; }
+  // A key starting with '/' is a JSON pointer: "/exp1/overshoot" fills nested objects,
+  // "/pi_table/0/Kp" arrays.
   void put(const std::string& key, nlohmann::json v) {
-    if (!key.empty()) json[key] = std::move(v);
+    if (key.empty()) return;
+    if (key.front() == '/')
+      json[nlohmann::json::json_pointer(key)] = std::move(v);
+    else
+      json[key] = std::move(v);
   }
   std::string label(const Text& t) const { return t.in(options.lang); }
 };

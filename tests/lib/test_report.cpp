@@ -50,3 +50,26 @@ TEST(Report, FigureJsonRoundTrips) {
 }
 
 }  // namespace
+
+// A key starting with '/' is a JSON pointer: nested run objects and tables of objects.
+TEST(Report, JsonPointerKeysBuildNestedObjectsAndArrays) {
+  ctl::ProgramInfo info;
+  info.name = "test";
+  ctl::Options options;
+  options.json = true;
+  testing::internal::CaptureStdout();
+  {
+    ctl::Report report(info, options);
+    report.value("", 0.25, "m", "/exp1/overshoot");
+    report.value("", 3.0, "", "/table/1/Kp");
+    report.value("", 1.5, "", "plain");
+    report.finish();
+  }
+  const nlohmann::json j = nlohmann::json::parse(testing::internal::GetCapturedStdout());
+  EXPECT_DOUBLE_EQ(j.at("exp1").at("overshoot").get<double>(), 0.25);
+  ASSERT_TRUE(j.at("table").is_array());
+  ASSERT_EQ(j.at("table").size(), 2u);
+  EXPECT_TRUE(j.at("table")[0].is_null());
+  EXPECT_DOUBLE_EQ(j.at("table")[1].at("Kp").get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(j.at("plain").get<double>(), 1.5);
+}

@@ -70,7 +70,8 @@ std::string format_polynomial(const Eigen::VectorXd& p, const std::string& var =
 std::string format_matrix(const Eigen::MatrixXd& M, const std::string& indent = "  ");
 
 /// The printed report of a program: text for people, or (with --json) one JSON object for
-/// machines, from the same calls. Each value call takes an optional JSON key; values without a
+/// machines, from the same calls. Each value call takes an optional JSON key (a key starting with
+/// '/' is a JSON pointer into nested objects and arrays, "/exp1/overshoot"); values without a
 /// key appear only in the text, values with an empty label only in the JSON. finish() prints the
 /// JSON and renders figures.
 class Report {
