@@ -60,19 +60,33 @@ set_tests_properties(grading.solution_results_json PROPERTIES LABELS grading FIX
 if(TARGET ex08_solution)
   add_executable(ex08_broken broken/ex08_broken.cpp)
   target_link_libraries(ex08_broken PRIVATE nlohmann_json::nlohmann_json ctl_warnings)
-  target_compile_definitions(ex08_broken PRIVATE CTL_SOLUTION_PROGRAM="$<TARGET_FILE:ex08_solution>")
+  target_compile_definitions(ex08_broken PRIVATE CTL_SOLUTION_PROGRAM="$<TARGET_FILE:ex08_solution>"
+                                                 CTL_SOLUTION_SOURCE="${PROJECT_SOURCE_DIR}/solutions/ex08.cpp")
   add_dependencies(ex08_broken ex08_solution)
   # kind -> the status the grader must give item 2 (every other item: passed)
+  # (alloc needs the grader's memory limit, which a sanitizer build lifts: AddressSanitizer reserves
+  # terabytes of address space.)
   set(broken_kinds crash=crashed hang=timeout huge=output_limit detach=timeout fake=invalid_output
-                   fakejson=wrong early=invalid_output wrong=wrong hardcoded=wrong)
+                   fakejson=wrong early=invalid_output wrong=wrong hardcoded=wrong flood=output_limit nan=wrong
+                   clobber=forbidden source=invalid_output)
+  if(NOT CTL_SANITIZE)
+    list(APPEND broken_kinds alloc=crashed)
+  endif()
   foreach(pair ${broken_kinds})
     string(REPLACE "=" ";" kv ${pair})
     list(GET kv 0 kind)
     list(GET kv 1 status)
+    # Each run also writes results.json (the clobber kind writes over it first); its shape is checked after.
     add_test(NAME grading.broken.${kind}
              COMMAND ctl_grading --program=ex08=$<TARGET_FILE:ex08_broken> --timeout=3 --quiet
-                     "--expect=ex08.item2_*=${status},ex08.*=passed")
+                     "--expect=ex08.item2_*=${status},ex08.*=passed" --results=${work}/broken_${kind}.json)
     set_tests_properties(grading.broken.${kind} PROPERTIES LABELS grading-broken TIMEOUT 120
-                         ENVIRONMENT CTL_BROKEN_KIND=${kind})
+                         ENVIRONMENT "CTL_BROKEN_KIND=${kind};CTL_BROKEN_TARGET=${work}/broken_${kind}.json"
+                         FIXTURES_SETUP grading_broken_${kind})
+    add_test(NAME grading.broken.${kind}_results_json
+             COMMAND ${CMAKE_COMMAND} -DRESULTS=${work}/broken_${kind}.json -DEXPECT_SCORE=partial
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_results.cmake)
+    set_tests_properties(grading.broken.${kind}_results_json PROPERTIES LABELS grading-broken
+                         FIXTURES_REQUIRED grading_broken_${kind})
   endforeach()
 endif()

@@ -1,7 +1,9 @@
 # Checks that RESULTS is a results.json in the shape Gradescope's autograder reads:
 #   {"score": NUMBER, "tests": [{"name": STRING, "score": NUMBER, "max_score": NUMBER, "output": STRING}, ...]}
 # EXPECT_SCORE=full: score is the sum of max_score and every test has its max_score;
-# EXPECT_SCORE=zero: every score is 0.
+# EXPECT_SCORE=zero: every score is 0;
+# EXPECT_SCORE=partial: some but not all points, and score is the sum of the tests' scores (a graded
+# program that wrote over results.json must not have changed it).
 file(READ "${RESULTS}" text)
 string(JSON type ERROR_VARIABLE err TYPE "${text}" score)
 if(err OR NOT type STREQUAL "NUMBER")
@@ -18,6 +20,7 @@ if(n EQUAL 0)
 endif()
 math(EXPR last "${n} - 1")
 set(sum_max 0)
+set(sum_score 0)
 foreach(i RANGE ${last})
   foreach(field_type name=STRING score=NUMBER max_score=NUMBER output=STRING)
     string(REPLACE "=" ";" ft ${field_type})
@@ -38,7 +41,11 @@ foreach(i RANGE ${last})
     message(FATAL_ERROR "${RESULTS}: ${name} scored ${s}, expected 0")
   endif()
   math(EXPR sum_max "${sum_max} + ${m}")
+  math(EXPR sum_score "${sum_score} + ${s}")
 endforeach()
+if(EXPECT_SCORE STREQUAL "partial" AND NOT (score EQUAL sum_score AND score GREATER 0 AND score LESS sum_max))
+  message(FATAL_ERROR "${RESULTS}: score ${score} (tests sum to ${sum_score} of ${sum_max}): expected some but not all points")
+endif()
 if(EXPECT_SCORE STREQUAL "full" AND NOT score EQUAL sum_max)
   message(FATAL_ERROR "${RESULTS}: score ${score} is not the sum of max_score ${sum_max}")
 endif()

@@ -291,8 +291,16 @@ std::optional<json> run_item(const std::string& item, const json& data, const st
   ctl_test::RunLimits limits;
   limits.timeout_seconds = g_limits.timeout_seconds;
   limits.max_output_bytes = g_limits.max_output_bytes;
+  limits.max_memory_bytes = g_limits.max_memory_bytes;
+  const std::filesystem::path scratch = g_config.temp_dir / ("run_" + std::to_string(g_file_counter));
+  std::error_code ec;
+  std::filesystem::create_directory(scratch, ec);
+  limits.working_dir = scratch.string();
   const ctl_test::ProgramResult r =
       ctl_test::run_program(program, {"--json", "--item", item, "--input", file.string()}, limits);
+  std::vector<std::string> written;
+  for (const auto& entry : std::filesystem::directory_iterator(scratch, ec)) written.push_back(entry.path().filename().string());
+  std::filesystem::remove_all(scratch, ec);
   const std::string where = exercise + " --item " + item + " on " + variant;
   auto fail = [&](const std::string& status, const std::string& what) {
     set_status(status);
@@ -306,6 +314,9 @@ std::optional<json> run_item(const std::string& item, const json& data, const st
     return fail("crashed", "crashed with signal " + std::to_string(r.signal) + " (" + strsignal(r.signal) +
                                "): look for an index out of range or a matrix of the wrong size");
   if (r.exit_code != 0) return fail("crashed", "exited with code " + std::to_string(r.exit_code));
+  if (!written.empty())
+    return fail("forbidden", "wrote files into its working folder (" + clip(written.front(), 80) + (written.size() > 1 ? ", ..." : "") +
+                                 "): a graded program prints its answers and writes nothing");
   json j;
   try {
     j = json::parse(r.out);
@@ -536,12 +547,22 @@ int main(int argc, char** argv) {
 
   grade::print_table();
   if (!g_config.results_file.empty()) {
+    // Written whole to a temporary file, then renamed over results.json: whatever a graded program
+    // wrote there before is replaced, and a reader never sees half a file.
     const std::filesystem::path out(g_config.results_file);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path(), ec);
-    std::ofstream f(out);
-    f << grade::results_json().dump(2) << "\n";
-    if (!f) {
-      std::cerr << "ctl_grading: cannot write " << g_config.results_file << "\n";
+    const std::filesystem::path partial = out.string() + ".partial";
+    {
+      std::ofstream f(partial, std::ios::trunc);
+      f << grade::results_json().dump(2) << "\n";
+      if (!f) {
+        std::cerr << "ctl_grading: cannot write " << partial.string() << "\n";
+        return 3;
+      }
+    }
+    std::filesystem::rename(partial, out, ec);
+    if (ec) {
+      std::cerr << "ctl_grading: cannot write " << g_config.results_file << ": " << ec.message() << "\n";
       return 3;
     }
     std::cout << "results: " << g_config.results_file << "\n";

@@ -24,6 +24,11 @@ using json = nlohmann::json;
 struct Limits {
   double timeout_seconds = 20.0;
   std::size_t max_output_bytes = std::size_t(1) << 20;  // stdout + stderr: 1 MB
+#if defined(__SANITIZE_ADDRESS__)
+  std::size_t max_memory_bytes = 0;  // AddressSanitizer reserves terabytes of address space
+#else
+  std::size_t max_memory_bytes = std::size_t(1) << 30;  // address space: 1 GiB
+#endif
 };
 
 // First line of every graded test: its points, the hint shown to a student when it fails
@@ -32,11 +37,14 @@ void declare(double points, const std::string& hint, const Limits& limits = {});
 #define GRADE(points, hint) ::grade::declare((points), (hint))
 
 // The outcome of a test that failed, shown in the score table: open, wrong, error, crashed,
-// timeout, output_limit, invalid_output, missing. A failed test without one is "wrong".
+// timeout, output_limit, invalid_output, forbidden (wrote files), missing. A failed test without
+// one is "wrong".
 void set_status(const std::string& status);
 
 // Runs the program of this test's exercise (the test suite's name) as
 //   PROGRAM --json --item ITEM --input <data written to a temporary file>
+// in an empty folder of its own, within the limits; a program that leaves files there is
+// "forbidden" (a graded program prints its answers and writes nothing).
 // and returns the item's object of its JSON when its status is "answered". Otherwise records
 // the status, adds a failure that says what happened (in `variant`), and returns nullopt.
 std::optional<json> run_item(const std::string& item, const json& data, const std::string& variant);

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
+#include <sys/resource.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,6 +36,16 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
   }
   if (pid == 0) {
     setpgid(0, 0);  // its own process group: a timeout kills whatever it started too
+    const rlimit no_core{0, 0};
+    setrlimit(RLIMIT_CORE, &no_core);
+    if (limits.max_memory_bytes > 0) {
+      const rlimit memory{limits.max_memory_bytes, limits.max_memory_bytes};
+      setrlimit(RLIMIT_AS, &memory);
+    }
+    if (!limits.working_dir.empty() && chdir(limits.working_dir.c_str()) != 0) {
+      std::fprintf(stderr, "run_program: cannot enter %s: %s\n", limits.working_dir.c_str(), std::strerror(errno));
+      _exit(126);
+    }
     dup2(out_pipe[1], STDOUT_FILENO);
     dup2(err_pipe[1], STDERR_FILENO);
     close(out_pipe[0]);

@@ -19,10 +19,13 @@ struct ProgramResult {
 };
 
 // Limits of one run: the time limit and a cap on what the child may print (stdout and stderr
-// together); beyond either the child (and its process group) is killed with SIGKILL.
+// together); beyond either the child (and its process group) is killed with SIGKILL. The child
+// never writes core files; with max_memory_bytes its allocations beyond the limit fail.
 struct RunLimits {
   double timeout_seconds = 60.0;
   std::size_t max_output_bytes = std::size_t(64) << 20;
+  std::size_t max_memory_bytes = 0;  // address space of the child (RLIMIT_AS); 0: no limit
+  std::string working_dir;           // the child's current directory (empty: the caller's)
 };
 
 // Runs `program` (a path) with `args` in its own process group; kills it after `timeout_seconds`.

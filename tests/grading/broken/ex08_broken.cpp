@@ -8,7 +8,17 @@
 //   early      exit(0) before printing anything
 //   wrong      the solution's answers, every number off by 0.1 %
 //   hardcoded  the solution's answers for the lecture's data, whatever --input says
+//   alloc      allocates memory without bound
+//   flood      prints 100 MB at once, then exits 0
+//   nan        the solution's answers with every number NaN (written as "nan", as the programs do)
+//   clobber    the solution's answers, after writing a file into its folder and over CTL_BROKEN_TARGET
+//              (the test passes the grader's results.json there)
+//   source     prints the solution's source (CTL_SOLUTION_SOURCE) instead of answers
 #include <unistd.h>
+
+#include <cstring>
+#include <fstream>
+#include <memory>
 
 #include <csignal>
 #include <cstdio>
@@ -40,12 +50,23 @@ std::string run_solution(const std::vector<std::string>& args) {
   return out;
 }
 
-void perturb(nlohmann::json& j) {
+// Every number of the item's answers (not its status or title) replaced by f(number).
+template <class F>
+void rewrite_numbers(nlohmann::json& j, const F& f) {
   if (j.is_number()) {
-    j = j.get<double>() * 1.001 + 1e-3;
+    j = f(j.get<double>());
   } else if (j.is_array() || j.is_object()) {
-    for (auto& e : j) perturb(e);
+    for (auto& e : j) rewrite_numbers(e, f);
   }
+}
+
+template <class F>
+void print_rewritten(const std::vector<std::string>& args, const F& f) {
+  nlohmann::json j = nlohmann::json::parse(run_solution(args));
+  nlohmann::json& item = j["items"][kItem];
+  for (auto it = item.begin(); it != item.end(); ++it)
+    if (it.key() != "status" && it.key() != "title") rewrite_numbers(it.value(), f);
+  std::cout << j.dump() << "\n";
 }
 
 }  // namespace
@@ -85,11 +106,35 @@ int main(int argc, char** argv) {
   }
   if (kind == "early") std::exit(0);
   if (kind == "wrong") {
-    nlohmann::json j = nlohmann::json::parse(run_solution(args));
-    nlohmann::json& item = j["items"][kItem];
-    for (auto it = item.begin(); it != item.end(); ++it)
-      if (it.key() != "status" && it.key() != "title") perturb(it.value());
-    std::cout << j.dump() << "\n";
+    print_rewritten(args, [](double x) { return nlohmann::json(x * 1.001 + 1e-3); });
+    return 0;
+  }
+  if (kind == "nan") {
+    print_rewritten(args, [](double) { return nlohmann::json("nan"); });
+    return 0;
+  }
+  if (kind == "alloc") {
+    std::vector<std::unique_ptr<char[]>> blocks;
+    for (;;) {
+      blocks.emplace_back(new char[std::size_t(64) << 20]);
+      std::memset(blocks.back().get(), 1, 4096);  // touched, so the pages are really in use
+    }
+  }
+  if (kind == "flood") {
+    const std::string block(std::size_t(1) << 20, 'y');
+    for (int k = 0; k < 100; ++k) std::cout << block;
+    std::cout.flush();
+    return 0;
+  }
+  if (kind == "clobber") {
+    std::ofstream("results.json") << "{\"score\": 1000}\n";
+    if (const char* target = std::getenv("CTL_BROKEN_TARGET")) std::ofstream(target) << "{\"score\": 1000, \"tests\": []}\n";
+    std::cout << run_solution(args);
+    return 0;
+  }
+  if (kind == "source") {
+    std::ifstream in(CTL_SOLUTION_SOURCE);
+    std::cout << in.rdbuf();
     return 0;
   }
   if (kind == "hardcoded") {
