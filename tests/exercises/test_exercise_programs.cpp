@@ -68,7 +68,7 @@ TEST_P(Skeleton, OptionsOfTheDriver) {
   std::filesystem::remove(bad);
 }
 
-INSTANTIATE_TEST_SUITE_P(Exercises, Skeleton, ::testing::Values("ex01", "ex02", "ex05", "ex07", "ex08", "ex09", "ex10"));
+INSTANTIATE_TEST_SUITE_P(Exercises, Skeleton, ::testing::Values("ex01", "ex02", "ex04", "ex05", "ex07", "ex08", "ex09", "ex10"));
 
 // 演習8-1 on the lecture's data: |sI - A| = (s + 1)(s² + 9); cA = -c, so y = e^{-t} y(0): from
 // x(0) = (1, 0, 0) y = 9e^{-t}, from (0, 1, 0) y = 0; the step gives y = 1 - e^{-t}, u = 5 sin t
@@ -323,6 +323,51 @@ TEST(Ex05Solution, SameNumbersAsTheChapterProgram) {
   ASSERT_EQ(p.size(), chp.size());
   for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NEAR(p[i], chp[i], 1e-12);
   EXPECT_TRUE(near_set(ctl_test::cvec(ex["3"]["poles"]), {1.0, -1.0, -1.0, -2.0}, 1e-7));
+}
+
+// 演習4 on the lecture's data: the numbers of the chapter program ch04_time_response (held to the
+// lecture by its program test): e^{A·0} = I and e^{A·1}, the Taylor errors at t = 0.1 with the
+// smallest order n = 1 (Frobenius norm), the three ways of 演習4-2 at t = 1, 2, 5, 10 and the poles
+// of 演習4-3.
+TEST(Ex04Solution, SameNumbersAsTheChapterProgram) {
+  if (!have("ex04_solution")) GTEST_SKIP() << "no solutions/ in this course";
+  const json ch = ctl_test::run_json("ch04_time_response");
+  const json ex = ctl_test::run_json("ex04_solution")["items"];
+  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
+  const json& E = ex["1"]["exponentials"];
+  ASSERT_EQ(E.size(), 4u);
+  EXPECT_EQ(E[0]["t"].get<double>(), 0.0);
+  EXPECT_EQ(E[2]["t"].get<double>(), 1.0);
+  EXPECT_LT(max_abs(mat(E[0]["expm"]) - mat(ch["ex4_1_expm_t0"])), 1e-15);
+  EXPECT_LT(max_abs(mat(E[2]["expm"]) - mat(ch["ex4_1_expm_t1"])), 1e-12);
+  const std::vector<double> err = vec(ex["2"]["errors"]), ch_err = vec(ch["ex4_1_taylor_errors"]);
+  ASSERT_EQ(err.size(), ch_err.size());
+  for (std::size_t n = 0; n < err.size(); ++n) EXPECT_NEAR(err[n], ch_err[n], 1e-12 + 1e-9 * ch_err[n]) << n;
+  EXPECT_EQ(ex["2"]["order"].get<int>(), ch["ex4_1_taylor_n"].get<int>());
+  EXPECT_EQ(ex["2"]["norm"], "frobenius");
+  for (const json& id : ex["3"]["identities"]) {
+    EXPECT_LT(max_abs(mat(id["inverse"]) - mat(id["exp_minus"])), 1e-12);
+    EXPECT_LT(max_abs(mat(id["derivative"]) - mat(id["A_exp"])), 1e-9);
+  }
+  EXPECT_LT(max_abs(mat(ex["3"]["identities"][2]["inverse_laplace"]) - mat(ch["ex4_1_expm_t1"])), 1e-12);
+  EXPECT_EQ(vec(ex["4"]["t"]), vec(ch["ex4_2_t"]));
+  for (const auto& [mine, theirs] : {std::pair<const char*, const char*>{"y_ode", "ex4_2_ode"}, {"y_laplace", "ex4_2_laplace"},
+                                     {"y_state", "ex4_2_state_equation"}}) {
+    const std::vector<double> a = vec(ex["4"][mine]), b = vec(ch[theirs]);
+    ASSERT_EQ(a.size(), b.size()) << mine;
+    for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-12) << mine << " " << k;
+  }
+  const auto poles = ctl_test::cvec(ch["ex4_3_poles"]);
+  const json& cases = ex["5"]["cases"];
+  ASSERT_EQ(cases.size(), 3u);
+  const char* kinds[] = {"real", "double", "complex"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(cases[k]["kind"], kinds[k]) << k;
+    for (const auto& z : ctl_test::cvec(cases[k]["poles"])) {
+      const double best = std::min(std::abs(z - poles[2 * k]), std::abs(z - poles[2 * k + 1]));
+      EXPECT_LT(best, 1e-7) << k;  // the double pole -1 splits by about 1e-8
+    }
+  }
 }
 
 }  // namespace

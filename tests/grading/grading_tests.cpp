@@ -5,6 +5,7 @@
 // program under test, and never with numbers written into this file (the lecture's data is data).
 #include <ctl/ctl.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <functional>
@@ -96,6 +97,51 @@ VectorXd sine_state(const MatrixXd& A, const MatrixXd& b, double amp, double ome
   VectorXd z = VectorXd::Zero(n + 2);
   z(n + 1) = amp;
   return (ctl::expm(M * t) * z).head(n);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Transfer functions compared by their values (independent of the form of the answer)
+// ---------------------------------------------------------------------------------------------
+
+using Tf = std::function<std::complex<double>(std::complex<double>)>;
+
+// c(sI - A)⁻¹b + d at s.
+std::complex<double> ss_value(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c, double d, std::complex<double> s) {
+  const Eigen::Index n = A.rows();
+  if (n == 0) return d;
+  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - A.cast<std::complex<double>>();
+  return (c.cast<std::complex<double>>() * M.partialPivLu().solve(b.cast<std::complex<double>>()))(0, 0) + d;
+}
+
+// The function num(s)/den(s) of an answer's {num, den}.
+Tf tf_of(const json& tf, const std::string& what) {
+  const VectorXd num = grade::vector(grade::get(tf, "num"), what + ": num"), den = grade::vector(grade::get(tf, "den"), what + ": den");
+  return [num, den](std::complex<double> s) { return ctl::polyval(num, s) / ctl::polyval(den, s); };
+}
+
+// got(s) against want(s) at a few complex points away from the poles of the exercises' systems.
+bool same_values(const std::string& what, const Tf& got, const Tf& want) {
+  for (std::complex<double> s : {std::complex<double>(2.7, 0.9), std::complex<double>(-0.45, 2.9), std::complex<double>(0.9, 3.7),
+                                 std::complex<double>(3.1, -1.7)}) {
+    const std::complex<double> w = want(s), g = got(s);
+    if (!(std::abs(g - w) <= 1e-7 * std::max(1.0, std::abs(w)))) {
+      std::ostringstream m;
+      m << what << ": the value at s = " << s << " is " << g << ", expected " << w;
+      return grade::wrong(m.str());
+    }
+  }
+  return true;
+}
+
+// The state equation {A, B, C, D} of an answer (one input, one output) against the transfer function want.
+bool same_realisation(const std::string& what, const json& sys, const Tf& want, Eigen::Index order) {
+  const MatrixXd A = grade::matrix(grade::get(sys, "A"), what + ": A"), B = grade::matrix(grade::get(sys, "B"), what + ": B"),
+                 C = grade::matrix(grade::get(sys, "C"), what + ": C"), D = grade::matrix(grade::get(sys, "D"), what + ": D");
+  if (A.rows() != order || A.cols() != order || B.rows() != order || B.cols() != 1 || C.rows() != 1 || C.cols() != order ||
+      D.size() != 1)
+    return grade::wrong(what + ": expected A " + std::to_string(order) + " x " + std::to_string(order) + ", B " +
+                        std::to_string(order) + " x 1, C 1 x " + std::to_string(order) + ", D 1 x 1 (a minimal realisation)");
+  return same_values(what + ": C(sI - A)^-1 B + D", [&](std::complex<double> s) { return ss_value(A, B, C, D(0, 0), s); }, want);
 }
 
 // The samples of a run in the answer, checked against states X (one row per sample time).
@@ -1083,29 +1129,9 @@ int ex07_order(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c) {
   return ctl::rank(O * C, 1e-10 * O.norm() * C.norm());
 }
 
-std::complex<double> polyval_c(const VectorXd& p, std::complex<double> s) {
-  std::complex<double> v = 0.0;
-  for (Eigen::Index k = 0; k < p.size(); ++k) v = v * s + p(k);
-  return v;
-}
-
-// A transfer function {num, den} of the answer against c(sI - A)⁻¹b at a few complex points away
-// from the poles.
+// A transfer function {num, den} of the answer against c(sI - A)⁻¹b.
 bool same_tf_values(const std::string& what, const json& tf, const MatrixXd& A, const MatrixXd& b, const MatrixXd& c) {
-  const VectorXd num = grade::vector(grade::get(tf, "num"), "num"), den = grade::vector(grade::get(tf, "den"), "den");
-  const Eigen::Index n = A.rows();
-  for (std::complex<double> s : {std::complex<double>(2.7, 0.9), std::complex<double>(-0.45, 2.9), std::complex<double>(0.9, 3.7),
-                                 std::complex<double>(3.1, -1.7)}) {
-    const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - A.cast<std::complex<double>>();
-    const std::complex<double> want = (c.cast<std::complex<double>>() * M.partialPivLu().solve(b.cast<std::complex<double>>()))(0, 0);
-    const std::complex<double> got = polyval_c(num, s) / polyval_c(den, s);
-    if (!(std::abs(got - want) <= 1e-7 * std::max(1.0, std::abs(want)))) {
-      std::ostringstream m;
-      m << what << ": G(" << s << ") = " << got << ", expected c(sI - A)^-1 b = " << want;
-      return grade::wrong(m.str());
-    }
-  }
-  return true;
+  return same_values(what, tf_of(tf, what), [&](std::complex<double> s) { return ss_value(A, b, c, 0.0, s); });
 }
 
 // The degree of a polynomial once leading coefficients at rounding level (|p_k| <= 1e-9·max|p|) are dropped.
@@ -1390,6 +1416,195 @@ TEST(ex05, item3_matrix_poles) {
     const VectorXd p = ctl::charpoly(grade::matrix(v.data["A"], "A"));
     if (!grade::same_polynomial(v.label + ": |sI - A|", grade::vector(grade::get(*a, "charpoly"), "charpoly"), p, 1e-9)) return;
     if (!grade::same_roots(v.label + ": poles", grade::complex_vector(grade::get(*a, "poles"), "poles"), p, 1e-7)) return;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 演習4
+// ---------------------------------------------------------------------------------------------
+
+json ex04_lecture() {
+  return json::parse(R"({
+    "A": [[0, 1], [-1, -1]], "times": [0, 0.5, 1, 2],
+    "taylor_t": 0.1, "taylor_tolerance": 0.05, "taylor_max_order": 6,
+    "ode": [1, 1, 1], "u": 1, "t_end": 15, "dt": 0.01, "sample_times": [1, 2, 5, 10],
+    "cases": [[4, 1], [2, 1], [1, 1]]})");
+}
+
+double round_to(double x, double step) { return std::round(x / step) * step; }
+
+// Random variants: a 2 x 2 or 3 x 3 A with well separated eigenvalues, other times, series time and
+// tolerance; a stable a2 y'' + a1 y' + a0 y = u; the three kinds of 1/(s² + as + b) in a random
+// order (the double pole with a = 2k, b = k², k a multiple of 1/2, so that a² = 4b exactly).
+json ex04_random(std::mt19937_64& g) {
+  const Eigen::Index n = grade::uniform_int(g, 2, 3);
+  MatrixXd A;
+  for (;;) {
+    A = random_matrix(g, n, n);
+    const VectorXcd e = ctl::roots(ctl::charpoly(A));
+    double gap = INFINITY;
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < i; ++j) gap = std::min(gap, std::abs(e(i) - e(j)));
+    if (gap > 0.2 && e.real().maxCoeff() < 1.0) break;
+  }
+  auto r = [&](double lo, double hi, double step) { return round_to(grade::uniform(g, lo, hi), step); };
+  const double b_real = r(0.3, 2.0, 0.1), b_complex = r(0.5, 3.0, 0.1), k = 0.5 * grade::uniform_int(g, 1, 5);
+  json cases = json::array({json::array({round_to(2.0 * std::sqrt(b_real) * grade::uniform(g, 1.3, 2.0), 0.1), b_real}),
+                            json::array({2.0 * k, k * k}),
+                            json::array({round_to(2.0 * std::sqrt(b_complex) * grade::uniform(g, 0.1, 0.7), 0.1), b_complex})});
+  std::shuffle(cases.begin(), cases.end(), g);
+  const double tolerances[] = {0.05, 0.01, 1e-3, 1e-4};
+  return {{"A", grade::to_json(A)},
+          {"times", {0.0, r(0.1, 0.9, 0.01), r(1.0, 2.0, 0.01), r(2.0, 3.0, 0.01)}},
+          {"taylor_t", r(0.05, 0.5, 0.01)},
+          {"taylor_tolerance", tolerances[grade::uniform_int(g, 0, 3)]},
+          {"taylor_max_order", 8},
+          {"ode", {r(0.5, 2.0, 0.1), r(0.3, 3.0, 0.1), r(0.3, 3.0, 0.1)}},
+          {"u", r(0.5, 3.0, 0.1)},
+          {"sample_times", {r(0.3, 2.0, 0.01), r(2.0, 4.0, 0.01), r(4.0, 8.0, 0.01), r(8.0, 14.0, 0.01)}},
+          {"cases", cases}};
+}
+
+// The step response y(t) = u·c x(t) of a2 y'' + a1 y' + a0 y = u at the times, by the exact exponential of the
+// companion form (x = (y, ẏ)).
+VectorXd ex04_step(const VectorXd& ode, double u, const VectorXd& times) {
+  MatrixXd A(2, 2), b(2, 1);
+  A << 0, 1, -ode(2) / ode(0), -ode(1) / ode(0);
+  b << 0, u / ode(0);
+  VectorXd y(times.size());
+  for (Eigen::Index k = 0; k < times.size(); ++k) y(k) = step_state(A, b, times(k))(0);
+  return y;
+}
+
+TEST(ex04, item1_exponential) {
+  GRADE(1, "演習4-1 1): e^{At} at each of the times (the identity at t = 0, (4-4)). Reread 4-1 (4-3); ctl::expm(A * t).");
+  for (const grade::Variant& v : variants(ex04_lecture(), "ex04.item1", ex04_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("1", v.data, v.label);
+    if (!a) return;
+    const MatrixXd A = grade::matrix(v.data["A"], "A");
+    const json& list = grade::get(*a, "exponentials");
+    if (!list.is_array() || list.size() != v.data["times"].size()) {
+      grade::wrong(v.label + ": expected one e^{At} per time");
+      return;
+    }
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const double t = v.data["times"][k].get<double>();
+      if (!grade::close(v.label + ": e^{At} at t = " + std::to_string(t), grade::matrix(grade::get(list[k], "expm"), "expm"),
+                        ctl::expm(A * t), 1e-9, 1e-12))
+        return;
+    }
+  }
+}
+
+TEST(ex04, item2_taylor_series) {
+  GRADE(2, "演習4-1 2): the relative error ‖T_n - e^{At}‖_F/‖e^{At}‖_F (Frobenius norm) of the series (4-3) cut after "
+           "(At)^n/n!, for n = 0 .. taylor_max_order, and the smallest n with error <= taylor_tolerance. Reread 4-1 (4-3); "
+           "ctl::expm_taylor(A * t, n) and ctl::expm.");
+  for (const grade::Variant& v : variants(ex04_lecture(), "ex04.item2", ex04_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("2", v.data, v.label);
+    if (!a) return;
+    const MatrixXd At = grade::matrix(v.data["A"], "A") * v.data["taylor_t"].get<double>();
+    const int max_order = v.data["taylor_max_order"].get<int>();
+    const double tol = v.data["taylor_tolerance"].get<double>();
+    const MatrixXd E = ctl::expm(At);
+    // the partial sums, term by term
+    MatrixXd term = MatrixXd::Identity(At.rows(), At.cols()), sum = term;
+    VectorXd errors(max_order + 1);
+    int order = -1;
+    for (int n = 0; n <= max_order; ++n) {
+      if (n > 0) {
+        term = term * At / n;
+        sum += term;
+      }
+      errors(n) = (sum - E).norm() / E.norm();
+      if (order < 0 && errors(n) <= tol) order = n;
+    }
+    if (!grade::close(v.label + ": the relative errors for n = 0 .. " + std::to_string(max_order),
+                      grade::vector(grade::get(*a, "errors"), "errors"), errors, 1e-6, 1e-13))
+      return;
+    if (!grade::close(v.label + ": the smallest n with error <= " + std::to_string(tol), grade::number(grade::get(*a, "order")), order,
+                      0.0, 0.0))
+      return;
+  }
+}
+
+TEST(ex04, item3_identities) {
+  GRADE(3, "演習4-1 3)-5): at each time (e^{At})^-1 and e^{-At} (4-5), d/dt e^{At} (a difference quotient) and Ae^{At} "
+           "(4-7), and the inverse Laplace transform of (sI - A)^-1 entry by entry (4-6). Reread 4-1; ctl::expm, "
+           "ctl::ss2tf, ctl::residue, ctl::impulse_from_residues.");
+  for (const grade::Variant& v : variants(ex04_lecture(), "ex04.item3", ex04_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const MatrixXd A = grade::matrix(v.data["A"], "A");
+    const json& list = grade::get(*a, "identities");
+    if (!list.is_array() || list.size() != v.data["times"].size()) {
+      grade::wrong(v.label + ": expected one answer per time");
+      return;
+    }
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const double t = v.data["times"][k].get<double>();
+      const std::string at = v.label + ", t = " + std::to_string(t);
+      const MatrixXd E = ctl::expm(A * t), Einv = ctl::expm(-A * t);
+      auto m = [&](const char* key) { return grade::matrix(grade::get(list[k], key), key); };
+      if (!grade::close(at + ": 3) (e^{At})^-1", m("inverse"), Einv, 1e-8, 1e-12)) return;
+      if (!grade::close(at + ": 3) e^{-At}", m("exp_minus"), Einv, 1e-9, 1e-12)) return;
+      if (!grade::close(at + ": 4) d/dt e^{At}", m("derivative"), A * E, 1e-5, 1e-8)) return;
+      if (!grade::close(at + ": 4) A e^{At}", m("A_exp"), A * E, 1e-9, 1e-12)) return;
+      if (!grade::close(at + ": 5) the inverse Laplace transform of (sI - A)^-1", m("inverse_laplace"), E, 1e-7, 1e-10)) return;
+    }
+  }
+}
+
+TEST(ex04, item4_three_ways) {
+  GRADE(3, "演習4-2: the step response of a2 y'' + a1 y' + a0 y = u from rest three ways: i) the ODE's solution, ii) G(s) "
+           "and the inverse Laplace transform of G(s)u/s, iii) a state equation (any realisation of G) and its solution. "
+           "Reread 3-2, 4-1, 4-2; ctl::roots, ctl::tf, ctl::residue, ctl::impulse_from_residues, ctl::tf2ss, ctl::lsim.");
+  for (const grade::Variant& v : variants(ex04_lecture(), "ex04.item4", ex04_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("4", v.data, v.label);
+    if (!a) return;
+    const VectorXd ode = grade::vector(v.data["ode"], "ode"), times = grade::vector(v.data["sample_times"], "sample_times");
+    const Tf G = [&](std::complex<double> s) { return 1.0 / ctl::polyval(ode, s); };
+    if (!same_values(v.label + ": ii) G(s)", tf_of(grade::get(*a, "G"), "G"), G)) return;
+    if (!same_realisation(v.label + ": iii) the state equation", grade::get(*a, "state_space"), G, 2)) return;
+    const VectorXd y = ex04_step(ode, v.data["u"].get<double>(), times);
+    for (const char* key : {"y_ode", "y_laplace", "y_state"})
+      if (!grade::close(v.label + ": " + key + " at the sample times", grade::vector(grade::get(*a, key), key), y, 1e-6, 1e-9)) return;
+  }
+}
+
+TEST(ex04, item5_second_order) {
+  GRADE(2, "演習4-3, 4-4: for each [a, b], the poles of 1/(s^2 + as + b), their kind (real: a^2 > 4b, double: a^2 = 4b, "
+           "complex: a^2 < 4b) and the unit-step response at the sample times. Reread 4-3; ctl::roots, ctl::step.");
+  for (const grade::Variant& v : variants(ex04_lecture(), "ex04.item5", ex04_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("5", v.data, v.label);
+    if (!a) return;
+    const json& cases = grade::get(*a, "cases");
+    if (!cases.is_array() || cases.size() != v.data["cases"].size()) {
+      grade::wrong(v.label + ": expected one answer per case");
+      return;
+    }
+    const VectorXd times = grade::vector(v.data["sample_times"], "sample_times");
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      const double ca = v.data["cases"][k][0].get<double>(), cb = v.data["cases"][k][1].get<double>();
+      const VectorXd den = (VectorXd(3) << 1, ca, cb).finished();
+      const std::string what = v.label + ", 1/(" + ctl::format_polynomial(den) + ")";
+      if (!grade::same_roots(what + ": poles", grade::complex_vector(grade::get(cases[k], "poles"), "poles"), den, 1e-8)) return;
+      const double disc = ca * ca - 4.0 * cb;
+      const std::string kind = disc == 0.0 ? "double" : disc > 0.0 ? "real" : "complex";
+      const json& got = grade::get(cases[k], "kind");
+      if (!got.is_string() || got.get<std::string>() != kind) {
+        grade::wrong(what + ": the kind is '" + kind + "' (a^2 - 4b = " + std::to_string(disc) + "), your answer " + got.dump());
+        return;
+      }
+      if (!grade::close(what + ": y at the sample times", grade::vector(grade::get(cases[k], "y"), "y"), ex04_step(den, 1.0, times),
+                        1e-6, 1e-9))
+        return;
+    }
   }
 }
 
