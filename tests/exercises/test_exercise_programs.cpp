@@ -29,6 +29,16 @@ bool have(const std::string& program) { return std::filesystem::exists(ctl_test:
 
 double max_abs(const MatrixXd& M) { return M.cwiseAbs().maxCoeff(); }
 
+// The transfer function {num, den} of a program's JSON at s.
+std::complex<double> tf_at(const json& G, std::complex<double> s) {
+  auto pv = [&](const std::vector<double>& p) {
+    std::complex<double> v = 0.0;
+    for (double c : p) v = v * s + c;
+    return v;
+  };
+  return pv(vec(G["num"])) / pv(vec(G["den"]));
+}
+
 class Skeleton : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Skeleton, EveryItemOpenWithAHint) {
@@ -68,7 +78,7 @@ TEST_P(Skeleton, OptionsOfTheDriver) {
   std::filesystem::remove(bad);
 }
 
-INSTANTIATE_TEST_SUITE_P(Exercises, Skeleton, ::testing::Values("ex01", "ex02", "ex04", "ex05", "ex07", "ex08", "ex09", "ex10"));
+INSTANTIATE_TEST_SUITE_P(Exercises, Skeleton, ::testing::Values("ex01", "ex02", "ex04", "ex05", "ex06", "ex07", "ex08", "ex09", "ex10"));
 
 // 演習8-1 on the lecture's data: |sI - A| = (s + 1)(s² + 9); cA = -c, so y = e^{-t} y(0): from
 // x(0) = (1, 0, 0) y = 9e^{-t}, from (0, 1, 0) y = 0; the step gives y = 1 - e^{-t}, u = 5 sin t
@@ -245,22 +255,14 @@ TEST(Ex07Solution, SameNumbersAsTheChapterProgram) {
     EXPECT_EQ(ex["2"]["pairs"][k]["rank"].get<int>(), ch[ck + "_rank"].get<int>()) << ck;
     EXPECT_EQ(ex["2"]["pairs"][k]["observable"].get<bool>(), ch[ck + "_observable"].get<bool>()) << ck;
   }
-  auto at = [](const json& G, std::complex<double> s) {
-    auto pv = [&](const std::vector<double>& p) {
-      std::complex<double> v = 0.0;
-      for (double c : p) v = v * s + c;
-      return v;
-    };
-    return pv(vec(G["num"])) / pv(vec(G["den"]));
-  };
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j) {
       const std::string key = "ex7_3_c" + std::to_string(i + 1) + "b" + std::to_string(j + 1);
       const json& p = ex["3"]["pairs"][2 * i + j];
       for (std::complex<double> s : {std::complex<double>(0.3, 0.9), std::complex<double>(-1.4, 2.2), std::complex<double>(3.0, 0.1)}) {
-        const std::complex<double> want = at(ch[key], s);
-        EXPECT_LT(std::abs(at(p["raw"], s) - want), 1e-9 * std::max(1.0, std::abs(want))) << key;
-        EXPECT_LT(std::abs(at(p["minimal"], s) - want), 1e-7 * std::max(1.0, std::abs(want))) << key;
+        const std::complex<double> want = tf_at(ch[key], s);
+        EXPECT_LT(std::abs(tf_at(p["raw"], s) - want), 1e-9 * std::max(1.0, std::abs(want))) << key;
+        EXPECT_LT(std::abs(tf_at(p["minimal"], s) - want), 1e-7 * std::max(1.0, std::abs(want))) << key;
       }
       EXPECT_EQ(vec(p["raw"]["den"]).size(), 5u) << key;
       EXPECT_EQ(vec(p["minimal"]["den"]).size(), static_cast<std::size_t>(ch[key + "_order"].get<int>() + 1)) << key;
@@ -366,6 +368,63 @@ TEST(Ex04Solution, SameNumbersAsTheChapterProgram) {
     for (const auto& z : ctl_test::cvec(cases[k]["poles"])) {
       const double best = std::min(std::abs(z - poles[2 * k]), std::abs(z - poles[2 * k + 1]));
       EXPECT_LT(best, 1e-7) << k;  // the double pole -1 splits by about 1e-8
+    }
+  }
+}
+
+// 演習6 on the lecture's data: the numbers of the chapter program ch06_output_feedback (held to the
+// lecture by its program test): the closed-loop poles 0.5 - K of example 6-1 and the errors (6-4)
+// (K - 1.5)/(K - 0.5), the errors (6-8)-(6-10) of P (K_P = 1, 4), I and D control, the PID loop
+// K_P = K_I = 10 (10/(s + 10) after the cancellation), and the Bode data and margins of 演習6-4.
+TEST(Ex06Solution, SameNumbersAsTheChapterProgram) {
+  if (!have("ex06_solution")) GTEST_SKIP() << "no solutions/ in this course";
+  const json ch = ctl_test::run_json("ch06_output_feedback");
+  const json ex = ctl_test::run_json("ex06_solution")["items"];
+  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
+  const json& loops1 = ex["1"]["loops"];
+  ASSERT_EQ(loops1.size(), 6u);
+  const std::vector<double> ch_K = vec(ch["ex6_1_K"]), ch_poles = vec(ch["ex6_1_poles"]);
+  for (const json& L : loops1)
+    for (std::size_t k = 0; k < ch_K.size(); ++k)
+      if (L["K"].get<double>() == ch_K[k]) {
+        EXPECT_NEAR(ctl_test::cvec(L["poles"]).at(0).real(), ch_poles[k], 1e-12) << ch_K[k];
+      }
+  EXPECT_FALSE(loops1[0]["stable"].get<bool>());
+  EXPECT_EQ(loops1[0]["steady_state_error"], "nan");
+  const std::vector<double> e62 = vec(ch["ex6_2_error_formula"]);
+  for (std::size_t k = 0; k < e62.size(); ++k) EXPECT_NEAR(loops1[k + 1]["steady_state_error"].get<double>(), e62[k], 1e-12) << k;
+  const json& loops2 = ex["2"]["loops"];
+  ASSERT_EQ(loops2.size(), 7u);
+  const std::vector<double> e63 = vec(ch["ex6_3_error_formula"]);
+  for (std::size_t k = 0; k < e63.size(); ++k) EXPECT_NEAR(loops2[k]["steady_state_error"].get<double>(), e63[k], 1e-12) << k;
+  for (std::complex<double> s : {std::complex<double>(0.3, 0.9), std::complex<double>(-1.4, 2.2)})
+    EXPECT_LT(std::abs(tf_at(loops2[6]["T"], s) - tf_at(ch["ex6_3_pid_T"], s)), 1e-12);
+  const auto p = ctl_test::cvec(loops2[6]["poles"]);
+  ASSERT_EQ(p.size(), 1u);  // -1 cancels
+  EXPECT_NEAR(p[0].real(), -10.0, 1e-9);
+  EXPECT_EQ(loops2[6]["steady_state_error"].get<double>(), ch["ex6_3_pid_error"].get<double>());
+  const json& sys = ex["4"]["systems"];
+  ASSERT_EQ(sys.size(), 7u);
+  const char* names[] = {"int", "diff", "lag1", "lead1", "second", "second_zero", "third"};
+  for (std::size_t k = 0; k < 7; ++k) {
+    const std::string n = names[k];
+    const std::vector<double> g = vec(sys[k]["mag_db"]), chg = vec(ch["ex6_4_" + n + "_gain_db"]);
+    const std::vector<double> ph = vec(sys[k]["phase_deg"]), chph = vec(ch["ex6_4_" + n + "_phase_deg"]);
+    ASSERT_EQ(g.size(), chg.size()) << n;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      EXPECT_NEAR(g[i], chg[i], 1e-9) << n;
+      EXPECT_NEAR(ph[i], chph[i], 1e-9) << n;
+    }
+    EXPECT_EQ(sys[k]["proper"].get<bool>(), ch["ex6_5_" + n + "_proper"].get<bool>()) << n;
+    if (!sys[k]["proper"].get<bool>()) continue;
+    for (const char* m : {"gm", "pm", "wcg", "wcp"}) {
+      const json& mine = sys[k]["margins"][m];
+      const json& theirs = ch["ex6_5_" + n + "_" + m];
+      if (theirs.is_number()) {
+        EXPECT_NEAR(num(mine), num(theirs), 1e-9) << n << " " << m;
+      } else {
+        EXPECT_EQ(mine, theirs) << n << " " << m;
+      }
     }
   }
 }

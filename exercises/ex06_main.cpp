@@ -1,0 +1,244 @@
+// The program of 演習6 (ex06 with the skeleton exercises/ex06.cpp, ex06_solution with
+// solutions/ex06.cpp): reads the data, calls the item functions of ex06.hpp, prints the answers.
+#include <ctl/ctl.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "ex06.hpp"
+#include "exercise_driver.hpp"
+
+using Eigen::VectorXcd;
+using Eigen::VectorXd;
+using exercise::Answers;
+using exercise::json;
+
+namespace {
+
+std::string fmt(double x) { return ctl::format_number(x, 6); }
+
+json tf_json(const ctl::TransferFunction& G) { return {{"num", exercise::to_json(G.num)}, {"den", exercise::to_json(G.den)}}; }
+std::string tf_text(const ctl::TransferFunction& G) {
+  return "(" + ctl::format_polynomial(G.num) + ")/(" + ctl::format_polynomial(G.den) + ")";
+}
+std::string roots_text(const VectorXcd& p) {
+  std::string s;
+  for (Eigen::Index k = 0; k < p.size(); ++k) s += (k ? ", " : "") + ctl::format_complex(p(k), 4);
+  return s;
+}
+
+// {num, den} (what: where it is, for the message).
+ctl::TransferFunction tf_value(const json& j, const std::string& what) {
+  if (!j.is_object()) throw ctl::ValueError("input: " + what + " must be {\"num\": [...], \"den\": [...]}");
+  return ctl::tf(exercise::vector(j, "num"), exercise::vector(j, "den"));
+}
+ctl::TransferFunction transfer_function(const json& d, const std::string& key) {
+  if (!d.contains(key)) throw ctl::ValueError("input: '" + key + "' is missing");
+  return tf_value(d[key], "'" + key + "'");
+}
+
+struct Grid {
+  VectorXd t, times;
+};
+Grid grid(const json& d) {
+  return {exercise::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt")), exercise::vector(d, "sample_times")};
+}
+
+// A loop of items 1 and 2: its JSON (y and e at the sample times), a table row and a plotted run.
+json loop_json(const ex06::Loop& L, const Grid& g, const std::string& what) {
+  if (L.y.size() != g.t.size() || L.e.size() != g.t.size())
+    throw ctl::DimensionError(what + ": y and e must have one value per time of the grid (" + std::to_string(g.t.size()) + ")");
+  VectorXd y(g.times.size()), e(g.times.size());
+  for (Eigen::Index k = 0; k < g.times.size(); ++k) {
+    const Eigen::Index i = exercise::grid_index(g.t, g.times(k));
+    y(k) = L.y(i);
+    e(k) = L.e(i);
+  }
+  return {{"T", tf_json(L.T)}, {"poles", exercise::to_json(L.poles)}, {"stable", L.stable}, {"y", exercise::to_json(y)},
+          {"e", exercise::to_json(e)}, {"steady_state_error", exercise::to_json(L.steady_state_error)}};
+}
+std::vector<std::string> loop_row(const std::string& label, const ex06::Loop& L, const json& j) {
+  std::string ys;
+  for (const json& y : j["y"]) ys += (ys.empty() ? "" : ", ") + ctl::format_number(y.get<double>(), 4);
+  return {label, tf_text(L.T), roots_text(L.poles), L.stable ? "yes" : "no", ctl::format_number(L.steady_state_error, 6), ys};
+}
+void loop_table(Answers& out, const std::string& first, const Grid& g, const std::vector<std::vector<std::string>>& rows) {
+  std::string ts;
+  for (Eigen::Index k = 0; k < g.times.size(); ++k) ts += (k ? ", " : "") + fmt(g.times(k));
+  out.table({first, "T(s) = Y(s)/R(s)", out.tr({"poles", "極"}), out.tr({"stable", "安定"}),
+             out.tr({"steady-state error", "定常偏差"}), "y(t), t = " + ts + " s"},
+            rows);
+}
+
+void item1(const json& d, Answers& out) {
+  const ctl::TransferFunction G = transfer_function(d, "plant");
+  const VectorXd gains = exercise::vector(d, "gains");
+  const Grid g = grid(d);
+  json loops = json::array();
+  std::vector<std::vector<std::string>> rows;
+  ctl::Axes ys = exercise::time_axes(out.tr({"output y", "出力 y"}), "y"), es = exercise::time_axes(out.tr({"error r - y", "偏差 r - y"}), "e");
+  for (Eigen::Index k = 0; k < gains.size(); ++k) {
+    const ex06::Loop L = ex06::item1_static_feedback(G, gains(k), g.t);
+    json j = loop_json(L, g, "item 1");
+    j["K"] = gains(k);
+    rows.push_back(loop_row("K = " + fmt(gains(k)), L, j));
+    loops.push_back(j);
+    exercise::plot(ys, "K = " + fmt(gains(k)), g.t, L.y);
+    exercise::plot(es, "K = " + fmt(gains(k)), g.t, L.e);
+  }
+  out.text({"G(s) = " + tf_text(G) + ", u = r - Ky (6-2), r = 1:", "G(s) = " + tf_text(G) + "、u = r - Ky (6-2)、r = 1:"});
+  loop_table(out, "K", g, rows);
+  out.put("t", exercise::to_json(g.times));
+  out.put("loops", loops);
+  out.figure(ctl::Figure{"ex6-1_static_feedback", "6-1", {ys, es}});
+}
+
+std::vector<VectorXd> gain_sets(const json& d, const std::string& key) {
+  const std::vector<VectorXd> sets = exercise::vector_list(d, key);
+  for (const VectorXd& s : sets)
+    if (s.size() != 3) throw ctl::ValueError("input: every entry of '" + key + "' must be [K_P, K_I, K_D]");
+  return sets;
+}
+std::string gains_text(const VectorXd& k) { return "K_P = " + fmt(k(0)) + ", K_I = " + fmt(k(1)) + ", K_D = " + fmt(k(2)); }
+
+void item2(const json& d, Answers& out) {
+  const ctl::TransferFunction G = transfer_function(d, "plant");
+  const double inner = exercise::number(d, "inner_gain");
+  const Grid g = grid(d);
+  json loops = json::array();
+  std::vector<std::vector<std::string>> rows;
+  ctl::Axes ys = exercise::time_axes(out.tr({"output y", "出力 y"}), "y");
+  for (const VectorXd& k : gain_sets(d, "pid_sets")) {
+    const ex06::Loop L = ex06::item2_pid(G, inner, k, g.t);
+    json j = loop_json(L, g, "item 2");
+    j["gains"] = exercise::to_json(k);
+    rows.push_back(loop_row(gains_text(k), L, j));
+    loops.push_back(j);
+    exercise::plot(ys, gains_text(k), g.t, L.y);
+  }
+  out.text({"図 6-2 with K = " + fmt(inner) + ", C(s) = K_P + K_I/s + K_D s, r = 1:",
+            "図 6-2、K = " + fmt(inner) + "、C(s) = K_P + K_I/s + K_D s、r = 1:"});
+  loop_table(out, "K_P, K_I, K_D", g, rows);
+  out.put("t", exercise::to_json(g.times));
+  out.put("loops", loops);
+  out.figure(ctl::Figure{"ex6-2_pid", "6-2", {ys}});
+}
+
+void item3(const json& d, Answers& out) {
+  const ctl::TransferFunction G = transfer_function(d, "plant");
+  const double inner = exercise::number(d, "inner_gain"), target = exercise::number(d, "settling_time");
+  const VectorXd gains = exercise::vector(d, "pid");
+  if (gains.size() != 3) throw ctl::ValueError("input: pid must be [K_P, K_I, K_D]");
+  if (!(target > 0)) throw ctl::ValueError("input: settling_time must be > 0");
+  const ex06::Tuning a = ex06::item3_pid_design(G, inner, gains, target);
+  if (a.tuned_gains.size() != 3) throw ctl::DimensionError("item 3: the tuned gains must be (K_P, K_I, K_D)");
+  out.string("Y(s)/R(s), " + gains_text(gains), tf_text(a.T), "");
+  out.put("T", tf_json(a.T));
+  out.string({"tuned gains", "調整したゲイン"}, gains_text(a.tuned_gains), "");
+  out.complex_vector({"poles of the tuned loop", "調整後の極"}, a.tuned_poles, "");
+  out.put("tuned", {{"gains", exercise::to_json(a.tuned_gains)}, {"poles", exercise::to_json(a.tuned_poles)}});
+  // what the tuned gains achieve, measured here
+  const ctl::TransferFunction P = ctl::feedback(G, ctl::tf(VectorXd::Constant(1, inner), VectorXd::Ones(1)));
+  const VectorXd& k = a.tuned_gains;
+  const ctl::TransferFunction C = ctl::tf((VectorXd(3) << k(2), k(0), k(1)).finished(), (VectorXd(2) << 1, 0).finished());
+  const ctl::TransferFunction T = ctl::minreal(ctl::feedback(ctl::series(C, P), ctl::tf(VectorXd::Ones(1), VectorXd::Ones(1))));
+  if (ctl::is_stable(T)) {
+    const ctl::StepInfo info = ctl::stepinfo(T);
+    out.text({"The tuned loop: steady-state error " + ctl::format_number(1.0 - ctl::dcgain(T), 3) + ", settling time (2 %) " +
+                  ctl::format_number(info.settling_time, 4) + " s (target " + fmt(target) + " s), overshoot " +
+                  ctl::format_number(info.overshoot, 3) + " %",
+              "調整後: 定常偏差 " + ctl::format_number(1.0 - ctl::dcgain(T), 3) + "、整定時間 (2 %) " +
+                  ctl::format_number(info.settling_time, 4) + " s (目標 " + fmt(target) + " s)、オーバーシュート " +
+                  ctl::format_number(info.overshoot, 3) + " %"});
+  } else {
+    out.conclusion({"the tuned loop is unstable", "調整後のループは不安定"});
+  }
+}
+
+void item4(const json& d, Answers& out) {
+  const VectorXd w = exercise::vector(d, "frequencies");
+  if (!d.contains("bode") || !d["bode"].is_array()) throw ctl::ValueError("input: 'bode' must be a list of {num, den}");
+  json systems = json::array();
+  std::vector<std::vector<std::string>> rows;
+  std::vector<ctl::Axes> axes;
+  ctl::Axes mag{out.tr({"gain", "ゲイン"}), "ω [rad/s]", "[dB]", true, false, false, {}, {}, {}, {}},
+      phase{out.tr({"phase", "位相"}), "ω [rad/s]", "[deg]", true, false, false, {}, {}, {}, {}};
+  const VectorXd grid = ctl::logspace(-2, 2, 400);
+  for (std::size_t i = 0; i < d["bode"].size(); ++i) {
+    const ctl::TransferFunction L = tf_value(d["bode"][i], "'bode'[" + std::to_string(i) + "]");
+    const ex06::BodeAnswer a = ex06::item4_bode(L, w);
+    if (a.mag_db.size() != w.size() || a.phase_deg.size() != w.size())
+      throw ctl::DimensionError("item 4: one gain and one phase per frequency expected");
+    json j{{"num", exercise::to_json(L.num)}, {"den", exercise::to_json(L.den)}, {"mag_db", exercise::to_json(a.mag_db)},
+           {"phase_deg", exercise::to_json(a.phase_deg)}, {"proper", a.proper}};
+    std::string m = "-";
+    if (a.proper) {
+      j["margins"] = {{"gm", exercise::to_json(a.margins.gm)}, {"gm_db", exercise::to_json(a.margins.gm_db())},
+                      {"pm", exercise::to_json(a.margins.pm)}, {"wcg", exercise::to_json(a.margins.wcg)},
+                      {"wcp", exercise::to_json(a.margins.wcp)}};
+      m = ctl::format_number(a.margins.gm_db(), 4) + " dB @ " + ctl::format_number(a.margins.wcg, 4) + ", " +
+          ctl::format_number(a.margins.pm, 4) + "° @ " + ctl::format_number(a.margins.wcp, 4);
+    }
+    systems.push_back(j);
+    std::string g, p;
+    for (Eigen::Index k = 0; k < w.size(); ++k) {
+      g += (k ? ", " : "") + ctl::format_number(a.mag_db(k), 4);
+      p += (k ? ", " : "") + ctl::format_number(a.phase_deg(k), 4);
+    }
+    rows.push_back({tf_text(L), g, p, m});
+    const ctl::BodeData B = ctl::bode(L, grid);
+    mag.add(tf_text(L), B.w, B.mag_db);
+    phase.add(tf_text(L), B.w, B.phase_deg);
+  }
+  std::string ws;
+  for (Eigen::Index k = 0; k < w.size(); ++k) ws += (k ? ", " : "") + fmt(w(k));
+  out.text({"ω = " + ws + " rad/s; margins: gain margin [dB] @ ω_cg, phase margin [deg] @ ω_cp (MATLAB's margin; "
+            "- for an improper L):",
+            "ω = " + ws + " rad/s。余裕: ゲイン余裕 [dB] @ ω_cg、位相余裕 [deg] @ ω_cp (MATLAB の margin、非プロパーは -):"});
+  out.table({"L(s)", out.tr({"gain [dB]", "ゲイン [dB]"}), out.tr({"phase [deg]", "位相 [deg]"}), out.tr({"margins", "余裕"})}, rows);
+  out.put("w", exercise::to_json(w));
+  out.put("systems", systems);
+  out.figure(ctl::Figure{"ex6-4_bode", "6-4", {mag, phase}});
+}
+
+exercise::Exercise ex06_exercise() {
+  exercise::Exercise ex;
+  ex.info.name = "ex06";
+  ex.info.title = {"Classical control", "古典制御"};
+  ex.info.sections = "演習6-1 .. 6-4 (6-1 .. 6-5, (6-1)-(6-10), examples 6-1, 6-3)";
+  ex.info.json_keys = {
+      {"items.1", "t, loops [{K, T {num, den}, poles, stable, y, e, steady_state_error}]"},
+      {"items.2", "t, loops [{gains, T, poles, stable, y, e, steady_state_error}]"},
+      {"items.3", "T {num, den}, tuned {gains, poles}"},
+      {"items.4", "w, systems [{num, den, mag_db, phase_deg, proper, margins {gm, gm_db, pm, wcg, wcp} when proper}]"}};
+  ex.input_schema =
+      "  plant          6-1 .. 6-3: G(s) {num, den} of (6-1)\n"
+      "  gains          6-1: the gains K of u = r - Ky\n"
+      "  t_end, dt      6-1, 6-2: the time grid 0, dt, ..., t_end [s]\n"
+      "  sample_times   6-1, 6-2: the times [s] at which y and e are reported (grid points)\n"
+      "  inner_gain     6-2, 6-3: the K of 図 6-2 (the plant is G/(1 + K G))\n"
+      "  pid_sets       6-2: list of [K_P, K_I, K_D]\n"
+      "  pid            6-3: [K_P, K_I, K_D] of the transfer function asked for\n"
+      "  settling_time  6-3: the 2 % settling time [s] the tuned loop must reach\n"
+      "  bode           6-4: list of L(s) {num, den}\n"
+      "  frequencies    6-4: the ω [rad/s] of the Bode data\n";
+  ex.lecture_data = json::parse(R"({
+    "plant": {"num": [1], "den": [1, -0.5]}, "gains": [0.25, 1, 1.5, 2, 3, 10],
+    "t_end": 10, "dt": 0.01, "sample_times": [0.5, 1, 2, 5, 10],
+    "inner_gain": 1.5, "pid_sets": [[1, 0, 0], [4, 0, 0], [0, 1, 0], [0, 0, 1], [2, 1, 0], [2, 1, 0.5], [10, 10, 0]],
+    "pid": [1, 1, 1], "settling_time": 1,
+    "bode": [{"num": [1], "den": [1, 0]}, {"num": [1, 0], "den": [1]}, {"num": [1], "den": [1, 1]}, {"num": [1, 1], "den": [1]},
+             {"num": [1], "den": [1, 1, 1]}, {"num": [1, 1], "den": [1, 1, 1]}, {"num": [1], "den": [1, 1, 1, 2]}],
+    "frequencies": [0.1, 1, 10]})");
+  ex.items = {
+      {"1", "演習6-1", {"Example 6-1: step responses and steady-state errors for several K", "例 6-1: ゲイン K による応答と定常偏差"}, item1},
+      {"2", "演習6-2", {"Example 6-3: P, I, D and their combinations", "例 6-3: PID ゲインを変えた応答"}, item2},
+      {"3", "演習6-3", {"Y(s)/R(s) with C(s) = K_P + K_I/s + K_D s, and tuned gains with their poles", "PID 制御の閉ループ伝達関数とゲイン調整"}, item3},
+      {"4", "演習6-4", {"Bode data and margins of the listed transfer functions", "ボード線図と余裕"}, item4}};
+  return ex;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return exercise::run(argc, argv, ex06_exercise()); }
