@@ -3,7 +3,7 @@
 #   exNN.cpp        the student skeleton (every body throws ctl::NotImplemented with a hint)
 #   exNN_main.cpp   the driver (data, --item, --input, --json, --plot), compiled once
 # exNN = driver + skeleton; solutions/CMakeLists.txt adds exNN_solution = driver + solution.
-set(CTL_EXERCISES ex01 ex02 ex04 ex05 ex06 ex07 ex08 ex09 ex10)
+set(CTL_EXERCISES ex01 ex02 ex03 ex04 ex05 ex06 ex07 ex08 ex09 ex10)
 set(CTL_EXERCISES ${CTL_EXERCISES} PARENT_SCOPE)
 
 add_library(ctl_exercise_driver STATIC exercise_driver.cpp)

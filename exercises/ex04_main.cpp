@@ -36,7 +36,6 @@ VectorXd at_times(const VectorXd& y, const VectorXd& t, const VectorXd& times) {
   return out;
 }
 
-json tf_json(const ctl::TransferFunction& G) { return {{"num", exercise::to_json(G.num)}, {"den", exercise::to_json(G.den)}}; }
 
 void item1(const json& d, Answers& out) {
   const MatrixXd A = square(d);
@@ -112,16 +111,13 @@ void item4(const json& d, Answers& out) {
   check_length(a.laplace, t, "item 4: ii) y");
   check_length(a.state, t, "item 4: iii) y");
   const ctl::StateSpace& s = a.sys;
-  if (s.A.rows() != s.A.cols() || s.B.rows() != s.A.rows() || s.B.cols() != 1 || s.C.rows() != 1 || s.C.cols() != s.A.rows() ||
-      s.D.rows() != 1 || s.D.cols() != 1)
-    throw ctl::DimensionError("item 4: the state equation must have one input and one output (A n x n, B n x 1, C 1 x n, D 1 x 1)");
+  exercise::check_siso(s, 2, "item 4: the state equation");
   out.string({"ii) G(s) = Y(s)/U(s)", "ii) 伝達関数 G(s)"}, ctl::format_polynomial(a.G.num) + " / (" + ctl::format_polynomial(a.G.den) + ")", "");
-  out.put("G", tf_json(a.G));
+  out.put("G", exercise::to_json(a.G));
   out.matrix({"iii) A", "iii) A"}, s.A, "");
   out.matrix("B", s.B, "");
   out.matrix("C", s.C, "");
-  out.put("state_space", {{"A", exercise::to_json(s.A)}, {"B", exercise::to_json(s.B)}, {"C", exercise::to_json(s.C)},
-                          {"D", exercise::to_json(s.D)}});
+  out.put("state_space", exercise::to_json(s));
   const VectorXd yo = at_times(a.ode, t, times), yl = at_times(a.laplace, t, times), ys = at_times(a.state, t, times);
   out.put("t", exercise::to_json(times));
   out.put("y_ode", exercise::to_json(yo));

@@ -18,10 +18,6 @@ namespace {
 
 std::string fmt(double x) { return ctl::format_number(x, 6); }
 
-json tf_json(const ctl::TransferFunction& G) { return {{"num", exercise::to_json(G.num)}, {"den", exercise::to_json(G.den)}}; }
-std::string tf_text(const ctl::TransferFunction& G) {
-  return "(" + ctl::format_polynomial(G.num) + ")/(" + ctl::format_polynomial(G.den) + ")";
-}
 std::string roots_text(const VectorXcd& p) {
   std::string s;
   for (Eigen::Index k = 0; k < p.size(); ++k) s += (k ? ", " : "") + ctl::format_complex(p(k), 4);
@@ -55,13 +51,13 @@ json loop_json(const ex06::Loop& L, const Grid& g, const std::string& what) {
     y(k) = L.y(i);
     e(k) = L.e(i);
   }
-  return {{"T", tf_json(L.T)}, {"poles", exercise::to_json(L.poles)}, {"stable", L.stable}, {"y", exercise::to_json(y)},
+  return {{"T", exercise::to_json(L.T)}, {"poles", exercise::to_json(L.poles)}, {"stable", L.stable}, {"y", exercise::to_json(y)},
           {"e", exercise::to_json(e)}, {"steady_state_error", exercise::to_json(L.steady_state_error)}};
 }
 std::vector<std::string> loop_row(const std::string& label, const ex06::Loop& L, const json& j) {
   std::string ys;
   for (const json& y : j["y"]) ys += (ys.empty() ? "" : ", ") + ctl::format_number(y.get<double>(), 4);
-  return {label, tf_text(L.T), roots_text(L.poles), L.stable ? "yes" : "no", ctl::format_number(L.steady_state_error, 6), ys};
+  return {label, exercise::tf_text(L.T), roots_text(L.poles), L.stable ? "yes" : "no", ctl::format_number(L.steady_state_error, 6), ys};
 }
 void loop_table(Answers& out, const std::string& first, const Grid& g, const std::vector<std::vector<std::string>>& rows) {
   std::string ts;
@@ -87,7 +83,7 @@ void item1(const json& d, Answers& out) {
     exercise::plot(ys, "K = " + fmt(gains(k)), g.t, L.y);
     exercise::plot(es, "K = " + fmt(gains(k)), g.t, L.e);
   }
-  out.text({"G(s) = " + tf_text(G) + ", u = r - Ky (6-2), r = 1:", "G(s) = " + tf_text(G) + "、u = r - Ky (6-2)、r = 1:"});
+  out.text({"G(s) = " + exercise::tf_text(G) + ", u = r - Ky (6-2), r = 1:", "G(s) = " + exercise::tf_text(G) + "、u = r - Ky (6-2)、r = 1:"});
   loop_table(out, "K", g, rows);
   out.put("t", exercise::to_json(g.times));
   out.put("loops", loops);
@@ -133,8 +129,8 @@ void item3(const json& d, Answers& out) {
   if (!(target > 0)) throw ctl::ValueError("input: settling_time must be > 0");
   const ex06::Tuning a = ex06::item3_pid_design(G, inner, gains, target);
   if (a.tuned_gains.size() != 3) throw ctl::DimensionError("item 3: the tuned gains must be (K_P, K_I, K_D)");
-  out.string("Y(s)/R(s), " + gains_text(gains), tf_text(a.T), "");
-  out.put("T", tf_json(a.T));
+  out.string("Y(s)/R(s), " + gains_text(gains), exercise::tf_text(a.T), "");
+  out.put("T", exercise::to_json(a.T));
   out.string({"tuned gains", "調整したゲイン"}, gains_text(a.tuned_gains), "");
   out.complex_vector({"poles of the tuned loop", "調整後の極"}, a.tuned_poles, "");
   out.put("tuned", {{"gains", exercise::to_json(a.tuned_gains)}, {"poles", exercise::to_json(a.tuned_poles)}});
@@ -186,10 +182,10 @@ void item4(const json& d, Answers& out) {
       g += (k ? ", " : "") + ctl::format_number(a.mag_db(k), 4);
       p += (k ? ", " : "") + ctl::format_number(a.phase_deg(k), 4);
     }
-    rows.push_back({tf_text(L), g, p, m});
+    rows.push_back({exercise::tf_text(L), g, p, m});
     const ctl::BodeData B = ctl::bode(L, grid);
-    mag.add(tf_text(L), B.w, B.mag_db);
-    phase.add(tf_text(L), B.w, B.phase_deg);
+    mag.add(exercise::tf_text(L), B.w, B.mag_db);
+    phase.add(exercise::tf_text(L), B.w, B.phase_deg);
   }
   std::string ws;
   for (Eigen::Index k = 0; k < w.size(); ++k) ws += (k ? ", " : "") + fmt(w(k));

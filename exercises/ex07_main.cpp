@@ -64,7 +64,6 @@ void item2(const json& d, Answers& out) {
   out.table({out.tr({"pair", "組"}), "rank obsv", out.tr({"verdict", "判定"})}, rows);
 }
 
-json tf_json(const ctl::TransferFunction& G) { return {{"num", exercise::to_json(G.num)}, {"den", exercise::to_json(G.den)}}; }
 
 void item3(const json& d, Answers& out) {
   const Data p = data(d);
@@ -76,7 +75,7 @@ void item3(const json& d, Answers& out) {
       out.text(name + ":");
       out.string({"  c(sI - A)^-1 b", "  c(sI - A)^-1 b"}, ctl::format_polynomial(a.raw.num) + "  /  " + ctl::format_polynomial(a.raw.den), "");
       out.string({"  minimal", "  最小実現"}, ctl::format_polynomial(a.minimal.num) + "  /  " + ctl::format_polynomial(a.minimal.den), "");
-      pairs.push_back({{"c", i}, {"b", j}, {"raw", tf_json(a.raw)}, {"minimal", tf_json(a.minimal)}});
+      pairs.push_back({{"c", i}, {"b", j}, {"raw", exercise::to_json(a.raw)}, {"minimal", exercise::to_json(a.minimal)}});
     }
   out.put("pairs", pairs);
 }

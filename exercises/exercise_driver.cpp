@@ -161,6 +161,19 @@ json to_json(const Eigen::VectorXcd& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(to_json(v(i)));
   return a;
 }
+json to_json(const ctl::TransferFunction& G) { return {{"num", to_json(G.num)}, {"den", to_json(G.den)}}; }
+json to_json(const ctl::StateSpace& sys) {
+  return {{"A", to_json(sys.A)}, {"B", to_json(sys.B)}, {"C", to_json(sys.C)}, {"D", to_json(sys.D)}};
+}
+std::string tf_text(const ctl::TransferFunction& G) {
+  return "(" + ctl::format_polynomial(G.num) + ")/(" + ctl::format_polynomial(G.den) + ")";
+}
+void check_siso(const ctl::StateSpace& s, Eigen::Index n, const std::string& what) {
+  if (s.A.rows() != n || s.A.cols() != n || s.B.rows() != n || s.B.cols() != 1 || s.C.rows() != 1 || s.C.cols() != n ||
+      s.D.rows() != 1 || s.D.cols() != 1)
+    throw ctl::DimensionError(what + ": expected A " + std::to_string(n) + " x " + std::to_string(n) + ", B " + std::to_string(n) +
+                              " x 1, C 1 x " + std::to_string(n) + ", D 1 x 1");
+}
 
 void Answers::value(const ctl::Text& label, double x, const std::string& key) {
   if (!key.empty()) out_[key] = to_json(x);

@@ -53,6 +53,12 @@ json to_json(const Eigen::MatrixXd& M);  // list of rows
 json to_json(const Eigen::VectorXd& v);  // flat list
 json to_json(const Eigen::VectorXcd& v);  // list of [re, im]
 json to_json(std::complex<double> z);     // [re, im]
+json to_json(const ctl::TransferFunction& G);  // {num, den}
+json to_json(const ctl::StateSpace& sys);      // {A, B, C, D}
+// G as text: (num)/(den).
+std::string tf_text(const ctl::TransferFunction& G);
+// A student's state equation with one input, one output and n states (DimensionError naming `what` otherwise).
+void check_siso(const ctl::StateSpace& sys, Eigen::Index n, const std::string& what);
 
 // Where an item writes its answers: the JSON object of the item and, in text mode, the report.
 class Answers {

@@ -5,18 +5,15 @@
 
 #include <cmath>
 
+#include "vectors.hpp"
+
 namespace ex06 {
 
 using Eigen::VectorXd;
 
 namespace {
 
-VectorXd v(std::initializer_list<double> c) {
-  VectorXd out(static_cast<Eigen::Index>(c.size()));
-  Eigen::Index k = 0;
-  for (double x : c) out(k++) = x;
-  return out;
-}
+using solution::v;
 
 Loop loop_of(const ctl::TransferFunction& T, const VectorXd& t) {
   Loop L;

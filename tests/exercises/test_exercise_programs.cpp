@@ -78,7 +78,7 @@ TEST_P(Skeleton, OptionsOfTheDriver) {
   std::filesystem::remove(bad);
 }
 
-INSTANTIATE_TEST_SUITE_P(Exercises, Skeleton, ::testing::Values("ex01", "ex02", "ex04", "ex05", "ex06", "ex07", "ex08", "ex09", "ex10"));
+INSTANTIATE_TEST_SUITE_P(Exercises, Skeleton, ::testing::Values("ex01", "ex02", "ex03", "ex04", "ex05", "ex06", "ex07", "ex08", "ex09", "ex10"));
 
 // 演習8-1 on the lecture's data: |sI - A| = (s + 1)(s² + 9); cA = -c, so y = e^{-t} y(0): from
 // x(0) = (1, 0, 0) y = 9e^{-t}, from (0, 1, 0) y = 0; the step gives y = 1 - e^{-t}, u = 5 sin t
@@ -427,6 +427,41 @@ TEST(Ex06Solution, SameNumbersAsTheChapterProgram) {
       }
     }
   }
+}
+
+// 演習3 on the lecture's data: the numbers of the chapter program ch03_system_representation (held
+// to the lecture by its program test): f(t) of 1/s, K/(s + T), w/(s² + w²) (corrected, ERRATA) and
+// 1/(s² + s + 1) for K = 2, T = 3, w = 2 at t = 0, 0.5, 1, 2; the realisations of 演習3-3 and
+// (3-17) with C(sI - A)⁻¹B = 2/(s² + 3s + 2). 演習3-1: every numerical integral equals F(s).
+TEST(Ex03Solution, SameNumbersAsTheChapterProgram) {
+  if (!have("ex03_solution")) GTEST_SKIP() << "no solutions/ in this course";
+  const json ch = ctl_test::run_json("ch03_system_representation");
+  const json ex = ctl_test::run_json("ex03_solution")["items"];
+  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
+  const std::vector<double> s = vec(ex["1"]["s"]);
+  for (const json& f : ex["1"]["functions"]) {
+    const std::vector<double> got = vec(f["numerical"]);
+    ASSERT_EQ(got.size(), s.size());
+    for (std::size_t k = 0; k < s.size(); ++k) EXPECT_NEAR(got[k], tf_at(f["F"], s[k]).real(), 1e-9) << f.dump();
+  }
+  const json& inv = ex["2"]["transforms"];
+  ASSERT_EQ(inv.size(), 5u);
+  EXPECT_EQ(vec(inv[0]["direct"]), std::vector<double>{1.0});  // F = 1: the impulse δ(t)
+  EXPECT_TRUE(inv[0]["residues"].empty());
+  const char* keys[] = {"ex3_2_one_over_s", "ex3_2_K_over_s_plus_T", "ex3_2_w_over_s2_plus_w2", "ex3_2_one_over_s2_s_1"};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::vector<double> got = vec(inv[k + 1]["f"]), want = vec(ch[keys[k]]);
+    ASSERT_EQ(got.size(), want.size()) << keys[k];
+    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], 1e-12) << keys[k] << " " << i;
+  }
+  for (std::size_t k = 0; k < 2; ++k) {
+    const json& mine = ex["3"]["systems"][k];
+    const json& theirs = ch["ex3_3_" + std::to_string(k + 1)];
+    for (const char* m : {"A", "B", "C", "D"}) EXPECT_LT(max_abs(mat(mine[m]) - mat(theirs[m])), 1e-15) << k << " " << m;
+  }
+  for (const char* m : {"A", "B", "C"}) EXPECT_LT(max_abs(mat(ex["4"]["state_space"][m]) - mat(ch["eq3_17"][m])), 1e-15) << m;
+  EXPECT_EQ(vec(ex["4"]["G"]["num"]), vec(ch["ex3_4_G"]["num"]));
+  EXPECT_EQ(vec(ex["4"]["G"]["den"]), vec(ch["ex3_4_G"]["den"]));
 }
 
 }  // namespace
