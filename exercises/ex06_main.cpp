@@ -139,7 +139,12 @@ void item3(const json& d, Answers& out) {
   const VectorXd& k = a.tuned_gains;
   const ctl::TransferFunction C = ctl::tf((VectorXd(3) << k(2), k(0), k(1)).finished(), (VectorXd(2) << 1, 0).finished());
   const ctl::TransferFunction T = ctl::minreal(ctl::feedback(ctl::series(C, P), ctl::tf(VectorXd::Ones(1), VectorXd::Ones(1))));
-  if (ctl::is_stable(T)) {
+  if (!ctl::is_stable(T)) {
+    out.conclusion({"the tuned loop is unstable", "調整後のループは不安定"});
+  } else if (!T.is_proper() || ctl::dcgain(T) == 0.0) {
+    out.conclusion({"the tuned loop has no step-response settling time (improper, or T(0) = 0)",
+                    "調整後のループには整定時間がない (非プロパー、または T(0) = 0)"});
+  } else {
     const ctl::StepInfo info = ctl::stepinfo(T);
     out.text({"The tuned loop: steady-state error " + ctl::format_number(1.0 - ctl::dcgain(T), 3) + ", settling time (2 %) " +
                   ctl::format_number(info.settling_time, 4) + " s (target " + fmt(target) + " s), overshoot " +
@@ -147,8 +152,6 @@ void item3(const json& d, Answers& out) {
               "調整後: 定常偏差 " + ctl::format_number(1.0 - ctl::dcgain(T), 3) + "、整定時間 (2 %) " +
                   ctl::format_number(info.settling_time, 4) + " s (目標 " + fmt(target) + " s)、オーバーシュート " +
                   ctl::format_number(info.overshoot, 3) + " %"});
-  } else {
-    out.conclusion({"the tuned loop is unstable", "調整後のループは不安定"});
   }
 }
 
