@@ -1777,6 +1777,10 @@ TEST(ex06, item3_pid_design) {
       grade::wrong(what + ": the loop is unstable");
       return;
     }
+    if (!Tm.is_proper()) {
+      grade::wrong(what + ": the loop is improper (1 + K_D·b = 0 for the plant b/(s + a)): no step response");
+      return;
+    }
     if (!grade::close(what + ": the steady-state error 1 - T(0)", 1.0 - ctl::dcgain(Tm), 0.0, 0.0, 1e-9)) return;
     const double ts = ctl::stepinfo(Tm).settling_time, target = v.data["settling_time"].get<double>();
     if (!(ts <= target)) {
