@@ -5,6 +5,7 @@
 // program under test, and never with numbers written into this file (the lecture's data is data).
 #include <ctl/ctl.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <functional>
@@ -96,6 +97,51 @@ VectorXd sine_state(const MatrixXd& A, const MatrixXd& b, double amp, double ome
   VectorXd z = VectorXd::Zero(n + 2);
   z(n + 1) = amp;
   return (ctl::expm(M * t) * z).head(n);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Transfer functions compared by their values (independent of the form of the answer)
+// ---------------------------------------------------------------------------------------------
+
+using Tf = std::function<std::complex<double>(std::complex<double>)>;
+
+// c(sI - A)⁻¹b + d at s.
+std::complex<double> ss_value(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c, double d, std::complex<double> s) {
+  const Eigen::Index n = A.rows();
+  if (n == 0) return d;
+  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - A.cast<std::complex<double>>();
+  return (c.cast<std::complex<double>>() * M.partialPivLu().solve(b.cast<std::complex<double>>()))(0, 0) + d;
+}
+
+// The function num(s)/den(s) of an answer's {num, den}.
+Tf tf_of(const json& tf, const std::string& what) {
+  const VectorXd num = grade::vector(grade::get(tf, "num"), what + ": num"), den = grade::vector(grade::get(tf, "den"), what + ": den");
+  return [num, den](std::complex<double> s) { return ctl::polyval(num, s) / ctl::polyval(den, s); };
+}
+
+// got(s) against want(s) at a few complex points away from the poles of the exercises' systems.
+bool same_values(const std::string& what, const Tf& got, const Tf& want) {
+  for (std::complex<double> s : {std::complex<double>(2.7, 0.9), std::complex<double>(-0.45, 2.9), std::complex<double>(0.9, 3.7),
+                                 std::complex<double>(3.1, -1.7)}) {
+    const std::complex<double> w = want(s), g = got(s);
+    if (!(std::abs(g - w) <= 1e-7 * std::max(1.0, std::abs(w)))) {
+      std::ostringstream m;
+      m << what << ": the value at s = " << s << " is " << g << ", expected " << w;
+      return grade::wrong(m.str());
+    }
+  }
+  return true;
+}
+
+// The state equation {A, B, C, D} of an answer (one input, one output) against the transfer function want.
+bool same_realisation(const std::string& what, const json& sys, const Tf& want, Eigen::Index order) {
+  const MatrixXd A = grade::matrix(grade::get(sys, "A"), what + ": A"), B = grade::matrix(grade::get(sys, "B"), what + ": B"),
+                 C = grade::matrix(grade::get(sys, "C"), what + ": C"), D = grade::matrix(grade::get(sys, "D"), what + ": D");
+  if (A.rows() != order || A.cols() != order || B.rows() != order || B.cols() != 1 || C.rows() != 1 || C.cols() != order ||
+      D.size() != 1)
+    return grade::wrong(what + ": expected A " + std::to_string(order) + " x " + std::to_string(order) + ", B " +
+                        std::to_string(order) + " x 1, C 1 x " + std::to_string(order) + ", D 1 x 1 (a minimal realisation)");
+  return same_values(what + ": C(sI - A)^-1 B + D", [&](std::complex<double> s) { return ss_value(A, B, C, D(0, 0), s); }, want);
 }
 
 // The samples of a run in the answer, checked against states X (one row per sample time).
@@ -1083,29 +1129,9 @@ int ex07_order(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c) {
   return ctl::rank(O * C, 1e-10 * O.norm() * C.norm());
 }
 
-std::complex<double> polyval_c(const VectorXd& p, std::complex<double> s) {
-  std::complex<double> v = 0.0;
-  for (Eigen::Index k = 0; k < p.size(); ++k) v = v * s + p(k);
-  return v;
-}
-
-// A transfer function {num, den} of the answer against c(sI - A)⁻¹b at a few complex points away
-// from the poles.
+// A transfer function {num, den} of the answer against c(sI - A)⁻¹b.
 bool same_tf_values(const std::string& what, const json& tf, const MatrixXd& A, const MatrixXd& b, const MatrixXd& c) {
-  const VectorXd num = grade::vector(grade::get(tf, "num"), "num"), den = grade::vector(grade::get(tf, "den"), "den");
-  const Eigen::Index n = A.rows();
-  for (std::complex<double> s : {std::complex<double>(2.7, 0.9), std::complex<double>(-0.45, 2.9), std::complex<double>(0.9, 3.7),
-                                 std::complex<double>(3.1, -1.7)}) {
-    const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - A.cast<std::complex<double>>();
-    const std::complex<double> want = (c.cast<std::complex<double>>() * M.partialPivLu().solve(b.cast<std::complex<double>>()))(0, 0);
-    const std::complex<double> got = polyval_c(num, s) / polyval_c(den, s);
-    if (!(std::abs(got - want) <= 1e-7 * std::max(1.0, std::abs(want)))) {
-      std::ostringstream m;
-      m << what << ": G(" << s << ") = " << got << ", expected c(sI - A)^-1 b = " << want;
-      return grade::wrong(m.str());
-    }
-  }
-  return true;
+  return same_values(what, tf_of(tf, what), [&](std::complex<double> s) { return ss_value(A, b, c, 0.0, s); });
 }
 
 // The degree of a polynomial once leading coefficients at rounding level (|p_k| <= 1e-9·max|p|) are dropped.
@@ -1390,6 +1416,618 @@ TEST(ex05, item3_matrix_poles) {
     const VectorXd p = ctl::charpoly(grade::matrix(v.data["A"], "A"));
     if (!grade::same_polynomial(v.label + ": |sI - A|", grade::vector(grade::get(*a, "charpoly"), "charpoly"), p, 1e-9)) return;
     if (!grade::same_roots(v.label + ": poles", grade::complex_vector(grade::get(*a, "poles"), "poles"), p, 1e-7)) return;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 演習4
+// ---------------------------------------------------------------------------------------------
+
+json ex04_lecture() {
+  return json::parse(R"({
+    "A": [[0, 1], [-1, -1]], "times": [0, 0.5, 1, 2],
+    "taylor_t": 0.1, "taylor_tolerance": 0.05, "taylor_max_order": 6,
+    "ode": [1, 1, 1], "u": 1, "t_end": 15, "dt": 0.01, "sample_times": [1, 2, 5, 10],
+    "cases": [[4, 1], [2, 1], [1, 1]]})");
+}
+
+double round_to(double x, double step) { return std::round(x / step) * step; }
+
+// Random variants: a 2 x 2 or 3 x 3 A with well separated eigenvalues, other times, series time and
+// tolerance; a stable a2 y'' + a1 y' + a0 y = u; the three kinds of 1/(s² + as + b) in a random
+// order (the double pole with a = 2k, b = k², k a multiple of 1/2, so that a² = 4b exactly).
+json ex04_random(std::mt19937_64& g) {
+  const Eigen::Index n = grade::uniform_int(g, 2, 3);
+  MatrixXd A;
+  for (;;) {
+    A = random_matrix(g, n, n);
+    const VectorXcd e = ctl::roots(ctl::charpoly(A));
+    double gap = INFINITY;
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < i; ++j) gap = std::min(gap, std::abs(e(i) - e(j)));
+    if (gap > 0.2 && e.real().maxCoeff() < 1.0) break;
+  }
+  auto r = [&](double lo, double hi, double step) { return round_to(grade::uniform(g, lo, hi), step); };
+  const double b_real = r(0.3, 2.0, 0.1), b_complex = r(0.5, 3.0, 0.1), k = 0.5 * grade::uniform_int(g, 1, 5);
+  json cases = json::array({json::array({round_to(2.0 * std::sqrt(b_real) * grade::uniform(g, 1.3, 2.0), 0.1), b_real}),
+                            json::array({2.0 * k, k * k}),
+                            json::array({round_to(2.0 * std::sqrt(b_complex) * grade::uniform(g, 0.1, 0.7), 0.1), b_complex})});
+  std::shuffle(cases.begin(), cases.end(), g);
+  const double tolerances[] = {0.05, 0.01, 1e-3, 1e-4};
+  return {{"A", grade::to_json(A)},
+          {"times", {0.0, r(0.1, 0.9, 0.01), r(1.0, 2.0, 0.01), r(2.0, 3.0, 0.01)}},
+          {"taylor_t", r(0.05, 0.5, 0.01)},
+          {"taylor_tolerance", tolerances[grade::uniform_int(g, 0, 3)]},
+          {"taylor_max_order", 8},
+          {"ode", {r(0.5, 2.0, 0.1), r(0.3, 3.0, 0.1), r(0.3, 3.0, 0.1)}},
+          {"u", r(0.5, 3.0, 0.1)},
+          {"sample_times", {r(0.3, 2.0, 0.01), r(2.0, 4.0, 0.01), r(4.0, 8.0, 0.01), r(8.0, 14.0, 0.01)}},
+          {"cases", cases}};
+}
+
+// The step response y(t) = u·c x(t) of a2 y'' + a1 y' + a0 y = u at the times, by the exact exponential of the
+// companion form (x = (y, ẏ)).
+VectorXd ex04_step(const VectorXd& ode, double u, const VectorXd& times) {
+  MatrixXd A(2, 2), b(2, 1);
+  A << 0, 1, -ode(2) / ode(0), -ode(1) / ode(0);
+  b << 0, u / ode(0);
+  VectorXd y(times.size());
+  for (Eigen::Index k = 0; k < times.size(); ++k) y(k) = step_state(A, b, times(k))(0);
+  return y;
+}
+
+TEST(ex04, item1_exponential) {
+  GRADE(1, "演習4-1 1): e^{At} at each of the times (the identity at t = 0, (4-4)). Reread 4-1 (4-3); ctl::expm(A * t).");
+  for (const grade::Variant& v : variants(ex04_lecture(), "ex04.item1", ex04_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("1", v.data, v.label);
+    if (!a) return;
+    const MatrixXd A = grade::matrix(v.data["A"], "A");
+    const json& list = grade::get(*a, "exponentials");
+    if (!list.is_array() || list.size() != v.data["times"].size()) {
+      grade::wrong(v.label + ": expected one e^{At} per time");
+      return;
+    }
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const double t = v.data["times"][k].get<double>();
+      if (!grade::close(v.label + ": e^{At} at t = " + std::to_string(t), grade::matrix(grade::get(list[k], "expm"), "expm"),
+                        ctl::expm(A * t), 1e-9, 1e-12))
+        return;
+    }
+  }
+}
+
+TEST(ex04, item2_taylor_series) {
+  GRADE(2, "演習4-1 2): the relative error ‖T_n - e^{At}‖_F/‖e^{At}‖_F (Frobenius norm) of the series (4-3) cut after "
+           "(At)^n/n!, for n = 0 .. taylor_max_order, and the smallest n with error <= taylor_tolerance. Reread 4-1 (4-3); "
+           "ctl::expm_taylor(A * t, n) and ctl::expm.");
+  for (const grade::Variant& v : variants(ex04_lecture(), "ex04.item2", ex04_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("2", v.data, v.label);
+    if (!a) return;
+    const MatrixXd At = grade::matrix(v.data["A"], "A") * v.data["taylor_t"].get<double>();
+    const int max_order = v.data["taylor_max_order"].get<int>();
+    const double tol = v.data["taylor_tolerance"].get<double>();
+    const MatrixXd E = ctl::expm(At);
+    // the partial sums, term by term
+    MatrixXd term = MatrixXd::Identity(At.rows(), At.cols()), sum = term;
+    VectorXd errors(max_order + 1);
+    int order = -1;
+    for (int n = 0; n <= max_order; ++n) {
+      if (n > 0) {
+        term = term * At / n;
+        sum += term;
+      }
+      errors(n) = (sum - E).norm() / E.norm();
+      if (order < 0 && errors(n) <= tol) order = n;
+    }
+    if (!grade::close(v.label + ": the relative errors for n = 0 .. " + std::to_string(max_order),
+                      grade::vector(grade::get(*a, "errors"), "errors"), errors, 1e-6, 1e-13))
+      return;
+    if (!grade::close(v.label + ": the smallest n with error <= " + std::to_string(tol), grade::number(grade::get(*a, "order")), order,
+                      0.0, 0.0))
+      return;
+  }
+}
+
+TEST(ex04, item3_identities) {
+  GRADE(3, "演習4-1 3)-5): at each time (e^{At})^-1 and e^{-At} (4-5), d/dt e^{At} (a difference quotient) and Ae^{At} "
+           "(4-7), and the inverse Laplace transform of (sI - A)^-1 entry by entry (4-6). Reread 4-1; ctl::expm, "
+           "ctl::ss2tf, ctl::residue, ctl::impulse_from_residues.");
+  for (const grade::Variant& v : variants(ex04_lecture(), "ex04.item3", ex04_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const MatrixXd A = grade::matrix(v.data["A"], "A");
+    const json& list = grade::get(*a, "identities");
+    if (!list.is_array() || list.size() != v.data["times"].size()) {
+      grade::wrong(v.label + ": expected one answer per time");
+      return;
+    }
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const double t = v.data["times"][k].get<double>();
+      const std::string at = v.label + ", t = " + std::to_string(t);
+      const MatrixXd E = ctl::expm(A * t), Einv = ctl::expm(-A * t);
+      auto m = [&](const char* key) { return grade::matrix(grade::get(list[k], key), key); };
+      if (!grade::close(at + ": 3) (e^{At})^-1", m("inverse"), Einv, 1e-8, 1e-12)) return;
+      if (!grade::close(at + ": 3) e^{-At}", m("exp_minus"), Einv, 1e-9, 1e-12)) return;
+      if (!grade::close(at + ": 4) d/dt e^{At}", m("derivative"), A * E, 1e-5, 1e-8)) return;
+      if (!grade::close(at + ": 4) A e^{At}", m("A_exp"), A * E, 1e-9, 1e-12)) return;
+      if (!grade::close(at + ": 5) the inverse Laplace transform of (sI - A)^-1", m("inverse_laplace"), E, 1e-7, 1e-10)) return;
+    }
+  }
+}
+
+TEST(ex04, item4_three_ways) {
+  GRADE(3, "演習4-2: the step response of a2 y'' + a1 y' + a0 y = u from rest three ways: i) the ODE's solution, ii) G(s) "
+           "and the inverse Laplace transform of G(s)u/s, iii) a state equation (any realisation of G) and its solution. "
+           "Reread 3-2, 4-1, 4-2; ctl::roots, ctl::tf, ctl::residue, ctl::impulse_from_residues, ctl::tf2ss, ctl::lsim.");
+  for (const grade::Variant& v : variants(ex04_lecture(), "ex04.item4", ex04_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("4", v.data, v.label);
+    if (!a) return;
+    const VectorXd ode = grade::vector(v.data["ode"], "ode"), times = grade::vector(v.data["sample_times"], "sample_times");
+    const Tf G = [&](std::complex<double> s) { return 1.0 / ctl::polyval(ode, s); };
+    if (!same_values(v.label + ": ii) G(s)", tf_of(grade::get(*a, "G"), "G"), G)) return;
+    if (!same_realisation(v.label + ": iii) the state equation", grade::get(*a, "state_space"), G, 2)) return;
+    const VectorXd y = ex04_step(ode, v.data["u"].get<double>(), times);
+    for (const char* key : {"y_ode", "y_laplace", "y_state"})
+      if (!grade::close(v.label + ": " + key + " at the sample times", grade::vector(grade::get(*a, key), key), y, 1e-6, 1e-9)) return;
+  }
+}
+
+TEST(ex04, item5_second_order) {
+  GRADE(2, "演習4-3, 4-4: for each [a, b], the poles of 1/(s^2 + as + b), their kind (real: a^2 > 4b, double: a^2 = 4b, "
+           "complex: a^2 < 4b) and the unit-step response at the sample times. Reread 4-3; ctl::roots, ctl::step.");
+  for (const grade::Variant& v : variants(ex04_lecture(), "ex04.item5", ex04_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("5", v.data, v.label);
+    if (!a) return;
+    const json& cases = grade::get(*a, "cases");
+    if (!cases.is_array() || cases.size() != v.data["cases"].size()) {
+      grade::wrong(v.label + ": expected one answer per case");
+      return;
+    }
+    const VectorXd times = grade::vector(v.data["sample_times"], "sample_times");
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      const double ca = v.data["cases"][k][0].get<double>(), cb = v.data["cases"][k][1].get<double>();
+      const VectorXd den = (VectorXd(3) << 1, ca, cb).finished();
+      const std::string what = v.label + ", 1/(" + ctl::format_polynomial(den) + ")";
+      if (!grade::same_roots(what + ": poles", grade::complex_vector(grade::get(cases[k], "poles"), "poles"), den, 1e-8)) return;
+      const double disc = ca * ca - 4.0 * cb;
+      const std::string kind = disc == 0.0 ? "double" : disc > 0.0 ? "real" : "complex";
+      const json& got = grade::get(cases[k], "kind");
+      if (!got.is_string() || got.get<std::string>() != kind) {
+        grade::wrong(what + ": the kind is '" + kind + "' (a^2 - 4b = " + std::to_string(disc) + "), your answer " + got.dump());
+        return;
+      }
+      if (!grade::close(what + ": y at the sample times", grade::vector(grade::get(cases[k], "y"), "y"), ex04_step(den, 1.0, times),
+                        1e-6, 1e-9))
+        return;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 演習6
+// ---------------------------------------------------------------------------------------------
+
+json ex06_lecture() {
+  return json::parse(R"({
+    "plant": {"num": [1], "den": [1, -0.5]}, "gains": [0.25, 1, 1.5, 2, 3, 10],
+    "t_end": 10, "dt": 0.01, "sample_times": [0.5, 1, 2, 5, 10],
+    "inner_gain": 1.5, "pid_sets": [[1, 0, 0], [4, 0, 0], [0, 1, 0], [0, 0, 1], [2, 1, 0], [2, 1, 0.5], [10, 10, 0]],
+    "pid": [1, 1, 1], "settling_time": 1,
+    "bode": [{"num": [1], "den": [1, 0]}, {"num": [1, 0], "den": [1]}, {"num": [1], "den": [1, 1]}, {"num": [1, 1], "den": [1]},
+             {"num": [1], "den": [1, 1, 1]}, {"num": [1, 1], "den": [1, 1, 1]}, {"num": [1], "den": [1, 1, 1, 2]}],
+    "frequencies": [0.1, 1, 10]})");
+}
+
+// Random variants: G = g/(s - p) with the inner loop stable (K_inner > p); gains K on both sides of
+// p (no pole within 0.2 of the axis); PID sets with some gains 0; Bode data of random first, second
+// and third order loops (some unstable, some with zeros) and an improper one.
+json ex06_random(std::mt19937_64& g) {
+  auto r = [&](double lo, double hi) { return round_to(grade::uniform(g, lo, hi), 0.05); };
+  const double p = r(-1.0, 1.0), gain = r(0.5, 2.0), inner = round_to(p / gain + grade::uniform(g, 0.5, 2.5) / gain, 0.05);
+  json gains = json::array();
+  while (gains.size() < 5) {
+    const double K = r(-0.5, 4.0);
+    if (std::abs(gain * K - p) > 0.2) gains.push_back(K);
+  }
+  json sets = json::array();
+  for (int k = 0; k < 5; ++k) {
+    const int pattern = grade::uniform_int(g, 1, 7);  // bits: which of K_P, K_I, K_D are nonzero
+    sets.push_back({pattern & 1 ? r(0.5, 10.0) : 0.0, pattern & 2 ? r(0.5, 10.0) : 0.0, pattern & 4 ? r(0.1, 2.0) : 0.0});
+  }
+  auto poly = [&](int degree) {
+    json c = json::array({1.0});
+    for (int k = 0; k < degree; ++k) c.push_back(r(-1.0, 3.0));
+    return c;
+  };
+  json bode = json::array({json{{"num", {r(0.5, 3.0)}}, {"den", poly(1)}}, json{{"num", {r(0.5, 3.0), r(0.2, 2.0)}}, {"den", poly(2)}},
+                           json{{"num", {r(1.0, 5.0)}}, {"den", poly(3)}}, json{{"num", {r(2.0, 8.0)}}, {"den", {1.0, r(0.5, 2.0), r(0.5, 2.0), 0.0}}},
+                           json{{"num", {1.0, r(0.2, 2.0)}}, {"den", {r(0.5, 2.0)}}}});
+  return {{"plant", {{"num", {gain}}, {"den", {1.0, -p}}}},
+          {"gains", gains},
+          {"sample_times", {r(0.1, 1.0), r(1.0, 3.0), r(3.0, 6.0), r(6.0, 10.0)}},
+          {"inner_gain", inner},
+          {"pid_sets", sets},
+          {"pid", {r(0.5, 5.0), r(0.5, 5.0), r(0.1, 2.0)}},
+          {"settling_time", r(0.3, 3.0)},
+          {"bode", bode},
+          {"frequencies", {r(0.05, 0.5), r(0.5, 2.0), r(2.0, 20.0)}}};
+}
+
+// The closed loop T = CP/(1 + CP) of 図 6-2 (P = G/(1 + K_inner G), C = K_P + K_I/s + K_D s) as
+// polynomials, without the factor s in C when K_I = 0 (so no cancelled pole at 0).
+struct Ex06Tf {
+  VectorXd num, den;
+};
+Ex06Tf ex06_pid_loop(const VectorXd& nG, const VectorXd& dG, double inner, const VectorXd& k) {
+  const VectorXd nP = nG, dP = ctl::polyadd(dG, inner * nG);
+  const VectorXd nC = ctl::trim_leading_zeros(k(1) != 0.0 ? (VectorXd(3) << k(2), k(0), k(1)).finished() : (VectorXd(2) << k(2), k(0)).finished());
+  const VectorXd dC = k(1) != 0.0 ? (VectorXd(2) << 1, 0).finished() : VectorXd::Ones(1);
+  const VectorXd num = ctl::conv(nC, nP);
+  return {num, ctl::trim_leading_zeros(ctl::polyadd(ctl::conv(dC, dP), num))};
+}
+
+// A loop of items 1 and 2 against T = num/den: the transfer function by its values, the poles, the
+// verdict, y and e at the sample times (exact exponential of a realisation) and the steady-state error.
+bool ex06_check_loop(const std::string& what, const json& got, const Ex06Tf& T, const VectorXd& times) {
+  if (!same_values(what + ": T(s)", tf_of(grade::get(got, "T"), what + ": T"),
+                   [&](std::complex<double> s) { return ctl::polyval(T.num, s) / ctl::polyval(T.den, s); }))
+    return false;
+  const ctl::TransferFunction Tm = ctl::minreal(ctl::tf(T.num, T.den));
+  if (!grade::same_roots(what + ": the poles", grade::complex_vector(grade::get(got, "poles"), "poles"), Tm.den, 1e-8)) return false;
+  const VectorXcd z = ctl::roots(Tm.den);
+  const bool stable = z.real().maxCoeff() < 0.0;
+  const json& verdict = grade::get(got, "stable");
+  if (!verdict.is_boolean() || verdict.get<bool>() != stable)
+    return grade::wrong(what + ": stable must be " + std::string(stable ? "true" : "false"));
+  const ctl::StateSpace sys = ctl::tf2ss(Tm);
+  VectorXd y(times.size());
+  for (Eigen::Index k = 0; k < times.size(); ++k) y(k) = (sys.C * step_state(sys.A, sys.B, times(k)))(0) + sys.D(0, 0);
+  const double scale = std::max(1.0, y.cwiseAbs().maxCoeff());
+  if (!grade::close(what + ": y at the sample times", grade::vector(grade::get(got, "y"), "y"), y, 0.0, 1e-6 * scale)) return false;
+  if (!grade::close(what + ": e = r - y at the sample times", grade::vector(grade::get(got, "e"), "e"), VectorXd::Ones(y.size()) - y,
+                    0.0, 1e-6 * scale))
+    return false;
+  const double e = grade::number(grade::get(got, "steady_state_error"));
+  if (!stable) {
+    if (std::isfinite(e)) return grade::wrong(what + ": the loop is unstable, there is no steady-state error (expected NaN)");
+    return true;
+  }
+  return grade::close(what + ": the steady-state error 1 - T(0)", e, 1.0 - Tm.num(Tm.num.size() - 1) / Tm.den(Tm.den.size() - 1), 0.0,
+                      1e-9);
+}
+
+TEST(ex06, item1_static_feedback) {
+  GRADE(2, "演習6-1: for each K, the loop of u = r - Ky around G: T = G/(1 + KG), its poles and stability, y and e = 1 - y "
+           "of the unit step at the sample times, the steady-state error (NaN when unstable). Reread 6-1, 6-2 (6-3), "
+           "(6-4); ctl::feedback, ctl::pole, ctl::step, ctl::dcgain.");
+  for (const grade::Variant& v : variants(ex06_lecture(), "ex06.item1", ex06_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("1", v.data, v.label);
+    if (!a) return;
+    const json& loops = grade::get(*a, "loops");
+    if (!loops.is_array() || loops.size() != v.data["gains"].size()) {
+      grade::wrong(v.label + ": expected one loop per K");
+      return;
+    }
+    const VectorXd nG = grade::vector(v.data["plant"]["num"], "num"), dG = grade::vector(v.data["plant"]["den"], "den");
+    for (std::size_t k = 0; k < loops.size(); ++k) {
+      const double K = v.data["gains"][k].get<double>();
+      if (!ex06_check_loop(v.label + ", K = " + std::to_string(K), loops[k], {nG, ctl::polyadd(dG, K * nG)},
+                           grade::vector(v.data["sample_times"], "sample_times")))
+        return;
+    }
+  }
+}
+
+TEST(ex06, item2_pid_variations) {
+  GRADE(3, "演習6-2: for each (K_P, K_I, K_D), the loop of 図 6-2 (plant G/(1 + K G), C = K_P + K_I/s + K_D s): T, its poles "
+           "(no cancelled pairs), stability, y and e at the sample times, the steady-state error (6-8)-(6-10). Reread 6-3; "
+           "ctl::feedback, ctl::series, ctl::minreal, ctl::step, ctl::dcgain.");
+  for (const grade::Variant& v : variants(ex06_lecture(), "ex06.item2", ex06_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("2", v.data, v.label);
+    if (!a) return;
+    const json& loops = grade::get(*a, "loops");
+    if (!loops.is_array() || loops.size() != v.data["pid_sets"].size()) {
+      grade::wrong(v.label + ": expected one loop per gain set");
+      return;
+    }
+    const VectorXd nG = grade::vector(v.data["plant"]["num"], "num"), dG = grade::vector(v.data["plant"]["den"], "den");
+    for (std::size_t k = 0; k < loops.size(); ++k) {
+      const VectorXd gains = grade::vector(v.data["pid_sets"][k], "gains");
+      if (!ex06_check_loop(v.label + ", (K_P, K_I, K_D) = " + v.data["pid_sets"][k].dump(), loops[k],
+                           ex06_pid_loop(nG, dG, v.data["inner_gain"].get<double>(), gains),
+                           grade::vector(v.data["sample_times"], "sample_times")))
+        return;
+    }
+  }
+}
+
+TEST(ex06, item3_pid_design) {
+  GRADE(3, "演習6-3: Y(s)/R(s) of 図 6-2 with C = K_P + K_I/s + K_D s for the gains `pid`; then gains of your choice with "
+           "zero steady-state error, a stable loop and a 2 % settling time <= settling_time, and that loop's poles. Reread "
+           "6-3 (6-5)-(6-9); ctl::feedback, ctl::series, ctl::stepinfo, ctl::pole.");
+  for (const grade::Variant& v : variants(ex06_lecture(), "ex06.item3", ex06_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const VectorXd nG = grade::vector(v.data["plant"]["num"], "num"), dG = grade::vector(v.data["plant"]["den"], "den");
+    const double inner = v.data["inner_gain"].get<double>();
+    const Ex06Tf T = ex06_pid_loop(nG, dG, inner, grade::vector(v.data["pid"], "pid"));
+    if (!same_values(v.label + ": Y(s)/R(s)", tf_of(grade::get(*a, "T"), "T"),
+                     [&](std::complex<double> s) { return ctl::polyval(T.num, s) / ctl::polyval(T.den, s); }))
+      return;
+    const json& tuned = grade::get(*a, "tuned");
+    const VectorXd k = grade::vector(grade::get(tuned, "gains"), "gains");
+    if (k.size() != 3 || !k.allFinite()) {
+      grade::wrong(v.label + ": the tuned gains must be three numbers (K_P, K_I, K_D)");
+      return;
+    }
+    const Ex06Tf Tt = ex06_pid_loop(nG, dG, inner, k);
+    const ctl::TransferFunction Tm = ctl::minreal(ctl::tf(Tt.num, Tt.den));
+    const std::string what = v.label + ", the tuned gains " + grade::to_json(k).dump();
+    if (!grade::same_roots(what + ": the poles of the loop", grade::complex_vector(grade::get(tuned, "poles"), "poles"), Tm.den, 1e-7))
+      return;
+    if (!(ctl::roots(Tm.den).real().maxCoeff() < 0.0)) {
+      grade::wrong(what + ": the loop is unstable");
+      return;
+    }
+    if (!Tm.is_proper()) {
+      grade::wrong(what + ": the loop is improper (1 + K_D·b = 0 for the plant b/(s + a)): no step response");
+      return;
+    }
+    if (!grade::close(what + ": the steady-state error 1 - T(0)", 1.0 - ctl::dcgain(Tm), 0.0, 0.0, 1e-9)) return;
+    const double ts = ctl::stepinfo(Tm).settling_time, target = v.data["settling_time"].get<double>();
+    if (!(ts <= target)) {
+      grade::wrong(what + ": the 2 % settling time is " + std::to_string(ts) + " s, more than " + std::to_string(target) + " s");
+      return;
+    }
+  }
+}
+
+// Two margins agree: both infinite (no crossover), both NaN (no crossover frequency) or close.
+bool ex06_same_margin(const std::string& what, const json& got, double want, double rtol) {
+  const double x = grade::number(got);
+  if (std::isinf(want)) return std::isinf(x) && x > 0 ? true : grade::wrong(what + ": expected Inf (no crossover), got " + got.dump());
+  if (std::isnan(want)) return std::isnan(x) ? true : grade::wrong(what + ": expected NaN (no crossover), got " + got.dump());
+  return grade::close(what, x, want, rtol, 1e-9);
+}
+
+TEST(ex06, item4_bode) {
+  GRADE(3, "演習6-4: for each L, 20 log10|L(jω)| [dB] and the phase of L(jω) [deg] (any branch) at the frequencies, whether "
+           "L is proper, and for proper L the gain margin (absolute and dB), the phase margin and the crossover frequencies "
+           "as MATLAB's margin reports them. Reread 6-4, 6-5; ctl::bode, ctl::margin.");
+  for (const grade::Variant& v : variants(ex06_lecture(), "ex06.item4", ex06_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("4", v.data, v.label);
+    if (!a) return;
+    const json& systems = grade::get(*a, "systems");
+    if (!systems.is_array() || systems.size() != v.data["bode"].size()) {
+      grade::wrong(v.label + ": expected one answer per transfer function");
+      return;
+    }
+    const VectorXd w = grade::vector(v.data["frequencies"], "frequencies");
+    for (std::size_t i = 0; i < systems.size(); ++i) {
+      const VectorXd num = grade::vector(v.data["bode"][i]["num"], "num"), den = grade::vector(v.data["bode"][i]["den"], "den");
+      const std::string what = v.label + ", L = (" + ctl::format_polynomial(num) + ")/(" + ctl::format_polynomial(den) + ")";
+      VectorXd mag(w.size()), phase_err(w.size());
+      const VectorXd phase = grade::vector(grade::get(systems[i], "phase_deg"), "phase_deg");
+      if (phase.size() != w.size()) {
+        grade::wrong(what + ": expected one phase per frequency");
+        return;
+      }
+      for (Eigen::Index k = 0; k < w.size(); ++k) {
+        const std::complex<double> L = ctl::polyval(num, {0.0, w(k)}) / ctl::polyval(den, {0.0, w(k)});
+        mag(k) = 20.0 * std::log10(std::abs(L));
+        const double d = phase(k) - std::arg(L) * 180.0 / M_PI;
+        phase_err(k) = d - 360.0 * std::round(d / 360.0);  // the same angle on any branch
+      }
+      if (!grade::close(what + ": gain [dB]", grade::vector(grade::get(systems[i], "mag_db"), "mag_db"), mag, 0.0, 1e-8)) return;
+      if (!grade::close(what + ": phase [deg] (modulo 360)", phase_err, VectorXd::Zero(w.size()), 0.0, 1e-7)) return;
+      const bool proper = num.size() <= den.size();
+      const json& got_proper = grade::get(systems[i], "proper");
+      if (!got_proper.is_boolean() || got_proper.get<bool>() != proper) {
+        grade::wrong(what + ": proper must be " + std::string(proper ? "true" : "false"));
+        return;
+      }
+      if (!proper) continue;
+      const ctl::Margins m = ctl::margin(ctl::tf(num, den));
+      const json& got = grade::get(systems[i], "margins");
+      if (!ex06_same_margin(what + ": gain margin", grade::get(got, "gm"), m.gm, 1e-6) ||
+          !ex06_same_margin(what + ": gain margin [dB]", grade::get(got, "gm_db"), m.gm_db(), 1e-6) ||
+          !ex06_same_margin(what + ": phase margin [deg]", grade::get(got, "pm"), m.pm, 1e-6) ||
+          !ex06_same_margin(what + ": phase crossover frequency", grade::get(got, "wcg"), m.wcg, 1e-6) ||
+          !ex06_same_margin(what + ": gain crossover frequency", grade::get(got, "wcp"), m.wcp, 1e-6))
+        return;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 演習3
+// ---------------------------------------------------------------------------------------------
+
+json ex03_lecture() {
+  return json::parse(R"({
+    "functions": [{"kind": "step", "k": 3}, {"kind": "step", "k": 2}, {"kind": "ramp", "k": 1}, {"kind": "ramp", "k": 3},
+                  {"kind": "sin", "w": 2}, {"kind": "cos", "w": 3}, {"kind": "exp", "a": -1}, {"kind": "exp", "a": 2},
+                  {"kind": "t_exp", "a": 2}, {"kind": "exp_sin", "a": 2, "w": 2}],
+    "s_points": [2, 3, 5],
+    "transforms": [{"num": [1], "den": [1]}, {"num": [1], "den": [1, 0]}, {"num": [2], "den": [1, 3]},
+                   {"num": [2], "den": [1, 0, 4]}, {"num": [1], "den": [1, 1, 1]}],
+    "times": [0, 0.5, 1, 2],
+    "systems": [{"num": [1], "den": [1, 1, 1, 2]}, {"num": [1, 1], "den": [1, 1, 1]}],
+    "a": 3, "b": 2, "c": 2})");
+}
+
+// Random variants: the same kinds with other constants (a of either sign), real s above every growth
+// rate; random proper F(s) of degree 1 to 3 (one biproper, one with a double pole); random G(s) of
+// orders 2 and 3 (one biproper); other a, b, c.
+json ex03_random(std::mt19937_64& g) {
+  auto r = [&](double lo, double hi) { return round_to(grade::uniform(g, lo, hi), 0.1); };
+  const double a1 = r(-1.5, 3.0), a2 = r(0.5, 3.0), a3 = r(-1.0, 2.0);
+  json functions = json::array({json{{"kind", "step"}, {"k", r(-3.0, 5.0)}}, json{{"kind", "ramp"}, {"k", r(0.5, 4.0)}},
+                                json{{"kind", "sin"}, {"w", r(0.5, 4.0)}}, json{{"kind", "cos"}, {"w", r(0.5, 4.0)}},
+                                json{{"kind", "exp"}, {"a", a1}}, json{{"kind", "t_exp"}, {"a", a2}},
+                                json{{"kind", "exp_sin"}, {"a", a3}, {"w", r(0.5, 3.0)}}});
+  const double growth = std::max({0.0, -a1, -a2, -a3});
+  json s = json::array();
+  for (int k = 0; k < 3; ++k) s.push_back(round_to(growth + 0.5 + 1.5 * k + grade::uniform(g, 0.0, 1.0), 0.1));
+  auto poly = [&](int degree) {
+    json c = json::array({1.0});
+    for (int k = 0; k < degree; ++k) c.push_back(r(0.2, 3.0));
+    return c;
+  };
+  const double p = r(0.3, 2.0);
+  json transforms = json::array({json{{"num", {r(0.5, 3.0)}}, {"den", poly(1)}}, json{{"num", {r(0.5, 3.0), r(-1.0, 1.0)}}, {"den", poly(2)}},
+                                 json{{"num", {r(0.5, 2.0), r(0.5, 2.0), r(0.5, 2.0)}}, {"den", poly(2)}},
+                                 json{{"num", {r(0.5, 3.0)}}, {"den", {1.0, 2.0 * p, p * p, 0.0}}},
+                                 json{{"num", {r(0.5, 3.0), r(0.5, 3.0)}}, {"den", poly(3)}}});
+  json systems = json::array({json{{"num", {r(0.5, 3.0)}}, {"den", poly(3)}}, json{{"num", {r(0.5, 3.0), r(0.5, 3.0)}}, {"den", poly(2)}},
+                              json{{"num", {r(0.5, 2.0), r(0.5, 2.0), r(0.5, 2.0)}}, {"den", poly(2)}}});
+  return {{"functions", functions},
+          {"s_points", s},
+          {"transforms", transforms},
+          {"times", {0.0, r(0.1, 1.0), r(1.0, 2.0), r(2.0, 4.0)}},
+          {"systems", systems},
+          {"a", r(0.2, 4.0)},
+          {"b", r(0.2, 4.0)},
+          {"c", r(0.5, 3.0)}};
+}
+
+// F(s) of the table of 3-1 for a function of the list.
+std::complex<double> ex03_table(const json& f, std::complex<double> s) {
+  const std::string kind = f["kind"].get<std::string>();
+  auto c = [&](const char* key) { return f[key].get<double>(); };
+  if (kind == "step") return c("k") / s;
+  if (kind == "ramp") return c("k") / (s * s);
+  if (kind == "sin") return c("w") / (s * s + c("w") * c("w"));
+  if (kind == "cos") return s / (s * s + c("w") * c("w"));
+  if (kind == "exp") return 1.0 / (s + c("a"));
+  if (kind == "t_exp") return 1.0 / ((s + c("a")) * (s + c("a")));
+  return c("w") / ((s + c("a")) * (s + c("a")) + c("w") * c("w"));  // exp_sin
+}
+
+TEST(ex03, item1_laplace) {
+  GRADE(3, "演習3-1: for each function of the list, its Laplace transform F(s) from the table (as num/den) and the "
+           "integral of f(t)e^{-st} over t >= 0 computed numerically at each s of s_points (it must agree with F(s)). "
+           "Reread 3-1 (3-5) and the table of transform pairs; ctl::tf, std::exp.");
+  for (const grade::Variant& v : variants(ex03_lecture(), "ex03.item1", ex03_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("1", v.data, v.label);
+    if (!a) return;
+    const json& list = grade::get(*a, "functions");
+    if (!list.is_array() || list.size() != v.data["functions"].size()) {
+      grade::wrong(v.label + ": expected one answer per function");
+      return;
+    }
+    const VectorXd s = grade::vector(v.data["s_points"], "s_points");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const json& f = v.data["functions"][i];
+      const std::string what = v.label + ", f = " + f.dump();
+      if (!same_values(what + ": F(s)", tf_of(grade::get(list[i], "F"), "F"), [&](std::complex<double> z) { return ex03_table(f, z); }))
+        return;
+      VectorXd want(s.size());
+      for (Eigen::Index k = 0; k < s.size(); ++k) want(k) = ex03_table(f, s(k)).real();
+      if (!grade::close(what + ": the numerical integrals at s_points", grade::vector(grade::get(list[i], "numerical"), "numerical"), want,
+                        1e-6, 1e-9))
+        return;
+    }
+  }
+}
+
+TEST(ex03, item2_inverse_laplace) {
+  GRADE(3, "演習3-2: for each F(s), its partial fractions (residues, poles, powers and the direct term: F = Σ r/(s - p)^k + "
+           "direct) and f(t) at the times (the impulse of the direct term left out). Reread 3-2; ctl::residue, "
+           "ctl::impulse_from_residues.");
+  for (const grade::Variant& v : variants(ex03_lecture(), "ex03.item2", ex03_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("2", v.data, v.label);
+    if (!a) return;
+    const json& list = grade::get(*a, "transforms");
+    if (!list.is_array() || list.size() != v.data["transforms"].size()) {
+      grade::wrong(v.label + ": expected one answer per F(s)");
+      return;
+    }
+    const VectorXd times = grade::vector(v.data["times"], "times");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const VectorXd num = grade::vector(v.data["transforms"][i]["num"], "num"), den = grade::vector(v.data["transforms"][i]["den"], "den");
+      const std::string what = v.label + ", F = (" + ctl::format_polynomial(num) + ")/(" + ctl::format_polynomial(den) + ")";
+      const VectorXcd res = grade::complex_vector(grade::get(list[i], "residues"), "residues"),
+                      poles = grade::complex_vector(grade::get(list[i], "poles"), "poles");
+      const VectorXd powers = grade::vector(grade::get(list[i], "powers"), "powers"), direct = grade::vector(grade::get(list[i], "direct"), "direct");
+      if (res.size() != poles.size() || powers.size() != poles.size()) {
+        grade::wrong(what + ": residues, poles and powers must have the same length");
+        return;
+      }
+      const Tf sum = [&](std::complex<double> s) {
+        std::complex<double> y = direct.size() ? ctl::polyval(direct, s) : 0.0;
+        for (Eigen::Index k = 0; k < res.size(); ++k) y += res(k) / std::pow(s - poles(k), powers(k));
+        return y;
+      };
+      if (!same_values(what + ": Σ r/(s - p)^k + direct", sum, [&](std::complex<double> s) { return ctl::polyval(num, s) / ctl::polyval(den, s); }))
+        return;
+      // f(t) = c e^{At} b of a realisation of the strictly proper part
+      const ctl::StateSpace sys = ctl::tf2ss(ctl::tf(num, den));
+      VectorXd f(times.size());
+      for (Eigen::Index k = 0; k < times.size(); ++k)
+        f(k) = sys.A.rows() ? (sys.C * ctl::expm(sys.A * times(k)) * sys.B)(0, 0) : 0.0;
+      if (!grade::close(what + ": f(t) at the times", grade::vector(grade::get(list[i], "f"), "f"), f, 1e-7, 1e-9)) return;
+    }
+  }
+}
+
+TEST(ex03, item3_state_equations) {
+  GRADE(2, "演習3-3: for each G(s), a state equation (A, B, C, D) with deg den states whose transfer function C(sI - A)^-1 B "
+           "+ D is G (any realisation). Reread 3-3 (3-14)-(3-17); ctl::tf2ss.");
+  for (const grade::Variant& v : variants(ex03_lecture(), "ex03.item3", ex03_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("3", v.data, v.label);
+    if (!a) return;
+    const json& list = grade::get(*a, "systems");
+    if (!list.is_array() || list.size() != v.data["systems"].size()) {
+      grade::wrong(v.label + ": expected one state equation per G(s)");
+      return;
+    }
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const VectorXd num = grade::vector(v.data["systems"][i]["num"], "num"), den = grade::vector(v.data["systems"][i]["den"], "den");
+      const std::string what = v.label + ", G = (" + ctl::format_polynomial(num) + ")/(" + ctl::format_polynomial(den) + ")";
+      if (!same_realisation(what, list[i], [&](std::complex<double> s) { return ctl::polyval(num, s) / ctl::polyval(den, s); },
+                            den.size() - 1))
+        return;
+    }
+  }
+}
+
+TEST(ex03, item4_back_to_transfer_function) {
+  GRADE(2, "演習3-4: the state equation (3-17) of c/(s^2 + as + b): A = [0 1; -b -a], B = (0, c)^T, C = (1 0), and "
+           "G(s) = C(sI - A)^-1 B computed from it, which must be (3-12). Reread 3-3 (3-12)-(3-20); ctl::ss, ctl::ss2tf.");
+  for (const grade::Variant& v : variants(ex03_lecture(), "ex03.item4", ex03_random)) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const auto a = grade::run_item("4", v.data, v.label);
+    if (!a) return;
+    const double ca = v.data["a"].get<double>(), cb = v.data["b"].get<double>(), cc = v.data["c"].get<double>();
+    MatrixXd A(2, 2), B(2, 1), C(1, 2);
+    A << 0, 1, -cb, -ca;
+    B << 0, cc;
+    C << 1, 0;
+    const json& sys = grade::get(*a, "state_space");
+    if (!grade::close(v.label + ": A of (3-17)", grade::matrix(grade::get(sys, "A"), "A"), A, 0.0, 1e-12) ||
+        !grade::close(v.label + ": B of (3-17)", grade::matrix(grade::get(sys, "B"), "B"), B, 0.0, 1e-12) ||
+        !grade::close(v.label + ": C of (3-17)", grade::matrix(grade::get(sys, "C"), "C"), C, 0.0, 1e-12))
+      return;
+    const VectorXd den = (VectorXd(3) << 1, ca, cb).finished();
+    if (!same_values(v.label + ": C(sI - A)^-1 B", tf_of(grade::get(*a, "G"), "G"),
+                     [&](std::complex<double> s) { return cc / ctl::polyval(den, s); }))
+      return;
+    if (!grade::same_polynomial(v.label + ": the denominator s^2 + as + b of (3-12)", grade::vector(grade::get(grade::get(*a, "G"), "den"), "den"),
+                                den, 1e-10))
+      return;
   }
 }
 
