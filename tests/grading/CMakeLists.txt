@@ -56,6 +56,14 @@ add_test(NAME grading.solution_results_json
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_results.cmake)
 set_tests_properties(grading.solution_results_json PROPERTIES LABELS grading FIXTURES_REQUIRED grading_solution_results)
 
+# A program folder given relative to where the grader starts (the programs run in folders of their own).
+if(TARGET ex01_solution)
+  add_test(NAME grading.relative_program_dir
+           COMMAND ctl_grading --program-dir=bin --suffix=_solution --exercises=ex01 --expect=*=passed --quiet
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(grading.relative_program_dir PROPERTIES LABELS grading TIMEOUT 120)
+endif()
+
 # The grader against broken programs: item 2 of 演習8 broken, the rest answered by the solution.
 if(TARGET ex08_solution)
   add_executable(ex08_broken broken/ex08_broken.cpp)

@@ -274,7 +274,8 @@ void set_status(const std::string& status) {
 
 std::optional<json> run_item(const std::string& item, const json& data, const std::string& variant) {
   const std::string exercise = current_suite();
-  const std::string program = program_for(exercise);
+  // Absolute: the program runs in a folder of its own.
+  const std::string program = std::filesystem::absolute(program_for(exercise)).string();
   if (!executable(program)) {
     set_status("missing");
     ADD_FAILURE() << "no program to grade for " << exercise << ": '" << program
