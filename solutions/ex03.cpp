@@ -15,7 +15,7 @@ using Eigen::VectorXd;
 
 namespace {
 
-using solution::v;
+using exercise::v;
 
 double value(const Signal& f, double t) {
   if (f.kind == "step") return f.k;

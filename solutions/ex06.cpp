@@ -13,7 +13,7 @@ using Eigen::VectorXd;
 
 namespace {
 
-using solution::v;
+using exercise::v;
 
 Loop loop_of(const ctl::TransferFunction& T, const VectorXd& t) {
   Loop L;

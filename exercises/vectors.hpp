@@ -1,10 +1,11 @@
 #pragma once
-// A vector from a list of numbers, for the coefficients of the solutions' polynomials: v({1, 0, 2}).
+// A vector from a list of numbers, for polynomial coefficients in the exercises and their solutions:
+// v({1, 0, 2}). (In exercises/ so that a solution copied over its skeleton still compiles.)
 #include <Eigen/Core>
 
 #include <initializer_list>
 
-namespace solution {
+namespace exercise {
 
 inline Eigen::VectorXd v(std::initializer_list<double> c) {
   Eigen::VectorXd out(static_cast<Eigen::Index>(c.size()));
@@ -13,4 +14,4 @@ inline Eigen::VectorXd v(std::initializer_list<double> c) {
   return out;
 }
 
-}  // namespace solution
+}  // namespace exercise
