@@ -123,10 +123,16 @@ void experiment_section(Report& r, const RunResult& exp1, const RunResult& exp2,
     add_xy(ax, "② PID", exp2.trace);
     add_xy(ax, tr(r, {"① ideal model (fig. 12-6)", "① 理想モデル (図 12-6)"}), ideal.trace);
     ax.hlines.push_back({0.1, "y_r"});
+    ctl::Axes err = chapter::axes(tr(r, {"Lateral error y_r - y (true pose)", "横方向の偏差 y_r - y (真の位置)"}), "e [m]");
+    for (const auto& [label, run] : {std::pair{"① PD", &exp1}, {"② PID", &exp2}}) {
+      std::vector<double> e;
+      for (double y : run->trace.y) e.push_back(0.1 - y);
+      chapter::plot(err, label, to_vector(run->trace.t), to_vector(e));
+    }
     ctl::Axes e = chapter::axes(tr(r, {"Inputs of ②", "② の入力"}), "u");
     chapter::plot(e, "u1 [m/s]", to_vector(exp2.trace.t), to_vector(exp2.trace.u1));
     chapter::plot(e, "u2 [rad/s]", to_vector(exp2.trace.t), to_vector(exp2.trace.u2));
-    r.figure(ctl::Figure{"fig12-4_experiments", tr(r, {"Experiments ① and ② (simulated robot)", "実験 ①, ② (ロボットのシミュレーション)"}), {ax, e}});
+    r.figure(ctl::Figure{"fig12-4_experiments", tr(r, {"Experiments ① and ② (simulated robot)", "実験 ①, ② (ロボットのシミュレーション)"}), {ax, err, e}});
   }
 }
 
