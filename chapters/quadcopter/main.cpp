@@ -86,7 +86,8 @@ void model_section(Report& r, Case& c) {
   r.text({"Inertias [kg m²]: printed by the lecture, and computed from the geometry (notebook formulas; the gains use these).",
           "慣性モーメント [kg m²]: 講義の印刷値と、形状からの計算値 (ノートブックの式; ゲインはこちらを使う)。"},
          true);
-  r.table({"", "Ix printed", "Iy printed", "Iz printed", "Ix computed", "Iy computed", "Iz computed"},
+  const std::string printed = tr(r, {" printed", " 印刷値"}), computed = tr(r, {" computed", " 計算値"});
+  r.table({"", "Ix" + printed, "Iy" + printed, "Iz" + printed, "Ix" + computed, "Iy" + computed, "Iz" + computed},
           {row(tr(r, {"motor+propeller", "プロペラとモータ"}), pr.motor, nb.motor), row(tr(r, {"leg", "脚"}), pr.leg, nb.leg),
            row(tr(r, {"battery", "バッテリー"}), pr.battery, nb.battery),
            row(tr(r, {"frame (not printed)", "フレーム (印刷なし)"}), quad::Inertia{NAN, NAN, NAN}, nb.frame),
@@ -329,6 +330,10 @@ void pid_section(Report& r, Case& c) {
   r.integer({"designs whose |L| crosses 0 dB more than once", "0 dB を複数回横切る設計の数"}, multi, "pid_multiple_crossings");
   r.figure(ctl::Figure{"pid_responses", tr(r, {"PID (PM 60°, ωc 30 rad/s) for Ti = 0.001..1", "PID制御の過渡応答 (微分時間変化時)"}), {sa, ia, da}});
   c.rate_pid = quad::pid_closed_form(Kq, tau, 60, 30, 0.1);
+  const ctl::TransferFunction L = quad::pid_loop(Kq, tau, c.rate_pid.Kqp, c.rate_pid.Ti, c.rate_pid.Td);
+  const ctl::Margins m = ctl::margin(L);
+  r.figure(ctl::bode_figure("bode_pid_loop", tr(r, {"PID loop (PM 60°, ωc 30 rad/s, Ti 0.1 s) with its margins", "PID制御の一巡伝達関数と余裕"}),
+                            {ctl::bode(L, ctl::logspace(-1, 3, 400))}, {"L(jω)"}, &m));
   r.conclusion({"Kqp depends only on PM and ωc; each Ti fixes Td. The lecture's choice Ti = 0.1 s gives Td = " + fmt(c.rate_pid.Td, 4) + " s",
                 "Kqp は PM と ωc だけで決まり、Ti ごとに Td が決まる。講義の選択 Ti = 0.1 s では Td = " + fmt(c.rate_pid.Td, 4) + " s"});
 }
