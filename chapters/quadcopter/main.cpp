@@ -50,6 +50,7 @@ struct Case {
   quad::PidDesign rate_pid;   // the PID the lecture settles on (PM 60°, ωc 30 rad/s, Ti = 0.1 s)
   quad::Controllers control;  // the cascade flown in section 8
   std::vector<std::string> corrected;
+  std::string measured;  // the flights' figures for the closing note
 };
 
 void model_section(Report& r, Case& c) {
@@ -498,6 +499,10 @@ void simulation_section(Report& r, Case& c) {
   plot(ad, "P", fP.t, fP.x.col(quad::iq));
   plot(ad, "PI", fPI.t, fPI.x.col(quad::iq));
   r.figure(ctl::Figure{"flight_altitude_disturbance", tr(r, {"Altitude step, trajectory, disturbance", "高度ステップ、軌跡、外乱"}), {az, top, ad}});
+  c.measured = "pitch 5° settles in " + fmt(cp.settling_sim, 3) + " s (linear " + fmt(cp.settling_lin, 3) + " s), altitude 10 cm in " +
+               fmt(ca.settling_sim, 3) + " s (linear " + fmt(ca.settling_lin, 3) + " s); P leaves q = " + fmt(fP.x(last, quad::iq), 3) +
+               " rad/s under 0.2 V, PI " + fmt(std::abs(fPI.x(last, quad::iq)), 2) + " rad/s; 2 s of flight computed in " +
+               fmt(seconds * 1000, 2) + " ms.";
   g_tables["simulation"] = {{"pitch_settling_time", cp.settling_sim}, {"pitch_settling_time_linear", cp.settling_lin},
                             {"altitude_settling_time", ca.settling_sim}, {"altitude_settling_time_linear", ca.settling_lin}};
 }
@@ -510,6 +515,11 @@ void closing_section(Report& r, const Case& c) {
           "訂正 (ERRATA.md):"},
          true);
   for (const std::string& s : c.corrected) r.text({"  - " + s, "  - " + s}, true);
+  r.text({"  - (11): the q1, q2 and q4 branches of the table (derived afresh from (10)); leg inertias (axes); the PID table's shifted "
+          "columns; K_d for T_d in the PID closed loop",
+          "  - (11): 表の q1, q2, q4 の分岐 ((10) から導き直した)、脚の慣性モーメント (軸)、PID 表の列のずれ、PID 閉ループの K_d (T_d)"},
+         true);
+  r.text({"Measured: " + c.measured, "測定値: " + c.measured}, true);
 }
 
 }  // namespace
