@@ -9,3 +9,4 @@ foreach(source ${CHAPTER_SOURCES})
 endforeach()
 # Chapter 12 shares the robot's model and the lecture's analysis with the case study.
 target_link_libraries(ch12_mobile_robot PRIVATE wheeled_robot)
+add_subdirectory(quadcopter)

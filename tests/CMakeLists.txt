@@ -35,8 +35,8 @@ if(CTL_BUILD_PROGRAMS)
   if(TARGET ctl_program_tests)
     get_property(programs GLOBAL PROPERTY CTL_PROGRAMS)
     add_dependencies(ctl_program_tests ${programs})
-    # The wheeled robot's model and controllers are tested as a library too.
-    target_link_libraries(ctl_program_tests PRIVATE wheeled_robot)
+    # The case studies' models and controllers are tested as libraries too.
+    target_link_libraries(ctl_program_tests PRIVATE wheeled_robot quadcopter_model)
   endif()
 endif()
 
@@ -62,15 +62,15 @@ set_tests_properties(packaging.find_package PROPERTIES LABELS packaging TIMEOUT 
 if(CTL_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
-  if(NOT TARGET wheeled_robot)  # the case study's library comes with the programs
-    list(FILTER BENCH_SOURCES EXCLUDE REGEX "bench_wheeled_robot")
+  if(NOT TARGET wheeled_robot)  # the case studies' libraries come with the programs
+    list(FILTER BENCH_SOURCES EXCLUDE REGEX "bench_wheeled_robot|bench_quadcopter")
   endif()
   if(BENCH_SOURCES)
     add_executable(ctl_bench ${BENCH_SOURCES})
     target_link_libraries(ctl_bench PRIVATE ctl benchmark::benchmark_main ctl_warnings)
     target_include_directories(ctl_bench PRIVATE ${PROJECT_SOURCE_DIR}/chapters)
     if(TARGET wheeled_robot)
-      target_link_libraries(ctl_bench PRIVATE wheeled_robot)
+      target_link_libraries(ctl_bench PRIVATE wheeled_robot quadcopter_model)
     endif()
   endif()
 endif()
