@@ -5,6 +5,7 @@
 #include <ctl/ctl.hpp>
 
 #include <Eigen/Dense>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -229,6 +230,23 @@ inline void json_integer(ctl::Report& r, long long x, const std::string& key) {
 }
 inline void json_flag(ctl::Report& r, bool x, const std::string& key) {
   if (r.options().json) r.flag("", x, "", "", key);
+}
+
+// The numbers, strings and flags of `object` under the JSON pointer `at` of the report's --json
+// ("/pi_table/0": one row of a table of objects), nothing in the text.
+inline void json_object(ctl::Report& r, const std::string& at, const nlohmann::json& object) {
+  if (!r.options().json) return;
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    const std::string key = at + "/" + it.key();
+    if (it->is_number_integer())
+      r.integer("", it->get<long long>(), key);
+    else if (it->is_number())
+      r.value("", it->get<double>(), "", key);
+    else if (it->is_boolean())
+      r.flag("", it->get<bool>(), "", "", key);
+    else if (it->is_string())
+      r.string("", it->get<std::string>(), key);
+  }
 }
 
 // A label in the report's language.

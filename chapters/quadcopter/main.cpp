@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -37,9 +36,6 @@ namespace {
 
 const double kPi = std::acos(-1.0);
 const double kDeg = 180 / kPi;
-
-// Arrays of objects for --json (pi_table, pid_table, ...), merged into the report's object.
-nlohmann::json g_tables = nlohmann::json::object();
 
 std::string fmt(double x, int digits = 4) { return format_number(x, digits); }
 
@@ -192,7 +188,7 @@ void p_section(Report& r, const Case& c) {
   r.value({"crossover ωc", "ゲイン交差周波数 ωc"}, lf.wc, "rad/s", "p_wc");
   r.value({"phase margin", "位相余裕"}, lf.pm_deg, "deg", "p_pm_deg");
   r.value({"gain margin", "ゲイン余裕"}, lf.gm_db, "dB");
-  g_tables["p_control"] = {{"Kqp", Kqp}, {"wc", lf.wc}, {"pm_deg", lf.pm_deg}};
+  chapter::json_object(r, "/p_control", {{"Kqp", Kqp}, {"wc", lf.wc}, {"pm_deg", lf.pm_deg}});
   const ctl::TransferFunction one = ctl::tf(v({1}), v({1}));
   const ctl::StepInfo si = ctl::stepinfo(ctl::feedback(quad::p_loop(Kq, tau, Kqp), one));
   r.value({"closed-loop step: overshoot", "閉ループのステップ応答: オーバーシュート"}, si.overshoot, "%", "p_overshoot");
@@ -249,7 +245,7 @@ void pi_section(Report& r, const Case& c) {
   // Design table.
   const double printed[4][4] = {{30, 30, 3.3, 0.058}, {40, 24.2, 2.7, 0.090}, {50, 18.9, 2.1, 0.15}, {60, 13.9, 1.5, 0.27}};
   std::vector<std::vector<std::string>> rows;
-  nlohmann::json table = nlohmann::json::array();
+  std::size_t row = 0;
   double worst_ipopt = 0.0;
   for (const auto& pr : printed) {
     const quad::PiDesign d = quad::pi_optimal(Kq, tau, pr[0]);
@@ -258,7 +254,7 @@ void pi_section(Report& r, const Case& c) {
     const quad::LoopFigures lf = quad::loop_figures(quad::pi_loop(Kq, tau, d.Kp, d.Ti));
     rows.push_back({fmt(pr[0], 2), fmt(d.wc), fmt(d.Kp), fmt(d.Ti), fmt(pr[1], 3) + " / " + fmt(pr[2], 2) + " / " + fmt(pr[3], 2),
                     fmt(lf.wc) + ", " + fmt(lf.pm_deg), fmt(ip.design.Ti) + " (" + std::to_string(ip.iterations) + ")"});
-    table.push_back({{"pm_deg", pr[0]}, {"wc", d.wc}, {"Kp", d.Kp}, {"Ti", d.Ti}, {"wc_fed_back", lf.wc}, {"pm_fed_back", lf.pm_deg},
+    chapter::json_object(r, "/pi_table/" + std::to_string(row++), {{"pm_deg", pr[0]}, {"wc", d.wc}, {"Kp", d.Kp}, {"Ti", d.Ti}, {"wc_fed_back", lf.wc}, {"pm_fed_back", lf.pm_deg},
                      {"Ti_ipopt", ip.design.Ti}, {"wc_ipopt", ip.design.wc}, {"ipopt_status", ip.status}});
   }
   r.text({"Design table on the optimal line (printed values read from the graphs: ωc / Kqp / Ti):",
@@ -267,7 +263,6 @@ void pi_section(Report& r, const Case& c) {
   r.table({"PM [deg]", "ωc [rad/s]", "Kqp", "Ti [s]", tr(r, {"printed", "印刷値"}), tr(r, {"fed back ωc, PM", "フィードバック ωc, PM"}),
            "Ti Ipopt (iter)"},
           rows);
-  g_tables["pi_table"] = table;
   r.value({"largest relative |Ipopt - closed form| (Ti, ωc)", "Ipopt と解析解の相対差の最大値 (Ti, ωc)"}, worst_ipopt, "", "pi_ipopt_error");
   r.conclusion({"the optimal line is √(Ti/τ) = tan(45° + PM/2), ωc = 1/√(Ti τ); sweep, closed form and Ipopt agree",
                 "最適線は √(Ti/τ) = tan(45° + PM/2)、ωc = 1/√(Ti τ)。掃引・解析解・Ipopt は一致する"});
@@ -287,7 +282,7 @@ void pid_section(Report& r, Case& c) {
                                         {60, 30, {0.09, 0.1, 0.11}, {0.0124, 0.0111, 0.0101}, 3.8043},
                                         {40, 30, {0.04, 0.05, 0.06}, {0.0157, 0.0101, 0.0064}, 3.5752}};
   std::vector<std::vector<std::string>> rows;
-  nlohmann::json table = nlohmann::json::array();
+  std::size_t row = 0;
   double recipe_diff = 0.0;
   int multi = 0;
   const VectorXd t = VectorXd::LinSpaced(1501, 0.0, 1.5);
@@ -308,7 +303,7 @@ void pid_section(Report& r, Case& c) {
       rows.push_back({fmt(fam.pm, 2), fmt(d.Kqp, 5) + " (" + fmt(fam.Kqp_printed, 5) + ")", fmt(d.Ti, 3), fmt(d.Td, 3) + " (" + fmt(fam.Td_printed[i], 3) + ")",
                       fmt(lf.wc) + ", " + fmt(lf.pm_deg) + (lf.crossings > 1 ? " ×" + std::to_string(lf.crossings) : ""), fmt(bound, 3),
                       fmt(si.overshoot, 3)});
-      table.push_back({{"pm_deg", fam.pm}, {"wc", fam.wc}, {"Kqp", d.Kqp}, {"Ti", d.Ti}, {"Td", d.Td}, {"Td_printed", fam.Td_printed[i]},
+      chapter::json_object(r, "/pid_table/" + std::to_string(row++), {{"pm_deg", fam.pm}, {"wc", fam.wc}, {"Kqp", d.Kqp}, {"Ti", d.Ti}, {"Td", d.Td}, {"Td_printed", fam.Td_printed[i]},
                        {"Kqp_printed", fam.Kqp_printed}, {"wc_fed_back", lf.wc}, {"pm_fed_back", lf.pm_deg}, {"crossings", lf.crossings},
                        {"Td_bound", bound}, {"overshoot", si.overshoot}, {"stable", lf.stable}});
       if (f == 0) {
@@ -325,7 +320,6 @@ void pid_section(Report& r, Case& c) {
           "Td > (τ - Ti)/(Kq Kqp Ti)、閉ループのオーバーシュート:"},
          true);
   r.table({"PM", "Kqp", "Ti [s]", "Td [s]", "ωc, PM", tr(r, {"Td bound", "Td の下限"}), tr(r, {"overshoot %", "オーバーシュート %"})}, rows);
-  g_tables["pid_table"] = table;
   r.value({"largest relative difference, closed forms vs P(jωc) recipe", "本文の式と P(jωc) からの一般解の相対差の最大値"}, recipe_diff, "",
           "pid_recipe_error");
   r.integer({"designs whose |L| crosses 0 dB more than once", "0 dB を複数回横切る設計の数"}, multi, "pid_multiple_crossings");
@@ -391,14 +385,13 @@ void discrete_section(Report& r, const Case& c) {
   r.value({"the ZOH's half-sample delay alone: ωc Ts/2", "ZOH の半サンプル遅れ ωc Ts/2"}, lc.wc * Ts / 2 * kDeg, "deg", "zoh_pm_loss_deg");
   // Dead time: e^{-sL} keeps |L| and lowers the phase by ωc L.
   std::vector<std::vector<std::string>> rows;
-  nlohmann::json dt = nlohmann::json::array();
+  std::size_t row = 0;
   for (double L : {0.0, 0.002, 0.005, 0.01, 0.02}) {
     const double pm = lc.pm_deg - lc.wc * L * kDeg;
     rows.push_back({fmt(L * 1000, 3), fmt(pm, 4)});
-    dt.push_back({{"delay", L}, {"pm_deg", pm}});
+    chapter::json_object(r, "/dead_time/" + std::to_string(row++), {{"delay", L}, {"pm_deg", pm}});
   }
   r.table({tr(r, {"dead time [ms]", "無駄時間 [ms]"}), "PM [deg]"}, rows);
-  g_tables["dead_time"] = dt;
   r.value({"dead time that removes the whole margin, PM/ωc", "位相余裕を使い切る無駄時間 PM/ωc"}, lc.pm_deg / kDeg / lc.wc, "s", "dead_time_limit");
   // The two PID forms on the same error sequence.
   quad::DiscretePid pos({d.Kqp, 1 / d.Ti, d.Td}, Ts, quad::PidForm::positional), inc({d.Kqp, 1 / d.Ti, d.Td}, Ts, quad::PidForm::incremental);
@@ -503,8 +496,8 @@ void simulation_section(Report& r, Case& c) {
                fmt(ca.settling_sim, 3) + " s (linear " + fmt(ca.settling_lin, 3) + " s); P leaves q = " + fmt(fP.x(last, quad::iq), 3) +
                " rad/s under 0.2 V, PI " + fmt(std::abs(fPI.x(last, quad::iq)), 2) + " rad/s; 2 s of flight computed in " +
                fmt(seconds * 1000, 2) + " ms.";
-  g_tables["simulation"] = {{"pitch_settling_time", cp.settling_sim}, {"pitch_settling_time_linear", cp.settling_lin},
-                            {"altitude_settling_time", ca.settling_sim}, {"altitude_settling_time_linear", ca.settling_lin}};
+  chapter::json_object(r, "/simulation", {{"pitch_settling_time", cp.settling_sim}, {"pitch_settling_time_linear", cp.settling_lin},
+                                          {"altitude_settling_time", ca.settling_sim}, {"altitude_settling_time_linear", ca.settling_lin}});
 }
 
 void closing_section(Report& r, const Case& c) {
@@ -554,16 +547,7 @@ int main(int argc, char** argv) {
     discrete_section(r, c);
     simulation_section(r, c);
     closing_section(r, c);
-    if (!options.json) return r.finish();
-    // The report's JSON object, with the tables (arrays of objects) added.
-    std::ostringstream captured;
-    std::streambuf* old = std::cout.rdbuf(captured.rdbuf());
-    const int code = r.finish();
-    std::cout.rdbuf(old);
-    nlohmann::json j = nlohmann::json::parse(captured.str());
-    j.update(g_tables);
-    std::cout << j.dump(2) << "\n";
-    return code;
+    return r.finish();
   } catch (const ctl::Error& e) {
     std::cerr << info.name << ": error: " << e.what() << "\n";
   } catch (const std::exception& e) {

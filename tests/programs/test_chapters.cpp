@@ -166,7 +166,7 @@ TEST_P(EveryChapter, PlotWritesFigureFilesThatParse) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Chapters, EveryChapter, ::testing::ValuesIn(kPrograms),
-                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param.substr(0, 4); });
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
 // --- chapter 3 ------------------------------------------------------------------------------------
 
