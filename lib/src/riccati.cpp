@@ -382,39 +382,83 @@ struct CareSolved {
   std::string method;
 };
 
-// One solve in the current scaling, then Newton-Kleinman refinement in the scaled coordinates:
-// Ac'Δ + ΔAc = -Res(Y), Ac = A - GY (one Schur form and one dtrsyl per step).
-CareSolved care_attempt(const char* fn, const MatrixXd& A, const MatrixXd& B, const CareSetup& c, double& rcond,
-                        double& abscissa) {
+// What refine() saw: the closed loop of the unrefined solution and the final residual level.
+struct RefineInfo {
+  double abscissa = 0;            // max Re λ(A - GY) of the unrefined Y
+  double closed_loop_margin = 0;  // min |Re λ(A - GY)|: the Hamiltonian's eigenvalues are ±λ(A - GY)
+  bool at_rounding_level = false; // final residual within 4x its componentwise rounding level
+};
+
+// Newton-Kleinman refinement of a solution in the scaled coordinates: Ac'Δ + ΔAc = -Res(Y),
+// Ac = A - GY (one Schur form and one dtrsyl per step), at most two steps, each kept only when
+// it lowers the residual.
+CareSolved refine(const char* fn, const CareSetup& c, const CareCore& core, RefineInfo& info) {
   const CareData& s = c.s;
-  const CareCore core = c.condR > kPencilConditionR ? solve_pencil(fn, A, B, s) : solve_hamiltonian(fn, A, B, s);
-  rcond = core.rcond;
   CareSolved out{unscale(c, core.Y), 0, core.axis_margin, 0, core.method};
   out.residual = rel_residual(c.A, c.Bl, c.Q, out.X, c.normG);
   MatrixXd Y = core.Y;
-  for (int step = 0; step < 2; ++step) {
-    const detail::RealSchurForm closed_loop = detail::real_schur(fn, s.A - s.Bl * (s.Bl.transpose() * Y));
-    if (step == 0) {
-      abscissa = closed_loop.eig.real().maxCoeff();
-      if (!(abscissa < 0)) break;
-    }
+  bool converging = true;
+  for (int step = 0;; ++step) {
     const MatrixXd Res = care_residual_matrix(s.A, s.Bl, s.Q, Y);
     // A residual within (a small multiple of) its own componentwise rounding level carries no
     // information: a Newton step would solve for noise amplified by ‖Ω⁻¹‖ (CAREX 2.4: the
     // residual still drops while X degrades).
-    if (Res.norm() <= 4 * residual_noise(s.A, s.Bl, s.Q, Y)) break;
+    info.at_rounding_level = Res.norm() <= 4 * residual_noise(s.A, s.Bl, s.Q, Y);
+    const bool stop = info.at_rounding_level || !converging || step == 2;
+    if (step > 0 && stop) break;
+    const detail::RealSchurForm closed_loop = detail::real_schur(fn, s.A - s.Bl * (s.Bl.transpose() * Y));
+    if (step == 0) {
+      info.abscissa = closed_loop.eig.real().maxCoeff();
+      info.closed_loop_margin = closed_loop.eig.real().cwiseAbs().minCoeff();
+      if (!(info.abscissa < 0) || stop) break;
+    }
     MatrixXd Yn = Y + detail::lyap_schur(fn, closed_loop, -Res, true);
     Yn = (0.5 * (Yn + Yn.transpose())).eval();
     const MatrixXd Xn = unscale(c, Yn);
     const double rn = rel_residual(c.A, c.Bl, c.Q, Xn, c.normG);
     if (!(rn < out.residual)) break;
-    const bool converging = rn < 0.25 * out.residual;
+    converging = rn < 0.25 * out.residual;
     Y = Yn;
     out.X = Xn;
     out.residual = rn;
     ++out.steps;
-    if (!converging) break;
   }
+  return out;
+}
+
+// A sign-function solution is kept only when its closed loop keeps this relative distance
+// (to ‖H‖₁) from the imaginary axis: the forward error of the sign function grows like
+// eps / margin (CAREX 2.4: margin 5e-8 leaves 2e-10, the Schur method 5e-11), the iteration
+// stalls nearer still, and the Schur path decides (it throws for eigenvalues on the axis).
+constexpr double kSignAxisMargin = 1e-2;
+
+// One solve in the current scaling, refined. Small systems (n <= kSignMaxStates, R well
+// conditioned) try the sign function first and keep it when the closed loop is stable, clear of
+// the imaginary axis, X is not badly scaled (the 2-norm reciprocal condition of the subspace
+// basis' upper block, at least 1/(1 + ‖Y‖_F), above kRetryRcond) and the refined residual is
+// at its rounding level; otherwise the ordered Schur form (or the pencil) solves.
+CareSolved care_attempt(const char* fn, const MatrixXd& A, const MatrixXd& B, const CareSetup& c, double& rcond,
+                        double& abscissa) {
+  const CareData& s = c.s;
+  RefineInfo info;
+  const bool pencil = c.condR > kPencilConditionR;
+  if (!pencil && s.A.rows() <= detail::kSignMaxStates) {
+    const detail::SignSolution sign = detail::care_sign(s.A, s.Bl, s.Q);
+    const double basis_rcond = sign.converged ? 1 / (1 + sign.Y.norm()) : 0;
+    if (basis_rcond > kRetryRcond) {
+      CareSolved out = refine(fn, c, CareCore{sign.Y, 0, "hamiltonian-sign", basis_rcond}, info);
+      if (info.abscissa < 0 && info.closed_loop_margin > kSignAxisMargin * sign.normH && info.at_rounding_level) {
+        out.axis_margin = info.closed_loop_margin / sign.normH;
+        rcond = basis_rcond;
+        abscissa = info.abscissa;
+        return out;
+      }
+    }
+  }
+  const CareCore core = pencil ? solve_pencil(fn, A, B, s) : solve_hamiltonian(fn, A, B, s);
+  CareSolved out = refine(fn, c, core, info);
+  rcond = core.rcond;
+  abscissa = info.abscissa;
   return out;
 }
 

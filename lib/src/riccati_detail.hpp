@@ -41,6 +41,25 @@ struct ClosestPair {
 };
 ClosestPair closest_sum(const Eigen::VectorXcd& lambda, const Eigen::VectorXcd& mu);
 
+/// Largest state dimension solved by the sign function (care_sign): below it the sign iteration
+/// on the 2n x 2n Hamiltonian is cheaper than its ordered Schur form (BM_lqr, BM_care).
+constexpr int kSignMaxStates = 8;
+
+/// care_sign's result: Y and ‖H‖₁; `converged` is false when the iteration did not settle
+/// (eigenvalues of H on or near the imaginary axis, or n > kSignMaxStates).
+struct SignSolution {
+  Eigen::MatrixXd Y;
+  double normH;
+  bool converged;
+};
+
+/// Stabilising solution of A'Y + YA - Y Bl Bl' Y + Q = 0 from the matrix sign function W of
+/// H = [A -Bl Bl'; -Q -A'] (Roberts 1980; Byers 1987): Newton's iteration Z ← (cZ + (cZ)⁻¹)/2
+/// with determinant scaling c = |det Z|^(-1/2n), stopped by the relative change 1e-8 (1-norm),
+/// then [W12; W22 + I] Y = -[W11 + I; W21] by column-pivoted QR, symmetrised. No checks of the
+/// result: the caller verifies stability, the axis margin and the residual.
+SignSolution care_sign(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bl, const Eigen::MatrixXd& Q);
+
 /// care() with the caller's name in every message (lqr, lqe); N may be null.
 Eigen::MatrixXd care_solution(const char* function, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                               const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, const Eigen::MatrixXd* N);

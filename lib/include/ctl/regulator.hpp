@@ -18,8 +18,8 @@ struct LqrResult {
 };
 
 /// Continuous-time LQR (MATLAB `lqr(A, B, Q, R)`): minimises J = ∫(x'Qx + u'Ru)dt (8-16) for
-/// x' = Ax + Bu. S solves SA + A'S - SBR⁻¹B'S + Q = 0 (8-18) by `care` (riccati.hpp: ordered
-/// Schur method with residual-checked refinement), K = R⁻¹B'S (8-17). Requires Q = Q' ⪰ 0
+/// x' = Ax + Bu. S solves SA + A'S - SBR⁻¹B'S + Q = 0 (8-18) by `care` (riccati.hpp: sign
+/// function for n <= 8, ordered Schur method otherwise, residual-checked refinement), K = R⁻¹B'S (8-17). Requires Q = Q' ⪰ 0
 /// (checked through [Q N; N' R] ⪰ 0), R = R' ≻ 0, (A, B) stabilisable and no unobservable mode
 /// of (Q, A) on the imaginary axis. Throws DimensionError (sizes), ValueError (NaN/Inf, Q not
 /// symmetric positive semidefinite, R not positive definite), StructureError ("no stabilising

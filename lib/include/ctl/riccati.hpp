@@ -23,7 +23,7 @@ struct CareResult {
   double condition = 0;     ///< Kenney-Hewer first-order relative condition estimate of X
   double axis_margin = 0;   ///< min |Re λ(H)| / ‖H‖_1 of the (balanced) Hamiltonian: near 0 = nearly ill-posed
   int refinement_steps = 0; ///< Newton-Kleinman steps that lowered the residual and were kept
-  std::string method;       ///< "hamiltonian-schur" or "extended-pencil-qz"
+  std::string method;       ///< "hamiltonian-sign", "hamiltonian-schur" or "extended-pencil-qz"
 };
 
 /// Continuous-time algebraic Riccati equation A'X + XA - XBR⁻¹B'X + Q = 0 (the LQR equation
@@ -34,6 +34,13 @@ struct CareResult {
 /// symplectic diagonal balancing of H (powers of 2, after Benner 2000; inputs scaled so that
 /// diag R = 1); the Schur form is Eigen's Francis QR, reordered by LAPACK dtrsen so that the
 /// stable invariant subspace [U11; U21] leads, and X = U21 U11⁻¹ by an LU solve, symmetrised.
+/// Small systems (n <= 8) first try the matrix sign function of the same balanced H (Roberts
+/// 1980; Byers 1987: scaled Newton iteration, X from the stable subspace by least squares),
+/// cheaper than the Schur form there (BM_lqr/4: 20 µs → 13 µs); its X is kept only when A - GX
+/// is stable and clear of the imaginary axis (min |Re λ| > 1e-2·‖H‖₁: nearer, the sign function
+/// loses digits the Schur method keeps, CAREX 2.4), X is not badly scaled (‖X̃‖_F < 1e8 in the
+/// balanced coordinates) and the refined residual is at its rounding level; otherwise the Schur
+/// method solves (and reports the errors below).
 /// When R is ill conditioned (κ(R) > 1e4 after scaling its diagonal to one) the compressed
 /// extended pencil [A 0 B; -Q -A' -N; N' B' R] - λ diag(I, I, 0) is used instead, ordered by
 /// LAPACK dgges (Arnold and Laub 1984), so that R is never inverted. When the upper block of the
