@@ -19,11 +19,12 @@ struct LqrResult {
 
 /// Continuous-time LQR (MATLAB `lqr(A, B, Q, R)`): minimises J = ∫(x'Qx + u'Ru)dt (8-16) for
 /// x' = Ax + Bu. S solves SA + A'S - SBR⁻¹B'S + Q = 0 (8-18) by `care` (riccati.hpp: sign
-/// function for n <= 8, ordered Schur method otherwise, residual-checked refinement), K = R⁻¹B'S (8-17). Requires Q = Q' ⪰ 0
-/// (checked through [Q N; N' R] ⪰ 0), R = R' ≻ 0, (A, B) stabilisable and no unobservable mode
-/// of (Q, A) on the imaginary axis. Throws DimensionError (sizes), ValueError (NaN/Inf, Q not
-/// symmetric positive semidefinite, R not positive definite), StructureError ("no stabilising
-/// solution": not stabilisable, or Hamiltonian eigenvalues on the imaginary axis).
+/// function for n <= 8, ordered Schur method otherwise, residual-checked refinement),
+/// K = R⁻¹B'S (8-17). Requires Q = Q' ⪰ 0 (checked through [Q N; N' R] ⪰ 0), R = R' ≻ 0,
+/// (A, B) stabilisable and no unobservable mode of (Q, A) on the imaginary axis. Throws
+/// DimensionError (sizes), ValueError (NaN/Inf, Q not symmetric positive semidefinite, R not
+/// positive definite), StructureError ("no stabilising solution": not stabilisable, or
+/// Hamiltonian eigenvalues on the imaginary axis).
 LqrResult lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
 /// LQR with the cross term of the lecture's command table (MATLAB `lqr(A, B, Q, R, N)`):
 /// J = ∫(x'Qx + u'Ru + 2x'Nu)dt, K = R⁻¹(B'S + N'). Requires [Q N; N' R] ⪰ 0.
