@@ -91,7 +91,7 @@ TEST(CareSign, ReportsThePathAndTheAxisMargin) {
 }
 
 TEST(CareSign, NearTheImaginaryAxisTheSchurMethodSolves) {
-  // a = 0, q = 1e-20: H has eigenvalues ±1e-10 (relative margin 1e-10 < 1e-8): the sign
+  // a = 0, q = 1e-20: H has eigenvalues ±1e-10 (relative margin about 1e-10 < 1e-2): the sign
   // iteration converges, its solution is not trusted, the Schur method returns X = √q.
   const ctl::CareResult r = ctl::care_report(m1(0), m1(1), m1(1e-20), m1(1));
   EXPECT_EQ(r.method, "hamiltonian-schur");
