@@ -13,15 +13,8 @@ namespace ctl {
 namespace {
 
 void check_model(const char* function, const StateSpace& sys) {
-  check::square(function, "sys.A", sys.A);
-  const Eigen::Index n = sys.A.rows();
-  check::rows(function, "sys.B", sys.B, n);
-  check::cols(function, "sys.C", sys.C, n);
-  check::size(function, "sys.D", sys.D, sys.C.rows(), sys.B.cols());
-  check::finite(function, "sys.A", sys.A);
-  check::finite(function, "sys.B", sys.B);
-  check::finite(function, "sys.C", sys.C);
-  check::finite(function, "sys.D", sys.D);
+  check::nonempty(function, "sys.A", sys.A);
+  check::model(function, sys);
 }
 
 // Companion matrix of (7-7) for the monic a = [1 a_{n-1} ... a_0]: ones on the superdiagonal,

@@ -1,8 +1,12 @@
 #include "ctl/checks.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "ctl/errors.hpp"
+#include "ctl/state_space.hpp"
+#include "ctl/transfer_function.hpp"
 
 namespace ctl::check {
 
@@ -49,6 +53,54 @@ void cols(const char* function, const char* argument, const Eigen::MatrixXd& M, 
   if (M.cols() != c)
     throw DimensionError(prefix(function, argument) + "must have " + std::to_string(c) + " columns (got " +
                          shape(M) + ")");
+}
+
+namespace {
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+}  // namespace
+
+void finite_scalar(const char* function, const char* argument, double x) {
+  if (!std::isfinite(x)) throw ValueError(prefix(function, argument) + "must be finite (got " + number(x) + ")");
+}
+
+void positive(const char* function, const char* argument, double x) {
+  if (!(x > 0.0) || !std::isfinite(x))
+    throw ValueError(prefix(function, argument) + "must be finite and > 0 (got " + number(x) + ")");
+}
+
+void nonnegative(const char* function, const char* argument, double x) {
+  if (!(x >= 0.0) || !std::isfinite(x))
+    throw ValueError(prefix(function, argument) + "must be finite and >= 0 (got " + number(x) + ")");
+}
+
+void model(const char* function, const StateSpace& sys) {
+  const Eigen::Index n = sys.A.rows();
+  if (sys.A.cols() != n) throw DimensionError(prefix(function, "sys.A") + "must be square (got " + shape(sys.A) + ")");
+  rows(function, "sys.B", sys.B, n);
+  cols(function, "sys.C", sys.C, n);
+  size(function, "sys.D", sys.D, sys.C.rows(), sys.B.cols());
+  finite(function, "sys.A", sys.A);
+  finite(function, "sys.B", sys.B);
+  finite(function, "sys.C", sys.C);
+  finite(function, "sys.D", sys.D);
+  nonnegative(function, "sys.Ts", sys.Ts);
+}
+
+void transfer_function(const char* function, const char* argument, const TransferFunction& G) {
+  const std::string num = std::string(argument) + ".num", den = std::string(argument) + ".den",
+                    Ts = std::string(argument) + ".Ts";
+  nonempty(function, num.c_str(), G.num);
+  nonempty(function, den.c_str(), G.den);
+  finite(function, num.c_str(), G.num);
+  finite(function, den.c_str(), G.den);
+  if ((G.den.array() == 0.0).all())
+    throw ValueError(prefix(function, den.c_str()) + "must not be the zero polynomial (all " +
+                     std::to_string(G.den.size()) + " coefficients are 0)");
+  nonnegative(function, Ts.c_str(), G.Ts);
 }
 
 void symmetric(const char* function, const char* argument, const Eigen::MatrixXd& M) {

@@ -56,13 +56,17 @@ void Figure::write(const std::string& dir) const {
   std::filesystem::create_directories(dir, ec);
   const std::string path = dir + "/" + name + ".json";
   std::ofstream f(path);
-  if (!f) throw Error("Figure::write: cannot write " + path);
+  if (!f)
+    throw ValueError("Figure::write: dir = " + dir + " must be a folder that can be created and written (cannot write " +
+                     path + (ec ? ": " + ec.message() : std::string()) + ")");
   f << to_json() << "\n";
 }
 
 Figure bode_figure(const std::string& name, const std::string& title, const std::vector<BodeData>& curves,
                    const std::vector<std::string>& labels, const Margins* margins) {
-  if (curves.size() != labels.size()) throw DimensionError("bode_figure: one label per curve expected");
+  if (curves.size() != labels.size())
+    throw DimensionError("bode_figure: labels must have one entry per curve (got " + std::to_string(labels.size()) +
+                         " for " + std::to_string(curves.size()) + ")");
   Figure fig{name, title, {}};
   Axes mag{"", "", "gain [dB]", true, false, false, {}, {}, {}, {}};
   Axes ph{"", "ω [rad/s]", "phase [deg]", true, false, false, {}, {}, {}, {}};
@@ -89,7 +93,9 @@ Figure bode_figure(const std::string& name, const std::string& title, const std:
 Figure response_figure(const std::string& name, const std::string& title, const std::vector<Response>& runs,
                        const std::vector<std::string>& labels, const std::string& ylabel,
                        const double* steady_state) {
-  if (runs.size() != labels.size()) throw DimensionError("response_figure: one label per response expected");
+  if (runs.size() != labels.size())
+    throw DimensionError("response_figure: labels must have one entry per response (got " +
+                         std::to_string(labels.size()) + " for " + std::to_string(runs.size()) + ")");
   Axes ax{"", "t [s]", ylabel, false, false, false, {}, {}, {}, {}};
   for (std::size_t k = 0; k < runs.size(); ++k)
     for (Eigen::Index out = 0; out < runs[k].y.cols(); ++out)

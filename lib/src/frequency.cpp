@@ -24,17 +24,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Checks the parts of a transfer function every function here relies on and returns it with
 /// the exact leading zeros of num and den removed.
-TransferFunction checked(const char* function, const TransferFunction& G) {
-  check::nonempty(function, "G.num", G.num);
-  check::nonempty(function, "G.den", G.den);
-  check::finite(function, "G.num", G.num);
-  check::finite(function, "G.den", G.den);
-  if (!std::isfinite(G.Ts) || G.Ts < 0.0)
-    throw ValueError(std::string(function) + ": G.Ts must be finite and >= 0 (got " + std::to_string(G.Ts) + ")");
-  TransferFunction H{trim_leading_zeros(G.num), trim_leading_zeros(G.den), G.Ts};
-  if (H.den.size() == 1 && H.den(0) == 0.0)
-    throw ValueError(std::string(function) + ": G.den must not be the zero polynomial");
-  return H;
+TransferFunction checked(const char* function, const char* argument, const TransferFunction& G) {
+  check::transfer_function(function, argument, G);
+  return TransferFunction{trim_leading_zeros(G.num), trim_leading_zeros(G.den), G.Ts};
 }
 
 void check_frequencies(const char* function, const Eigen::VectorXd& w) {
@@ -262,7 +254,7 @@ double factors_phase_deg(const PhaseFactors& f, double w, double Ts) {
 }  // namespace
 
 Eigen::VectorXcd freqresp(const TransferFunction& G_in, const Eigen::VectorXd& w) {
-  const TransferFunction G = checked("freqresp", G_in);
+  const TransferFunction G = checked("freqresp", "G", G_in);
   check_frequencies("freqresp", w);
   Eigen::VectorXcd out(w.size());
   for (Eigen::Index k = 0; k < w.size(); ++k) out(k) = eval_tf(G, w(k));
@@ -283,7 +275,7 @@ Eigen::VectorXd logspace(double lo, double hi, int n) {
 }
 
 BodeData bode(const TransferFunction& G_in, const Eigen::VectorXd& w_in) {
-  const TransferFunction G = checked("bode", G_in);
+  const TransferFunction G = checked("bode", "G", G_in);
   check_frequencies("bode", w_in);
   const double Ts = G.Ts;
   const bool zero_gain = (G.num.array() == 0.0).all();
@@ -358,7 +350,7 @@ double Margins::gm_db() const { return 20.0 * std::log10(gm); }
 namespace {
 
 AllMargins all_margins(const char* function, const TransferFunction& L_in) {
-  const TransferFunction L = checked(function, L_in);
+  const TransferFunction L = checked(function, "L", L_in);
   if (L.num.size() > L.den.size())
     throw ValueError(std::string(function) + ": L must be proper (deg num = " + std::to_string(L.num.size() - 1) +
                      " > deg den = " + std::to_string(L.den.size() - 1) + ")");

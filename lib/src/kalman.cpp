@@ -9,6 +9,7 @@
 
 #include "ctl/checks.hpp"
 #include "ctl/errors.hpp"
+#include "error_context.hpp"
 
 namespace ctl {
 
@@ -82,7 +83,8 @@ KalmanSimulation simulate_kalman(const StateSpace& plant, const MatrixXd& G, con
   if (o.u.size()) check::size(fn, "options.u", o.u, m, o.steps);
   if (o.u.size()) check::finite(fn, "options.u", o.u);
   KalmanSimulation out;
-  out.design = dlqe(plant.A, G, plant.C, Q, R);  // checks shapes, finiteness, Q ⪰ 0, R ≻ 0
+  // dlqe checks shapes, finiteness, Q ⪰ 0, R ≻ 0 (its messages then start with "simulate_kalman: ").
+  out.design = detail::in_context(fn, [&] { return dlqe(plant.A, G, plant.C, Q, R); });
   const MatrixXd Sv = covariance_root(fn, "Q", Q), Sw = covariance_root(fn, "R", R);
   const MatrixXd& M = out.design.M;
 

@@ -10,6 +10,7 @@
 #include "ctl/linalg.hpp"
 #include "ctl/placement.hpp"
 #include "ctl/riccati.hpp"
+#include "error_context.hpp"
 
 namespace ctl {
 
@@ -70,7 +71,7 @@ Eigen::MatrixXd observer_gain(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C
   check_output_pair("observer_gain", A, C);
   check_observable("observer_gain", A, C);
   // (9-5): eig(A - LC) = eig(Aᵀ - CᵀLᵀ), a placement problem for the dual pair (7-21).
-  return place(A.transpose(), C.transpose(), poles).transpose();
+  return detail::in_context("observer_gain", [&] { return place(A.transpose(), C.transpose(), poles); }).transpose();
 }
 
 Eigen::MatrixXd observer_gain_acker(const Eigen::MatrixXd& A, const Eigen::MatrixXd& c,

@@ -19,6 +19,7 @@ void check_poly(const char* function, const char* argument, const Eigen::VectorX
 }  // namespace
 
 Eigen::VectorXd trim_leading_zeros(const Eigen::VectorXd& p, double tol) {
+  check::nonnegative("trim_leading_zeros", "tol", tol);
   Eigen::Index first = 0;
   while (first < p.size() - 1 && std::abs(p(first)) <= tol) ++first;
   if (p.size() == 0) return Eigen::VectorXd::Zero(1);
@@ -26,6 +27,7 @@ Eigen::VectorXd trim_leading_zeros(const Eigen::VectorXd& p, double tol) {
 }
 
 int degree(const Eigen::VectorXd& p) {
+  check::finite("degree", "p", p);
   const Eigen::VectorXd q = trim_leading_zeros(p);
   if (q.size() == 1 && q(0) == 0.0) return -1;
   return static_cast<int>(q.size()) - 1;
@@ -76,12 +78,17 @@ Eigen::VectorXd charpoly(const Eigen::MatrixXd& A) {
 }
 
 std::complex<double> polyval(const Eigen::VectorXd& p, std::complex<double> s) {
+  check_poly("polyval", "p", p);
+  if (!std::isfinite(s.real()) || !std::isfinite(s.imag()))
+    check::finite_complex("polyval", "s", Eigen::MatrixXcd::Constant(1, 1, s));
   std::complex<double> v = 0.0;
   for (Eigen::Index k = 0; k < p.size(); ++k) v = v * s + p(k);
   return v;
 }
 
 double polyval(const Eigen::VectorXd& p, double s) {
+  check_poly("polyval", "p", p);
+  check::finite_scalar("polyval", "s", s);
   double v = 0.0;
   for (Eigen::Index k = 0; k < p.size(); ++k) v = v * s + p(k);
   return v;

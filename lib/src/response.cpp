@@ -16,6 +16,7 @@
 #include "ctl/errors.hpp"
 #include "ctl/expm.hpp"
 #include "ctl/linalg.hpp"
+#include "error_context.hpp"
 
 namespace ctl {
 
@@ -36,18 +37,9 @@ std::string fn_arg(const char* function, const char* what) { return std::string(
 
 // A hand-built StateSpace is checked as ss() would (sizes, finiteness) and must be continuous.
 void validate(const char* function, const StateSpace& sys) {
-  const Eigen::Index n = sys.A.rows();
-  if (sys.A.cols() != n)
-    throw DimensionError(fn_arg(function, "sys.A must be square (got ") + check::shape(sys.A) + ")");
-  check::rows(function, "sys.B", sys.B, n);
-  check::cols(function, "sys.C", sys.C, n);
+  check::model(function, sys);
   if (sys.B.cols() == 0) throw DimensionError(fn_arg(function, "sys must have at least one input (B is ") + check::shape(sys.B) + ")");
   if (sys.C.rows() == 0) throw DimensionError(fn_arg(function, "sys must have at least one output (C is ") + check::shape(sys.C) + ")");
-  check::size(function, "sys.D", sys.D, sys.C.rows(), sys.B.cols());
-  check::finite(function, "sys.A", sys.A);
-  check::finite(function, "sys.B", sys.B);
-  check::finite(function, "sys.C", sys.C);
-  check::finite(function, "sys.D", sys.D);
   if (sys.is_discrete())
     throw ValueError(fn_arg(function, "sys must be continuous (got Ts = ") + num(sys.Ts) + ")");
 }
@@ -266,7 +258,7 @@ Response lsim(const StateSpace& sys, const Eigen::MatrixXd& u, const Eigen::Vect
 }
 
 Response lsim(const TransferFunction& G, const Eigen::VectorXd& u, const Eigen::VectorXd& t, Hold hold) {
-  return lsim(tf2ss(G), Eigen::MatrixXd(u), t, Eigen::VectorXd(), hold);
+  return lsim(detail::in_context("lsim", [&] { return tf2ss(G); }), Eigen::MatrixXd(u), t, Eigen::VectorXd(), hold);
 }
 
 Response initial(const StateSpace& sys, const Eigen::VectorXd& x0, const Eigen::VectorXd& t) {
@@ -289,7 +281,9 @@ Response step(const StateSpace& sys, const Eigen::VectorXd& t, int input) {
   return simulate(sys, std::move(u), tt, Eigen::VectorXd::Zero(sys.states()), dt, Hold::ZOH);
 }
 
-Response step(const TransferFunction& G, const Eigen::VectorXd& t) { return step(tf2ss(G), t, 0); }
+Response step(const TransferFunction& G, const Eigen::VectorXd& t) {
+  return step(detail::in_context("step", [&] { return tf2ss(G); }), t, 0);
+}
 
 Response impulse(const StateSpace& sys, const Eigen::VectorXd& t, int input) {
   validate("impulse", sys);
@@ -300,7 +294,9 @@ Response impulse(const StateSpace& sys, const Eigen::VectorXd& t, int input) {
   return simulate(sys, Eigen::MatrixXd::Zero(tt.size(), sys.inputs()), tt, sys.B.col(input), dt, Hold::ZOH);
 }
 
-Response impulse(const TransferFunction& G, const Eigen::VectorXd& t) { return impulse(tf2ss(G), t, 0); }
+Response impulse(const TransferFunction& G, const Eigen::VectorXd& t) {
+  return impulse(detail::in_context("impulse", [&] { return tf2ss(G); }), t, 0);
+}
 
 namespace {
 
@@ -397,9 +393,11 @@ StepInfo stepinfo(const Eigen::VectorXd& y, const Eigen::VectorXd& t, double yfi
 }
 
 StepInfo stepinfo(const TransferFunction& G) {
+  const StateSpace sys = detail::in_context("stepinfo", [&] { return tf2ss(G); });
   if (!is_stable(G)) throw StructureError("stepinfo: G must be stable (a pole has Re >= 0, so there is no final value)");
   const double yfinal = dcgain(G);
-  const StateSpace sys = tf2ss(G);
+  if (yfinal == 0.0)
+    throw ValueError("stepinfo: dcgain(G) must be nonzero (the step percentages are relative to the final value 0)");
   // The automatic time vector, refined to at least 2000 steps, and extended until the response
   // has settled into the 2 % band (lightly damped modes are cut at 50 periods there).
   const Eigen::VectorXd t0 = default_time_vector(sys);

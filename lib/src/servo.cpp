@@ -18,6 +18,7 @@
 #include "ctl/polynomial.hpp"
 #include "ctl/regulator.hpp"
 #include "ctl/report.hpp"
+#include "error_context.hpp"
 
 namespace ctl {
 namespace {
@@ -317,7 +318,7 @@ ServoDesign servo_place(const StateSpace& plant, const Eigen::VectorXd& referenc
     throw StructureError(std::string(fn) + ": the augmented pair (A_a, B_a) is stabilisable but not controllable (rank " +
                          std::to_string(controllable_rank(sp.A_a, sp.B_a)) + " < " + std::to_string(N) +
                          "): its uncontrollable plant modes cannot be placed");
-  const Eigen::MatrixXd K = place(sp.A_a, sp.B_a, poles);
+  const Eigen::MatrixXd K = detail::in_context(fn, [&] { return place(sp.A_a, sp.B_a, poles); });
   return make_design(std::move(sp), K);
 }
 
@@ -328,7 +329,7 @@ ServoDesign servo_lqr(const StateSpace& plant, const Eigen::VectorXd& reference_
   const Eigen::Index N = sp.A_a.rows(), m = sp.B_a.cols();
   check::size(fn, "Q (weight on z = (x, ξ))", Q, N, N);
   check::size(fn, "R", R, m, m);
-  const LqrResult res = lqr(sp.A_a, sp.B_a, Q, R);
+  const LqrResult res = detail::in_context(fn, [&] { return lqr(sp.A_a, sp.B_a, Q, R); });
   return make_design(std::move(sp), res.K);
 }
 

@@ -34,6 +34,7 @@ StateSpace ss(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::M
 }
 
 StateSpace ss2ss(const StateSpace& sys, const Eigen::MatrixXd& T) {
+  check::model("ss2ss", sys);
   check::size("ss2ss", "T", T, sys.states(), sys.states());
   check::finite("ss2ss", "T", T);
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(T.transpose());  // of Tᵀ: X T = M  ⟺  Tᵀ Xᵀ = Mᵀ
@@ -49,6 +50,7 @@ StateSpace ss2ss(const StateSpace& sys, const Eigen::MatrixXd& T) {
 }
 
 StateSpace dual(const StateSpace& sys) {
+  check::model("dual", sys);
   return StateSpace{sys.A.transpose(), sys.C.transpose(), sys.B.transpose(), sys.D.transpose(), sys.Ts};
 }
 

@@ -377,15 +377,9 @@ StateSpace tf2ss(const TransferFunction& G_in) {
 }
 
 TransferFunction ss2tf(const StateSpace& sys, int input, int output) {
-  check::square("ss2tf", "sys.A", sys.A);
+  check::nonempty("ss2tf", "sys.A", sys.A);
+  check::model("ss2tf", sys);
   const Eigen::Index n = sys.A.rows();
-  check::rows("ss2tf", "sys.B", sys.B, n);
-  check::cols("ss2tf", "sys.C", sys.C, n);
-  check::size("ss2tf", "sys.D", sys.D, sys.C.rows(), sys.B.cols());
-  check::finite("ss2tf", "sys.A", sys.A);
-  check::finite("ss2tf", "sys.B", sys.B);
-  check::finite("ss2tf", "sys.C", sys.C);
-  check::finite("ss2tf", "sys.D", sys.D);
   if (input < 0 || input >= sys.B.cols())
     throw DimensionError("ss2tf: input must be in [0, " + std::to_string(sys.B.cols()) + ") (got " +
                          std::to_string(input) + ")");

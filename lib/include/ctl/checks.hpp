@@ -6,6 +6,11 @@
 #include <Eigen/Core>
 #include <string>
 
+namespace ctl {
+struct StateSpace;
+struct TransferFunction;
+}
+
 namespace ctl::check {
 
 /// Throws ValueError unless every entry of M is finite (no NaN, no Inf).
@@ -25,6 +30,20 @@ void rows(const char* function, const char* argument, const Eigen::MatrixXd& M, 
 void cols(const char* function, const char* argument, const Eigen::MatrixXd& M, Eigen::Index cols);
 /// Throws ValueError unless M is symmetric to relative tolerance 100·eps·max(1, ‖M‖₁).
 void symmetric(const char* function, const char* argument, const Eigen::MatrixXd& M);
+/// Throws ValueError unless x is finite.
+void finite_scalar(const char* function, const char* argument, double x);
+/// Throws ValueError unless x is finite and > 0 (time steps, sample times, final times).
+void positive(const char* function, const char* argument, double x);
+/// Throws ValueError unless x is finite and >= 0 (tolerances: 0 means exact comparisons).
+void nonnegative(const char* function, const char* argument, double x);
+/// Checks a model that may have been filled by hand as ss() does: A n x n (n >= 0), B n x m,
+/// C p x n, D p x m (DimensionError naming sys.A ... sys.D), finite entries and Ts >= 0
+/// (ValueError).
+void model(const char* function, const StateSpace& sys);
+/// Checks a transfer function that may have been filled by hand: num and den non-empty
+/// (DimensionError naming <argument>.num / <argument>.den), finite, den not the zero polynomial
+/// and Ts >= 0 (ValueError).
+void transfer_function(const char* function, const char* argument, const TransferFunction& G);
 /// "r x c", for messages.
 std::string shape(const Eigen::MatrixXd& M);
 

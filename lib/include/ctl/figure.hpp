@@ -50,7 +50,8 @@ struct Figure {
 
   /// The figure as its JSON text.
   std::string to_json() const;
-  /// Writes <dir>/<name>.json, creating dir. Throws ctl::Error when the file cannot be written.
+  /// Writes <dir>/<name>.json, creating dir. Throws ValueError (a ctl::Error) naming dir when the
+  /// file cannot be written.
   void write(const std::string& dir) const;
 };
 

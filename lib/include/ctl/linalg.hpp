@@ -12,24 +12,26 @@
 namespace ctl {
 
 /// Default rank tolerance max(rows, cols)·eps·σ₁ for M (0 for an empty or zero matrix).
+/// Throws ValueError on NaN/Inf.
 double default_tolerance(const Eigen::MatrixXd& M);
 
 /// Numerical rank of M by the SVD (Eigen::BDCSVD): the number of singular values above tol.
-/// tol < 0 selects default_tolerance(M). Throws ValueError on NaN/Inf.
+/// tol < 0 selects default_tolerance(M). Throws ValueError on NaN/Inf in M or a NaN tol.
 int rank(const Eigen::MatrixXd& M);
 int rank(const Eigen::MatrixXd& M, double tol);
 
 /// Orthonormal basis (columns) of the null space of M, by the SVD with the rank tolerance above.
+/// Throws as rank.
 Eigen::MatrixXd null_space(const Eigen::MatrixXd& M, double tol = -1);
 
-/// Singular values of M in decreasing order (Eigen::BDCSVD).
+/// Singular values of M in decreasing order (Eigen::BDCSVD). Throws ValueError on NaN/Inf.
 Eigen::VectorXd singular_values(const Eigen::MatrixXd& M);
 
 /// 2-norm condition number σ₁/σₙ of a square M (infinity when singular). Throws DimensionError
-/// for non-square M.
+/// for an empty or non-square M, ValueError on NaN/Inf.
 double cond(const Eigen::MatrixXd& M);
 
-/// 1-norm ‖M‖₁ = max column sum of |mᵢⱼ|.
+/// 1-norm ‖M‖₁ = max column sum of |mᵢⱼ| (0 for an empty M). Throws ValueError on NaN/Inf.
 double norm1(const Eigen::MatrixXd& M);
 
 }  // namespace ctl

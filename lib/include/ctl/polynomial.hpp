@@ -22,11 +22,13 @@ Eigen::VectorXd poly(const Eigen::VectorXcd& r);
 /// Characteristic polynomial det(sI - A) of a square matrix, from its eigenvalues (4-15).
 Eigen::VectorXd charpoly(const Eigen::MatrixXd& A);
 
-/// p(s) by Horner's rule, real or complex argument.
+/// p(s) by Horner's rule, real or complex argument. Throws DimensionError for an empty p,
+/// ValueError for NaN/Inf in p or s.
 std::complex<double> polyval(const Eigen::VectorXd& p, std::complex<double> s);
 double polyval(const Eigen::VectorXd& p, double s);
 
-/// Product of two polynomials (MATLAB `conv`).
+/// Product of two polynomials (MATLAB `conv`). Throws DimensionError for an empty a or b,
+/// ValueError for NaN/Inf (so do deconv, polyder and polyadd).
 Eigen::VectorXd conv(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 
 /// Quotient and remainder of a / b, MATLAB `deconv`: a = conv(b, q) + r. Throws ValueError when b
@@ -44,9 +46,11 @@ Eigen::VectorXd polyder(const Eigen::VectorXd& p);
 Eigen::VectorXd polyadd(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 
 /// p with leading (highest-power) zeros removed; [0] stays [0]. |pᵢ| <= tol counts as zero.
+/// Throws ValueError for tol < 0 or not finite.
 Eigen::VectorXd trim_leading_zeros(const Eigen::VectorXd& p, double tol = 0.0);
 
-/// Degree of p after trimming exact leading zeros (-1 for the zero polynomial).
+/// Degree of p after trimming exact leading zeros (-1 for the zero polynomial). Throws
+/// ValueError for NaN/Inf.
 int degree(const Eigen::VectorXd& p);
 
 /// The Routh array of a characteristic polynomial and what it says (5-3).
