@@ -18,6 +18,7 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kBoundary = 1e-10;  // stability boundary tolerance of is_stable (analysis.hpp)
+constexpr double kStaircaseRelTol = 200 * kEps;  // relative staircase rank threshold per state (analysis.hpp)
 
 // Sorted by real part, then imaginary part (the order documented for pole and zero).
 Eigen::VectorXcd sorted(Eigen::VectorXcd v) {
@@ -132,6 +133,12 @@ void check_pair(const char* function, const char* bname, const Eigen::MatrixXd& 
   check::finite(function, bname, B);
 }
 
+// Rank threshold of the staircase, relative to the balanced pair: 200·n·eps·‖[B A]‖_F
+// (analysis.hpp says why not SLICOT's n²·eps·‖[B A]‖_F).
+double staircase_tolerance(const Eigen::MatrixXd& BA) {
+  return kStaircaseRelTol * static_cast<double>(BA.rows()) * BA.norm();
+}
+
 // The staircase reduction of a checked pair (Van Dooren 1981): balance, then at each step
 // compress the rows of the current "input" block (B, then the newest subdiagonal block of Ã)
 // by an SVD and apply the orthogonal factor to the remaining states.
@@ -142,7 +149,7 @@ ControllabilityStaircase staircase(const Eigen::MatrixXd& A_in, const Eigen::Mat
   Eigen::MatrixXd BA(n, m + n);
   BA << B, A;
   ControllabilityStaircase st;
-  st.tol = static_cast<double>(n * n) * kEps * BA.norm();  // SLICOT AB01ND default
+  st.tol = staircase_tolerance(BA);
   Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(n, n);
 
   // Step 1: B = U [B_c; 0].
@@ -256,15 +263,9 @@ Eigen::VectorXcd pole(const TransferFunction& G) {
 }
 
 Eigen::VectorXcd zero(const StateSpace& sys) {
-  check::square("zero", "sys.A", sys.A);
+  check::nonempty("zero", "sys.A", sys.A);
+  check::model("zero", sys);
   const Eigen::Index n = sys.A.rows();
-  check::rows("zero", "sys.B", sys.B, n);
-  check::cols("zero", "sys.C", sys.C, n);
-  check::size("zero", "sys.D", sys.D, sys.C.rows(), sys.B.cols());
-  check::finite("zero", "sys.A", sys.A);
-  check::finite("zero", "sys.B", sys.B);
-  check::finite("zero", "sys.C", sys.C);
-  check::finite("zero", "sys.D", sys.D);
   Model s{sys.A, sys.B, sys.C, sys.D};
   balance(s.A, s.B, s.C);
   Eigen::MatrixXd S(n + s.C.rows(), n + s.B.cols());

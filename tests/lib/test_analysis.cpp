@@ -462,6 +462,70 @@ TEST(AnalysisHard, MultiInputStaircaseBlocks) {
   EXPECT_EQ(st.B.bottomRows(3).norm(), 0.0);
 }
 
+TEST(AnalysisHard, RoundingLeftInAReducedPairIsNotRank) {
+  // The controllable part (A_c, c_c) of a 4-state 演習7 variant, as a first staircase returns it
+  // (bit for bit): one of its two modes is exactly unobservable in exact arithmetic, and the
+  // rounding of the first reduction leaves a singular value 1.39e-15 where the dual staircase
+  // expects 0. The old absolute threshold 4·eps·‖[C' A']‖_F = 1.32e-15 counted it as rank 2;
+  // the relative threshold agrees with rank(obsv) at the linalg.hpp policy: rank 1, and the
+  // hidden mode -0.619 is stable, so the pair is detectable.
+  Eigen::MatrixXd A(2, 2), c(1, 2);
+  A << 0.95125042314211561, 0.45959062177063165, 1.0005712111953138, -0.32673517886587322;
+  c << 0.53093353703271462, 0.15534783957965068;
+  EXPECT_EQ(ctl::rank(ctl::obsv(A, c)), 1);
+  EXPECT_EQ(ctl::observable_rank(A, c), 1);
+  EXPECT_FALSE(ctl::is_observable(A, c));
+  EXPECT_TRUE(ctl::is_detectable(A, c));
+  const ctl::ControllabilityStaircase st = ctl::controllability_staircase(A.transpose(), c.transpose());
+  EXPECT_EQ(st.ncont, 1);
+  EXPECT_NEAR(st.A(1, 1), -0.6194960710737588, 1e-12);
+}
+
+TEST(AnalysisHard, KalmanDecompositionOfExercise7Variants) {
+  // The grader's random 演習7 variants (tests/grading: A = T·J·T⁻¹ with modes λ₁ < 0, λ₂ > 0 and a
+  // pair σ ± jω; b and c with some modes exactly hidden). The controllable part by one staircase,
+  // then its observable part by the staircase of the dual (ch07's minimal_part): the order must
+  // be the number of modes both reached and seen, and the ranks those of ctrb/obsv. With the old
+  // threshold 29 of these rank checks failed (reduced-pair residuals above n²·eps·‖[B A]‖_F).
+  std::mt19937_64 gen(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(gen); };
+  int checked = 0;
+  while (checked < 400) {
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(4, 4);
+    J(0, 0) = uniform(-3.0, -0.3);
+    J(1, 1) = uniform(0.2, 1.5);
+    J(2, 2) = J(3, 3) = uniform(-1.0, 0.5);
+    J(2, 3) = uniform(0.8, 2.0);
+    J(3, 2) = -J(2, 3);
+    Eigen::MatrixXd T(4, 4);
+    for (Eigen::Index i = 0; i < T.size(); ++i) T(i) = uniform(-1.0, 1.0);
+    T += 1.5 * Eigen::MatrixXd::Identity(4, 4);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(T);
+    if (svd.singularValues()(0) / svd.singularValues()(3) > 10.0) continue;
+    Eigen::VectorXd b(4), c(4);
+    for (Eigen::Index i = 0; i < 4; ++i) b(i) = uniform(0.5, 1.5);
+    for (Eigen::Index i = 0; i < 4; ++i) c(i) = uniform(0.5, 1.5);
+    // Hide λ₁ (0), λ₂ (1) or the pair (2) from b, another one of them from c.
+    const int hide_b = static_cast<int>(gen() % 3), hide_c = (hide_b + 1 + static_cast<int>(gen() % 2)) % 3;
+    auto hide = [](Eigen::VectorXd& v, int which) {
+      if (which == 2) v(2) = v(3) = 0.0;
+      else v(which) = 0.0;
+    };
+    hide(b, hide_b);
+    hide(c, hide_c);
+    auto modes = [](int which) { return which == 2 ? 2 : 1; };
+    const int reached = 4 - modes(hide_b), seen = 4 - modes(hide_c), both = 4 - modes(hide_b) - modes(hide_c);
+    const Eigen::MatrixXd A = T * J * T.inverse(), B = T * b, C = (T.inverse().transpose() * c).transpose();
+    ASSERT_EQ(ctl::controllable_rank(A, B), reached) << "variant " << checked;
+    ASSERT_EQ(ctl::observable_rank(A, C), seen) << "variant " << checked;
+    const ctl::ControllabilityStaircase sc = ctl::controllability_staircase(A, B);
+    const Eigen::MatrixXd Ac = sc.A.topLeftCorner(sc.ncont, sc.ncont), Cc = (C * sc.Tinv).leftCols(sc.ncont);
+    ASSERT_EQ(ctl::observable_rank(Ac, Cc), both) << "variant " << checked << "\nA_c =\n" << Ac << "\nc_c = " << Cc;
+    ++checked;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Error paths
 

@@ -6,11 +6,16 @@
 /// Structural decisions (controllable, observable, stabilisable, detectable, zeros) follow the
 /// tolerance policy of linalg.hpp: the model is first balanced by an exact diagonal similarity
 /// (powers of 2, Osborne/Parlett-Reinsch on the system matrix [A B; C 0], as SLICOT TB01ID), so
-/// that the answer does not depend on the units of the states. Rank decisions then use an
-/// absolute threshold on singular values relative to the balanced compound matrix: for zeros
+/// that the answer does not depend on the units of the states. Rank decisions then compare
+/// singular values with a threshold relative to the balanced compound matrix: for zeros
 /// max(rows, cols)·eps·σ₁([A B; C D]) (the linalg.hpp policy, ≈ SLICOT AB08ND's); for the
 /// staircase, which makes up to n successive decisions on blocks carrying the rounding of the
-/// previous steps, SLICOT AB01ND's default n²·eps·‖[B A]‖_F.
+/// previous steps (and of whatever computation produced the pair), 200·n·eps·‖[B A]‖_F.
+/// SLICOT AB01ND's default n²·eps·‖[B A]‖_F is too tight for small n: on a 2 x 2 pair that an
+/// earlier staircase had reduced (a Kalman decomposition) it counted a rounding residue 1.3e-15
+/// as rank, where rank(obsv) said 1; on the reduced pairs of 演習7's random variants the residues
+/// reach 250·eps·‖[B A]‖_F (none of 15877 variants is misjudged with 200·n), while a genuine
+/// coupling of 1e-12 in diag(1, 2) with b = (1, 1e-12)' (≈ 1800·eps·‖[B A]‖_F) still counts.
 ///
 /// Limits (inherent to any staircase method, and shared with SLICOT and MATLAB's ctrbf): the
 /// residual that should vanish for an uncontrollable mode grows like eps·‖A‖·∏(‖A‖/hₖ) over
@@ -71,8 +76,8 @@ Eigen::MatrixXd obsv(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C);
 /// A_c, and B_c itself, have full row rank (sizes `blocks`, summing to `ncont`). Each step is a
 /// rank-revealing SVD of the current subdiagonal block (Eigen::BDCSVD), so the powers of A are
 /// never formed. T = Qᵀ·D⁻¹ with Q orthogonal and D the exact power-of-2 balancing of (A, B),
-/// Tinv = D·Q. `tol` is the absolute singular-value threshold used, n²·eps·‖[B A]‖_F of the
-/// balanced pair (SLICOT AB01ND's default). The eigenvalues of A_u are the uncontrollable modes.
+/// Tinv = D·Q. `tol` is the singular-value threshold used, 200·n·eps·‖[B A]‖_F of the balanced
+/// pair (the file comment says why). The eigenvalues of A_u are the uncontrollable modes.
 struct ControllabilityStaircase {
   Eigen::MatrixXd A, B;      ///< Ã and B̃
   Eigen::MatrixXd T, Tinv;   ///< x̃ = T x and its inverse
