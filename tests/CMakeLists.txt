@@ -30,6 +30,7 @@ endfunction()
 
 ctl_add_suite(ctl_unit_tests unit lib)
 ctl_add_suite(ctl_property_tests property property)
+ctl_add_suite(ctl_badinput_tests badinput badinput)
 if(CTL_BUILD_PROGRAMS)
   ctl_add_suite(ctl_program_tests program programs)
   if(TARGET ctl_program_tests)

@@ -1,0 +1,144 @@
+// The bad-input corpus (CTest label badinput): every public ctl:: function called with inputs a
+// user can get wrong. Each row expects a ctl::Error of one kind whose message contains the
+// function's name and the argument's; a wrong kind, a vague message, another exception, a crash,
+// an abort or a returned answer fails the row. The rows live in cases_*.cpp, one file per group
+// of headers; borderline inputs that are accepted on purpose are in test_borderline.cpp.
+//
+// Coverage, header by header (lib/include/ctl):
+//   linalg.hpp        rank (both overloads), null_space, singular_values, cond, norm1, default_tolerance
+//   polynomial.hpp    roots, poly, charpoly, polyval (real and complex), conv, deconv, polyder, polyadd,
+//                     trim_leading_zeros, degree, routh
+//   expm.hpp          expm, expm_taylor
+//   state_space.hpp   ss (both overloads), ss2ss, controllable_canonical, observable_canonical, dual
+//   transfer_function.hpp  tf, series, parallel, feedback, minreal, dcgain, residue,
+//                     impulse_from_residues, tf2ss, ss2tf (TransferFunction::operator() returns the
+//                     IEEE quotient at a pole by design: test_borderline.cpp)
+//   analysis.hpp      pole, zero (model and G), is_stable (model and G), ctrb, obsv,
+//                     controllability_staircase, is_controllable, is_observable, controllable_rank,
+//                     observable_rank, is_stabilizable, is_detectable
+//   response.hpp      c2d, default_time_vector, initial, step, impulse, lsim (model and G), stepinfo
+//                     (samples and G)
+//   frequency.hpp     freqresp, bode, logspace, allmargin, margin
+//   ode.hpp           rk4, dopri45, close_loop
+//   lyapunov_function.hpp  lyapunov_trace
+//   placement.hpp     acker, place, place_report, placement_errors
+//   riccati.hpp       care (with and without N), care_report, care_residual, dare, dare_report, lyap,
+//                     sylvester, dlyap, gram (type enum, char, matrices)
+//   regulator.hpp     lqr (matrices, N, model), dlqr, lqe, dlqe
+//   kalman.hpp        simulate_kalman
+//   observer.hpp      observer_gain, observer_gain_acker, full_order_observer, minimal_observer (both),
+//                     observer_regulator
+//   servo.hpp         system_type, steady_state_error, servo_augment, servo_place, servo_lqr
+//   mechanics.hpp     lagrangian_system, mass_matrix, accelerations, derivative, linearize
+//   optimize.hpp      solve_nlp, autodiff_nlp
+//   collocation.hpp   solve_ocp, ocp_control
+//   figure.hpp        Figure::write, Axes::add, bode_figure
+// Not in the corpus: linearize() of a system without inputs, which throws the right kind
+// (DimensionError) but from ss() ("ss: B must have at least one column"): the template lives in
+// mechanics.hpp and naming linearize needs a change of that widely included header; autodiff.hpp (Dual arithmetic and derivative/gradient/jacobian/hessian take any
+// callable and any point: no argument can be wrong), checks.hpp (the checks themselves, exercised by
+// every row), errors.hpp (the classes), report.hpp (console formatting; parse_options exits 2 on a
+// bad option by design, tested by the program tests).
+#include <gtest/gtest.h>
+
+#include <ctl/ctl.hpp>
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <typeinfo>
+
+#include "badinput_case.hpp"
+
+namespace badinput {
+
+Eigen::MatrixXd mat(Eigen::Index rows, Eigen::Index cols, std::initializer_list<double> values) {
+  Eigen::MatrixXd M(rows, cols);
+  auto it = values.begin();
+  for (Eigen::Index i = 0; i < rows; ++i)
+    for (Eigen::Index j = 0; j < cols; ++j) M(i, j) = *it++;
+  return M;
+}
+
+Eigen::VectorXd vec(std::initializer_list<double> values) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double x : values) v(i++) = x;
+  return v;
+}
+
+Eigen::VectorXcd cvec(std::initializer_list<std::complex<double>> values) {
+  Eigen::VectorXcd v(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (std::complex<double> x : values) v(i++) = x;
+  return v;
+}
+
+double nan() { return std::numeric_limits<double>::quiet_NaN(); }
+double inf() { return std::numeric_limits<double>::infinity(); }
+
+namespace {
+
+const char* kind_name(Kind k) {
+  switch (k) {
+    case Kind::Dimension: return "DimensionError";
+    case Kind::Value: return "ValueError";
+    case Kind::Structure: return "StructureError";
+    case Kind::Convergence: return "ConvergenceError";
+  }
+  return "?";
+}
+
+bool is_kind(const ctl::Error& e, Kind k) {
+  switch (k) {
+    case Kind::Dimension: return dynamic_cast<const ctl::DimensionError*>(&e) != nullptr;
+    case Kind::Value: return dynamic_cast<const ctl::ValueError*>(&e) != nullptr;
+    case Kind::Structure: return dynamic_cast<const ctl::StructureError*>(&e) != nullptr;
+    case Kind::Convergence: return dynamic_cast<const ctl::ConvergenceError*>(&e) != nullptr;
+  }
+  return false;
+}
+
+std::vector<Case> all_cases() {
+  std::vector<Case> all;
+  for (auto group : {linalg_polynomial_expm_cases, model_cases, response_cases, design_cases, nonlinear_cases}) {
+    std::vector<Case> g = group();
+    all.insert(all.end(), g.begin(), g.end());
+  }
+  return all;
+}
+
+class BadInput : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BadInput, ThrowsTheRightKindNamingFunctionAndArgument) {
+  const Case& c = GetParam();
+  try {
+    c.call();
+    ADD_FAILURE() << c.id << ": returned normally; expected ctl::" << kind_name(c.kind);
+  } catch (const ctl::Error& e) {
+    const std::string what = e.what();
+    EXPECT_TRUE(is_kind(e, c.kind)) << c.id << ": expected ctl::" << kind_name(c.kind) << ", got " << typeid(e).name()
+                                    << ": " << what;
+    // The message starts with the function (checks.hpp: "<function>: <argument> ...").
+    EXPECT_EQ(what.rfind(c.words.front() + ":", 0), 0u) << c.id << ": message does not start with \"" << c.words.front()
+                                                        << ":\": " << what;
+    for (const std::string& w : c.words)
+      EXPECT_NE(what.find(w), std::string::npos) << c.id << ": message lacks \"" << w << "\": " << what;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << c.id << ": threw " << typeid(e).name() << " (not a ctl::Error): " << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(all_cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.id; });
+
+TEST(BadInputCorpus, HasAtLeastOneHundredDistinctRows) {
+  const std::vector<Case> all = all_cases();
+  EXPECT_GE(all.size(), 100u);
+  std::set<std::string> ids;
+  for (const Case& c : all) ids.insert(c.id);
+  EXPECT_EQ(ids.size(), all.size()) << "duplicate row ids";
+}
+
+}  // namespace
+}  // namespace badinput
