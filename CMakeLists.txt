@@ -6,6 +6,7 @@ option(CTL_BUILD_PROGRAMS   "Build the chapter, exercise and solution programs" 
 option(CTL_BUILD_TESTS      "Build the GoogleTest suites"                       ON)
 option(CTL_BUILD_BENCHMARKS "Build the Google Benchmark programs"               ON)
 option(CTL_USE_PCH          "Precompile Eigen (and GoogleTest) headers"         ON)
+option(CTL_SANITIZE         "Build everything with AddressSanitizer and UBSan"  OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,6 +22,16 @@ find_package(LAPACK REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Sanitizers (AddressSanitizer and UBSan, the first report ends the program): every target of
+# this project, compiled and linked alike. The precompiled headers are compiled with the same
+# options, so they stay usable. -O1 (after the build type's -O3 on the command line, so it wins)
+# is the level the sanitizer documentation recommends; Eigen code compiles several times faster.
+if(CTL_SANITIZE)
+  set(CTL_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${CTL_SANITIZE_FLAGS} -O1)
+  add_link_options(${CTL_SANITIZE_FLAGS})
+endif()
 
 # Warnings for every target of ours.
 add_library(ctl_warnings INTERFACE)

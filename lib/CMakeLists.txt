@@ -8,6 +8,11 @@ target_include_directories(ctl PUBLIC
 target_link_libraries(ctl PUBLIC Eigen3::Eigen PRIVATE ${LAPACK_LIBRARIES} PkgConfig::IPOPT $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                       $<BUILD_INTERFACE:ctl_warnings>)
 set_target_properties(ctl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# A sanitized libctl.a needs the sanitizer runtimes wherever it is linked, also in a project that
+# finds the installed package (the flags travel with the exported ctl::ctl).
+if(CTL_SANITIZE)
+  target_link_options(ctl INTERFACE ${CTL_SANITIZE_FLAGS})
+endif()
 # --plot renders figure files with this script (override with the CTL_PLOT_SCRIPT environment variable).
 set_source_files_properties(src/report.cpp PROPERTIES
   COMPILE_DEFINITIONS CTL_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot")
