@@ -1157,6 +1157,29 @@ bool ex07_rank_ok(const std::string& what, const json& got, const MatrixXd& M) {
   return grade::close(what, r, want, 0.0, 0.0);
 }
 
+// 演習7-1, 7-2: one answer {rank, <verdict>} per pair, checked against the rank of its matrix
+// (controllability or observability); the verdict must be true exactly when the rank is n. False
+// (after grade::wrong) at the first wrong answer.
+bool ex07_check_ranks(const json& answer, const std::vector<MatrixXd>& matrices, const std::vector<std::string>& pair_names,
+                      const std::string& matrix_name, const std::string& verdict_key, Eigen::Index n, const std::string& label) {
+  const json& pairs = grade::get(answer, "pairs");
+  if (!pairs.is_array() || pairs.size() != matrices.size()) {
+    grade::wrong(label + ": expected one answer per " + (verdict_key == "controllable" ? "b" : "c"));
+    return false;
+  }
+  for (std::size_t k = 0; k < matrices.size(); ++k) {
+    const std::string what = label + ", " + pair_names[k];
+    if (!ex07_rank_ok(what + ": rank of the " + matrix_name, grade::get(pairs[k], "rank"), matrices[k])) return false;
+    const int rank = static_cast<int>(grade::number(grade::get(pairs[k], "rank")));
+    const json& verdict = grade::get(pairs[k], verdict_key);
+    if (!verdict.is_boolean() || verdict.get<bool>() != (rank == n)) {
+      grade::wrong(what + ": " + verdict_key + " must be " + std::string(rank == n ? "true" : "false"));
+      return false;
+    }
+  }
+  return true;
+}
+
 TEST(ex07, item1_controllability) {
   GRADE(2, "演習7-1: for each b of bs, the rank of the controllability matrix [b, Ab, ..., A^(n-1)b] and whether (A, b) "
            "is controllable (rank n). Reread 7-1 (7-5); ctl::ctrb and ctl::rank, or ctl::controllable_rank.");
@@ -1165,22 +1188,13 @@ TEST(ex07, item1_controllability) {
     const auto a = grade::run_item("1", v.data, v.label);
     if (!a) return;
     const Ex07Data d = ex07_data(v.data);
-    const json& pairs = grade::get(*a, "pairs");
-    if (!pairs.is_array() || pairs.size() != d.bs.size()) {
-      grade::wrong(v.label + ": expected one answer per b");
-      return;
-    }
+    std::vector<MatrixXd> matrices;
+    std::vector<std::string> names;
     for (std::size_t j = 0; j < d.bs.size(); ++j) {
-      const MatrixXd C = ctl::ctrb(d.A, d.bs[j]);
-      const std::string what = v.label + ", (A, b" + std::to_string(j + 1) + ")";
-      if (!ex07_rank_ok(what + ": rank of the controllability matrix", grade::get(pairs[j], "rank"), C)) return;
-      const int rank = static_cast<int>(grade::number(grade::get(pairs[j], "rank")));
-      const json& verdict = grade::get(pairs[j], "controllable");
-      if (!verdict.is_boolean() || verdict.get<bool>() != (rank == d.A.rows())) {
-        grade::wrong(what + ": controllable must be " + std::string(rank == d.A.rows() ? "true" : "false"));
-        return;
-      }
+      matrices.push_back(ctl::ctrb(d.A, d.bs[j]));
+      names.push_back("(A, b" + std::to_string(j + 1) + ")");
     }
+    if (!ex07_check_ranks(*a, matrices, names, "controllability matrix", "controllable", d.A.rows(), v.label)) return;
   }
 }
 
@@ -1192,22 +1206,13 @@ TEST(ex07, item2_observability) {
     const auto a = grade::run_item("2", v.data, v.label);
     if (!a) return;
     const Ex07Data d = ex07_data(v.data);
-    const json& pairs = grade::get(*a, "pairs");
-    if (!pairs.is_array() || pairs.size() != d.cs.size()) {
-      grade::wrong(v.label + ": expected one answer per c");
-      return;
-    }
+    std::vector<MatrixXd> matrices;
+    std::vector<std::string> names;
     for (std::size_t i = 0; i < d.cs.size(); ++i) {
-      const MatrixXd O = ctl::obsv(d.A, d.cs[i]);
-      const std::string what = v.label + ", (c" + std::to_string(i + 1) + ", A)";
-      if (!ex07_rank_ok(what + ": rank of the observability matrix", grade::get(pairs[i], "rank"), O)) return;
-      const int rank = static_cast<int>(grade::number(grade::get(pairs[i], "rank")));
-      const json& verdict = grade::get(pairs[i], "observable");
-      if (!verdict.is_boolean() || verdict.get<bool>() != (rank == d.A.rows())) {
-        grade::wrong(what + ": observable must be " + std::string(rank == d.A.rows() ? "true" : "false"));
-        return;
-      }
+      matrices.push_back(ctl::obsv(d.A, d.cs[i]));
+      names.push_back("(c" + std::to_string(i + 1) + ", A)");
     }
+    if (!ex07_check_ranks(*a, matrices, names, "observability matrix", "observable", d.A.rows(), v.label)) return;
   }
 }
 
