@@ -7,6 +7,7 @@ option(CTL_BUILD_TESTS      "Build the GoogleTest suites"                       
 option(CTL_BUILD_BENCHMARKS "Build the Google Benchmark programs"               ON)
 option(CTL_USE_PCH          "Precompile Eigen (and GoogleTest) headers"         ON)
 option(CTL_SANITIZE         "Build everything with AddressSanitizer and UBSan"  OFF)
+option(CTL_FUZZ             "Build the libFuzzer targets only (clang; ./workbench fuzz)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -33,10 +34,27 @@ if(CTL_SANITIZE)
   add_link_options(${CTL_SANITIZE_FLAGS})
 endif()
 
+# Fuzzing (tests/fuzz): libFuzzer's coverage instrumentation with AddressSanitizer and UBSan on
+# every target, which are only the library and what the fuzz targets link (clang only), with
+# assertions on (Eigen's index and size checks among them).
+if(CTL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CTL_FUZZ needs clang (configure with CXX=clang++; ./workbench fuzz does)")
+  endif()
+  set(CTL_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=fuzzer-no-link ${CTL_SANITIZE_FLAGS} -O1 -gline-tables-only -UNDEBUG)
+  add_link_options(${CTL_SANITIZE_FLAGS})
+  set(CTL_BUILD_PROGRAMS OFF)
+  set(CTL_BUILD_TESTS OFF)
+  set(CTL_BUILD_BENCHMARKS OFF)
+endif()
+
 # Warnings for every target of ours.
 add_library(ctl_warnings INTERFACE)
 target_compile_options(ctl_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+# Every precompiled header set includes this one (the Eigen decompositions compiled once, in libctl).
+set(CTL_EIGEN_INSTANCES ${PROJECT_SOURCE_DIR}/lib/src/eigen_instances.hpp)
 add_subdirectory(lib)
 
 # Programs share one precompiled header set (Eigen, the ctl headers, nlohmann::json) so that
@@ -44,7 +62,7 @@ add_subdirectory(lib)
 if(CTL_USE_PCH)
   add_library(ctl_program_pch OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch_anchor.cpp)
   target_link_libraries(ctl_program_pch PUBLIC ctl nlohmann_json::nlohmann_json ctl_warnings)
-  target_precompile_headers(ctl_program_pch PUBLIC <Eigen/Dense> <nlohmann/json.hpp> <ctl/ctl.hpp>)
+  target_precompile_headers(ctl_program_pch PUBLIC <Eigen/Dense> <nlohmann/json.hpp> <ctl/ctl.hpp> ${CTL_EIGEN_INSTANCES})
 endif()
 function(ctl_add_program name)
   add_executable(${name} ${ARGN})
@@ -66,4 +84,7 @@ endif()
 if(CTL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CTL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

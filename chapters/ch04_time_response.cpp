@@ -1,6 +1,7 @@
 // Chapter 4 システムの時間応答 (time response): the matrix exponential (4-2)-(4-8), first-order
 // step responses (図 4-1), modes (4-13)-(4-18) and 演習4-1, 4-2, 4-3.
 // A readable script over the ctl library: what a student would type in MATLAB, line by line.
+#include <Eigen/Dense>
 #include <ctl/ctl.hpp>
 
 #include <cmath>

@@ -2,6 +2,7 @@
 // unobservable example (7-1)-(7-4), the rank tests (7-5), (7-6), (7-12), (7-13), the canonical
 // forms (7-7), (7-14), stabilisability (7-15)-(7-18), the dual system (7-19)-(7-21) and 演習7.
 // A readable script over the ctl library: what a student would type in MATLAB, line by line.
+#include <Eigen/Dense>
 #include <ctl/ctl.hpp>
 
 #include <cmath>

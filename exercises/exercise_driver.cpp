@@ -6,14 +6,20 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 namespace exercise {
 
 namespace {
 
+// A value as short text for a message: its JSON, cut to about 60 bytes at a character boundary
+// (the input is UTF-8; a cut inside a character would make the answers' JSON unprintable).
 std::string shape_of(const json& v) {
-  std::string s = v.dump();
-  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+  std::string s = v.dump(-1, ' ', false, json::error_handler_t::replace);
+  if (s.size() <= 60) return s;
+  std::size_t n = 57;
+  while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;
+  return s.substr(0, n) + "...";
 }
 
 const json& at(const json& data, const std::string& key) {
@@ -69,9 +75,13 @@ void help_epilogue() {
             << g_help->lecture_data.dump() << "\n";
 }
 
+// A bad command line or --input file: run() prints the message and returns 2 (never exits, so
+// that the fuzz target tests/fuzz/fuzz_exercise_input.cpp can call run() again and again).
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 [[noreturn]] void usage(const std::string& name, const std::string& what) {
-  std::cerr << name << ": " << what << " (see " << name << " --help)\n";
-  std::exit(2);
+  throw UsageError(name + ": " + what + " (see " + name + " --help)");
 }
 
 }  // namespace
@@ -234,7 +244,10 @@ ctl::Axes time_axes(const std::string& title, const std::string& ylabel) {
   return ctl::Axes{title, "t [s]", ylabel, false, false, false, {}, {}, {}, {}};
 }
 
-int run(int argc, char** argv, Exercise ex) {
+namespace {
+
+// run() without the handling of usage errors.
+int run_exercise(int argc, char** argv, Exercise ex) {
   ex.info.takes_input = true;
   // exNN or exNN_solution: the same driver is linked with the skeleton and with the solution.
   std::string self = argc > 0 ? argv[0] : ex.info.name;
@@ -302,7 +315,7 @@ int run(int argc, char** argv, Exercise ex) {
       }
     }
     if (options.json) {
-      std::cout << json{{"exercise", exercise_name}, {"program", ex.info.name}, {"items", items}}.dump(2) << "\n";
+      std::cout << json{{"exercise", exercise_name}, {"program", ex.info.name}, {"items", items}}.dump(2, ' ', false, json::error_handler_t::replace) << "\n";
       if (options.plot) std::cerr << ex.info.name << ": figure files are in " << options.plot_dir << " (render: ./workbench plot " << options.plot_dir << ")\n";
       return 0;
     }
@@ -310,6 +323,17 @@ int run(int argc, char** argv, Exercise ex) {
   } catch (const std::exception& e) {
     std::cerr << ex.info.name << ": error: " << e.what() << "\n";
     return 1;
+  }
+}
+
+}  // namespace
+
+int run(int argc, char** argv, Exercise ex) {
+  try {
+    return run_exercise(argc, argv, std::move(ex));
+  } catch (const UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
   }
 }
 

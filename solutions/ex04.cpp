@@ -1,6 +1,7 @@
 // 演習4「システムの時間応答をみる」: the reference solution (the same functions as exercises/ex04.cpp).
 #include "ex04.hpp"
 
+#include <Eigen/Dense>
 #include <ctl/ctl.hpp>
 
 #include <cmath>

@@ -1,6 +1,7 @@
 // 演習8「極と応答／レギュレータ」: the reference solution (the same functions as exercises/ex08.cpp).
 #include "ex08.hpp"
 
+#include <Eigen/Dense>
 #include <ctl/ctl.hpp>
 
 #include <cmath>

@@ -10,7 +10,8 @@ target_link_libraries(ctl_test_support PUBLIC ctl GTest::gtest nlohmann_json::nl
 target_compile_definitions(ctl_test_support PUBLIC
   CTL_BIN_DIR="${CMAKE_BINARY_DIR}/bin" CTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(CTL_USE_PCH)
-  target_precompile_headers(ctl_test_support PUBLIC <Eigen/Dense> <gtest/gtest.h> <nlohmann/json.hpp> <ctl/ctl.hpp>)
+  target_precompile_headers(ctl_test_support PUBLIC <Eigen/Dense> <gtest/gtest.h> <nlohmann/json.hpp> <ctl/ctl.hpp>
+                            ${CTL_EIGEN_INSTANCES})
 endif()
 
 # ctl_add_suite(<target> <label> <folder>): every .cpp in the folder is one suite executable.
@@ -50,8 +51,23 @@ if(CTL_BUILD_PROGRAMS)
   endif()
 endif()
 
+# What the grader reads from a graded program (no GoogleTest: the fuzz target links it too).
+add_library(ctl_grader_output STATIC grading/grader_output.cpp)
+target_include_directories(ctl_grader_output PUBLIC grading)
+target_link_libraries(ctl_grader_output PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ctl_warnings)
+
 # The autograder of the exercises (tests/grading/CMakeLists.txt says what CTest runs).
 add_subdirectory(grading)
+
+# The fuzz targets' corpus and reproducers replayed (the fuzzing itself: ./workbench fuzz, tests/fuzz).
+if(CTL_BUILD_PROGRAMS AND TARGET ex01_solution)
+  ctl_add_suite(ctl_fuzz_replay fuzz fuzz/replay)
+  target_sources(ctl_fuzz_replay PRIVATE fuzz/targets/grader_output_target.cpp fuzz/targets/figure_target.cpp)
+  target_include_directories(ctl_fuzz_replay PRIVATE fuzz/targets)
+  target_link_libraries(ctl_fuzz_replay PRIVATE ctl_grader_output)
+  get_property(programs GLOBAL PROPERTY CTL_PROGRAMS)
+  add_dependencies(ctl_fuzz_replay ${programs})
+endif()
 
 # Packaging: install into a scratch prefix and build an outside project with find_package(ctl).
 add_test(NAME packaging.find_package
@@ -68,7 +84,10 @@ if(CTL_BUILD_BENCHMARKS)
   endif()
   if(BENCH_SOURCES)
     add_executable(ctl_bench ${BENCH_SOURCES})
-    target_link_libraries(ctl_bench PRIVATE ctl benchmark::benchmark_main ctl_warnings)
+    target_link_libraries(ctl_bench PRIVATE ctl benchmark::benchmark_main nlohmann_json::nlohmann_json ctl_warnings)
+    if(CTL_USE_PCH)
+      target_precompile_headers(ctl_bench REUSE_FROM ctl_program_pch)
+    endif()
     target_include_directories(ctl_bench PRIVATE ${PROJECT_SOURCE_DIR}/chapters)
     if(TARGET wheeled_robot)
       target_link_libraries(ctl_bench PRIVATE wheeled_robot quadcopter_model)

@@ -1,5 +1,6 @@
 #include "lecture_model.hpp"
 
+#include <Eigen/Dense>
 #include <ctl/ctl.hpp>
 
 #include <cmath>

@@ -48,7 +48,7 @@ std::string Figure::to_json() const {
     for (const Annotation& n : a.annotations) ja["annotations"].push_back({{"x", n.x}, {"y", n.y}, {"text", n.text}});
     j["axes"].push_back(ja);
   }
-  return j.dump();
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);  // labels need not be valid UTF-8
 }
 
 void Figure::write(const std::string& dir) const {

@@ -22,7 +22,7 @@ using Eigen::VectorXd;
 // Symmetric square root S with S S' = Q of a covariance (eigendecomposition, so a singular Q is
 // fine); throws when Q has a clearly negative eigenvalue.
 MatrixXd covariance_root(const char* fn, const char* name, const MatrixXd& Q) {
-  const Eigen::SelfAdjointEigenSolver<MatrixXd> es(0.5 * (Q + Q.transpose()));
+  const Eigen::SelfAdjointEigenSolver<MatrixXd> es(MatrixXd(0.5 * (Q + Q.transpose())));
   VectorXd d = es.eigenvalues();
   const double tol = 1e3 * std::numeric_limits<double>::epsilon() * std::max(1.0, d.cwiseAbs().maxCoeff());
   if (d.size() && d(0) < -tol)

@@ -15,7 +15,6 @@ namespace ctl {
 namespace detail {
 
 namespace {
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // Applies the rotation [c s; -s c] to the pairs (x[k], y[k]) (LAPACK drot).
 template <typename X, typename Y>

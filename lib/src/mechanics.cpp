@@ -60,4 +60,9 @@ void throw_not_equilibrium(const Eigen::VectorXd& x, const Eigen::VectorXd& u, c
                    row(f) + " exceeds tol = " + std::to_string(tol) + " (use jacobians() away from equilibria)");
 }
 
+void throw_linearize_without_inputs() {
+  throw DimensionError("linearize: the system has no inputs (m = 0), and a StateSpace needs at least one: "
+                       "use jacobians() for A alone");
+}
+
 }  // namespace ctl::detail

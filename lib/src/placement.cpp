@@ -98,7 +98,9 @@ VectorXd balance_pair(MatrixXd& A, MatrixXd& B) {
     converged = true;
     for (Index i = 0; i < n; ++i) {
       const double c = A.col(i).cwiseAbs().sum() - std::abs(A(i, i));
-      const double r = A.row(i).cwiseAbs().sum() - std::abs(A(i, i)) + B.row(i).cwiseAbs().sum();
+      // (B.row(i) of a matrix without columns would offset its null data pointer: undefined)
+      const double rb = B.cols() > 0 ? B.row(i).cwiseAbs().sum() : 0.0;
+      const double r = A.row(i).cwiseAbs().sum() - std::abs(A(i, i)) + rb;
       if (c == 0.0 || r == 0.0) continue;
       double f = 1.0, cc = c, rr = r;
       while (cc < rr / 2.0) { cc *= 2.0; rr /= 2.0; f *= 2.0; }
@@ -108,7 +110,7 @@ VectorXd balance_pair(MatrixXd& A, MatrixXd& B) {
         d(i) *= f;
         A.col(i) *= f;
         A.row(i) /= f;
-        B.row(i) /= f;
+        if (B.cols() > 0) B.row(i) /= f;
       }
     }
   }

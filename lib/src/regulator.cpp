@@ -33,7 +33,7 @@ VectorXcd closed_loop_poles(const MatrixXd& F, bool discrete) {
 void check_weight_psd(const char* fn, const char* name, const MatrixXd& Q) {
   if (Q.rows() != Q.cols() || !Q.allFinite() || !Q.isApprox(Q.transpose(), 1e-12)) return;  // solver reports it
   if (Q.size() == 0) return;
-  const double lmin = Eigen::SelfAdjointEigenSolver<MatrixXd>(0.5 * (Q + Q.transpose()), Eigen::EigenvaluesOnly)
+  const double lmin = Eigen::SelfAdjointEigenSolver<MatrixXd>(MatrixXd(0.5 * (Q + Q.transpose())), Eigen::EigenvaluesOnly)
                           .eigenvalues()(0);
   const double tol = 1e3 * std::numeric_limits<double>::epsilon() * std::max(1.0, Q.cwiseAbs().maxCoeff());
   if (lmin < -tol)

@@ -360,7 +360,7 @@ void Report::figure(const Figure& fig) {
 }
 
 int Report::finish() {
-  if (impl_->options.json) std::cout << impl_->json.dump(2) << "\n";
+  if (impl_->options.json) std::cout << impl_->json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   if (impl_->options.plot && impl_->figures > 0) {
     std::cout.flush();
     const char* env = std::getenv("CTL_PLOT_SCRIPT");

@@ -538,7 +538,7 @@ CareResult care_full(const char* fn, const MatrixXd& A, const MatrixXd& B, const
   MatrixXd BXN = B.transpose() * sol.X;
   if (N) BXN += N->transpose();
   r.K = c.du.asDiagonal() * c.llt.solve(c.du.asDiagonal() * BXN);
-  r.poles = sorted_by_real(Eigen::EigenSolver<MatrixXd>(A - B * r.K, false).eigenvalues());
+  r.poles = sorted_by_real(Eigen::EigenSolver<MatrixXd>(MatrixXd(A - B * r.K), false).eigenvalues());
   r.residual = sol.residual;
   r.axis_margin = sol.axis_margin;
   r.refinement_steps = sol.steps;
@@ -703,7 +703,7 @@ DareResult dare_full(const char* fn, const MatrixXd& A, const MatrixXd& B, const
   }
   out.K = res.K;
   out.residual = res.rel;
-  out.poles = sorted_by_real(Eigen::EigenSolver<MatrixXd>(A - B * out.K, false).eigenvalues());
+  out.poles = sorted_by_real(Eigen::EigenSolver<MatrixXd>(MatrixXd(A - B * out.K), false).eigenvalues());
   if (!(out.poles.cwiseAbs().maxCoeff() < 1))
     fail_structure(fn, A, B, true, "the computed closed loop A - BK is not stable");
   return out;

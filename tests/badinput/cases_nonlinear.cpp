@@ -76,6 +76,8 @@ std::vector<Case> nonlinear_cases() {
        [] { ctl::lagrangian_system(1, 1, spring, push).derivative(vec({0}), vec({0})); }},
       {"linearize_not_equilibrium", K::Value, {"linearize", "equilibrium"},
        [] { ctl::lagrangian_system(1, 1, spring, push).linearize(vec({1, 0}), vec({0})); }},
+      {"linearize_without_inputs", K::Dimension, {"linearize", "no inputs"},
+       [] { ctl::lagrangian_system(1, 0, spring).linearize(vec({0, 0}), Eigen::VectorXd()); }},
       // optimize.hpp
       {"solve_nlp_empty_x0", K::Dimension, {"solve_nlp", "x0"},
        [=] { ctl::solve_nlp(nlp([](ctl::Nlp& p) { p.x0 = Eigen::VectorXd(); })); }},

@@ -33,9 +33,7 @@
 //   optimize.hpp      solve_nlp, autodiff_nlp
 //   collocation.hpp   solve_ocp, ocp_control
 //   figure.hpp        Figure::write, Axes::add, bode_figure
-// Not in the corpus: linearize() of a system without inputs, which throws the right kind
-// (DimensionError) but from ss() ("ss: B must have at least one column"): the template lives in
-// mechanics.hpp and naming linearize needs a change of that widely included header; autodiff.hpp (Dual arithmetic and derivative/gradient/jacobian/hessian take any
+// Not in the corpus: autodiff.hpp (Dual arithmetic and derivative/gradient/jacobian/hessian take any
 // callable and any point: no argument can be wrong), checks.hpp (the checks themselves, exercised by
 // every row), errors.hpp (the classes), report.hpp (console formatting; parse_options exits 2 on a
 // bad option by design, tested by the program tests).

@@ -4,7 +4,7 @@
 #   label grading-broken    deliberately broken programs: 0 on the broken item, full marks elsewhere
 # The grader computes its references with ctl; it never links the solutions.
 add_executable(ctl_grading grader.cpp grading_tests.cpp)
-target_link_libraries(ctl_grading PRIVATE ctl_test_support ctl_warnings)
+target_link_libraries(ctl_grading PRIVATE ctl_test_support ctl_grader_output ctl_warnings)
 if(CTL_USE_PCH)
   target_precompile_headers(ctl_grading REUSE_FROM ctl_test_support)
 endif()
@@ -76,7 +76,7 @@ if(TARGET ex08_solution)
   # terabytes of address space.)
   set(broken_kinds crash=crashed hang=timeout huge=output_limit detach=timeout fake=invalid_output
                    fakejson=wrong early=invalid_output wrong=wrong hardcoded=wrong flood=output_limit nan=wrong
-                   clobber=forbidden source=invalid_output)
+                   clobber=forbidden source=invalid_output binary=invalid_output)
   if(NOT CTL_SANITIZE)
     list(APPEND broken_kinds alloc=crashed)
   endif()

@@ -83,11 +83,6 @@ std::string current_suite() {
   return info ? info->test_suite_name() : "";
 }
 
-std::string clip(const std::string& s, std::size_t n) {
-  if (s.size() <= n) return s;
-  return s.substr(0, n) + "... (" + std::to_string(s.size() - n) + " more bytes)";
-}
-
 // The score table and results.json -------------------------------------------------------------
 
 class Collector : public ::testing::EmptyTestEventListener {
@@ -318,29 +313,15 @@ std::optional<json> run_item(const std::string& item, const json& data, const st
   if (!written.empty())
     return fail("forbidden", "wrote files into its working folder (" + clip(written.front(), 80) + (written.size() > 1 ? ", ..." : "") +
                                  "): a graded program prints its answers and writes nothing");
-  json j;
-  try {
-    j = json::parse(r.out);
-  } catch (const std::exception&) {
-    return fail("invalid_output", "stdout is not one JSON object (print debugging output to std::cerr): " + clip(r.out, 200));
-  }
-  if (!j.is_object() || !j.contains("items") || !j["items"].is_object() || !j["items"].contains(item) ||
-      !j["items"][item].is_object())
-    return fail("invalid_output", "the JSON has no object items." + item + ": " + clip(r.out, 200));
-  const json& it = j["items"][item];
-  const std::string status = it.contains("status") && it["status"].is_string() ? it["status"].get<std::string>() : "";
-  if (status == "open") {
-    const std::string hint = it.contains("hint") && it["hint"].is_string() ? it["hint"].get<std::string>() : "";
+  ItemOutput o = read_item_output(r.out, item);
+  if (o.status == "open") {
     set_status("open");
-    ADD_FAILURE() << where << ": open (not written yet: " << clip(hint, 300) << ")";
+    ADD_FAILURE() << where << ": open (not written yet: " << o.problem << ")";
     return std::nullopt;
   }
-  if (status == "error") {
-    const std::string msg = it.contains("message") && it["message"].is_string() ? it["message"].get<std::string>() : "";
-    return fail("error", "the item stopped with an error: " + clip(msg, 600));
-  }
-  if (status != "answered") return fail("invalid_output", "items." + item + ".status is '" + status + "', not answered");
-  return it;
+  if (o.status == "error") return fail("error", "the item stopped with an error: " + o.problem);
+  if (o.status != "answered") return fail(o.status, o.problem);
+  return std::move(o.answers);
 }
 
 std::mt19937_64 rng(const std::string& salt) {
@@ -351,65 +332,6 @@ std::mt19937_64 rng(const std::string& salt) {
 }
 double uniform(std::mt19937_64& g, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); }
 int uniform_int(std::mt19937_64& g, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(g); }
-
-const json& get(const json& j, const std::string& key) {
-  if (!j.is_object() || !j.contains(key)) throw std::runtime_error("the answer has no '" + key + "'");
-  return j.at(key);
-}
-double number(const json& j) {
-  if (j.is_number()) return j.get<double>();
-  if (j.is_string()) {
-    const std::string s = j.get<std::string>();
-    if (s == "inf") return INFINITY;
-    if (s == "-inf") return -INFINITY;
-  }
-  return NAN;
-}
-Eigen::VectorXd vector(const json& j, const std::string& what) {
-  if (!j.is_array()) throw std::runtime_error("'" + what + "' is not a list of numbers: " + clip(j.dump(), 100));
-  Eigen::VectorXd v(static_cast<Eigen::Index>(j.size()));
-  for (std::size_t i = 0; i < j.size(); ++i) v(static_cast<Eigen::Index>(i)) = number(j[i]);
-  return v;
-}
-Eigen::MatrixXd matrix(const json& j, const std::string& what) {
-  if (!j.is_array() || j.empty() || !j[0].is_array()) throw std::runtime_error("'" + what + "' is not a list of rows: " + clip(j.dump(), 100));
-  Eigen::MatrixXd M(static_cast<Eigen::Index>(j.size()), static_cast<Eigen::Index>(j[0].size()));
-  for (std::size_t i = 0; i < j.size(); ++i) {
-    if (!j[i].is_array() || j[i].size() != j[0].size()) throw std::runtime_error("the rows of '" + what + "' differ in length");
-    for (std::size_t k = 0; k < j[i].size(); ++k) M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = number(j[i][k]);
-  }
-  return M;
-}
-std::complex<double> complex_number(const json& j, const std::string& what) {
-  if (j.is_number()) return {j.get<double>(), 0.0};
-  if (j.is_array() && j.size() == 2) return {number(j[0]), number(j[1])};
-  throw std::runtime_error("'" + what + "' is not a complex number [re, im]: " + clip(j.dump(), 100));
-}
-Eigen::VectorXcd complex_vector(const json& j, const std::string& what) {
-  if (!j.is_array()) throw std::runtime_error("'" + what + "' is not a list of [re, im]");
-  Eigen::VectorXcd v(static_cast<Eigen::Index>(j.size()));
-  for (std::size_t i = 0; i < j.size(); ++i) v(static_cast<Eigen::Index>(i)) = complex_number(j[i], what);
-  return v;
-}
-json to_json(const Eigen::MatrixXd& M) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    json r = json::array();
-    for (Eigen::Index k = 0; k < M.cols(); ++k) r.push_back(M(i, k));
-    rows.push_back(r);
-  }
-  return rows;
-}
-json to_json(const Eigen::VectorXd& v) {
-  json a = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
-}
-json to_json(const Eigen::VectorXcd& v) {
-  json a = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(json::array({v(i).real(), v(i).imag()}));
-  return a;
-}
 
 bool wrong(const std::string& message) {
   set_status("wrong");
@@ -555,7 +477,7 @@ int main(int argc, char** argv) {
     const std::filesystem::path partial = out.string() + ".partial";
     {
       std::ofstream f(partial, std::ios::trunc);
-      f << grade::results_json().dump(2) << "\n";
+      f << grade::json_text(grade::results_json(), 2) << "\n";
       if (!f) {
         std::cerr << "ctl_grading: cannot write " << partial.string() << "\n";
         return 3;

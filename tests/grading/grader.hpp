@@ -8,17 +8,15 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <complex>
 #include <cstddef>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
-namespace grade {
+#include "grader_output.hpp"
 
-using json = nlohmann::json;
+namespace grade {
 
 // Per-test limits of one run of the program under test (--timeout overrides the time limit).
 struct Limits {
@@ -53,17 +51,6 @@ std::optional<json> run_item(const std::string& item, const json& data, const st
 std::mt19937_64 rng(const std::string& salt);
 double uniform(std::mt19937_64& g, double lo, double hi);
 int uniform_int(std::mt19937_64& g, int lo, int hi);
-
-// Reading an answer: throws std::runtime_error naming the key when it is missing or malformed.
-const json& get(const json& j, const std::string& key);
-double number(const json& j);
-Eigen::MatrixXd matrix(const json& j, const std::string& what);
-Eigen::VectorXd vector(const json& j, const std::string& what);
-Eigen::VectorXcd complex_vector(const json& j, const std::string& what);
-std::complex<double> complex_number(const json& j, const std::string& what);
-json to_json(const Eigen::MatrixXd& M);
-json to_json(const Eigen::VectorXd& v);
-json to_json(const Eigen::VectorXcd& v);
 
 // Comparisons that add a failure (expected, got, in which variant) and set the status "wrong"
 // when |got - want| > atol + rtol·max|want| anywhere, or when the sizes differ. NaN never passes.

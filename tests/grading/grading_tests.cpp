@@ -3,6 +3,7 @@
 // and on seeded random variants (so an answer typed in from the lecture fails) and compares with
 // references computed here by ctl from the data it generated — never with numbers of the
 // program under test, and never with numbers written into this file (the lecture's data is data).
+#include <Eigen/Dense>
 #include <ctl/ctl.hpp>
 
 #include <algorithm>

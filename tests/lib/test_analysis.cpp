@@ -201,7 +201,7 @@ TEST(AnalysisExercise7, ControllabilityAndObservability) {
   EXPECT_TRUE(ctl::is_stabilizable(A, b2));
   EXPECT_TRUE(ctl::is_detectable(A, c2));
   const ctl::ControllabilityStaircase st = ctl::controllability_staircase(A, b1);
-  const Eigen::VectorXcd unc = Eigen::EigenSolver<Eigen::MatrixXd>(st.A.bottomRightCorner(2, 2)).eigenvalues();
+  const Eigen::VectorXcd unc = Eigen::EigenSolver<Eigen::MatrixXd>(Eigen::MatrixXd(st.A.bottomRightCorner(2, 2))).eigenvalues();
   EXPECT_LT((ctl::poly(unc) - Eigen::Vector3d(1, 0, -1)).cwiseAbs().maxCoeff(), 1e-12);  // s² - 1
 }
 

@@ -4,6 +4,8 @@
 // finite-horizon LQ problem against the Riccati differential equation and the LQR (8-16)-(8-19).
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>

@@ -49,6 +49,20 @@ TEST(Report, FigureJsonRoundTrips) {
   EXPECT_THROW(ax.add("bad", x, Eigen::VectorXd(2)), ctl::DimensionError);
 }
 
+// Labels are UTF-8 by convention only: bytes that are not (a label cut inside a character, say)
+// come out as U+FFFD instead of stopping the writer with nlohmann's type_error 316 (found by
+// designing the fuzz target fuzz_figure_file).
+TEST(Report, FigureJsonReplacesBytesThatAreNotUtf8) {
+  ctl::Axes ax;
+  ax.title = "\xe3\x81";  // the first two of the three bytes of あ
+  ctl::Figure fig{"f", "\xff title", {ax}};
+  std::string text;
+  ASSERT_NO_THROW(text = fig.to_json());
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["title"], "\xef\xbf\xbd title");
+  EXPECT_EQ(j["axes"][0]["title"], "\xef\xbf\xbd");
+}
+
 }  // namespace
 
 // A key starting with '/' is a JSON pointer: nested run objects and tables of objects.

@@ -68,6 +68,7 @@ void check_mechanics_sizes(int dof, int inputs);
 [[noreturn]] void throw_state_sizes(Eigen::Index x_size, Eigen::Index u_size, int states, int inputs);
 [[noreturn]] void throw_not_equilibrium(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                                         const Eigen::VectorXd& f, double tol);
+[[noreturn]] void throw_linearize_without_inputs();
 
 template <class S>
 MechVector<S> lift(const Eigen::VectorXd& v) {
@@ -231,8 +232,10 @@ class LagrangianSystem {
   /// The linear model at an equilibrium (x₀, u₀): x̃' = A x̃ + B ũ, y = x̃ (C = I, D = 0), in the
   /// deviations x̃ = x − x₀, ũ = u − u₀. Throws ValueError when f(x₀, u₀) is not zero within
   /// tol (‖f‖∞ > tol): the point is not an equilibrium (a nonzero q̇, or unbalanced forces);
-  /// DimensionError for a system without inputs (ss() needs one; use jacobians()).
+  /// DimensionError naming linearize for a system without inputs (a StateSpace needs one; use
+  /// jacobians()).
   StateSpace linearize(const Eigen::VectorXd& x0, const Eigen::VectorXd& u0, double tol = 1e-9) const {
+    if (m_ == 0) detail::throw_linearize_without_inputs();
     const Eigen::VectorXd f = derivative(x0, u0);
     if (!(f.lpNorm<Eigen::Infinity>() <= tol)) detail::throw_not_equilibrium(x0, u0, f, tol);
     const Jacobians J = jacobians(x0, u0);

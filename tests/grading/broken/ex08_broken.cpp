@@ -14,6 +14,8 @@
 //   clobber    the solution's answers, after writing a file into its folder and over CTL_BROKEN_TARGET
 //              (the test passes the grader's results.json there)
 //   source     prints the solution's source (CTL_SOLUTION_SOURCE) instead of answers
+//   binary     prints bytes that are not UTF-8 (and long UTF-8 text the grader's messages must cut
+//              between characters) on stdout and stderr; results.json must still be valid JSON
 #include <unistd.h>
 
 #include <cstring>
@@ -135,6 +137,13 @@ int main(int argc, char** argv) {
   if (kind == "source") {
     std::ifstream in(CTL_SOLUTION_SOURCE);
     std::cout << in.rdbuf();
+    return 0;
+  }
+  if (kind == "binary") {
+    std::string text = "\xff\xfe{\"items\": {\"2\": \xc3";
+    for (int k = 0; k < 300; ++k) text += "\u3042";  // あ, three bytes each
+    std::cout << text << "\n";
+    std::cerr << text << "\n";
     return 0;
   }
   if (kind == "hardcoded") {

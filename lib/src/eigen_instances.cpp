@@ -1,0 +1,3 @@
+// The one compilation of the Eigen decompositions that eigen_instances.hpp declares.
+#define CTL_EIGEN_INSTANCE template
+#include "eigen_instances.hpp"
