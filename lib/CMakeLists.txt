@@ -17,10 +17,9 @@ endif()
 set_source_files_properties(src/report.cpp PROPERTIES
   COMPILE_DEFINITIONS CTL_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot")
 # The precompiled headers carry src/eigen_instances.hpp: the Eigen decompositions are compiled
-# once, in src/eigen_instances.cpp (which therefore must not see the header precompiled).
+# once, in src/eigen_instances_*.cpp.
 if(CTL_USE_PCH)
   target_precompile_headers(ctl PRIVATE <Eigen/Dense> <Eigen/Eigenvalues> <vector> <string> ${CTL_EIGEN_INSTANCES})
-  set_source_files_properties(src/eigen_instances.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
 
 # Installation: headers, the static library and an exported ctl::ctl for find_package(ctl).

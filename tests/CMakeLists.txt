@@ -13,6 +13,10 @@ if(CTL_USE_PCH)
   target_precompile_headers(ctl_test_support PUBLIC <Eigen/Dense> <gtest/gtest.h> <nlohmann/json.hpp> <ctl/ctl.hpp>
                             ${CTL_EIGEN_INSTANCES})
 endif()
+# The test code (not the library it tests, nor the programs it runs) is compiled at -O1 (after the
+# build type's -O3, so it wins): the suites run in seconds either way, and Eigen-heavy test files
+# compile about a quarter faster.
+target_compile_options(ctl_test_support PUBLIC -O1)
 
 # ctl_add_suite(<target> <label> <folder>): every .cpp in the folder is one suite executable.
 function(ctl_add_suite target label folder)

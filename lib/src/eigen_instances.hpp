@@ -1,8 +1,8 @@
 #pragma once
 // Build speed only: the Eigen decompositions this project uses, declared as explicit
 // instantiations (extern template) so that a source file that uses one does not compile it
-// again; eigen_instances.cpp compiles each once, into libctl.a. Measured with g++ 12 -O3: a
-// file that constructs one BDCSVD<MatrixXd> takes 40 s to compile, 1.2 s with these
+// again; the files eigen_instances_*.cpp compile each once, into libctl.a. Measured with g++ 12
+// -O3: a file that constructs one BDCSVD<MatrixXd> takes 40 s to compile, 1.2 s with these
 // declarations (EigenSolver 16 s → 1.3 s, GeneralizedEigenSolver 27 s → 1.3 s).
 //
 // It reaches every file through the precompiled headers (CMakeLists.txt: the library's, the
@@ -10,42 +10,53 @@
 // headers (CTL_USE_PCH=OFF) or a project using the installed library compiles the templates as
 // usual. Only the types and the compute(const MatrixXd&) members named here are shared; any
 // other use (a fixed-size matrix, compute() of an expression) is compiled where it appears.
+// Each declaration here has its definition in one of the eigen_instances_*.cpp files (a missing
+// one is a link error; the files are split so that both cores of a laptop compile them).
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 
-#ifndef CTL_EIGEN_INSTANCE
-#define CTL_EIGEN_INSTANCE extern template
-#endif
+// Decompositions whose compute() is a member template: the class, and compute(const MatrixXd&).
+#define CTL_EIGEN_COMPUTE(Solver, Matrix, ...) \
+  Eigen::Solver<Eigen::Matrix>& Eigen::Solver<Eigen::Matrix>::compute(const Eigen::EigenBase<Eigen::Matrix>& __VA_ARGS__)
 
-// The decompositions with a non-template compute (or none): the class instance covers them.
-CTL_EIGEN_INSTANCE class Eigen::BDCSVD<Eigen::MatrixXd>;
-CTL_EIGEN_INSTANCE class Eigen::BDCSVD<Eigen::MatrixXcd>;
-CTL_EIGEN_INSTANCE class Eigen::JacobiSVD<Eigen::MatrixXd>;
-CTL_EIGEN_INSTANCE class Eigen::JacobiSVD<Eigen::MatrixXcd>;
-CTL_EIGEN_INSTANCE class Eigen::GeneralizedEigenSolver<Eigen::MatrixXd>;
-CTL_EIGEN_INSTANCE class Eigen::RealQZ<Eigen::MatrixXd>;
-CTL_EIGEN_INSTANCE class Eigen::PartialPivLU<Eigen::MatrixXd>;
-CTL_EIGEN_INSTANCE class Eigen::PartialPivLU<Eigen::MatrixXcd>;
-CTL_EIGEN_INSTANCE class Eigen::FullPivLU<Eigen::MatrixXd>;
-CTL_EIGEN_INSTANCE class Eigen::HouseholderQR<Eigen::MatrixXd>;
-CTL_EIGEN_INSTANCE class Eigen::HouseholderQR<Eigen::MatrixXcd>;
-CTL_EIGEN_INSTANCE class Eigen::ColPivHouseholderQR<Eigen::MatrixXd>;
-CTL_EIGEN_INSTANCE class Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>;
-CTL_EIGEN_INSTANCE class Eigen::HessenbergDecomposition<Eigen::MatrixXd>;
+// eigen_instances_svd.cpp
+extern template class Eigen::BDCSVD<Eigen::MatrixXd>;
+extern template class Eigen::BDCSVD<Eigen::MatrixXcd>;
+extern template class Eigen::JacobiSVD<Eigen::MatrixXd>;
+extern template class Eigen::JacobiSVD<Eigen::MatrixXcd>;
 
-// The decompositions whose compute is a member template: the class and compute(const MatrixXd&).
-#define CTL_EIGEN_SOLVER(Solver, Matrix, ...)            \
-  CTL_EIGEN_INSTANCE class Eigen::Solver<Eigen::Matrix>; \
-  CTL_EIGEN_INSTANCE Eigen::Solver<Eigen::Matrix>& Eigen::Solver<Eigen::Matrix>::compute( \
-      const Eigen::EigenBase<Eigen::Matrix>& __VA_ARGS__)
-CTL_EIGEN_SOLVER(EigenSolver, MatrixXd, , bool);
-CTL_EIGEN_SOLVER(ComplexEigenSolver, MatrixXd, , bool);
-CTL_EIGEN_SOLVER(ComplexEigenSolver, MatrixXcd, , bool);
-CTL_EIGEN_SOLVER(RealSchur, MatrixXd, , bool);
-CTL_EIGEN_SOLVER(ComplexSchur, MatrixXd, , bool);
-CTL_EIGEN_SOLVER(ComplexSchur, MatrixXcd, , bool);
-CTL_EIGEN_SOLVER(SelfAdjointEigenSolver, MatrixXd, , int);
-CTL_EIGEN_SOLVER(SelfAdjointEigenSolver, MatrixXcd, , int);
-CTL_EIGEN_SOLVER(LLT, MatrixXd, );
-CTL_EIGEN_SOLVER(LDLT, MatrixXd, );
-#undef CTL_EIGEN_SOLVER
+// eigen_instances_eigensolvers.cpp
+extern template class Eigen::EigenSolver<Eigen::MatrixXd>;
+extern template CTL_EIGEN_COMPUTE(EigenSolver, MatrixXd, , bool);
+extern template class Eigen::ComplexEigenSolver<Eigen::MatrixXd>;
+extern template CTL_EIGEN_COMPUTE(ComplexEigenSolver, MatrixXd, , bool);
+extern template class Eigen::ComplexEigenSolver<Eigen::MatrixXcd>;
+extern template CTL_EIGEN_COMPUTE(ComplexEigenSolver, MatrixXcd, , bool);
+extern template class Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>;
+extern template CTL_EIGEN_COMPUTE(SelfAdjointEigenSolver, MatrixXd, , int);
+extern template class Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>;
+extern template CTL_EIGEN_COMPUTE(SelfAdjointEigenSolver, MatrixXcd, , int);
+
+// eigen_instances_schur.cpp
+extern template class Eigen::RealSchur<Eigen::MatrixXd>;
+extern template CTL_EIGEN_COMPUTE(RealSchur, MatrixXd, , bool);
+extern template class Eigen::ComplexSchur<Eigen::MatrixXd>;
+extern template CTL_EIGEN_COMPUTE(ComplexSchur, MatrixXd, , bool);
+extern template class Eigen::ComplexSchur<Eigen::MatrixXcd>;
+extern template CTL_EIGEN_COMPUTE(ComplexSchur, MatrixXcd, , bool);
+extern template class Eigen::HessenbergDecomposition<Eigen::MatrixXd>;
+extern template class Eigen::GeneralizedEigenSolver<Eigen::MatrixXd>;
+extern template class Eigen::RealQZ<Eigen::MatrixXd>;
+
+// eigen_instances_factorizations.cpp
+extern template class Eigen::PartialPivLU<Eigen::MatrixXd>;
+extern template class Eigen::PartialPivLU<Eigen::MatrixXcd>;
+extern template class Eigen::FullPivLU<Eigen::MatrixXd>;
+extern template class Eigen::HouseholderQR<Eigen::MatrixXd>;
+extern template class Eigen::HouseholderQR<Eigen::MatrixXcd>;
+extern template class Eigen::ColPivHouseholderQR<Eigen::MatrixXd>;
+extern template class Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>;
+extern template class Eigen::LLT<Eigen::MatrixXd>;
+extern template CTL_EIGEN_COMPUTE(LLT, MatrixXd, );
+extern template class Eigen::LDLT<Eigen::MatrixXd>;
+extern template CTL_EIGEN_COMPUTE(LDLT, MatrixXd, );

@@ -19,13 +19,17 @@ using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
 
-VectorXcd closed_loop_poles(const MatrixXd& F, bool discrete) {
-  VectorXcd p = Eigen::EigenSolver<MatrixXd>(F, false).eigenvalues();
+// The poles sorted by real part (continuous) or modulus (discrete).
+VectorXcd sorted_poles(VectorXcd p, bool discrete) {
   std::sort(p.data(), p.data() + p.size(), [discrete](const std::complex<double>& a, const std::complex<double>& b) {
     const double ka = discrete ? std::abs(a) : a.real(), kb = discrete ? std::abs(b) : b.real();
     return ka != kb ? ka < kb : a.imag() < b.imag();
   });
   return p;
+}
+
+VectorXcd closed_loop_poles(const MatrixXd& F, bool discrete) {
+  return sorted_poles(Eigen::EigenSolver<MatrixXd>(F, false).eigenvalues(), discrete);
 }
 
 // The LQR weights must describe a non-negative cost: Q ⪰ 0 (without N; with N the Riccati
@@ -45,11 +49,13 @@ LqrResult lqr_impl(const char* fn, const MatrixXd& A, const MatrixXd& B, const M
                    const MatrixXd* N) {
   if (!N) check_weight_psd(fn, "Q", Q);
   LqrResult out;
-  out.S = detail::care_solution(fn, A, B, Q, R, N);
+  VectorXcd closed_loop;  // from the solver's stability check when it has them for this S
+  out.S = detail::care_solution(fn, A, B, Q, R, N, &closed_loop);
   MatrixXd BtS = B.transpose() * out.S;
   if (N) BtS += N->transpose();
   out.K = R.llt().solve(BtS);
-  out.poles = closed_loop_poles(A - B * out.K, false);
+  out.poles = closed_loop.size() == A.rows() ? sorted_poles(std::move(closed_loop), false)
+                                             : closed_loop_poles(A - B * out.K, false);
   return out;
 }
 

@@ -380,6 +380,7 @@ struct CareSolved {
   double axis_margin;
   int steps;
   std::string method;
+  VectorXcd closed_loop = VectorXcd();  // eigenvalues of the closed loop of X, when computed for this X
 };
 
 // What refine() saw: the closed loop of the unrefined solution and the final residual level.
@@ -407,6 +408,7 @@ CareSolved refine(const char* fn, const CareSetup& c, const CareCore& core, Refi
     const bool stop = info.at_rounding_level || !converging || step == 2;
     if (step > 0 && stop) break;
     const detail::RealSchurForm closed_loop = detail::real_schur(fn, s.A - s.Bl * (s.Bl.transpose() * Y));
+    out.closed_loop = closed_loop.eig;  // of Y = the current out.X (the scaling is a similarity)
     if (step == 0) {
       info.abscissa = closed_loop.eig.real().maxCoeff();
       info.closed_loop_margin = closed_loop.eig.real().cwiseAbs().minCoeff();
@@ -421,6 +423,7 @@ CareSolved refine(const char* fn, const CareSetup& c, const CareCore& core, Refi
     Y = Yn;
     out.X = Xn;
     out.residual = rn;
+    out.closed_loop = VectorXcd();  // not known for the new X until the next step's Schur form
     ++out.steps;
   }
   return out;
@@ -538,7 +541,9 @@ CareResult care_full(const char* fn, const MatrixXd& A, const MatrixXd& B, const
   MatrixXd BXN = B.transpose() * sol.X;
   if (N) BXN += N->transpose();
   r.K = c.du.asDiagonal() * c.llt.solve(c.du.asDiagonal() * BXN);
-  r.poles = sorted_by_real(Eigen::EigenSolver<MatrixXd>(MatrixXd(A - B * r.K), false).eigenvalues());
+  r.poles = sorted_by_real(sol.closed_loop.size() == A.rows()
+                               ? sol.closed_loop
+                               : VectorXcd(Eigen::EigenSolver<MatrixXd>(MatrixXd(A - B * r.K), false).eigenvalues()));
   r.residual = sol.residual;
   r.axis_margin = sol.axis_margin;
   r.refinement_steps = sol.steps;
@@ -551,9 +556,11 @@ CareResult care_full(const char* fn, const MatrixXd& A, const MatrixXd& B, const
 
 namespace detail {
 Eigen::MatrixXd care_solution(const char* fn, const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q,
-                              const MatrixXd& R, const MatrixXd* N) {
+                              const MatrixXd& R, const MatrixXd* N, VectorXcd* closed_loop) {
   CareSetup c = care_setup(fn, A, B, Q, R, N);
-  return care_solve(fn, A, B, Q, c).X;
+  CareSolved sol = care_solve(fn, A, B, Q, c);
+  if (closed_loop) *closed_loop = std::move(sol.closed_loop);
+  return std::move(sol.X);
 }
 }  // namespace detail
 

@@ -60,9 +60,12 @@ struct SignSolution {
 /// result: the caller verifies stability, the axis margin and the residual.
 SignSolution care_sign(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bl, const Eigen::MatrixXd& Q);
 
-/// care() with the caller's name in every message (lqr, lqe); N may be null.
+/// care() with the caller's name in every message (lqr, lqe); N may be null. With closed_loop
+/// given, it receives the eigenvalues of the closed loop A - B R⁻¹(B'X + N') when the solver's
+/// stability check computed them for this X (no Newton step changed X afterwards), else is empty.
 Eigen::MatrixXd care_solution(const char* function, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                              const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, const Eigen::MatrixXd* N);
+                              const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, const Eigen::MatrixXd* N,
+                              Eigen::VectorXcd* closed_loop = nullptr);
 
 /// dare_report() with the caller's name in every message (dlqr, dlqe); N may be null.
 DareResult dare_solution(const char* function, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
