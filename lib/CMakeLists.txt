@@ -9,8 +9,14 @@ target_link_libraries(ctl PUBLIC Eigen3::Eigen PRIVATE ${LAPACK_LIBRARIES} PkgCo
                       $<BUILD_INTERFACE:ctl_warnings>)
 set_target_properties(ctl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # A sanitized libctl.a needs the sanitizer runtimes wherever it is linked, also in a project that
-# finds the installed package (the flags travel with the exported ctl::ctl).
+# finds the installed package (the flags travel with the exported ctl::ctl). The compile flags
+# travel too: Eigen allocates differently under AddressSanitizer (its own aligned malloc instead
+# of malloc, EIGEN_MALLOC_ALREADY_ALIGNED depends on __SANITIZE_ADDRESS__), so a matrix made in
+# the library and freed in an unsanitized caller is a bad free (the packaging test found it).
+# (Inside this project every target is compiled with the flags already.)
 if(CTL_SANITIZE)
+  string(REPLACE "," "$<COMMA>" sanitize_flags "${CTL_SANITIZE_FLAGS}")
+  target_compile_options(ctl INTERFACE "$<INSTALL_INTERFACE:${sanitize_flags}>")
   target_link_options(ctl INTERFACE ${CTL_SANITIZE_FLAGS})
 endif()
 # --plot renders figure files with this script (override with the CTL_PLOT_SCRIPT environment variable).

@@ -13,10 +13,13 @@ if(CTL_USE_PCH)
   target_precompile_headers(ctl_test_support PUBLIC <Eigen/Dense> <gtest/gtest.h> <nlohmann/json.hpp> <ctl/ctl.hpp>
                             ${CTL_EIGEN_INSTANCES})
 endif()
-# The test code (not the library it tests, nor the programs it runs) is compiled at -O1 (after the
-# build type's -O3, so it wins): the suites run in seconds either way, and Eigen-heavy test files
-# compile about a quarter faster.
-target_compile_options(ctl_test_support PUBLIC -O1)
+
+# A test's time limit (CTest): the sanitized programs run 5-15 times slower (run_program.hpp).
+if(CTL_SANITIZE)
+  set(CTL_TEST_TIMEOUT 1200)
+else()
+  set(CTL_TEST_TIMEOUT 300)
+endif()
 
 # ctl_add_suite(<target> <label> <folder>): every .cpp in the folder is one suite executable.
 function(ctl_add_suite target label folder)
@@ -30,7 +33,7 @@ function(ctl_add_suite target label folder)
     target_precompile_headers(${target} REUSE_FROM ctl_test_support)
   endif()
   gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS ${label} TIMEOUT 300)
+                       PROPERTIES LABELS ${label} TIMEOUT ${CTL_TEST_TIMEOUT})
 endfunction()
 
 ctl_add_suite(ctl_unit_tests unit lib)

@@ -33,7 +33,7 @@ if(skeletons)
   add_test(NAME grading.skeleton
            COMMAND ctl_grading --program-dir=${bin} --suffix= --exercises=${skeleton_list} --expect=*=open
                    --results=${work}/skeleton_results.json)
-  set_tests_properties(grading.skeleton PROPERTIES LABELS grading-skeleton TIMEOUT 300 FIXTURES_SETUP grading_skeleton_results)
+  set_tests_properties(grading.skeleton PROPERTIES LABELS grading-skeleton TIMEOUT ${CTL_TEST_TIMEOUT} FIXTURES_SETUP grading_skeleton_results)
   add_test(NAME grading.skeleton_results_json
            COMMAND ${CMAKE_COMMAND} -DRESULTS=${work}/skeleton_results.json -DEXPECT_SCORE=zero
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_results.cmake)
@@ -46,11 +46,11 @@ endif()
 
 # The solutions: one CTest test per graded item, all must pass.
 gtest_discover_tests(ctl_grading EXTRA_ARGS --program-dir=${bin} --suffix=_solution TEST_PREFIX "solution."
-                     DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS grading TIMEOUT 300)
+                     DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS grading TIMEOUT ${CTL_TEST_TIMEOUT})
 add_test(NAME grading.solution_results
          COMMAND ctl_grading --program-dir=${bin} --suffix=_solution --exercises=${solution_list} --expect=*=passed --quiet
                  --results=${work}/solution_results.json)
-set_tests_properties(grading.solution_results PROPERTIES LABELS grading TIMEOUT 300 FIXTURES_SETUP grading_solution_results)
+set_tests_properties(grading.solution_results PROPERTIES LABELS grading TIMEOUT ${CTL_TEST_TIMEOUT} FIXTURES_SETUP grading_solution_results)
 add_test(NAME grading.solution_results_json
          COMMAND ${CMAKE_COMMAND} -DRESULTS=${work}/solution_results.json -DEXPECT_SCORE=full
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_results.cmake)

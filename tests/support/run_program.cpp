@@ -21,7 +21,7 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
 }
 
 ProgramResult run_program(const std::string& program, const std::vector<std::string>& args, const RunLimits& limits) {
-  const double timeout_seconds = limits.timeout_seconds;
+  const double timeout_seconds = limits.timeout_seconds * kSanitizerSlowdown;
   const auto start = std::chrono::steady_clock::now();
   ProgramResult result;
   int out_pipe[2], err_pipe[2];

@@ -20,7 +20,15 @@ struct ProgramResult {
 
 // Limits of one run: the time limit and a cap on what the child may print (stdout and stderr
 // together); beyond either the child (and its process group) is killed with SIGKILL. The child
-// never writes core files; with max_memory_bytes its allocations beyond the limit fail.
+// never writes core files; with max_memory_bytes its allocations beyond the limit fail. In a
+// sanitizer build (./workbench test --sanitize) every time limit is kSanitizerSlowdown times
+// longer: the children are sanitized too and run 5-15 times slower (the capstone's swing-up
+// design: 2 s, 28 s under AddressSanitizer and UBSan).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kSanitizerSlowdown = 8.0;
+#else
+constexpr double kSanitizerSlowdown = 1.0;
+#endif
 struct RunLimits {
   double timeout_seconds = 60.0;
   std::size_t max_output_bytes = std::size_t(64) << 20;
