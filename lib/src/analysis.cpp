@@ -11,6 +11,7 @@
 #include "ctl/checks.hpp"
 #include "ctl/errors.hpp"
 #include "ctl/polynomial.hpp"
+#include "riccati_detail.hpp"
 
 namespace ctl {
 
@@ -37,14 +38,6 @@ bool all_stable(const Eigen::VectorXcd& p, bool discrete) {
   for (Eigen::Index i = 0; i < p.size(); ++i)
     if (!stable_point(p(i), discrete)) return false;
   return true;
-}
-
-Eigen::VectorXcd eigenvalues(const char* function, const Eigen::MatrixXd& A) {
-  if (A.rows() == 0) return Eigen::VectorXcd();
-  Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
-  if (es.info() != Eigen::Success)
-    throw ConvergenceError(std::string(function) + ": the eigenvalue (QR) iteration did not converge");
-  return es.eigenvalues();
 }
 
 // Exact diagonal balancing of the system matrix [A B; C 0] by powers of 2 acting on the states
@@ -252,7 +245,7 @@ Eigen::VectorXcd pole(const StateSpace& sys) {
   check::finite("pole", "sys.A", sys.A);
   Eigen::MatrixXd A = sys.A, B(A.rows(), 0), C(0, A.rows());
   balance(A, B, C);
-  return sorted(eigenvalues("pole", A));
+  return sorted(detail::eigenvalues("pole", A));
 }
 
 Eigen::VectorXcd pole(const TransferFunction& G) {
@@ -370,7 +363,7 @@ bool is_stabilizable(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, bool di
   check_pair("is_stabilizable", "B", A, B, false);
   const ControllabilityStaircase st = staircase(A, B);
   const Eigen::Index nu = A.rows() - st.ncont;
-  return all_stable(eigenvalues("is_stabilizable", st.A.bottomRightCorner(nu, nu)), discrete);
+  return all_stable(detail::eigenvalues("is_stabilizable", st.A.bottomRightCorner(nu, nu)), discrete);
 }
 
 // (7-13) by duality: the unobservable modes of (C, A) are the uncontrollable ones of (Aᵀ, Cᵀ).
@@ -378,7 +371,7 @@ bool is_detectable(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C, bool disc
   check_pair("is_detectable", "C", A, C, true);
   const ControllabilityStaircase st = staircase(A.transpose(), C.transpose());
   const Eigen::Index nu = A.rows() - st.ncont;
-  return all_stable(eigenvalues("is_detectable", st.A.bottomRightCorner(nu, nu)), discrete);
+  return all_stable(detail::eigenvalues("is_detectable", st.A.bottomRightCorner(nu, nu)), discrete);
 }
 
 }  // namespace ctl

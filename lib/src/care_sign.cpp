@@ -3,7 +3,9 @@
 // most 2·kSignMaxStates rows kept on the stack, then X from the stable invariant subspace by a
 // least-squares solve.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "riccati_detail.hpp"
 
@@ -25,7 +27,71 @@ constexpr double kStopChange = 1e-8;
 // Below this relative change the scaling is switched off (it only disturbs the final steps).
 constexpr double kUnscaledChange = 1e-2;
 
-double norm1(const SquareMat& M) { return M.cwiseAbs().colwise().sum().maxCoeff(); }
+// 1-norm, NaN when M has a NaN (an Inf or NaN inverse shows up here).
+double norm1(const SquareMat& M) {
+  double out = 0;
+  for (Index j = 0; j < M.cols(); ++j) {
+    const double s = M.col(j).cwiseAbs().sum();
+    if (std::isnan(s)) return s;
+    out = std::max(out, s);
+  }
+  return out;
+}
+
+// a := a⁻¹ in place for the N x N column-major array a, by Gauss-Jordan elimination with
+// partial pivoting (Higham 2002, §14.4: its computed inverse has residuals like those of the
+// LU-based inverse). N is a compile-time constant, so the column updates are fixed-size Eigen
+// vectors (SIMD packets, no loop set-up): Eigen's PartialPivLU plus inverse() runs blocked
+// kernels whose set-up costs more than the arithmetic at these sizes (BM_lqr/4: 110k → 92k
+// instructions). Returns log|det a| from the pivots, or NaN when a pivot is zero.
+template <int N>
+double invert_fixed(double* a) {
+  using Column = Eigen::Matrix<double, N, 1>;
+  int perm[N];
+  Column f;
+  double logdet = 0;
+  for (int k = 0; k < N; ++k) {
+    double* ak = a + k * N;  // column k
+    int p = k;
+    for (int i = k + 1; i < N; ++i)
+      if (std::abs(ak[i]) > std::abs(ak[p])) p = i;
+    perm[k] = p;
+    if (p != k)
+      for (int j = 0; j < N; ++j) std::swap(a[j * N + k], a[j * N + p]);
+    const double pivot = ak[k];
+    if (pivot == 0) return std::numeric_limits<double>::quiet_NaN();
+    logdet += std::log(std::abs(pivot));
+    const double inv = 1 / pivot;
+    // Multipliers f_i = a_ik (f_k = 0); column k becomes e_k before the update, which turns it
+    // into e_k/pivot - f/pivot.
+    Eigen::Map<Column> column_k(ak);
+    f = column_k;
+    f(k) = 0;
+    column_k = Column::Unit(k);
+    // Row k scaled by 1/pivot, then row_i -= f_i · row_k for every other row, column by column
+    // (fixed-size Eigen columns: SIMD packets).
+    for (int j = 0; j < N; ++j) {
+      double* aj = a + j * N;
+      const double t = (aj[k] *= inv);
+      Eigen::Map<Column>(aj) -= t * f;
+    }
+  }
+  // Row interchanges of a are column interchanges of a⁻¹, undone in reverse order.
+  for (int k = N - 1; k >= 0; --k)
+    if (perm[k] != k)
+      for (int i = 0; i < N; ++i) std::swap(a[k * N + i], a[perm[k] * N + i]);
+  return logdet;
+}
+
+// invert_fixed for the order of Z (always even: 2n).
+template <int N = 2>
+double invert_in_place(SquareMat& Z) {
+  if constexpr (N > kMaxOrder) {
+    return std::numeric_limits<double>::quiet_NaN();
+  } else {
+    return Z.rows() == N ? invert_fixed<N>(Z.data()) : invert_in_place<N + 2>(Z);
+  }
+}
 
 }  // namespace
 
@@ -39,22 +105,17 @@ SignSolution care_sign(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bl, cons
   Z.bottomLeftCorner(n, n) = -Q;
   Z.bottomRightCorner(n, n) = -A.transpose();
   out.normH = norm1(Z);
-  Eigen::PartialPivLU<SquareMat> lu(N);
   SquareMat Zinv(N, N), Znext(N, N);
   bool scaled = true, converged = false;
   for (int it = 0; it < kMaxIterations && !converged; ++it) {
-    lu.compute(Z);
-    Zinv = lu.inverse();
-    if (!Zinv.allFinite()) return out;
-    // Determinant scaling c = |det Z|^(-1/N) (Byers 1987), from the diagonal of U in logarithms.
-    double c = 1;
-    if (scaled) {
-      double logdet = 0;
-      for (Index i = 0; i < N; ++i) logdet += std::log(std::abs(lu.matrixLU()(i, i)));
-      c = std::exp(-logdet / static_cast<double>(N));
-    }
+    Zinv = Z;
+    const double logdet = invert_in_place(Zinv);
+    if (!std::isfinite(logdet)) return out;
+    // Determinant scaling c = |det Z|^(-1/N) (Byers 1987), from the pivots in logarithms.
+    const double c = scaled ? std::exp(-logdet / static_cast<double>(N)) : 1.0;
     Znext = (0.5 * c) * Z + (0.5 / c) * Zinv;
     const double change = norm1(Znext - Z), size = norm1(Znext);
+    if (!std::isfinite(change) || !std::isfinite(size)) return out;
     Z = Znext;
     scaled = scaled && change > kUnscaledChange * size;
     converged = change <= kStopChange * size;

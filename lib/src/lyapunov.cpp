@@ -54,6 +54,14 @@ Eigen::VectorXcd schur_eigenvalues(const Eigen::MatrixXd& T) {
   return eig;
 }
 
+Eigen::VectorXcd eigenvalues(const char* function, const Eigen::MatrixXd& M) {
+  if (M.rows() == 0) return Eigen::VectorXcd();
+  Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
+  if (es.info() != Eigen::Success)
+    throw ConvergenceError(std::string(function) + ": the eigenvalue (QR) iteration did not converge");
+  return es.eigenvalues();
+}
+
 RealSchurForm real_schur(const char* function, const Eigen::MatrixXd& M) {
   Eigen::RealSchur<Eigen::MatrixXd> schur(M, true);
   if (schur.info() != Eigen::Success)
@@ -213,7 +221,7 @@ Eigen::MatrixXd dlyap(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q) {
 namespace {
 // Stability margin of is_stable: Re λ < -1e-10·max(1, |λ|), or |λ| < 1 - 1e-10·max(1, |λ|).
 void require_stable(const char* function, const Eigen::MatrixXd& A, bool discrete) {
-  const Eigen::VectorXcd lam = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  const Eigen::VectorXcd lam = detail::eigenvalues(function, A);
   for (Eigen::Index i = 0; i < lam.size(); ++i) {
     const double margin = 1e-10 * std::max(1.0, std::abs(lam(i)));
     const bool ok = discrete ? std::abs(lam(i)) < 1.0 - margin : lam(i).real() < -margin;

@@ -37,8 +37,12 @@ VectorXcd closed_loop_poles(const MatrixXd& F, bool discrete) {
 void check_weight_psd(const char* fn, const char* name, const MatrixXd& Q) {
   if (Q.rows() != Q.cols() || !Q.allFinite() || !Q.isApprox(Q.transpose(), 1e-12)) return;  // solver reports it
   if (Q.size() == 0) return;
-  const double lmin = Eigen::SelfAdjointEigenSolver<MatrixXd>(MatrixXd(0.5 * (Q + Q.transpose())), Eigen::EigenvaluesOnly)
-                          .eigenvalues()(0);
+  // A diagonal Q (the usual weight) has its diagonal as eigenvalues: no eigensolver needed.
+  const bool diagonal = (Q - MatrixXd(Q.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0;
+  const double lmin = diagonal ? Q.diagonal().minCoeff()
+                               : Eigen::SelfAdjointEigenSolver<MatrixXd>(MatrixXd(0.5 * (Q + Q.transpose())),
+                                                                         Eigen::EigenvaluesOnly)
+                                     .eigenvalues()(0);
   const double tol = 1e3 * std::numeric_limits<double>::epsilon() * std::max(1.0, Q.cwiseAbs().maxCoeff());
   if (lmin < -tol)
     throw ValueError(std::string(fn) + ": " + name + " must be symmetric positive semidefinite (smallest eigenvalue " +

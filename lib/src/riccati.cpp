@@ -407,7 +407,13 @@ CareSolved refine(const char* fn, const CareSetup& c, const CareCore& core, Refi
     info.at_rounding_level = Res.norm() <= 4 * residual_noise(s.A, s.Bl, s.Q, Y);
     const bool stop = info.at_rounding_level || !converging || step == 2;
     if (step > 0 && stop) break;
-    const detail::RealSchurForm closed_loop = detail::real_schur(fn, s.A - s.Bl * (s.Bl.transpose() * Y));
+    // Here stop means step 0: no Newton step follows, so the eigenvalues suffice.
+    const MatrixXd Ac = s.A - s.Bl * (s.Bl.transpose() * Y);
+    detail::RealSchurForm closed_loop;
+    if (stop)
+      closed_loop.eig = detail::eigenvalues(fn, Ac);
+    else
+      closed_loop = detail::real_schur(fn, Ac);
     out.closed_loop = closed_loop.eig;  // of Y = the current out.X (the scaling is a similarity)
     if (step == 0) {
       info.abscissa = closed_loop.eig.real().maxCoeff();

@@ -21,6 +21,10 @@ struct RealSchurForm {
 /// Throws ConvergenceError (naming `function`) when the QR iteration does not converge.
 RealSchurForm real_schur(const char* function, const Eigen::MatrixXd& M);
 
+/// Eigenvalues only (Eigen's EigenSolver without vectors: the Schur form without U), for
+/// when no Schur vectors are needed. Throws ConvergenceError (naming `function`).
+Eigen::VectorXcd eigenvalues(const char* function, const Eigen::MatrixXd& M);
+
 /// Eigenvalues of a quasi-triangular T in Schur canonical form.
 Eigen::VectorXcd schur_eigenvalues(const Eigen::MatrixXd& T);
 

@@ -210,8 +210,12 @@ TEST(Lqe, DualOfTheRegulator) {
   const MatrixXd Rn = (VectorXd(2) << 0.5, 2.0).finished().asDiagonal();
   const ctl::LqeResult f = ctl::lqe(A, G, C, Qn, Rn);
   const ctl::LqrResult d = ctl::lqr(A.transpose(), C.transpose(), G * Qn * G.transpose(), Rn);
-  EXPECT_LT((f.L - d.K.transpose()).norm() / f.L.norm(), 1e-13);
-  EXPECT_LT((f.P - d.S).norm() / f.P.norm(), 1e-13);
+  // Two routes to the same P with rounding at the residual level: they may differ by about
+  // twice the condition number times eps (here cond ≈ 870).
+  const double cond = ctl::care_report(A.transpose(), C.transpose(), G * Qn * G.transpose(), Rn).condition;
+  ASSERT_LT(cond, 1e4);
+  EXPECT_LT((f.L - d.K.transpose()).norm() / f.L.norm(), 4 * cond * kEps);
+  EXPECT_LT((f.P - d.S).norm() / f.P.norm(), 4 * cond * kEps);
   // Residual of (9-20) evaluated here.
   const MatrixXd Res = A * f.P + f.P * A.transpose() - f.P * C.transpose() * Rn.inverse() * C * f.P +
                        G * Qn * G.transpose();
