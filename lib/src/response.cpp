@@ -89,11 +89,49 @@ HoldMaps hold_maps(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double h,
   return maps;
 }
 
+// x[k] = Φx[k-1] + w[k] over the rows of X (N x n): row 0 holds x[0], row k ≥ 1 holds w[k] on
+// entry and x[k] on return. For n ≤ kFixedStates the state and Φ are fixed-size Eigen objects
+// (registers, unrolled products) and the rows are read and written through plain strided
+// loads and stores; larger n use the dynamic matrix-vector product.
+constexpr int kFixedStates = 8;
+
+template <int n>
+void recurse_fixed(const Eigen::MatrixXd& Phi, Eigen::MatrixXd& X) {
+  using State = Eigen::Matrix<double, n, 1>;
+  const Eigen::Matrix<double, n, n> P = Phi;
+  const Eigen::Index N = X.rows();
+  double* x_of = X.data();  // x_of[i·N + k] = X(k, i)
+  State x, w;
+  for (int i = 0; i < n; ++i) x(i) = x_of[i * N];
+  for (Eigen::Index k = 1; k < N; ++k) {
+    for (int i = 0; i < n; ++i) w(i) = x_of[i * N + k];
+    x = P * x + w;
+    for (int i = 0; i < n; ++i) x_of[i * N + k] = x(i);
+  }
+}
+
+template <int n = 1>
+void recurse(const Eigen::MatrixXd& Phi, Eigen::MatrixXd& X) {
+  if constexpr (n <= kFixedStates) {
+    if (X.cols() == n) return recurse_fixed<n>(Phi, X);
+    return recurse<n + 1>(Phi, X);
+  } else {
+    Eigen::VectorXd x = X.row(0).transpose(), next(X.cols());
+    for (Eigen::Index k = 1; k < X.rows(); ++k) {
+      next.noalias() = Phi * x;
+      x = next + X.row(k).transpose();
+      X.row(k) = x.transpose();
+    }
+  }
+}
+
 // The simulation loop shared by lsim, step, impulse and initial. Arguments already checked; u is
 // taken by value and moved into the result. The states are written straight into the N x n
 // result: its rows 1..N-1 first receive the input terms of every step (one or two matrix
-// products), then the recursion x[k+1] = Φx[k] + w[k] runs on a small contiguous state vector
-// with one allocation-free product per step. No N-sized temporaries besides the outputs.
+// products), then the recursion x[k+1] = Φx[k] + w[k] runs in place (recurse). No N-sized
+// temporaries besides the outputs. The N-row products are coefficient-based (lazyProduct): their
+// inner dimension (inputs, states) is small, and the blocked product would first zero-fill the
+// N-row result.
 Response simulate(const StateSpace& sys, Eigen::MatrixXd u, const Eigen::VectorXd& t, const Eigen::VectorXd& x0,
                   double dt, Hold hold) {
   const Eigen::Index N = t.size(), n = sys.states();
@@ -102,20 +140,14 @@ Response simulate(const StateSpace& sys, Eigen::MatrixXd u, const Eigen::VectorX
   r.x.resize(N, n);
   r.x.row(0) = x0.transpose();
   if (hold == Hold::ZOH) {
-    r.x.bottomRows(N - 1).noalias() = u.topRows(N - 1) * maps.Gamma0.transpose();
+    r.x.bottomRows(N - 1) = u.topRows(N - 1).lazyProduct(maps.Gamma0.transpose());
   } else {
     const Eigen::MatrixXd G01 = (maps.Gamma0 - maps.Gamma1).transpose();
-    r.x.bottomRows(N - 1).noalias() = u.topRows(N - 1) * G01;
-    r.x.bottomRows(N - 1).noalias() += u.bottomRows(N - 1) * maps.Gamma1.transpose();
+    r.x.bottomRows(N - 1) = u.topRows(N - 1).lazyProduct(G01);
+    r.x.bottomRows(N - 1) += u.bottomRows(N - 1).lazyProduct(maps.Gamma1.transpose());
   }
-  Eigen::VectorXd x = x0, next(n);
-  for (Eigen::Index k = 1; k < N; ++k) {
-    next.noalias() = maps.Phi * x;
-    x = next + r.x.row(k).transpose();
-    r.x.row(k) = x.transpose();
-  }
-  r.y.noalias() = r.x * sys.C.transpose();  // y = Cx + Du (3-18)
-  r.y.noalias() += u * sys.D.transpose();
+  recurse(maps.Phi, r.x);
+  r.y = r.x.lazyProduct(sys.C.transpose()) + u.lazyProduct(sys.D.transpose());  // y = Cx + Du (3-18)
   r.t = t;
   r.u = std::move(u);
   return r;

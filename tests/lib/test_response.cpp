@@ -544,3 +544,30 @@ TEST(Response, ArgumentErrorsNameTheFunction) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Response, LsimMatchesTheModalClosedFormSmallAndLarge) {
+  // ẋ = diag(-1, ..., -n)x + 1·u, y = 1'x, u = 1: y(t) = Σᵢ (1 - e^{-it})/i and xᵢ(t) = (1 - e^{-it})/i
+  // (ZOH is exact for a constant input). n = 3 runs the fixed-size recursion, n = 12 the dynamic one.
+  for (const Eigen::Index n : {3, 12}) {
+    const Eigen::VectorXd rates = Eigen::VectorXd::LinSpaced(n, 1.0, static_cast<double>(n));
+    const ctl::StateSpace sys = ctl::ss(Eigen::MatrixXd((-rates).asDiagonal()), Eigen::MatrixXd::Ones(n, 1),
+                                        Eigen::MatrixXd::Ones(1, n), Eigen::MatrixXd::Zero(1, 1));
+    const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(501, 0.0, 5.0);
+    const ctl::Response r = ctl::lsim(sys, Eigen::MatrixXd::Ones(t.size(), 1), t);
+    double worst = 0;
+    for (Eigen::Index k = 0; k < t.size(); ++k) {
+      double y = 0;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double xi = (1 - std::exp(-rates(i) * t(k))) / rates(i);
+        worst = std::max(worst, std::abs(r.x(k, i) - xi));
+        y += xi;
+      }
+      worst = std::max(worst, std::abs(r.y(k, 0) - y));
+    }
+    EXPECT_LT(worst, 1e-13) << "n = " << n;
+  }
+}
+
+}  // namespace
