@@ -13,7 +13,9 @@ using ctl::Report;
 namespace robot {
 
 std::string mm(double metres) { return std::isnan(metres) ? "-" : ctl::format_number(sig(metres * 1000.0, 3)) + " mm"; }
-std::string metres(double x) { return std::isnan(x) ? "never" : ctl::format_number(sig(x, 3)) + " m"; }
+std::string metres(const Report& r, double x) {
+  return std::isnan(x) ? tr(r, {"never", "整定しない"}) : ctl::format_number(sig(x, 3)) + " m";
+}
 
 ctl::Axes xy_axes(const Report& r) {
   return ctl::Axes{tr(r, {"Trajectories (true pose) and the target y_r", "軌道 (真の位置) と目標 y_r"}), "x [m]", "y [m]",
@@ -40,7 +42,7 @@ void linear_analysis_section(Report& r, double v1, double h) {
   r.table({"②", tr(r, {"linear model (12-12), fig. 12-7", "線形モデル (12-12) 図 12-7"}), tr(r, {"nonlinear (12-3)-(12-5), fig. 12-8", "非線形モデル 図 12-8"})},
           {{"max |θ| [deg]", ctl::format_number(sig(ml.max_theta_deg, 3)), ctl::format_number(sig(mn.max_theta_deg, 3))},
            {tr(r, {"overshoot", "行き過ぎ"}), mm(ml.overshoot), mm(mn.overshoot)},
-           {tr(r, {"settles at x", "整定距離"}), metres(ml.settling_distance), metres(mn.settling_distance)}});
+           {tr(r, {"settles at x", "整定距離"}), metres(r, ml.settling_distance), metres(r, mn.settling_distance)}});
   r.value("", ml.max_theta_deg, "deg", "/linear_vs_nonlinear/linear_max_theta_deg");
   r.value("", mn.max_theta_deg, "deg", "/linear_vs_nonlinear/nonlinear_max_theta_deg");
   r.value("", ml.overshoot, "m", "/linear_vs_nonlinear/linear_overshoot");

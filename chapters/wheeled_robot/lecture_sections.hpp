@@ -11,8 +11,8 @@ namespace robot {
 
 /// "12.3 mm" (3 significant digits), "-" for NaN.
 std::string mm(double metres);
-/// "0.833 m", "never" for NaN (a settling distance that is never reached).
-std::string metres(double x);
+/// "0.833 m", "never" (整定しない under --lang ja) for NaN: a settling distance never reached.
+std::string metres(const ctl::Report& r, double x);
 /// Axes for x-y trajectories.
 ctl::Axes xy_axes(const ctl::Report& r);
 void add_xy(ctl::Axes& ax, const std::string& label, const Trace& t);

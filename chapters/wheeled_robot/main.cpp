@@ -51,9 +51,9 @@ void put_run(Report& r, const std::string& key, const RunResult& run) {
   r.integer("", run.truth.nan_passes, k + "nan_passes");
 }
 
-std::vector<std::string> run_row(const std::string& name, const RunResult& run) {
+std::vector<std::string> run_row(const Report& r, const std::string& name, const RunResult& run) {
   const RunMetrics &t = run.truth, &s = run.seen;
-  return {name, mm(t.final_error), mm(s.final_error), mm(t.overshoot), metres(t.settling_distance),
+  return {name, mm(t.final_error), mm(s.final_error), mm(t.overshoot), metres(r, t.settling_distance),
           ctl::format_number(sig(t.max_theta_deg, 3)), mm(t.odometry_error), mm(s.lateral_std)};
 }
 
@@ -92,8 +92,8 @@ void experiment_section(Report& r, const RunResult& exp1, const RunResult& exp2,
           "x > 2.0 m. 'ideal ①' is the lecture's own simulation (図 12-6): the unicycle (12-3)-(12-5) from rest, v1 from the PI loop (12-7) on wheels with a 0.05 s lag, exact states, continuous-time laws.",
           "① kp = 30, ki = 0, kd = 45、② kp = 30, ki = 10, kd = 45。Kp = 2.0, Ki = 8.0、vd = 0.1 m/s、y_r = 0.1 m、x > 2.0 m で停止。"
           "「理想 ①」は講義のシミュレーション (図 12-6): 静止から運動モデル (12-3)-(12-5)、v1 は PI 速度ループ (12-7) (車輪の遅れ 0.05 s)、状態は正確に既知、連続時間の制御則。"});
-  run_table(r, {run_row(tr(r, {"① PD, robot", "① PD 実機モデル"}), exp1), run_row(tr(r, {"② PID, robot", "② PID 実機モデル"}), exp2),
-                run_row(tr(r, {"① PD, ideal model", "① PD 理想モデル"}), ideal)});
+  run_table(r, {run_row(r, tr(r, {"① PD, robot", "① PD 実機モデル"}), exp1), run_row(r, tr(r, {"② PID, robot", "② PID 実機モデル"}), exp2),
+                run_row(r, tr(r, {"① PD, ideal model", "① PD 理想モデル"}), ideal)});
   put_run(r, "exp1", exp1);
   put_run(r, "exp2", exp2);
   put_run(r, "ideal_exp1", ideal);
@@ -146,7 +146,7 @@ void nonlinear_section(Report& r, const RunResult& pid, const RunResult& nl, con
   r.value("k0", c.k0, "1/m³", "/nonlinear_gains/k0");
   r.value("k1", c.k1, "1/m²", "/nonlinear_gains/k1");
   r.value("k2", c.k2, "1/m", "/nonlinear_gains/k2");
-  run_table(r, {run_row(tr(r, {"② PID", "② PID"}), pid), run_row(tr(r, {"nonlinear", "非線形制御"}), nl)});
+  run_table(r, {run_row(r, tr(r, {"② PID", "② PID"}), pid), run_row(r, tr(r, {"nonlinear", "非線形制御"}), nl)});
   put_run(r, "nonlinear", nl);
   r.conclusion({"Steady lateral variation (odometry, x >= 1.2 m): PID " + mm(pid.seen.lateral_std) + ", nonlinear " + mm(nl.seen.lateral_std) +
                 "; overshoot " + mm(pid.seen.overshoot) + " against " + mm(nl.seen.overshoot) + ".",
@@ -182,7 +182,7 @@ void lane_section(Report& r, const robot::LaneChange& lc, const robot::LanePath&
   r.value({"effort of the cubic y = offset(3ξ² - 2ξ³)", "3 次式 y = offset(3ξ² - 2ξ³) の場合"}, path.cubic_cost, "1/m", "/lane_change/cubic_cost");
   r.value({"the cubic's largest |κ| (beyond the bound: the wheels could not drive it)", "3 次式の最大 |κ| (上限を超え、車輪では走れない)"},
           path.cubic_max_kappa, "1/m", "/lane_change/cubic_max_kappa");
-  run_table(r, {run_row(tr(r, {"optimal path, nonlinear law", "最適経路 + 非線形制御"}), run)});
+  run_table(r, {run_row(r, tr(r, {"optimal path, nonlinear law", "最適経路 + 非線形制御"}), run)});
   put_run(r, "optimal", run);
   if (r.options().plot) {
     ctl::Axes ax = xy_axes(r);
