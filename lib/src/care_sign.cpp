@@ -1,7 +1,9 @@
 // The stabilising CARE solution of a small system by the matrix sign function of the Hamiltonian
-// (Roberts 1980; Byers 1987): Newton's iteration with determinant scaling on matrices of at
-// most 2·kSignMaxStates rows kept on the stack, then X from the stable invariant subspace by a
-// least-squares solve.
+// (Roberts 1980; Byers 1987): Newton's iteration with determinant scaling, then X from the
+// stable invariant subspace by a least-squares solve. The iteration's matrices are fixed-size
+// Eigen objects (one instance per n = 1..kSignMaxStates): on the stack, unrolled SIMD
+// operations, no set-up cost per operation, which is what an 8 x 8 iteration is made of
+// (BM_lqr/4: 86k → 80k instructions; this file then compiles in 34 s instead of 22 s).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -13,10 +15,10 @@ namespace ctl::detail {
 namespace {
 
 using Eigen::Index;
-constexpr int kMaxOrder = 2 * kSignMaxStates;
-// Fixed capacity, dynamic size: no heap allocation in the iteration.
-using SquareMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxOrder, kMaxOrder>;
-using TallMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxOrder, kSignMaxStates>;
+// The least-squares solve at the end: one dynamic-size instance of fixed capacity for every n
+// (fixed-size QR instances for each n would multiply the compile time of this file).
+using TallMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 2 * kSignMaxStates, kSignMaxStates>;
+using SmallMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kSignMaxStates, kSignMaxStates>;
 // Newton's sign iteration converges quadratically once the eigenvalues are clustered near ±1;
 // determinant scaling gets there in about ten steps for eigenvalues well off the imaginary axis.
 // Eigenvalues close to the axis stall it: the limit is where the Schur method takes over.
@@ -28,7 +30,8 @@ constexpr double kStopChange = 1e-8;
 constexpr double kUnscaledChange = 1e-2;
 
 // 1-norm, NaN when M has a NaN (an Inf or NaN inverse shows up here).
-double norm1(const SquareMat& M) {
+template <typename Matrix>
+double norm1(const Matrix& M) {
   double out = 0;
   for (Index j = 0; j < M.cols(); ++j) {
     const double s = M.col(j).cwiseAbs().sum();
@@ -83,37 +86,27 @@ double invert_fixed(double* a) {
   return logdet;
 }
 
-// invert_fixed for the order of Z (always even: 2n).
-template <int N = 2>
-double invert_in_place(SquareMat& Z) {
-  if constexpr (N > kMaxOrder) {
-    return std::numeric_limits<double>::quiet_NaN();
-  } else {
-    return Z.rows() == N ? invert_fixed<N>(Z.data()) : invert_in_place<N + 2>(Z);
-  }
-}
-
-}  // namespace
-
-SignSolution care_sign(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bl, const Eigen::MatrixXd& Q) {
-  const Index n = A.rows(), N = 2 * n;
+template <int n>
+SignSolution care_sign_fixed(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bl, const Eigen::MatrixXd& Q) {
+  constexpr int N = 2 * n;
+  using Square = Eigen::Matrix<double, N, N>;
+  using Tall = Eigen::Matrix<double, N, n>;
+  using Block = Eigen::Matrix<double, n, n>;
   SignSolution out{Eigen::MatrixXd(), 0, false};
-  if (n > kSignMaxStates) return out;
-  SquareMat Z(N, N);
-  Z.topLeftCorner(n, n) = A;
-  Z.topRightCorner(n, n).noalias() = -Bl * Bl.transpose();
-  Z.bottomLeftCorner(n, n) = -Q;
-  Z.bottomRightCorner(n, n) = -A.transpose();
+  Square Z;
+  Z.template topLeftCorner<n, n>() = A;
+  Z.template topRightCorner<n, n>().noalias() = -Bl * Bl.transpose();
+  Z.template bottomLeftCorner<n, n>() = -Q;
+  Z.template bottomRightCorner<n, n>() = -A.transpose();
   out.normH = norm1(Z);
-  SquareMat Zinv(N, N), Znext(N, N);
   bool scaled = true, converged = false;
   for (int it = 0; it < kMaxIterations && !converged; ++it) {
-    Zinv = Z;
-    const double logdet = invert_in_place(Zinv);
+    Square Zinv = Z;
+    const double logdet = invert_fixed<N>(Zinv.data());
     if (!std::isfinite(logdet)) return out;
     // Determinant scaling c = |det Z|^(-1/N) (Byers 1987), from the pivots in logarithms.
     const double c = scaled ? std::exp(-logdet / static_cast<double>(N)) : 1.0;
-    Znext = (0.5 * c) * Z + (0.5 / c) * Zinv;
+    const Square Znext = (0.5 * c) * Z + (0.5 / c) * Zinv;
     const double change = norm1(Znext - Z), size = norm1(Znext);
     if (!std::isfinite(change) || !std::isfinite(size)) return out;
     Z = Znext;
@@ -123,14 +116,29 @@ SignSolution care_sign(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bl, cons
   if (!converged) return out;
   // W = sign(H): the stable subspace range [I; X] is the null space of W + I, so
   // [W12; W22 + I] X = -[W11 + I; W21], a consistent system of full column rank.
-  TallMat M(N, n), Rhs(N, n);
-  M << Z.topRightCorner(n, n), Z.bottomRightCorner(n, n) + SquareMat::Identity(n, n);
-  Rhs << -(Z.topLeftCorner(n, n) + SquareMat::Identity(n, n)), -Z.bottomLeftCorner(n, n);
-  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kSignMaxStates, kSignMaxStates> X =
-      Eigen::ColPivHouseholderQR<TallMat>(M).solve(Rhs);
+  Tall M, Rhs;
+  M << Z.template topRightCorner<n, n>(), Z.template bottomRightCorner<n, n>() + Block::Identity();
+  Rhs << -(Z.template topLeftCorner<n, n>() + Block::Identity()), -Z.template bottomLeftCorner<n, n>();
+  const SmallMat X = Eigen::ColPivHouseholderQR<TallMat>(M).solve(TallMat(Rhs));
   out.Y = 0.5 * (X + X.transpose());
   out.converged = out.Y.allFinite();
   return out;
+}
+
+// care_sign_fixed for n = A.rows(), or not converged above kSignMaxStates (and for n = 0).
+template <int n = 1>
+SignSolution care_sign_dispatch(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bl, const Eigen::MatrixXd& Q) {
+  if constexpr (n > kSignMaxStates) {
+    return SignSolution{Eigen::MatrixXd(), 0, false};
+  } else {
+    return A.rows() == n ? care_sign_fixed<n>(A, Bl, Q) : care_sign_dispatch<n + 1>(A, Bl, Q);
+  }
+}
+
+}  // namespace
+
+SignSolution care_sign(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bl, const Eigen::MatrixXd& Q) {
+  return care_sign_dispatch(A, Bl, Q);
 }
 
 }  // namespace ctl::detail

@@ -56,7 +56,10 @@ Eigen::VectorXcd schur_eigenvalues(const Eigen::MatrixXd& T) {
 
 Eigen::VectorXcd eigenvalues(const char* function, const Eigen::MatrixXd& M) {
   if (M.rows() == 0) return Eigen::VectorXcd();
-  Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
+  // One solver per thread, reused: its work arrays keep their size between calls of the same
+  // order (a dozen heap allocations less per call; lqr on small systems calls this every time).
+  thread_local Eigen::EigenSolver<Eigen::MatrixXd> es;
+  es.compute(M, false);
   if (es.info() != Eigen::Success)
     throw ConvergenceError(std::string(function) + ": the eigenvalue (QR) iteration did not converge");
   return es.eigenvalues();

@@ -98,19 +98,21 @@ struct CareData {
   MatrixXd Ap, Bp, Qp, Np, Rp;  // pencil data (unreduced, scaled the same way)
 };
 
-double rel_residual(const MatrixXd& A, const MatrixXd& Bl, const MatrixXd& Q, const MatrixXd& X, double normG) {
-  const MatrixXd W = X * Bl;
-  const MatrixXd AX = A.transpose() * X;
-  const MatrixXd Res = AX + AX.transpose() - W * W.transpose() + Q;
-  const double xn = X.norm();
-  const double den = Q.norm() + 2 * A.norm() * xn + normG * xn * xn;
-  return den > 0 ? Res.norm() / den : Res.norm();
-}
-
 MatrixXd care_residual_matrix(const MatrixXd& A, const MatrixXd& Bl, const MatrixXd& Q, const MatrixXd& X) {
   const MatrixXd W = X * Bl;
   const MatrixXd AX = A.transpose() * X;
   return AX + AX.transpose() - W * W.transpose() + Q;
+}
+
+// ‖Res‖_F / (‖Q‖_F + 2‖A‖_F‖X‖_F + ‖G‖_F‖X‖²_F), the relative residual of the file comment.
+double relative_to(double res_norm, const MatrixXd& A, const MatrixXd& Q, const MatrixXd& X, double normG) {
+  const double xn = X.norm();
+  const double den = Q.norm() + 2 * A.norm() * xn + normG * xn * xn;
+  return den > 0 ? res_norm / den : res_norm;
+}
+
+double rel_residual(const MatrixXd& A, const MatrixXd& Bl, const MatrixXd& Q, const MatrixXd& X, double normG) {
+  return relative_to(care_residual_matrix(A, Bl, Q, X).norm(), A, Q, X, normG);
 }
 
 // Frobenius norm of the componentwise rounding bound of the computed residual,
@@ -374,6 +376,13 @@ MatrixXd unscale(const CareSetup& c, const MatrixXd& Y) {
   return dinv.asDiagonal() * Y * dinv.asDiagonal();
 }
 
+// rel_residual(c.A, c.Bl, c.Q, X, c.normG) of X = unscale(c, Y) from the residual Res of Y in
+// the scaled coordinates: D holds powers of 2, so Res of X is exactly D⁻¹ Res D⁻¹ (every term
+// of entry (i, j) carries the same factor dᵢdⱼ), with no second evaluation of the products.
+double unscaled_rel_residual(const CareSetup& c, const MatrixXd& Res, const MatrixXd& X) {
+  return relative_to(unscale(c, Res).norm(), c.A, c.Q, X, c.normG);
+}
+
 struct CareSolved {
   MatrixXd X;
   double residual;
@@ -395,12 +404,12 @@ struct RefineInfo {
 // it lowers the residual.
 CareSolved refine(const char* fn, const CareSetup& c, const CareCore& core, RefineInfo& info) {
   const CareData& s = c.s;
-  CareSolved out{unscale(c, core.Y), 0, core.axis_margin, 0, core.method};
-  out.residual = rel_residual(c.A, c.Bl, c.Q, out.X, c.normG);
   MatrixXd Y = core.Y;
+  MatrixXd Res = care_residual_matrix(s.A, s.Bl, s.Q, Y);  // of Y, scaled coordinates
+  CareSolved out{unscale(c, Y), 0, core.axis_margin, 0, core.method};
+  out.residual = unscaled_rel_residual(c, Res, out.X);
   bool converging = true;
   for (int step = 0;; ++step) {
-    const MatrixXd Res = care_residual_matrix(s.A, s.Bl, s.Q, Y);
     // A residual within (a small multiple of) its own componentwise rounding level carries no
     // information: a Newton step would solve for noise amplified by ‖Ω⁻¹‖ (CAREX 2.4: the
     // residual still drops while X degrades).
@@ -423,10 +432,12 @@ CareSolved refine(const char* fn, const CareSetup& c, const CareCore& core, Refi
     MatrixXd Yn = Y + detail::lyap_schur(fn, closed_loop, -Res, true);
     Yn = (0.5 * (Yn + Yn.transpose())).eval();
     const MatrixXd Xn = unscale(c, Yn);
-    const double rn = rel_residual(c.A, c.Bl, c.Q, Xn, c.normG);
+    MatrixXd Resn = care_residual_matrix(s.A, s.Bl, s.Q, Yn);
+    const double rn = unscaled_rel_residual(c, Resn, Xn);
     if (!(rn < out.residual)) break;
     converging = rn < 0.25 * out.residual;
     Y = Yn;
+    Res = std::move(Resn);
     out.X = Xn;
     out.residual = rn;
     out.closed_loop = VectorXcd();  // not known for the new X until the next step's Schur form
