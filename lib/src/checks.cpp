@@ -7,6 +7,7 @@
 #include "ctl/errors.hpp"
 #include "ctl/state_space.hpp"
 #include "ctl/transfer_function.hpp"
+#include "number_text.hpp"
 
 namespace ctl::check {
 
@@ -112,3 +113,20 @@ void symmetric(const char* function, const char* argument, const Eigen::MatrixXd
 }
 
 }  // namespace ctl::check
+
+namespace ctl::detail {
+
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+std::string complex_str(std::complex<double> z) {
+  if (z.imag() == 0.0) return num(z.real());
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g%+.6gi", z.real(), z.imag());
+  return buf;
+}
+
+}  // namespace ctl::detail

@@ -12,11 +12,11 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "ctl/errors.hpp"
+#include "number_text.hpp"
 
 namespace ctl {
 
@@ -30,12 +30,7 @@ using Eigen::VectorXd;
 
 const double kInf = std::numeric_limits<double>::infinity();
 
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
+using detail::num;
 [[noreturn]] void dimension(const std::string& what) { throw DimensionError("solve_ocp: " + what); }
 [[noreturn]] void value(const std::string& what) { throw ValueError("solve_ocp: " + what); }
 

@@ -2,13 +2,13 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "ctl/checks.hpp"
 #include "ctl/errors.hpp"
 #include "ctl/riccati.hpp"
 #include "riccati_detail.hpp"
+#include "number_text.hpp"
 #include "riccati_lapack.hpp"
 
 namespace ctl {
@@ -26,15 +26,6 @@ void rot(X&& x, Y&& y, double c, double s) {
   }
 }
 }  // namespace
-
-std::string complex_str(std::complex<double> z) {
-  char buf[64];
-  if (z.imag() == 0.0)
-    std::snprintf(buf, sizeof buf, "%.6g", z.real());
-  else
-    std::snprintf(buf, sizeof buf, "%.6g%+.6gi", z.real(), z.imag());
-  return buf;
-}
 
 Eigen::VectorXcd schur_eigenvalues(const Eigen::MatrixXd& T) {
   const Eigen::Index n = T.rows();

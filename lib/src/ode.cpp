@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "ctl/checks.hpp"
 #include "ctl/errors.hpp"
+#include "number_text.hpp"
 
 namespace ctl {
 
@@ -16,11 +16,7 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+using detail::num;
 
 // f(t, x) with its result checked: the size of x and finite entries.
 Eigen::VectorXd evaluate(const char* function, const OdeRhs& f, double t, const Eigen::VectorXd& x) {

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "ctl/errors.hpp"
+#include "number_text.hpp"
 
 namespace ctl {
 
@@ -48,12 +49,7 @@ constexpr double kIpoptInf = 1e19;  // Ipopt's nlp_lower_bound_inf / nlp_upper_b
 
 double to_ipopt(double bound) { return std::max(-kIpoptInf, std::min(kIpoptInf, bound)); }
 
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
+using detail::num;
 
 [[noreturn]] void dimension(const std::string& what) { throw DimensionError("solve_nlp: " + what); }
 [[noreturn]] void value(const std::string& what) { throw ValueError("solve_nlp: " + what); }

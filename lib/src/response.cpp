@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <utility>
@@ -17,6 +16,7 @@
 #include "ctl/expm.hpp"
 #include "ctl/linalg.hpp"
 #include "error_context.hpp"
+#include "number_text.hpp"
 
 namespace ctl {
 
@@ -27,11 +27,7 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+using detail::num;
 
 std::string fn_arg(const char* function, const char* what) { return std::string(function) + ": " + what; }
 

@@ -11,6 +11,7 @@
 #include "ctl/checks.hpp"
 #include "ctl/errors.hpp"
 #include "ctl/riccati.hpp"
+#include "number_text.hpp"
 #include "riccati_detail.hpp"
 #include "riccati_lapack.hpp"
 

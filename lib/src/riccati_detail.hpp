@@ -75,7 +75,4 @@ Eigen::MatrixXd care_solution(const char* function, const Eigen::MatrixXd& A, co
 DareResult dare_solution(const char* function, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                          const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, const Eigen::MatrixXd* N);
 
-/// "a+bi" for messages.
-std::string complex_str(std::complex<double> z);
-
 }  // namespace ctl::detail
