@@ -7,8 +7,8 @@
 #include "ctl/checks.hpp"
 #include "ctl/errors.hpp"
 #include "ctl/riccati.hpp"
-#include "riccati_detail.hpp"
 #include "number_text.hpp"
+#include "riccati_detail.hpp"
 #include "riccati_lapack.hpp"
 
 namespace ctl {
