@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "test_values.hpp"
+
 namespace badinput {
 
 /// The kinds of ctl::Error (errors.hpp).
@@ -30,8 +32,8 @@ std::vector<Case> nonlinear_cases(); // mechanics, optimize, collocation, figure
 
 /// Row-major matrix from a list of values (rows x cols).
 Eigen::MatrixXd mat(Eigen::Index rows, Eigen::Index cols, std::initializer_list<double> values);
-/// Column vector.
-Eigen::VectorXd vec(std::initializer_list<double> values);
+/// Column vector (the shared test helper).
+using ctl_test::vec;
 /// Complex column vector.
 Eigen::VectorXcd cvec(std::initializer_list<std::complex<double>> values);
 /// NaN and +Inf.

@@ -58,13 +58,6 @@ Eigen::MatrixXd mat(Eigen::Index rows, Eigen::Index cols, std::initializer_list<
   return M;
 }
 
-Eigen::VectorXd vec(std::initializer_list<double> values) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (double x : values) v(i++) = x;
-  return v;
-}
-
 Eigen::VectorXcd cvec(std::initializer_list<std::complex<double>> values) {
   Eigen::VectorXcd v(static_cast<Eigen::Index>(values.size()));
   Eigen::Index i = 0;

@@ -13,20 +13,16 @@
 #include "ctl/errors.hpp"
 #include "ctl/riccati.hpp"
 
+#include "test_values.hpp"
+
 namespace {
 
 using Eigen::Index;
 using Eigen::MatrixXd;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-MatrixXd m1(double v) { return MatrixXd::Constant(1, 1, v); }
-
-MatrixXd randn(Index rows, Index cols, std::mt19937& gen) {
-  std::normal_distribution<double> nd;
-  MatrixXd M(rows, cols);
-  for (Index i = 0; i < M.size(); ++i) M.data()[i] = nd(gen);
-  return M;
-}
+using ctl_test::m1;
+using ctl_test::randn;
 
 // The same CARE solved by the ordered Schur method: (A, B, Q) embedded in a system with 9 more,
 // decoupled states (A = -I, B = 0, Q = I there, so X = diag(X₀, I/2)), too large for the sign

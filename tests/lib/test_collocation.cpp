@@ -16,6 +16,8 @@
 #include "ctl/ode.hpp"
 #include "ctl/regulator.hpp"
 
+#include "test_values.hpp"
+
 namespace {
 
 using ctl::Collocation;
@@ -26,12 +28,7 @@ const double inf = std::numeric_limits<double>::infinity();
 template <class X>
 using Vec = Eigen::Matrix<typename std::decay_t<X>::Scalar, Eigen::Dynamic, 1>;
 
-VectorXd vec(std::initializer_list<double> v) {
-  VectorXd x(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double a : v) x[i++] = a;
-  return x;
-}
+using ctl_test::vec;
 
 const char* name(Collocation m) { return m == Collocation::trapezoidal ? "trapezoidal" : "Hermite-Simpson"; }
 

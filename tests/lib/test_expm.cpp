@@ -14,15 +14,14 @@
 #include "ctl/errors.hpp"
 #include "ctl/expm.hpp"
 
+#include "test_values.hpp"
+
 namespace {
 
 using Eigen::MatrixXd;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-double rel_err(const MatrixXd& X, const MatrixXd& ref) {
-  const double den = ref.norm();
-  return den == 0.0 ? (X - ref).norm() : (X - ref).norm() / den;
-}
+using ctl_test::rel_err;
 
 double factorial(int k) {
   double f = 1.0;

@@ -10,18 +10,15 @@
 
 #include <ctl/ctl.hpp>
 
+#include "test_values.hpp"
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = 180.0 / kPi;
 const double kInf = std::numeric_limits<double>::infinity();
 
-Eigen::VectorXd vec(std::initializer_list<double> v) {
-  Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index k = 0;
-  for (double x : v) out(k++) = x;
-  return out;
-}
+using ctl_test::vec;
 
 ctl::TransferFunction G(std::initializer_list<double> num, std::initializer_list<double> den, double Ts = 0.0) {
   return ctl::tf(vec(num), vec(den), Ts);

@@ -14,6 +14,8 @@
 #include "cart_pole_newton.hpp"
 #include "two_link_arm.hpp"
 
+#include "test_values.hpp"
+
 namespace {
 
 using Eigen::Matrix2d;
@@ -23,12 +25,7 @@ using Eigen::VectorXd;
 
 constexpr double g0 = 9.81;
 
-VectorXd vec(std::initializer_list<double> v) {
-  VectorXd out(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double x : v) out[i++] = x;
-  return out;
-}
+using ctl_test::vec;
 
 // u acts as the generalised force on coordinate 0.
 auto force_on_first = [](const auto& q, const auto&, const auto& u) {

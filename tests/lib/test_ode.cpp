@@ -5,14 +5,11 @@
 #include <limits>
 #include <string>
 
+#include "test_values.hpp"
+
 namespace {
 
-Eigen::VectorXd vec(std::initializer_list<double> v) {
-  Eigen::VectorXd r(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (const double x : v) r(i++) = x;
-  return r;
-}
+using ctl_test::vec;
 
 Eigen::VectorXd decay(double, const Eigen::VectorXd& x) { return -x; }
 

@@ -12,17 +12,14 @@
 #include "ctl/errors.hpp"
 #include "ctl/optimize.hpp"
 
+#include "test_values.hpp"
+
 namespace {
 
 using Eigen::VectorXd;
 const double inf = std::numeric_limits<double>::infinity();
 
-VectorXd vec(std::initializer_list<double> v) {
-  VectorXd x(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double a : v) x[i++] = a;
-  return x;
-}
+using ctl_test::vec;
 
 auto rosenbrock = [](const auto& x) {
   const auto a = 1.0 - x[0], b = x[1] - x[0] * x[0];

@@ -18,6 +18,8 @@
 #include "pole_checks.hpp"
 #include "ctl/polynomial.hpp"
 
+#include "test_values.hpp"
+
 namespace {
 
 using Eigen::MatrixXd;
@@ -27,8 +29,7 @@ using cd = std::complex<double>;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 using ctl_test::charpoly_distance;
-
-double rel_err(const MatrixXd& X, const MatrixXd& ref) { return (X - ref).norm() / ref.norm(); }
+using ctl_test::rel_err;
 
 VectorXcd real_poles(std::initializer_list<double> v) {
   VectorXcd p(static_cast<Eigen::Index>(v.size()));

@@ -9,18 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "test_values.hpp"
+
 namespace {
 
 using cd = std::complex<double>;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
-Eigen::VectorXd vec(std::initializer_list<double> v) {
-  Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double e : v) x(i++) = e;
-  return x;
-}
+using ctl_test::vec;
 
 // Sorted by real part then imaginary part, for comparing root sets.
 std::vector<cd> sorted(const Eigen::VectorXcd& r) {

@@ -16,20 +16,16 @@
 #include "ctl/riccati.hpp"
 #include "ctl/state_space.hpp"
 
+#include "test_values.hpp"
+
 namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-MatrixXd m1(double x) { return MatrixXd::Constant(1, 1, x); }
-
-MatrixXd randn(Eigen::Index r, Eigen::Index c, std::mt19937& gen) {
-  std::normal_distribution<double> nd;
-  MatrixXd M(r, c);
-  for (Eigen::Index i = 0; i < M.size(); ++i) M(i) = nd(gen);
-  return M;
-}
+using ctl_test::m1;
+using ctl_test::randn;
 
 template <typename E, typename F>
 std::string message_of(F&& f) {

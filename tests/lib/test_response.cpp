@@ -6,16 +6,13 @@
 #include <functional>
 #include <string>
 
+#include "test_values.hpp"
+
 namespace {
 
 const double kPi = std::acos(-1.0);
 
-Eigen::VectorXd vec(std::initializer_list<double> v) {
-  Eigen::VectorXd r(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (const double x : v) r(i++) = x;
-  return r;
-}
+using ctl_test::vec;
 
 Eigen::MatrixXd mat(Eigen::Index r, Eigen::Index c, std::initializer_list<double> v) {
   Eigen::MatrixXd M(r, c);

@@ -14,6 +14,8 @@
 #include "ctl/errors.hpp"
 #include "ctl/riccati.hpp"
 
+#include "test_values.hpp"
+
 namespace {
 
 using Eigen::MatrixXd;
@@ -26,9 +28,8 @@ MatrixXd riccati_matrix(const nlohmann::json& rows) {
   return M;
 }
 
-MatrixXd m1(double v) { return MatrixXd::Constant(1, 1, v); }
-
-double rel_err(const MatrixXd& X, const MatrixXd& Xref) { return (X - Xref).norm() / Xref.norm(); }
+using ctl_test::m1;
+using ctl_test::rel_err;
 
 // Message of the ctl::Error thrown by f, or "" when nothing is thrown.
 template <typename E, typename F>

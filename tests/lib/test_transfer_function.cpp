@@ -7,17 +7,14 @@
 #include <limits>
 #include <string>
 
+#include "test_values.hpp"
+
 namespace {
 
 using cd = std::complex<double>;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Eigen::VectorXd vec(std::initializer_list<double> v) {
-  Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double e : v) x(i++) = e;
-  return x;
-}
+using ctl_test::vec;
 
 ctl::TransferFunction tf(std::initializer_list<double> num, std::initializer_list<double> den) {
   return ctl::tf(vec(num), vec(den));

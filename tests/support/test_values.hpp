@@ -1,0 +1,35 @@
+#pragma once
+/// \file test_values.hpp
+/// Small constructors and measures that many test files use: one definition for all.
+#include <Eigen/Dense>
+#include <initializer_list>
+#include <random>
+
+namespace ctl_test {
+
+/// The vector of the listed values: vec({1, 2, 3}).
+inline Eigen::VectorXd vec(std::initializer_list<double> values) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (const double x : values) v(i++) = x;
+  return v;
+}
+
+/// The 1 x 1 matrix [x].
+inline Eigen::MatrixXd m1(double x) { return Eigen::MatrixXd::Constant(1, 1, x); }
+
+/// ‖X - ref‖_F / ‖ref‖_F, or ‖X‖_F when ref = 0.
+inline double rel_err(const Eigen::MatrixXd& X, const Eigen::MatrixXd& ref) {
+  const double den = ref.norm();
+  return den == 0.0 ? (X - ref).norm() : (X - ref).norm() / den;
+}
+
+/// rows x cols standard normal entries drawn in storage (column-major) order.
+inline Eigen::MatrixXd randn(Eigen::Index rows, Eigen::Index cols, std::mt19937& gen) {
+  std::normal_distribution<double> nd;
+  Eigen::MatrixXd M(rows, cols);
+  for (Eigen::Index i = 0; i < M.size(); ++i) M(i) = nd(gen);
+  return M;
+}
+
+}  // namespace ctl_test
