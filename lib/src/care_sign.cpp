@@ -44,9 +44,8 @@ double norm1(const Matrix& M) {
 // a := a⁻¹ in place for the N x N column-major array a, by Gauss-Jordan elimination with
 // partial pivoting (Higham 2002, §14.4: its computed inverse has residuals like those of the
 // LU-based inverse). N is a compile-time constant, so the column updates are fixed-size Eigen
-// vectors (SIMD packets, no loop set-up): Eigen's PartialPivLU plus inverse() runs blocked
-// kernels whose set-up costs more than the arithmetic at these sizes (BM_lqr/4: 110k → 92k
-// instructions). Returns log|det a| from the pivots, or NaN when a pivot is zero.
+// vectors: Eigen's PartialPivLU plus inverse() runs blocked kernels whose set-up costs more than
+// the arithmetic at these sizes. Returns log|det a| from the pivots, or NaN when a pivot is zero.
 template <int N>
 double invert_fixed(double* a) {
   using Column = Eigen::Matrix<double, N, 1>;
@@ -71,8 +70,7 @@ double invert_fixed(double* a) {
     f = column_k;
     f(k) = 0;
     column_k = Column::Unit(k);
-    // Row k scaled by 1/pivot, then row_i -= f_i · row_k for every other row, column by column
-    // (fixed-size Eigen columns: SIMD packets).
+    // Row k scaled by 1/pivot, then row_i -= f_i · row_k for every other row, column by column.
     for (int j = 0; j < N; ++j) {
       double* aj = a + j * N;
       const double t = (aj[k] *= inv);
@@ -90,7 +88,6 @@ template <int n>
 SignSolution care_sign_fixed(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bl, const Eigen::MatrixXd& Q) {
   constexpr int N = 2 * n;
   using Square = Eigen::Matrix<double, N, N>;
-  using Tall = Eigen::Matrix<double, N, n>;
   using Block = Eigen::Matrix<double, n, n>;
   SignSolution out{Eigen::MatrixXd(), 0, false};
   Square Z;
@@ -116,10 +113,10 @@ SignSolution care_sign_fixed(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bl
   if (!converged) return out;
   // W = sign(H): the stable subspace range [I; X] is the null space of W + I, so
   // [W12; W22 + I] X = -[W11 + I; W21], a consistent system of full column rank.
-  Tall M, Rhs;
+  TallMat M(N, n), Rhs(N, n);
   M << Z.template topRightCorner<n, n>(), Z.template bottomRightCorner<n, n>() + Block::Identity();
   Rhs << -(Z.template topLeftCorner<n, n>() + Block::Identity()), -Z.template bottomLeftCorner<n, n>();
-  const SmallMat X = Eigen::ColPivHouseholderQR<TallMat>(M).solve(TallMat(Rhs));
+  const SmallMat X = Eigen::ColPivHouseholderQR<TallMat>(M).solve(Rhs);
   out.Y = 0.5 * (X + X.transpose());
   out.converged = out.Y.allFinite();
   return out;
