@@ -9,6 +9,20 @@ option(CTL_USE_PCH          "Precompile Eigen (and GoogleTest) headers"         
 option(CTL_SANITIZE         "Build everything with AddressSanitizer and UBSan"  OFF)
 option(CTL_FUZZ             "Build the libFuzzer targets only (clang; ./workbench fuzz)" OFF)
 
+# A compiler cache (ccache) when it is installed, shared by every clone on this machine: paths
+# under the checkout are hashed relative to it (base directory) and the precompiled headers are
+# cached too (the sloppiness ccache's manual asks for them; a fresh clone's files are all new).
+# The cache lives outside the clone (ccache's default, ~/.cache/ccache). docs/BUILD.md has the numbers.
+option(CTL_CCACHE "Compile through ccache when it is installed" ON)
+if(CTL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(CTL_CCACHE_PROGRAM ccache)
+  find_program(CTL_ENV_PROGRAM env)
+  if(CTL_CCACHE_PROGRAM AND CTL_ENV_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CTL_ENV_PROGRAM} CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=true
+        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${CTL_CCACHE_PROGRAM})
+  endif()
+endif()
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -80,6 +94,16 @@ if(CTL_BUILD_PROGRAMS)
   if(EXISTS ${PROJECT_SOURCE_DIR}/solutions/CMakeLists.txt)
     add_subdirectory(solutions)
   endif()
+endif()
+# The course tour (./workbench run): the programs of scripts/course_map.tsv, in its order.
+if(CTL_BUILD_PROGRAMS)
+  file(STRINGS ${PROJECT_SOURCE_DIR}/scripts/course_map.tsv course_map ENCODING UTF-8)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/course_map.tsv)
+  add_custom_target(ctl_tour)
+  foreach(row IN LISTS course_map)
+    string(REGEX REPLACE "\t.*" "" program "${row}")
+    add_dependencies(ctl_tour ${program})
+  endforeach()
 endif()
 if(CTL_BUILD_TESTS)
   enable_testing()

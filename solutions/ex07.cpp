@@ -18,9 +18,7 @@ MatrixXd zero_d(const MatrixXd& b, const MatrixXd& c) { return MatrixXd::Zero(c.
 // above 1e-10·scale (scale: the size of the unreduced matrix M comes from, so that rounding left
 // in a reduced block is not mistaken for a direction).
 MatrixXd range_basis(const MatrixXd& M, double scale) {
-  const int r = ctl::rank(M, 1e-10 * std::max(scale, 1e-300));
-  const Eigen::JacobiSVD<MatrixXd> svd(M, Eigen::ComputeFullU);
-  return svd.matrixU().leftCols(r);
+  return ctl::orth(M, 1e-10 * std::max(scale, 1e-300));
 }
 
 // The controllable and observable part of (A, b, c) (Kalman decomposition, 7-1, 7-2): with an

@@ -3,12 +3,17 @@ include(GoogleTest)
 
 # Helpers shared by the test suites: running a program as a child process, reading its JSON.
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_library(ctl_test_support STATIC ${SUPPORT_SOURCES})
+# The checkout's and the programs' folders, in one generated file (test_paths.hpp says why).
+configure_file(support/test_paths.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp @ONLY)
+add_library(ctl_test_support STATIC ${SUPPORT_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp)
 # Tests also read the models the programs share (chapters/*.hpp), e.g. the capstone's cart-pole.
 target_include_directories(ctl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/chapters)
 target_link_libraries(ctl_test_support PUBLIC ctl GTest::gtest nlohmann_json::nlohmann_json ctl_warnings)
-target_compile_definitions(ctl_test_support PUBLIC
-  CTL_BIN_DIR="${CMAKE_BINARY_DIR}/bin" CTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Test code (and the grader, which shares this precompiled header set) at -O1, after the build
+# type's -O3 on the command line: it compiles in about 60 % of the time, and what the tests
+# measure is the library's code, which stays at -O3 (docs/BUILD.md has the numbers). At -O1 gcc 12
+# warns "may be used uninitialized" inside Eigen's comma initialiser (a known false positive).
+target_compile_options(ctl_test_support PUBLIC -O1 $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(CTL_USE_PCH)
   target_precompile_headers(ctl_test_support PUBLIC <Eigen/Dense> <gtest/gtest.h> <nlohmann/json.hpp> <ctl/ctl.hpp>
                             ${CTL_EIGEN_INSTANCES})
@@ -21,6 +26,21 @@ else()
   set(CTL_TEST_TIMEOUT 300)
 endif()
 
+# ctl_register_suites(<target> <label>): CTest runs each GoogleTest suite of the executable as one
+# test, each value-parameterised test as one (cmake/ctl_test_suites.cmake, when ctest starts).
+function(ctl_register_suites target label)
+  set(include_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_suites.cmake)
+  file(GENERATE OUTPUT ${include_file} CONTENT
+"set(CTL_SUITE_EXECUTABLE [==[$<TARGET_FILE:${target}>]==])
+set(CTL_SUITE_TARGET [==[${target}]==])
+set(CTL_SUITE_WORKING_DIR [==[${CMAKE_CURRENT_BINARY_DIR}]==])
+set(CTL_SUITE_LABEL [==[${label}]==])
+set(CTL_SUITE_TIMEOUT [==[${CTL_TEST_TIMEOUT}]==])
+include([==[${PROJECT_SOURCE_DIR}/cmake/ctl_test_suites.cmake]==])
+")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${include_file})
+endfunction()
+
 # ctl_add_suite(<target> <label> <folder>): every .cpp in the folder is one suite executable.
 function(ctl_add_suite target label folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -32,8 +52,7 @@ function(ctl_add_suite target label folder)
   if(CTL_USE_PCH)
     target_precompile_headers(${target} REUSE_FROM ctl_test_support)
   endif()
-  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS ${label} TIMEOUT ${CTL_TEST_TIMEOUT})
+  ctl_register_suites(${target} ${label})
 endfunction()
 
 ctl_add_suite(ctl_unit_tests unit lib)

@@ -2,7 +2,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,6 +10,7 @@
 #include "ctl/checks.hpp"
 #include "ctl/errors.hpp"
 #include "ctl/polynomial.hpp"
+#include "lapack_svd.hpp"
 #include "riccati_detail.hpp"
 
 namespace ctl {
@@ -88,7 +88,7 @@ Eigen::VectorXd balance(Eigen::MatrixXd& A, Eigen::MatrixXd& B, Eigen::MatrixXd&
 // Absolute rank threshold of the policy in linalg.hpp: max(rows, cols)·eps·σ₁(M).
 double policy_tolerance(const Eigen::MatrixXd& M) {
   if (M.size() == 0) return 0.0;
-  return static_cast<double>(std::max(M.rows(), M.cols())) * kEps * Eigen::BDCSVD<Eigen::MatrixXd>(M).singularValues()(0);
+  return static_cast<double>(std::max(M.rows(), M.cols())) * kEps * detail::svd("policy_tolerance", M).s(0);
 }
 
 // Number of singular values above tol and the full left singular basis U (M = UΣVᵀ).
@@ -102,9 +102,9 @@ RowCompression row_compress(const Eigen::MatrixXd& M, double tol) {
     rc.U = Eigen::MatrixXd::Identity(M.rows(), M.rows());
     return rc;
   }
-  Eigen::BDCSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullU);
-  rc.U = svd.matrixU();
-  rc.rank = (svd.singularValues().array() > tol).count();
+  detail::Svd svd = detail::svd("row_compress", M, detail::SingularVectors::full_u);
+  rc.U = std::move(svd.U);
+  rc.rank = (svd.s.array() > tol).count();
   return rc;
 }
 

@@ -12,18 +12,15 @@
 // other use (a fixed-size matrix, compute() of an expression) is compiled where it appears.
 // Each declaration here has its definition in one of the eigen_instances_*.cpp files (a missing
 // one is a link error; the files are split so that both cores of a laptop compile them).
+// The SVDs are not here: the library takes them from LAPACK (lapack_svd.hpp) and offers them as
+// ctl::singular_values, rank, null_space, orth and cond, so no file of the project needs Eigen's
+// BDCSVD or JacobiSVD (whose instances alone took longer to compile than any other file).
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 
 // Decompositions whose compute() is a member template: the class, and compute(const MatrixXd&).
 #define CTL_EIGEN_COMPUTE(Solver, Matrix, ...) \
   Eigen::Solver<Eigen::Matrix>& Eigen::Solver<Eigen::Matrix>::compute(const Eigen::EigenBase<Eigen::Matrix>& __VA_ARGS__)
-
-// eigen_instances_svd.cpp
-extern template class Eigen::BDCSVD<Eigen::MatrixXd>;
-extern template class Eigen::BDCSVD<Eigen::MatrixXcd>;
-extern template class Eigen::JacobiSVD<Eigen::MatrixXd>;
-extern template class Eigen::JacobiSVD<Eigen::MatrixXcd>;
 
 // eigen_instances_eigensolvers.cpp
 extern template class Eigen::EigenSolver<Eigen::MatrixXd>;

@@ -13,6 +13,7 @@
 #include "ctl/checks.hpp"
 #include "ctl/errors.hpp"
 #include "ctl/polynomial.hpp"
+#include "lapack_svd.hpp"
 
 namespace ctl {
 
@@ -300,8 +301,7 @@ void verify(PlaceResult& res, const MatrixXd& A, const MatrixXd& B, const Vector
   // Eigenvector matrix of A - BK = D (D⁻¹FD) D⁻¹, unit columns.
   MatrixXcd X = d.cast<cd>().asDiagonal() * es.eigenvectors();
   for (Index j = 0; j < n; ++j) X.col(j).normalize();
-  Eigen::JacobiSVD<MatrixXcd> svd(X);
-  const VectorXd s = svd.singularValues();
+  const VectorXd s = detail::singular_values("place", X);
   res.eigvec_cond = s(n - 1) > 0.0 ? s(0) / s(n - 1) : std::numeric_limits<double>::infinity();
 }
 
@@ -368,8 +368,7 @@ MatrixXd real_complement_pair(const MatrixXcd& X, Index j) {
   const MatrixXcd Q = qr.householderQ();
   MatrixXd W(n, 4);
   W << Q.col(n - 2).real(), Q.col(n - 2).imag(), Q.col(n - 1).real(), Q.col(n - 1).imag();
-  Eigen::JacobiSVD<MatrixXd> svd(W, Eigen::ComputeThinU);
-  return svd.matrixU().leftCols(2);
+  return detail::svd("place", W, detail::SingularVectors::thin_u).U.leftCols(2);
 }
 
 // Best eigenvector x = Sw (unit w) for a conjugate pair given the other columns: with Y the real

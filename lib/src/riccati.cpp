@@ -11,6 +11,7 @@
 #include "ctl/checks.hpp"
 #include "ctl/errors.hpp"
 #include "ctl/riccati.hpp"
+#include "lapack_svd.hpp"
 #include "number_text.hpp"
 #include "riccati_detail.hpp"
 #include "riccati_lapack.hpp"
@@ -49,7 +50,7 @@ bool find_uncontrollable_unstable(const MatrixXd& A, const MatrixXd& B, bool dis
     if (stable) continue;
     Eigen::MatrixXcd M(n, n + B.cols());
     M << A.cast<std::complex<double>>() - lam(i) * Eigen::MatrixXcd::Identity(n, n), B.cast<std::complex<double>>();
-    const VectorXd s = Eigen::BDCSVD<Eigen::MatrixXcd>(M).singularValues();
+    const VectorXd s = detail::singular_values("the PBH test", M);
     if (s(n - 1) <= static_cast<double>(n + B.cols()) * kEps * s(0)) {
       bad = lam(i);
       return true;

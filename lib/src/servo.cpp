@@ -19,6 +19,7 @@
 #include "ctl/regulator.hpp"
 #include "ctl/report.hpp"
 #include "error_context.hpp"
+#include "lapack_svd.hpp"
 
 namespace ctl {
 namespace {
@@ -240,7 +241,7 @@ ServoPlant servo_augment(const StateSpace& plant, const Eigen::VectorXd& referen
     M.topRightCorner(n, m) = plant.B.cast<cd>();
     M.bottomLeftCorner(p, n) = plant.C.cast<cd>();
     M.bottomRightCorner(p, m) = plant.D.cast<cd>();
-    const Eigen::VectorXd sv = Eigen::BDCSVD<Eigen::MatrixXcd>(M).singularValues();
+    const Eigen::VectorXd sv = detail::singular_values(fn, M);
     if (sv(n + p - 1) <= kZeroRankTol * sv(0))
       throw StructureError(std::string(fn) + ": the plant has a zero (or an uncontrollable mode) at s = " + root_text(c.value) +
                            ", a root of r(s) = " + format_polynomial(r) +

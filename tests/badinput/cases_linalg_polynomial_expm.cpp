@@ -17,6 +17,8 @@ std::vector<Case> linalg_polynomial_expm_cases() {
       {"null_space_tol_nan", K::Value, {"null_space", "tol"},
        [=] { ctl::null_space(Eigen::MatrixXd::Identity(2, 2), nan()); }},
       {"singular_values_nan", K::Value, {"singular_values", "M"}, [=] { ctl::singular_values(nanM); }},
+      {"orth_nan", K::Value, {"orth", "M"}, [=] { ctl::orth(nanM); }},
+      {"orth_tol_nan", K::Value, {"orth", "tol"}, [=] { ctl::orth(Eigen::MatrixXd::Identity(2, 2), nan()); }},
       {"cond_not_square", K::Dimension, {"cond", "M", "square"}, [=] { ctl::cond(rect); }},
       {"cond_empty", K::Dimension, {"cond", "M"}, [=] { ctl::cond(empty); }},
       {"cond_nan", K::Value, {"cond", "M"}, [=] { ctl::cond(nanM); }},

@@ -68,8 +68,6 @@ endif()
 if(TARGET ex08_solution)
   add_executable(ex08_broken broken/ex08_broken.cpp)
   target_link_libraries(ex08_broken PRIVATE nlohmann_json::nlohmann_json ctl_warnings)
-  target_compile_definitions(ex08_broken PRIVATE CTL_SOLUTION_PROGRAM="$<TARGET_FILE:ex08_solution>"
-                                                 CTL_SOLUTION_SOURCE="${PROJECT_SOURCE_DIR}/solutions/ex08.cpp")
   add_dependencies(ex08_broken ex08_solution)
   # kind -> the status the grader must give item 2 (every other item: passed)
   # (alloc needs the grader's memory limit, which a sanitizer build lifts: AddressSanitizer reserves
@@ -84,12 +82,15 @@ if(TARGET ex08_solution)
     string(REPLACE "=" ";" kv ${pair})
     list(GET kv 0 kind)
     list(GET kv 1 status)
+    # What ex08_broken reads from its environment (its header says what each is).
+    set(broken_env CTL_BROKEN_KIND=${kind} CTL_BROKEN_TARGET=${work}/broken_${kind}.json
+                   CTL_SOLUTION_PROGRAM=$<TARGET_FILE:ex08_solution> CTL_SOLUTION_SOURCE=${PROJECT_SOURCE_DIR}/solutions/ex08.cpp)
     # Each run also writes results.json (the clobber kind writes over it first); its shape is checked after.
     add_test(NAME grading.broken.${kind}
              COMMAND ctl_grading --program=ex08=$<TARGET_FILE:ex08_broken> --timeout=3 --quiet
                      "--expect=ex08.item2_*=${status},ex08.*=passed" --results=${work}/broken_${kind}.json)
     set_tests_properties(grading.broken.${kind} PROPERTIES LABELS grading-broken TIMEOUT 120
-                         ENVIRONMENT "CTL_BROKEN_KIND=${kind};CTL_BROKEN_TARGET=${work}/broken_${kind}.json"
+                         ENVIRONMENT "${broken_env}"
                          FIXTURES_SETUP grading_broken_${kind})
     add_test(NAME grading.broken.${kind}_results_json
              COMMAND ${CMAKE_COMMAND} -DRESULTS=${work}/broken_${kind}.json -DEXPECT_SCORE=partial

@@ -52,9 +52,7 @@ void random_controllable(std::mt19937_64& g, Eigen::Index n, MatrixXd& A, Matrix
   for (;;) {
     A = random_matrix(g, n, n);
     b = random_matrix(g, n, 1);
-    const Eigen::JacobiSVD<MatrixXd> svd(ctl::ctrb(A, b));
-    const VectorXd s = svd.singularValues();
-    if (s(n - 1) > 0 && s(0) / s(n - 1) < 1e3 && A.cwiseAbs().maxCoeff() > 0.5) return;
+    if (ctl::cond(ctl::ctrb(A, b)) < 1e3 && A.cwiseAbs().maxCoeff() > 0.5) return;
   }
 }
 
@@ -68,8 +66,7 @@ MatrixXd random_oscillator(std::mt19937_64& g) {
     J(1, 2) = omega;
     J(2, 1) = -omega;
     const MatrixXd T = random_matrix(g, 3, 3, -1.0, 1.0) + 1.5 * MatrixXd::Identity(3, 3);
-    const Eigen::JacobiSVD<MatrixXd> svd(T);
-    if (svd.singularValues()(0) / svd.singularValues()(2) > 10.0) continue;
+    if (ctl::cond(T) > 10.0) continue;
     return T * J * T.inverse();
   }
 }
@@ -718,9 +715,7 @@ json ex09_random_once(std::mt19937_64& g) {
   for (;;) {
     random_controllable(g, 4, A, b);
     c = random_matrix(g, 1, 4);
-    const Eigen::JacobiSVD<MatrixXd> svd(ctl::obsv(A, c));
-    const VectorXd s = svd.singularValues();
-    if (s(3) > 0 && s(0) / s(3) < 1e3) break;
+    if (ctl::cond(ctl::obsv(A, c)) < 1e3) break;
   }
   const int lk = grade::uniform_int(g, 0, 2), kk = grade::uniform_int(g, 0, 2);
   return {{"A", grade::to_json(A)},
@@ -1072,8 +1067,7 @@ json ex07_random(std::mt19937_64& g) {
     J(2, 3) = w;
     J(3, 2) = -w;
     const MatrixXd T = random_matrix(g, 4, 4, -1.0, 1.0) + 1.5 * MatrixXd::Identity(4, 4);
-    const Eigen::JacobiSVD<MatrixXd> svd(T);
-    if (svd.singularValues()(0) / svd.singularValues()(3) > 10.0) continue;
+    if (ctl::cond(T) > 10.0) continue;
     const MatrixXd Ti = T.inverse();
     VectorXd b1 = random_matrix(g, 4, 1, 0.5, 1.5).col(0), b2 = random_matrix(g, 4, 1, 0.5, 1.5).col(0);
     VectorXd c1 = random_matrix(g, 4, 1, 0.5, 1.5).col(0), c2 = random_matrix(g, 4, 1, 0.5, 1.5).col(0);
@@ -1107,9 +1101,7 @@ Ex07Data ex07_data(const json& d) {
 // above 1e-10·scale (scale: the size of the unreduced matrix M comes from, so that rounding left
 // in a reduced block is not mistaken for a direction).
 MatrixXd ex07_range(const MatrixXd& M, double scale) {
-  const int r = ctl::rank(M, 1e-10 * std::max(scale, 1e-300));
-  const Eigen::JacobiSVD<MatrixXd> svd(M, Eigen::ComputeFullU);
-  return svd.matrixU().leftCols(r);
+  return ctl::orth(M, 1e-10 * std::max(scale, 1e-300));
 }
 
 // The A of the controllable and observable part of (A, b, c) (Kalman decomposition by the SVD:
@@ -1148,7 +1140,7 @@ Eigen::Index effective_degree(const VectorXd& p) {
 // values are at rounding level (below 1e-12·σ₁: rank() with an eps-sized default tolerance, as
 // MATLAB's rank, may count those).
 bool ex07_rank_ok(const std::string& what, const json& got, const MatrixXd& M) {
-  const VectorXd sv = Eigen::JacobiSVD<MatrixXd>(M).singularValues();
+  const VectorXd sv = ctl::singular_values(M);
   const int want = ctl::rank(M, 1e-10 * M.norm());
   const double r = grade::number(got);
   for (int k = want; k <= static_cast<int>(sv.size()); ++k) {

@@ -501,8 +501,7 @@ TEST(AnalysisHard, KalmanDecompositionOfExercise7Variants) {
     Eigen::MatrixXd T(4, 4);
     for (Eigen::Index i = 0; i < T.size(); ++i) T(i) = uniform(-1.0, 1.0);
     T += 1.5 * Eigen::MatrixXd::Identity(4, 4);
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(T);
-    if (svd.singularValues()(0) / svd.singularValues()(3) > 10.0) continue;
+    if (ctl::cond(T) > 10.0) continue;
     Eigen::VectorXd b(4), c(4);
     for (Eigen::Index i = 0; i < 4; ++i) b(i) = uniform(0.5, 1.5);
     for (Eigen::Index i = 0; i < 4; ++i) c(i) = uniform(0.5, 1.5);

@@ -14,6 +14,7 @@
 #include "ctl/errors.hpp"
 #include "ctl/expm.hpp"
 
+#include "test_paths.hpp"
 #include "test_values.hpp"
 
 namespace {
@@ -295,7 +296,7 @@ MatrixXd matrix_from_json(const nlohmann::json& rows) {
 }  // namespace
 
 TEST(Expm, BenchmarkCasesAtLeastAsAccurateAsSciPy) {
-  std::ifstream in(std::string(CTL_SOURCE_DIR) + "/tests/data/expm_cases.json");
+  std::ifstream in(ctl_test::source_dir() + "/tests/data/expm_cases.json");
   ASSERT_TRUE(in.good()) << "tests/data/expm_cases.json missing";
   const nlohmann::json data = nlohmann::json::parse(in);
   const auto& cases = data.at("cases");

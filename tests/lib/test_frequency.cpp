@@ -10,6 +10,7 @@
 
 #include <ctl/ctl.hpp>
 
+#include "test_paths.hpp"
 #include "test_values.hpp"
 
 namespace {
@@ -403,7 +404,7 @@ Eigen::VectorXd to_vec(const std::vector<double>& v) {
 }
 
 TEST(Margins, BenchmarkCollectionAllCrossovers) {
-  std::ifstream in(std::string(CTL_SOURCE_DIR) + "/tests/data/margins_cases.json");
+  std::ifstream in(ctl_test::source_dir() + "/tests/data/margins_cases.json");
   ASSERT_TRUE(in.good());
   const nlohmann::json data = nlohmann::json::parse(in);
   int checked = 0;

@@ -18,6 +18,7 @@
 #include "pole_checks.hpp"
 #include "ctl/polynomial.hpp"
 
+#include "test_paths.hpp"
 #include "test_values.hpp"
 
 namespace {
@@ -236,7 +237,7 @@ double scipy_value(const nlohmann::json& c, const char* key) {
 }
 
 TEST(Placement, BenchmarkCollection) {
-  std::ifstream in(std::string(CTL_SOURCE_DIR) + "/tests/data/place_cases.json");
+  std::ifstream in(ctl_test::source_dir() + "/tests/data/place_cases.json");
   ASSERT_TRUE(in.good());
   const nlohmann::json doc = nlohmann::json::parse(in);
   ASSERT_EQ(doc["cases"].size(), 33u);

@@ -14,6 +14,7 @@
 #include "ctl/errors.hpp"
 #include "ctl/riccati.hpp"
 
+#include "test_paths.hpp"
 #include "test_values.hpp"
 
 namespace {
@@ -169,7 +170,7 @@ TEST(RiccatiCare, RandomSystemsResidual) {
 // ---------------------------------------------------------------- CAREX / DAREX ----------------
 
 TEST(RiccatiCare, CarexBenchmark) {
-  std::ifstream in(std::string(CTL_SOURCE_DIR) + "/tests/data/care_cases.json");
+  std::ifstream in(ctl_test::source_dir() + "/tests/data/care_cases.json");
   ASSERT_TRUE(in.good());
   const nlohmann::json data = nlohmann::json::parse(in);
   std::printf("%-22s %4s %10s %10s %10s %10s %10s  %s\n", "case", "n", "our err", "scipy err", "residual",
@@ -218,7 +219,7 @@ TEST(RiccatiCare, CarexBenchmark) {
 }
 
 TEST(RiccatiDare, DarexBenchmark) {
-  std::ifstream in(std::string(CTL_SOURCE_DIR) + "/tests/data/dare_cases.json");
+  std::ifstream in(ctl_test::source_dir() + "/tests/data/dare_cases.json");
   ASSERT_TRUE(in.good());
   const nlohmann::json data = nlohmann::json::parse(in);
   std::printf("%-28s %4s %10s %10s %10s %10s\n", "case", "n", "our err", "scipy err", "residual", "scipy res");

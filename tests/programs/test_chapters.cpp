@@ -17,6 +17,7 @@
 
 #include "json_values.hpp"
 #include "run_program.hpp"
+#include "test_paths.hpp"
 
 namespace {
 
@@ -98,7 +99,7 @@ double bisect(const std::function<double(double)>& f, double a, double b) {
 // Every program of the course map (scripts/course_map.tsv: name, section, title per line), so a
 // new chapter is covered by these checks as soon as it joins the tour.
 std::vector<std::string> course_programs() {
-  std::ifstream in(std::string(CTL_SOURCE_DIR) + "/scripts/course_map.tsv");
+  std::ifstream in(ctl_test::source_dir() + "/scripts/course_map.tsv");
   std::vector<std::string> names;
   for (std::string line; std::getline(in, line);)
     if (!line.empty() && line[0] != '#') names.push_back(line.substr(0, line.find('\t')));

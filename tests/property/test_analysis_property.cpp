@@ -147,7 +147,10 @@ TEST(AnalysisProperty, ZerosMakeTheSystemMatrixSingular) {
     for (Eigen::Index i = 0; i < z.size(); ++i) {
       Eigen::MatrixXcd Pz = P;
       Pz.topLeftCorner(n, n).diagonal().array() -= z(i);
-      const Eigen::VectorXd s = Eigen::BDCSVD<Eigen::MatrixXcd>(Pz).singularValues();
+      // σ of the complex Pz through its real embedding [Re -Im; Im Re] (each σ twice).
+      Eigen::MatrixXd E(2 * Pz.rows(), 2 * Pz.cols());
+      E << Pz.real(), -Pz.imag(), Pz.imag(), Pz.real();
+      const Eigen::VectorXd s = ctl::singular_values(E);
       EXPECT_LT(s(s.size() - 1), 1e-9 * s(0) * std::max(1.0, std::abs(z(i)))) << "trial " << trial << " zero " << z(i);
     }
     // Zeros are invariant under state similarity (3-26).

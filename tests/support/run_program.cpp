@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cstring>
 
+#include "test_paths.hpp"
+
 namespace ctl_test {
 
 ProgramResult run_program(const std::string& program, const std::vector<std::string>& args,
@@ -118,7 +120,7 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
   return result;
 }
 
-std::string program_path(const std::string& name) { return std::string(CTL_BIN_DIR) + "/" + name; }
+std::string program_path(const std::string& name) { return bin_dir() + "/" + name; }
 
 nlohmann::json run_json(const std::string& name, const std::vector<std::string>& extra_args,
                         double timeout_seconds) {

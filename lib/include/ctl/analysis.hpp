@@ -74,7 +74,7 @@ Eigen::MatrixXd obsv(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C);
 ///   Ã = T A T⁻¹ = [A_c  A_cu; 0  A_u],   B̃ = T B = [B_c; 0],
 /// with (A_c, B_c) controllable and in block upper-Hessenberg form: the subdiagonal blocks of
 /// A_c, and B_c itself, have full row rank (sizes `blocks`, summing to `ncont`). Each step is a
-/// rank-revealing SVD of the current subdiagonal block (Eigen::BDCSVD), so the powers of A are
+/// rank-revealing SVD of the current subdiagonal block (LAPACK dgesvd), so the powers of A are
 /// never formed. T = Qᵀ·D⁻¹ with Q orthogonal and D the exact power-of-2 balancing of (A, B),
 /// Tinv = D·Q. `tol` is the singular-value threshold used, 200·n·eps·‖[B A]‖_F of the balanced
 /// pair (the file comment says why). The eigenvalues of A_u are the uncontrollable modes.

@@ -15,7 +15,7 @@ namespace ctl {
 /// Throws ValueError on NaN/Inf.
 double default_tolerance(const Eigen::MatrixXd& M);
 
-/// Numerical rank of M by the SVD (Eigen::BDCSVD): the number of singular values above tol.
+/// Numerical rank of M by the SVD (LAPACK dgesvd): the number of singular values above tol.
 /// tol < 0 selects default_tolerance(M). Throws ValueError on NaN/Inf in M or a NaN tol.
 int rank(const Eigen::MatrixXd& M);
 int rank(const Eigen::MatrixXd& M, double tol);
@@ -24,7 +24,12 @@ int rank(const Eigen::MatrixXd& M, double tol);
 /// Throws as rank.
 Eigen::MatrixXd null_space(const Eigen::MatrixXd& M, double tol = -1);
 
-/// Singular values of M in decreasing order (Eigen::BDCSVD). Throws ValueError on NaN/Inf.
+/// Orthonormal basis (columns) of the range of M: its left singular vectors for the singular
+/// values above tol (tol < 0: default_tolerance), MATLAB's `orth`. Throws as rank.
+Eigen::MatrixXd orth(const Eigen::MatrixXd& M, double tol = -1);
+
+/// Singular values of M in decreasing order (LAPACK dgesvd / zgesvd: Householder
+/// bidiagonalisation and implicit QR, backward stable). Throws ValueError on NaN/Inf.
 Eigen::VectorXd singular_values(const Eigen::MatrixXd& M);
 
 /// 2-norm condition number σ₁/σₙ of a square M (infinity when singular). Throws DimensionError

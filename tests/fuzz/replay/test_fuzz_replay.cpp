@@ -15,6 +15,7 @@
 #include "exercise_case.hpp"
 #include "fuzz_check.hpp"
 #include "run_program.hpp"
+#include "test_paths.hpp"
 
 namespace {
 
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 std::vector<fs::path> inputs_of(const std::string& target) {
   std::vector<fs::path> files;
   for (const char* folder : {"corpus", "regressions"}) {
-    const fs::path dir = fs::path(CTL_SOURCE_DIR) / "tests/fuzz" / folder / target;
+    const fs::path dir = fs::path(ctl_test::source_dir()) / "tests/fuzz" / folder / target;
     if (!fs::is_directory(dir)) continue;
     for (const auto& e : fs::directory_iterator(dir))
       if (e.is_regular_file()) files.push_back(e.path());
@@ -66,7 +67,7 @@ TEST(FuzzReplay, exercise_input) {
     ctl_test::RunLimits limits;
     limits.timeout_seconds = 120.0;
     const ctl_test::ProgramResult r =
-        ctl_test::run_program(std::string(CTL_BIN_DIR) + "/" + program, {"--json", "--input", input.string()}, limits);
+        ctl_test::run_program(ctl_test::program_path(program), {"--json", "--input", input.string()}, limits);
     ASSERT_FALSE(r.timed_out) << program << " did not finish";
     ASSERT_EQ(r.signal, 0) << program << " crashed: " << r.err;
     EXPECT_NO_THROW(fuzz::check_exercise_run(program, r.exit_code, r.out, r.err));

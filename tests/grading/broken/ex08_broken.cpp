@@ -14,6 +14,8 @@
 //   clobber    the solution's answers, after writing a file into its folder and over CTL_BROKEN_TARGET
 //              (the test passes the grader's results.json there)
 //   source     prints the solution's source (CTL_SOLUTION_SOURCE) instead of answers
+// The solution's program and source come as the environment variables CTL_SOLUTION_PROGRAM and
+// CTL_SOLUTION_SOURCE (the test sets them), not compiled in: no absolute path in the compile line.
 //   binary     prints bytes that are not UTF-8 (and long UTF-8 text the grader's messages must cut
 //              between characters) on stdout and stderr; results.json must still be valid JSON
 #include <unistd.h>
@@ -34,6 +36,16 @@ namespace {
 
 const char* const kItem = "2";
 
+// A path the test passes in the environment variable `name`.
+std::string env_path(const char* name) {
+  const char* value = std::getenv(name);
+  if (!value) {
+    std::cerr << "ex08_broken: the environment variable " << name << " is not set\n";
+    std::exit(127);
+  }
+  return value;
+}
+
 std::string quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -41,7 +53,7 @@ std::string quote(const std::string& s) {
 }
 
 std::string run_solution(const std::vector<std::string>& args) {
-  std::string cmd = quote(CTL_SOLUTION_PROGRAM);
+  std::string cmd = quote(env_path("CTL_SOLUTION_PROGRAM"));
   for (const auto& a : args) cmd += " " + quote(a);
   std::string out;
   if (FILE* p = popen(cmd.c_str(), "r")) {
@@ -81,7 +93,8 @@ int main(int argc, char** argv) {
   const char* env = std::getenv("CTL_BROKEN_KIND");
   const std::string kind = env ? env : "crash";
   if (!sabotage) {
-    execv(CTL_SOLUTION_PROGRAM, argv);
+    const std::string solution = env_path("CTL_SOLUTION_PROGRAM");
+    execv(solution.c_str(), argv);
     return 127;
   }
   if (kind == "crash") std::raise(SIGSEGV);
@@ -135,7 +148,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (kind == "source") {
-    std::ifstream in(CTL_SOLUTION_SOURCE);
+    std::ifstream in(env_path("CTL_SOLUTION_SOURCE"));
     std::cout << in.rdbuf();
     return 0;
   }

@@ -1,0 +1,15 @@
+#pragma once
+// Where the tests find the source tree (data files, the course map) and the built programs.
+// Defined in test_paths.cpp, which CMake writes into the build folder (test_paths.cpp.in): the
+// absolute paths live in that one small file instead of every test's command line, so that a
+// clone in another folder reuses the compiler cache for everything else.
+#include <string>
+
+namespace ctl_test {
+
+// The project's source folder (the checkout), without a trailing slash.
+const std::string& source_dir();
+// The folder of the built programs (build/bin), without a trailing slash.
+const std::string& bin_dir();
+
+}  // namespace ctl_test
