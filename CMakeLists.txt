@@ -10,16 +10,18 @@ option(CTL_SANITIZE         "Build everything with AddressSanitizer and UBSan"  
 option(CTL_FUZZ             "Build the libFuzzer targets only (clang; ./workbench fuzz)" OFF)
 
 # A compiler cache (ccache) when it is installed, shared by every clone on this machine: paths
-# under the checkout are hashed relative to it (base directory) and the precompiled headers are
-# cached too (the sloppiness ccache's manual asks for them; a fresh clone's files are all new).
-# The cache lives outside the clone (ccache's default, ~/.cache/ccache). docs/BUILD.md has the numbers.
+# under the checkout are hashed relative to it (base directory), the precompiled headers are
+# cached too (the sloppiness ccache's manual asks for them; a fresh clone's files are all new),
+# and a miss costs no extra preprocessor run (depend mode: the compiler's own -MD list). The
+# cache lives outside the clone (ccache's default, ~/.cache/ccache). docs/BUILD.md has the numbers.
 option(CTL_CCACHE "Compile through ccache when it is installed" ON)
 if(CTL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(CTL_CCACHE_PROGRAM ccache)
   find_program(CTL_ENV_PROGRAM env)
   if(CTL_CCACHE_PROGRAM AND CTL_ENV_PROGRAM)
     set(CMAKE_CXX_COMPILER_LAUNCHER ${CTL_ENV_PROGRAM} CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=true
-        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${CTL_CCACHE_PROGRAM})
+        CCACHE_DEPEND=true CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+        ${CTL_CCACHE_PROGRAM})
   endif()
 endif()
 
@@ -67,8 +69,10 @@ endif()
 add_library(ctl_warnings INTERFACE)
 target_compile_options(ctl_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
-# Every precompiled header set includes this one (the Eigen decompositions compiled once, in libctl).
-set(CTL_EIGEN_INSTANCES ${PROJECT_SOURCE_DIR}/lib/src/eigen_instances.hpp)
+# Every precompiled header set includes this one (the Eigen decompositions compiled once, in libctl;
+# lib/eigen_instances/). Named by <...>, not by its path, so that the generated precompiled header
+# has no absolute path in it (ccache then hits from a clone in another folder).
+set(CTL_EIGEN_INSTANCES <ctl_eigen_instances.hpp>)
 add_subdirectory(lib)
 
 # Programs share one precompiled header set (Eigen, the ctl headers, nlohmann::json) so that

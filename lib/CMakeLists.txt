@@ -1,9 +1,11 @@
 # The ctl library: every source under src/ is part of it (one concept per file).
-file(GLOB CTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# The Eigen instances (build speed only, eigen_instances/ctl_eigen_instances.hpp) are compiled in too.
+file(GLOB CTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/eigen_instances/*.cpp)
 add_library(ctl STATIC ${CTL_SOURCES})
 add_library(ctl::ctl ALIAS ctl)
 target_include_directories(ctl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/eigen_instances>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(ctl PUBLIC Eigen3::Eigen PRIVATE ${LAPACK_LIBRARIES} PkgConfig::IPOPT $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                       $<BUILD_INTERFACE:ctl_warnings>)
@@ -22,8 +24,8 @@ endif()
 # --plot renders figure files with this script (override with the CTL_PLOT_SCRIPT environment variable).
 set_source_files_properties(src/report.cpp PROPERTIES
   COMPILE_DEFINITIONS CTL_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot")
-# The precompiled headers carry src/eigen_instances.hpp: the Eigen decompositions are compiled
-# once, in src/eigen_instances_*.cpp.
+# The precompiled headers carry eigen_instances/ctl_eigen_instances.hpp: the Eigen decompositions
+# are compiled once, in eigen_instances/*.cpp.
 if(CTL_USE_PCH)
   target_precompile_headers(ctl PRIVATE <Eigen/Dense> <Eigen/Eigenvalues> <vector> <string> ${CTL_EIGEN_INSTANCES})
 endif()

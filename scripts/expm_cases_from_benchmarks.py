@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Copy the matrix-exponential benchmark cases into the project (tests/data/expm_cases.json).
 
-Needs the shared benchmark folder (default /work/shared/benchmarks/expm.json, or the path given
-as the first argument), which a clone elsewhere does not have: the JSON it writes is committed,
+Needs the benchmark collection's expm.json (its path is the one argument), which is not part of
+the project: the JSON it writes is committed,
 so the tests never need this script. Needs numpy, scipy and mpmath (Debian: python3-scipy,
 python3-mpmath) only where a case lacks a condition number:
 
@@ -13,14 +13,16 @@ python3-mpmath) only where a case lacks a condition number:
   * pascal_nilpotent_n60 (NaN in the benchmark): the same quantity, ||K||_2 by power iteration
     on scipy.linalg.expm_frechet (double precision is plenty for a condition number).
 
-Usage: /usr/bin/python3 scripts/expm_cases_from_benchmarks.py [path/to/expm.json]
+Usage: /usr/bin/python3 scripts/expm_cases_from_benchmarks.py path/to/expm.json
 """
 import json
 import math
 import os
 import sys
 
-SRC = sys.argv[1] if len(sys.argv) > 1 else "/work/shared/benchmarks/expm.json"
+if len(sys.argv) != 2:
+    sys.exit("usage: /usr/bin/python3 scripts/expm_cases_from_benchmarks.py path/to/expm.json")
+SRC = sys.argv[1]
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "data", "expm_cases.json")
 
 

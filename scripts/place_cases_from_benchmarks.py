@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Copy the pole-placement benchmark cases into the project (tests/data/place_cases.json).
 
-Needs the shared benchmark folder (default /work/shared/benchmarks/place.json, or the path given
-as the first argument), which a clone elsewhere does not have: the JSON it writes is committed,
+Needs the benchmark collection's place.json (its path is the one argument), which is not part of
+the project: the JSON it writes is committed,
 so the tests never need this script. Standard library only.
 
 Kept per case: the inputs (A, B, poles), the exact single-input gain where known (Ackermann in
@@ -10,13 +10,15 @@ Kept per case: the inputs (A, B, poles), the exact single-input gain where known
 double-precision gain can beat), and SciPy 1.10.1's place_poles results (YT and KNV0: status,
 pole error evaluated by a multiprecision eigensolver, eigenvector condition, K error vs exact).
 
-Usage: /usr/bin/python3 scripts/place_cases_from_benchmarks.py [path/to/place.json]
+Usage: /usr/bin/python3 scripts/place_cases_from_benchmarks.py path/to/place.json
 """
 import json
 import os
 import sys
 
-SRC = sys.argv[1] if len(sys.argv) > 1 else "/work/shared/benchmarks/place.json"
+if len(sys.argv) != 2:
+    sys.exit("usage: /usr/bin/python3 scripts/place_cases_from_benchmarks.py path/to/place.json")
+SRC = sys.argv[1]
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "data", "place_cases.json")
 
 
@@ -53,7 +55,7 @@ def main():
             case["exact_eigvec_cond"] = ref["closed_loop_eigvec_cond"]
         cases.append(case)
     doc = {
-        "source": "/work/shared/benchmarks/place.json (copied by scripts/place_cases_from_benchmarks.py)",
+        "source": "the benchmark collection's place.json (copied by scripts/place_cases_from_benchmarks.py)",
         "conventions": data["conventions"],
         "sources": data["sources"],
         "cases": cases,

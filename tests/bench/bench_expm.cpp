@@ -1,5 +1,5 @@
 // Benchmarks of ctl::expm on A = randn(N)/√N (seeded std::mt19937_64): the norm stays O(1) as N
-// grows, as in SciPy's timing problems (/work/shared/benchmarks/timing.json: about 0.66 ms at
+// grows, as in SciPy's timing problems (the benchmark collection's timing.json: about 0.66 ms at
 // n = 100 with one OpenBLAS thread).
 #include <benchmark/benchmark.h>
 

@@ -1,5 +1,5 @@
-// The LU, QR and Cholesky factorizations of eigen_instances.hpp, compiled once.
-#include "eigen_instances.hpp"
+// The LU, QR and Cholesky factorizations of ctl_eigen_instances.hpp, compiled once.
+#include "ctl_eigen_instances.hpp"
 
 template class Eigen::PartialPivLU<Eigen::MatrixXd>;
 template class Eigen::PartialPivLU<Eigen::MatrixXcd>;

@@ -1,5 +1,5 @@
-// The eigenvalue solvers of eigen_instances.hpp, compiled once.
-#include "eigen_instances.hpp"
+// The eigenvalue solvers of ctl_eigen_instances.hpp, compiled once.
+#include "ctl_eigen_instances.hpp"
 
 template class Eigen::EigenSolver<Eigen::MatrixXd>;
 template CTL_EIGEN_COMPUTE(EigenSolver, MatrixXd, , bool);

@@ -1,5 +1,5 @@
-// The Schur, Hessenberg and QZ forms of eigen_instances.hpp, compiled once.
-#include "eigen_instances.hpp"
+// The Schur, Hessenberg and QZ forms of ctl_eigen_instances.hpp, compiled once.
+#include "ctl_eigen_instances.hpp"
 
 template class Eigen::RealSchur<Eigen::MatrixXd>;
 template CTL_EIGEN_COMPUTE(RealSchur, MatrixXd, , bool);
