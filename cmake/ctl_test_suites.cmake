@@ -16,8 +16,7 @@ if(NOT listing_status EQUAL 0)
   # A listing that fails is a failing test, with the reason, not a silently smaller suite.
   add_test("${CTL_SUITE_TARGET}_LIST_FAILED" "${CMAKE_COMMAND}" -E echo
            "${CTL_SUITE_EXECUTABLE} --gtest_list_tests failed (${listing_status}): ${listing_error}")
-  set_tests_properties("${CTL_SUITE_TARGET}_LIST_FAILED" PROPERTIES WILL_FAIL FALSE
-                       FAIL_REGULAR_EXPRESSION "failed")
+  set_tests_properties("${CTL_SUITE_TARGET}_LIST_FAILED" PROPERTIES FAIL_REGULAR_EXPRESSION "failed")
   return()
 endif()
 

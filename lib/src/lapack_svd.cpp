@@ -46,17 +46,15 @@ Svd svd(const char* function, const Eigen::MatrixXd& M, SingularVectors vectors)
   Eigen::MatrixXd Vt(jobvt == 'A' ? n : 0, jobvt == 'A' ? n : 0);
   Eigen::MatrixXd a = M;
   const int ldu = std::max(1, m), ldvt = std::max(1, n);
-  double* u = jobu != 'N' ? out.U.data() : nullptr;
-  double* vt = jobvt != 'N' ? Vt.data() : nullptr;
-  double dummy = 0.0;
+  double dummy = 0.0;  // LAPACK does not touch U or Vᵀ that it is not asked for
+  double* u = jobu != 'N' ? out.U.data() : &dummy;
+  double* vt = jobvt != 'N' ? Vt.data() : &dummy;
   int info = 0, lwork = -1;
   double query = 0.0;
-  dgesvd_(&jobu, &jobvt, &m, &n, a.data(), &m, out.s.data(), u ? u : &dummy, &ldu, vt ? vt : &dummy, &ldvt, &query,
-          &lwork, &info, 1, 1);
+  dgesvd_(&jobu, &jobvt, &m, &n, a.data(), &m, out.s.data(), u, &ldu, vt, &ldvt, &query, &lwork, &info, 1, 1);
   lwork = static_cast<int>(query);
   Eigen::VectorXd work(std::max(1, lwork));
-  dgesvd_(&jobu, &jobvt, &m, &n, a.data(), &m, out.s.data(), u ? u : &dummy, &ldu, vt ? vt : &dummy, &ldvt,
-          work.data(), &lwork, &info, 1, 1);
+  dgesvd_(&jobu, &jobvt, &m, &n, a.data(), &m, out.s.data(), u, &ldu, vt, &ldvt, work.data(), &lwork, &info, 1, 1);
   check_info(function, info);
   if (jobvt == 'A') out.V = Vt.transpose();
   return out;
