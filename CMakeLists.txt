@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(ControlWorkbench VERSION 0.1.0 LANGUAGES CXX)
 
-# Options (DESIGN.md): what to build. The library is always built.
+# Options (docs/BUILD.md): what to build. The library is always built.
 option(CTL_BUILD_PROGRAMS   "Build the chapter, exercise and solution programs" ON)
 option(CTL_BUILD_TESTS      "Build the GoogleTest suites"                       ON)
 option(CTL_BUILD_BENCHMARKS "Build the Google Benchmark programs"               ON)
@@ -36,7 +36,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(LAPACK REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # program support only (lib/program), not ctl::ctl
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -70,7 +70,7 @@ add_library(ctl_warnings INTERFACE)
 target_compile_options(ctl_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 # Every precompiled header set includes this one (the Eigen decompositions compiled once, in libctl;
-# lib/eigen_instances/). Named by <...>, not by its path, so that the generated precompiled header
+# lib/ctl/eigen_instances/). Named by <...>, not by its path, so that the generated precompiled header
 # has no absolute path in it (ccache then hits from a clone in another folder).
 set(CTL_EIGEN_INSTANCES <ctl_eigen_instances.hpp>)
 add_subdirectory(lib)
@@ -79,12 +79,13 @@ add_subdirectory(lib)
 # rebuilding one program after an edit takes seconds.
 if(CTL_USE_PCH)
   add_library(ctl_program_pch OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch_anchor.cpp)
-  target_link_libraries(ctl_program_pch PUBLIC ctl nlohmann_json::nlohmann_json ctl_warnings)
-  target_precompile_headers(ctl_program_pch PUBLIC <Eigen/Dense> <nlohmann/json.hpp> <ctl/ctl.hpp> ${CTL_EIGEN_INSTANCES})
+  target_link_libraries(ctl_program_pch PUBLIC ctl_program ctl_warnings)
+  target_precompile_headers(ctl_program_pch PUBLIC <Eigen/Dense> <nlohmann/json.hpp> <ctl/ctl.hpp> <program/program.hpp>
+                            ${CTL_EIGEN_INSTANCES})
 endif()
 function(ctl_add_program name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ctl nlohmann_json::nlohmann_json ctl_warnings)
+  target_link_libraries(${name} PRIVATE ctl_program ctl_warnings)
   if(CTL_USE_PCH)
     target_precompile_headers(${name} REUSE_FROM ctl_program_pch)
   endif()

@@ -9,4 +9,7 @@ foreach(source ${CHAPTER_SOURCES})
 endforeach()
 # Chapter 12 shares the robot's model and the lecture's analysis with the case study.
 target_link_libraries(ch12_mobile_robot PRIVATE wheeled_robot)
+# The optimal-control examples solve their programs with Ipopt.
+target_link_libraries(capstone_inverted_pendulum PRIVATE ctl_optimize)
+target_link_libraries(ch08_regulator PRIVATE ctl_optimize)
 add_subdirectory(quadcopter)

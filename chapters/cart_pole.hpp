@@ -57,7 +57,7 @@ inline auto model(const Parameters& p = {}) {
 }
 
 // The swing-up as an optimal-control problem: from hanging at rest, x(0) = (0, π, 0, 0), to
-// upright at rest at the origin, x(T) = 0, minimising the effort ∫u² dt, with |u| <= force_limit
+// upright at rest at the origin, x(T) = 0, minimizing the effort ∫u² dt, with |u| <= force_limit
 // and the cart on its rail |p| <= rail; Hermite-Simpson collocation on N intervals, Ipopt
 // (collocation.hpp), the dynamics straight from the Lagrangian (state_derivative).
 struct SwingUp {

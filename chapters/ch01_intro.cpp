@@ -16,15 +16,14 @@
 
 using chapter::sig;
 using chapter::to_vector;
-using chapter::tr;
-using chapter::v;
-using ctl::Report;
-using ctl::Text;
+using ctl::vec;
+using program::Report;
+using program::Text;
 using Eigen::VectorXd;
 
 namespace {
 
-std::string fmt(double x, int digits = 6) { return ctl::format_number(x, digits); }
+std::string fmt(double x, int digits = 6) { return program::format_number(x, digits); }
 
 // (1/6)ⁿ · 6ⁿ as a calculator does it: n divisions by 6, then n multiplications by 6, each rounded
 // to the precision of Real.
@@ -72,31 +71,33 @@ void exact_and_rounded(Report& r) {
   for (int n : {1, 2, 3, 5, 10, 20, 50, 100, 200}) {
     const double d = sixths<double>(n);
     const float f = sixths<float>(n);
-    rows.push_back({std::to_string(n), ctl::format_number(d, 17), ctl::format_number(f, 9), fmt(sig(std::abs(d - 1.0)), 2)});
+    rows.push_back({std::to_string(n), program::format_number(d, 17), program::format_number(f, 9), fmt(sig(std::abs(d - 1.0)), 2)});
   }
   for (int n = 1; n <= 60; ++n) errors.push_back(std::abs(sixths<double>(n) - 1.0));
   r.table({"n", "double", "float", "|double - 1|"}, rows);
   const int nd = first_failure<double>(1000), nf = first_failure<float>(1000);
-  r.integer({"first n where double precision does not give 1", "倍精度で 1 にならない最初の n"}, nd, "sixths_first_n_double");
-  r.integer({"first n where single precision does not give 1", "単精度で 1 にならない最初の n"}, nf, "sixths_first_n_float");
-  chapter::json_vector(r, to_vector(errors), "sixths_error_n1_to_60");
+  r.integer("sixths_first_n_double", {"first n where double precision does not give 1", "倍精度で 1 にならない最初の n"}, nd);
+  r.integer("sixths_first_n_float", {"first n where single precision does not give 1", "単精度で 1 にならない最初の n"}, nf);
+  r.json("sixths_error_n1_to_60", to_vector(errors));
   std::vector<double> ns, shown, bound;
   for (int n = 1; n <= 60; ++n) {
     ns.push_back(n);
     shown.push_back(std::max(errors[static_cast<std::size_t>(n - 1)], 1e-18));  // 0 cannot be drawn on a log axis
     bound.push_back(2 * n * std::ldexp(1.0, -53));
   }
-  ctl::Axes ax{tr(r, {"|(1/6)ⁿ·6ⁿ - 1| in double precision (exact zeros drawn at 1e-18)", "倍精度での |(1/6)ⁿ·6ⁿ - 1| (厳密に 0 の点は 1e-18 に描画)"}),
+  program::Axes ax{r.tr({"|(1/6)ⁿ·6ⁿ - 1| in double precision (exact zeros drawn at 1e-18)", "倍精度での |(1/6)ⁿ·6ⁿ - 1| (厳密に 0 の点は 1e-18 に描画)"}),
                "n", "|error|", false, true, false, {}, {}, {}, {}};
   ax.add("|(1/6)ⁿ·6ⁿ - 1|", to_vector(ns), to_vector(shown), "markers");
-  ax.add(tr(r, {"bound 2n·2^-53", "上界 2n·2^-53"}), to_vector(ns), to_vector(bound), "dashed");
-  r.figure(ctl::Figure{"sec0_sixths", tr(r, {"0 (1/6)ⁿ × 6ⁿ: rounding error", "0 (1/6)ⁿ × 6ⁿ: 丸め誤差"}), {ax}});
-  r.value({"unit roundoff of double, 2^-53", "倍精度の丸めの単位 2^-53"}, std::numeric_limits<double>::epsilon() / 2, "", "unit_roundoff");
+  ax.add(r.tr({"bound 2n·2^-53", "上界 2n·2^-53"}), to_vector(ns), to_vector(bound), "dashed");
+  r.figure(program::Figure{"sec0_sixths", r.tr({"0 (1/6)ⁿ × 6ⁿ: rounding error", "0 (1/6)ⁿ × 6ⁿ: 丸め誤差"}), {ax}});
+  r.value("unit_roundoff", {"unit roundoff of double, 2^-53", "倍精度の丸めの単位 2^-53"},
+          std::numeric_limits<double>::epsilon() / 2);
   int underflow = 0;
   for (int n = 1; n <= 1000 && !underflow; ++n)
     if (sixths<float>(n) == 0.0f) underflow = n;
-  r.integer({"first n where single precision gives 0 ((1/6)ⁿ underflows)", "単精度で 0 になる最初の n ((1/6)ⁿ のアンダーフロー)"}, underflow,
-            "sixths_underflow_n_float");
+  r.integer("sixths_underflow_n_float",
+            {"first n where single precision gives 0 ((1/6)ⁿ underflows)", "単精度で 0 になる最初の n ((1/6)ⁿ のアンダーフロー)"},
+            underflow);
   r.conclusion({"each of the 2n roundings errs by at most 2^-53 relative, so the result stays within about 2n·2^-53 of 1 "
                 "(observed far less: the errors partly cancel): not wrong, but not exact; and once (1/6)ⁿ is below the "
                 "smallest number of the format the result is 0",
@@ -108,22 +109,23 @@ void integers_and_constants(Report& r) {
   r.section("演習1-1", {"2^100, π/2 and the imaginary unit", "2^100、π/2 と虚数単位"});
   const std::string exact = power_of_two(100);
   const double d = std::pow(2.0, 100);
-  r.string({"2^100 exactly (Mathematica 2^100)", "2^100 の厳密値 (Mathematica 2^100)"}, exact, "pow2_100_exact");
-  r.value({"2.^100 as a double", "倍精度の 2.^100"}, d, "", "pow2_100_double");
-  r.string({"the same double to 31 digits", "同じ double を 31 桁で"}, ctl::format_number(d, 31));
-  r.string({"N[2^100, 2]", "N[2^100, 2]"}, ctl::format_number(d, 2), "pow2_100_two_digits");
+  r.string("pow2_100_exact", {"2^100 exactly (Mathematica 2^100)", "2^100 の厳密値 (Mathematica 2^100)"}, exact);
+  r.value("pow2_100_double", {"2.^100 as a double", "倍精度の 2.^100"}, d);
+  r.string("", {"the same double to 31 digits", "同じ double を 31 桁で"}, program::format_number(d, 31));
+  r.string("pow2_100_two_digits", {"N[2^100, 2]", "N[2^100, 2]"}, program::format_number(d, 2));
   r.text({"A power of two is one of the few large integers a double holds exactly (one significant bit); 3^100 it "
           "does not: its 48 digits do not fit in 53 bits.",
           "2 のべき乗は double が厳密に表せる数少ない大きな整数である (有効ビットが 1 つ)。3^100 の 48 桁は 53 ビットに"
           "収まらないので厳密には表せない。"},
          true);
   const double half_pi = std::acos(-1.0) / 2;
-  r.value({"π/2 (N[Pi/2])", "π/2 (N[Pi/2])"}, half_pi, "", "half_pi");
-  r.string({"π/2 to 17 digits: the double nearest π/2", "17 桁の π/2: π/2 に最も近い double"}, ctl::format_number(half_pi, 17));
+  r.value("half_pi", {"π/2 (N[Pi/2])", "π/2 (N[Pi/2])"}, half_pi);
+  r.string("", {"π/2 to 17 digits: the double nearest π/2", "17 桁の π/2: π/2 に最も近い double"},
+           program::format_number(half_pi, 17));
   const std::complex<double> I(0, 1);
   Eigen::VectorXcd z(3);
   z << I * I, I * I * I, (1.0 + I) * (1.0 + I);
-  r.complex_vector({"I·I, I³, (1 + I)²", "I·I、I³、(1 + I)²"}, z, "complex_powers");
+  r.complex_vector("complex_powers", {"I·I, I³, (1 + I)²", "I·I、I³、(1 + I)²"}, z);
   r.conclusion({"I² = -1, I³ = -I, (1 + I)² = 2I: exact here, since every product involves only 0 and ±1",
                 "I² = -1、I³ = -I、(1 + I)² = 2I: 積が 0 と ±1 だけなのでここでは厳密"});
 }
@@ -138,16 +140,19 @@ double cardano_real_root() {
 
 void roots_section(Report& r) {
   r.section("演習1-2", {"Solving equations: closed form and numerical roots", "方程式を解く: 解の公式と数値解"});
-  const VectorXd cubic = v({1, 1, 0, 1}), quintic = v({1, 0, 0, 1, 0, 1});
+  const VectorXd cubic = vec({1, 1, 0, 1}), quintic = vec({1, 0, 0, 1, 0, 1});
   const Eigen::VectorXcd rc = ctl::roots(cubic), rq = ctl::roots(quintic);
-  r.complex_vector({"roots of x³ + x² + 1 (numerical, ctl::roots)", "x³ + x² + 1 の根 (数値解、ctl::roots)"}, rc, "cubic_roots");
+  r.complex_vector("cubic_roots", {"roots of x³ + x² + 1 (numerical, ctl::roots)", "x³ + x² + 1 の根 (数値解、ctl::roots)"},
+                   rc);
   const double xr = cardano_real_root();
-  r.value({"its real root by Cardano's formula (Solve)", "カルダノの公式による実根 (Solve)"}, xr, "", "cubic_cardano_real_root");
-  r.complex_vector({"roots of x⁵ + x² + 1 (NSolve; no general formula for degree 5)", "x⁵ + x² + 1 の根 (NSolve、5 次には一般的な解の公式がない)"}, rq,
-                   "quintic_roots");
+  r.value("cubic_cardano_real_root", {"its real root by Cardano's formula (Solve)", "カルダノの公式による実根 (Solve)"}, xr);
+  r.complex_vector("quintic_roots",
+                   {"roots of x⁵ + x² + 1 (NSolve; no general formula for degree 5)", "x⁵ + x² + 1 の根 (NSolve、5 次には一般的な解の公式がない)"},
+                   rq);
   double residual = 0.0;
   for (Eigen::Index i = 0; i < rq.size(); ++i) residual = std::max(residual, std::abs(ctl::polyval(quintic, rq[i])));
-  r.value({"max |p(r)| over the quintic's computed roots", "5 次式の計算された根での max |p(r)|"}, sig(residual), "", "quintic_residual");
+  r.value("quintic_residual", {"max |p(r)| over the quintic's computed roots", "5 次式の計算された根での max |p(r)|"},
+          sig(residual));
   r.conclusion({"Abel-Ruffini: from degree 5 on there is no general formula in radicals (Solve gives up), but the roots "
                 "are the eigenvalues of the companion matrix, computed to rounding error (NSolve, MATLAB roots)",
                 "アーベル・ルフィニの定理により 5 次以上には一般的な解の公式がない (Solve は解を返さない) が、根はコンパニオン行列の"
@@ -157,7 +162,7 @@ void roots_section(Report& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const ctl::ProgramInfo info{
+  const program::ProgramInfo info{
       "ch01_intro",
       {"Introduction: exact and numerical computation", "はじめに: 厳密計算と数値計算"},
       "1-1, 1-2, 0 (数式処理ソフト), 演習1",
@@ -169,7 +174,7 @@ int main(int argc, char** argv) {
        {"half_pi, complex_powers", "pi/2; I*I, I^3, (1+I)^2 as [re, im]"},
        {"cubic_roots, cubic_cardano_real_root", "roots of x^3 + x^2 + 1 and its real root by Cardano"},
        {"quintic_roots, quintic_residual", "roots of x^5 + x^2 + 1 and max |p(r)|"}}};
-  return ctl::run_program(argc, argv, info, [](Report& r) {
+  return program::run_program(argc, argv, info, [](Report& r) {
     r.chapter("1", {"Introduction", "はじめに"});
     r.text({"Control design software (MATLAB, 1984; Mathematica, 1988) made modern control practical. This workbench is "
             "the same idea in C++: a library (ctl) with MATLAB's names, and one program per chapter. The lecture ends "

@@ -12,23 +12,21 @@
 
 #include "chapter_tools.hpp"
 
-using chapter::axes;
-using chapter::plot;
+using program::time_axes;
 using chapter::sig;
 using chapter::to_vector;
-using chapter::tr;
-using chapter::v;
-using ctl::Report;
-using ctl::Text;
+using ctl::vec;
+using program::Report;
+using program::Text;
 using Eigen::VectorXd;
 
 namespace {
 
 constexpr double kG = 9.81;  // g [m/s²]
 
-std::string fmt(double x, int digits = 6) { return ctl::format_number(x, digits); }
+std::string fmt(double x, int digits = 6) { return program::format_number(x, digits); }
 
-// F = (u): the input is the generalised force on the one coordinate.
+// F = (u): the input is the generalized force on the one coordinate.
 struct Force {
   template <class V, class U>
   ctl::MechVector<typename V::Scalar> operator()(const V& q, const V&, const U& u) const {
@@ -59,14 +57,16 @@ void falling_mass(Report& r) {
   r.text({"L = ½ m ẋ² - m g x (2-22), m = 2 kg, g = 9.81 m/s², at x = 3 m, ẋ = -1.5 m/s with F = 5 N:",
           "L = ½ m ẋ² - m g x (2-22)、m = 2 kg、g = 9.81 m/s²、x = 3 m、ẋ = -1.5 m/s、F = 5 N のとき:"},
          true);
-  const double M = body.mass_matrix(v({x}), v({xd}))(0, 0), h = body.bias(v({x}), v({xd}))(0);
-  const double a = body.accelerations(v({x}), v({xd}), v({F}))(0);
-  r.value({"∂²L/∂ẋ² (d/dt ∂L/∂ẋ = m ẍ, (2-23))", "∂²L/∂ẋ² (d/dt ∂L/∂ẋ = m ẍ, (2-23))"}, M, "kg", "eq2_23_mass");
-  r.value({"-∂L/∂x (= m g, (2-24))", "-∂L/∂x (= m g, (2-24))"}, h, "N", "eq2_24_bias");
-  r.value({"ẍ from Lagrange, m ẍ + m g = F (2-25)", "ラグランジュから ẍ、m ẍ + m g = F (2-25)"}, a, "m/s²", "eq2_25_acceleration");
-  r.value({"ẍ from Newton, m ẍ = -m g + F (2-26)", "ニュートンから ẍ、m ẍ = -m g + F (2-26)"}, -kG + F / m, "m/s²", "eq2_26_acceleration");
-  chapter::json_value(r, m, "eq2_20_m");
-  chapter::json_value(r, F, "eq2_20_F");
+  const double M = body.mass_matrix(vec({x}), vec({xd}))(0, 0), h = body.bias(vec({x}), vec({xd}))(0);
+  const double a = body.accelerations(vec({x}), vec({xd}), vec({F}))(0);
+  r.value("eq2_23_mass", {"∂²L/∂ẋ² (d/dt ∂L/∂ẋ = m ẍ, (2-23))", "∂²L/∂ẋ² (d/dt ∂L/∂ẋ = m ẍ, (2-23))"}, M, "kg");
+  r.value("eq2_24_bias", {"-∂L/∂x (= m g, (2-24))", "-∂L/∂x (= m g, (2-24))"}, h, "N");
+  r.value("eq2_25_acceleration", {"ẍ from Lagrange, m ẍ + m g = F (2-25)", "ラグランジュから ẍ、m ẍ + m g = F (2-25)"}, a,
+          "m/s²");
+  r.value("eq2_26_acceleration", {"ẍ from Newton, m ẍ = -m g + F (2-26)", "ニュートンから ẍ、m ẍ = -m g + F (2-26)"},
+          -kG + F / m, "m/s²");
+  r.json("eq2_20_m", m);
+  r.json("eq2_20_F", F);
   r.conclusion({"(2-25) and (2-26) are the same equation", "(2-25) と (2-26) は同じ式である"});
 }
 
@@ -89,40 +89,44 @@ void pendulum(Report& r) {
   std::vector<double> lagrange, newton;
   std::vector<std::vector<std::string>> rows;
   for (double th : angles) {
-    lagrange.push_back(pend.accelerations(v({th}), v({0.3}), VectorXd(0))(0));
+    lagrange.push_back(pend.accelerations(vec({th}), vec({0.3}), VectorXd(0))(0));
     newton.push_back(-kG / l * std::sin(th));
     rows.push_back({fmt(th, 3), fmt(newton.back()), fmt(lagrange.back()), fmt(sig(std::abs(newton.back() - lagrange.back())), 2)});
   }
   r.table({"θ [rad]", "θ̈ Newton", "θ̈ Lagrange", "|difference|"}, rows);
-  chapter::json_vector(r, to_vector(angles), "ex2_1_theta");
-  chapter::json_vector(r, to_vector(newton), "ex2_1_newton");
-  chapter::json_vector(r, to_vector(lagrange), "ex2_1_lagrange");
-  const ctl::Jacobians lin = pend.jacobians(v({0.0, 0.0}), VectorXd(0));
+  r.json("ex2_1_theta", to_vector(angles));
+  r.json("ex2_1_newton", to_vector(newton));
+  r.json("ex2_1_lagrange", to_vector(lagrange));
+  const ctl::Jacobians lin = pend.jacobians(vec({0.0, 0.0}), VectorXd(0));
   const double omega = std::sqrt(-lin.A(1, 0));
-  r.value({"small swings: θ̈ = -(g/l)θ, natural frequency √(g/l)", "微小振動: θ̈ = -(g/l)θ、固有角振動数 √(g/l)"}, omega, "rad/s", "ex2_1_omega");
-  r.value({"period 2π/ω", "周期 2π/ω"}, 2 * std::acos(-1.0) / omega, "s", "ex2_1_period");
-  chapter::json_value(r, m, "ex2_1_m");
-  chapter::json_value(r, l, "ex2_1_l");
+  r.value("ex2_1_omega", {"small swings: θ̈ = -(g/l)θ, natural frequency √(g/l)", "微小振動: θ̈ = -(g/l)θ、固有角振動数 √(g/l)"},
+          omega, "rad/s");
+  r.value("ex2_1_period", {"period 2π/ω", "周期 2π/ω"}, 2 * std::acos(-1.0) / omega, "s");
+  r.json("ex2_1_m", m);
+  r.json("ex2_1_l", l);
 
   // (2-15)-(2-17): E = q̇ ∂L/∂q̇ - L = T + U stays constant along the motion.
   ctl::OdeOptions opt;
   opt.rtol = 1e-11;
   opt.atol = 1e-12;
   opt.t_out = VectorXd::LinSpaced(501, 0.0, 10.0);
-  const VectorXd x0 = v({2.5, 0.0});
+  const VectorXd x0 = vec({2.5, 0.0});
   const ctl::Trajectory run = ctl::dopri45([&](double, const VectorXd& x) { return pend.derivative(x, VectorXd(0)); }, x0, 0.0, 10.0, opt);
   VectorXd E(run.t.size());
   for (Eigen::Index k = 0; k < run.t.size(); ++k) E[k] = pend.energy(run.x.row(k).head(1).transpose(), run.x.row(k).tail(1).transpose());
   const double E0 = pend.energy(x0.head(1), x0.tail(1));
   const double drift = (E.array() - E0).abs().maxCoeff() / std::abs(E0);
-  r.value({"energy T + U at θ(0) = 2.5 rad, θ̇(0) = 0 (2-17)", "θ(0) = 2.5 rad、θ̇(0) = 0 でのエネルギー T + U (2-17)"}, E0, "J", "eq2_17_energy");
-  r.value({"largest relative change of T + U over 10 s (dopri45, rtol 1e-11)", "10 s 間の T + U の最大相対変化 (dopri45、rtol 1e-11)"},
-          sig(drift), "", "eq2_17_energy_drift");
-  ctl::Axes th = axes(tr(r, {"θ(t) of the pendulum from 2.5 rad", "2.5 rad からの振り子の θ(t)"}), "θ [rad]");
-  plot(th, "θ", run.t, run.x.col(0));
-  ctl::Axes en = axes(tr(r, {"T + U (2-17)", "T + U (2-17)"}), "E [J]");
-  plot(en, "T + U", run.t, E);
-  r.figure(ctl::Figure{"ex2-1_pendulum", tr(r, {"演習2-1 pendulum: motion and energy", "演習2-1 振り子: 運動とエネルギー"}), {th, en}});
+  r.value("eq2_17_energy",
+          {"energy T + U at θ(0) = 2.5 rad, θ̇(0) = 0 (2-17)", "θ(0) = 2.5 rad、θ̇(0) = 0 でのエネルギー T + U (2-17)"}, E0,
+          "J");
+  r.value("eq2_17_energy_drift",
+          {"largest relative change of T + U over 10 s (dopri45, rtol 1e-11)", "10 s 間の T + U の最大相対変化 (dopri45、rtol 1e-11)"},
+          sig(drift));
+  program::Axes th = time_axes(r.tr({"θ(t) of the pendulum from 2.5 rad", "2.5 rad からの振り子の θ(t)"}), "θ [rad]");
+  th.plot("θ", run.t, run.x.col(0));
+  program::Axes en = time_axes(r.tr({"T + U (2-17)", "T + U (2-17)"}), "E [J]");
+  en.plot("T + U", run.t, E);
+  r.figure(program::Figure{"ex2-1_pendulum", r.tr({"演習2-1 pendulum: motion and energy", "演習2-1 振り子: 運動とエネルギー"}), {th, en}});
   r.conclusion({"Newton and Lagrange give the same θ̈; T + U is conserved to integration accuracy, as (2-17) says",
                 "ニュートンとラグランジュの θ̈ は一致し、T + U は (2-17) のとおり積分精度で保存される"});
 }
@@ -139,12 +143,12 @@ void dissipation(Report& r) {
   auto L = [m, k](const auto& q, const auto& qd) { return 0.5 * m * qd[0] * qd[0] - 0.5 * k * q[0] * q[0]; };
   auto D = [c](const auto&, const auto& qd) { return 0.5 * c * qd[0] * qd[0]; };
   const auto smd = ctl::lagrangian_system(1, 1, L, Force{}, D);
-  const ctl::StateSpace lin = smd.linearize(v({0.0, 0.0}), v({0.0}));
-  r.matrix({"A", "A"}, chapter::chop(lin.A), "eq2_18_A");
-  r.matrix({"B", "B"}, chapter::chop(lin.B), "eq2_18_B");
-  chapter::json_value(r, m, "eq2_18_m");
-  chapter::json_value(r, c, "eq2_18_c");
-  chapter::json_value(r, k, "eq2_18_k");
+  const ctl::StateSpace lin = smd.linearize(vec({0.0, 0.0}), vec({0.0}));
+  r.matrix("eq2_18_A", {"A", "A"}, chapter::chop(lin.A));
+  r.matrix("eq2_18_B", {"B", "B"}, chapter::chop(lin.B));
+  r.json("eq2_18_m", m);
+  r.json("eq2_18_c", c);
+  r.json("eq2_18_k", k);
   r.conclusion({"A = [0 1; -k/m -c/m], B = [0; 1/m]: the state equation of (3-1) used from chapter 3 on",
                 "A = [0 1; -k/m -c/m]、B = [0; 1/m]: 第 3 章以降で用いる (3-1) の状態方程式"});
 }
@@ -152,7 +156,7 @@ void dissipation(Report& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const ctl::ProgramInfo info{
+  const program::ProgramInfo info{
       "ch02_equations_of_motion",
       {"Equations of motion", "運動方程式"},
       "2-1 .. 2-5, (2-1)-(2-26), 演習2-1",
@@ -160,10 +164,10 @@ int main(int argc, char** argv) {
        {"eq2_23_mass, eq2_24_bias", "d2L/dxdot2 and -dL/dx of (2-22)"},
        {"eq2_25_acceleration, eq2_26_acceleration", "xddot from Lagrange (2-25) and from Newton (2-26)"},
        {"ex2_1_m, ex2_1_l, ex2_1_theta, ex2_1_newton, ex2_1_lagrange", "the pendulum: thetaddot at theta (thetadot = 0.3)"},
-       {"ex2_1_omega, ex2_1_period", "sqrt(g/l) from the linearisation, and 2 pi / omega"},
+       {"ex2_1_omega, ex2_1_period", "sqrt(g/l) from the linearization, and 2 pi / omega"},
        {"eq2_17_energy, eq2_17_energy_drift", "T + U from theta(0) = 2.5 rad and its largest relative change over 10 s"},
        {"eq2_18_m, eq2_18_c, eq2_18_k, eq2_18_A, eq2_18_B", "spring-mass-damper (3-1) from (2-18), (2-19)"}}};
-  return ctl::run_program(argc, argv, info, [](Report& r) {
+  return program::run_program(argc, argv, info, [](Report& r) {
     r.chapter("2", {"Equations of motion", "運動方程式"});
     newton_and_lagrange(r);
     dissipation(r);

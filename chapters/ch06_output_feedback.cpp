@@ -1,4 +1,4 @@
-// Chapter 6 出力フィードバック制御 (output feedback): stabilisation by feedback (6-1)-(6-3), the
+// Chapter 6 出力フィードバック制御 (output feedback): stabilization by feedback (6-1)-(6-3), the
 // steady-state error (6-4), P, I, D control (6-5)-(6-10), Bode diagrams (6-4 節) and the gain and
 // phase margins (6-5 節), with 演習6-1 .. 6-4.
 // A readable script over the ctl library: what a student would type in MATLAB, line by line.
@@ -10,25 +10,19 @@
 
 using chapter::chop;
 using chapter::sig;
-using chapter::tr;
-using chapter::v;
-using ctl::Report;
-using ctl::Text;
+using ctl::vec;
+using program::Report;
+using program::Text;
 using ctl::TransferFunction;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 namespace {
 
-TransferFunction gain(double K) { return ctl::tf(v({K}), v({1})); }
-
-VectorXd uniform(double t_end, double dt) {
-  const auto n = static_cast<Eigen::Index>(std::lround(t_end / dt)) + 1;
-  return VectorXd::LinSpaced(n, 0.0, t_end);
-}
+TransferFunction gain(double K) { return ctl::tf(vec({K}), vec({1})); }
 
 // The plant of 例 6-3 and 演習6-3: the loop of 例 6-1 closed with K = 1.5, 1/(s - 0.5 + 1.5) = 1/(s + 1).
-TransferFunction plant_6_3() { return ctl::feedback(ctl::tf(v({1}), v({1, -0.5})), gain(1.5)); }
+TransferFunction plant_6_3() { return ctl::feedback(ctl::tf(vec({1}), vec({1, -0.5})), gain(1.5)); }
 
 // Unit negative feedback around C(s)P(s) (図 6-2): Y/R = CP/(1 + CP).
 TransferFunction closed_loop(const TransferFunction& C, const TransferFunction& P) {
@@ -38,36 +32,36 @@ TransferFunction closed_loop(const TransferFunction& C, const TransferFunction& 
 std::string fmt(double x, int digits = 4, const std::string& unit = "") {
   if (std::isinf(x)) return x > 0 ? "∞" : "-∞";
   if (std::isnan(x)) return "—";
-  return ctl::format_number(sig(x, digits), digits) + unit;
+  return program::format_number(sig(x, digits), digits) + unit;
 }
 
-// 例 6-1, (6-1)-(6-3), 演習6-1: u = r - K y stabilises 1/(s - 0.5) for K > 0.5.
+// 例 6-1, (6-1)-(6-3), 演習6-1: u = r - K y stabilizes 1/(s - 0.5) for K > 0.5.
 void example_6_1(Report& r) {
   r.section({"6-1 例6-1"}, {"Stabilisation by feedback: 1/(s - 0.5) with u = r - K y (6-1)-(6-3)",
                            "フィードバック制御による安定化 (一次系)"});
-  const TransferFunction G = ctl::tf(v({1}), v({1, -0.5}));
-  r.transfer_function({"(6-1) G(s)", "(6-1) G(s)"}, G);
-  r.complex_vector({"pole", "極"}, ctl::pole(G));
+  const TransferFunction G = ctl::tf(vec({1}), vec({1, -0.5}));
+  r.transfer_function("", {"(6-1) G(s)", "(6-1) G(s)"}, G);
+  r.complex_vector("", {"pole", "極"}, ctl::pole(G));
   r.text({"u = r - K y (6-2) gives Y/R = 1/(s - 0.5 + K) (6-3), the pole 0.5 - K:",
           "u = r - K y (6-2) とすると Y/R = 1/(s - 0.5 + K) (6-3)、極は 0.5 - K:"});
-  const VectorXd Ks = v({0.0, 0.25, 0.5, 1.0, 1.5, 3.0});
+  const VectorXd Ks = vec({0.0, 0.25, 0.5, 1.0, 1.5, 3.0});
   VectorXd poles(Ks.size());
   std::vector<std::vector<std::string>> rows;
   for (Eigen::Index k = 0; k < Ks.size(); ++k) {
     const TransferFunction T = ctl::feedback(G, gain(Ks(k)));
     poles(k) = ctl::pole(T)(0).real();
     const bool stable = ctl::is_stable(T);
-    rows.push_back({ctl::format_number(Ks(k)), ctl::format_polynomial(chapter::tidy(T.den)), ctl::format_number(poles(k)),
-                    tr(r, stable ? Text{"stable", "安定"}
+    rows.push_back({program::format_number(Ks(k)), program::format_polynomial(chapter::tidy(T.den)), program::format_number(poles(k)),
+                    r.tr(stable ? Text{"stable", "安定"}
                                  : (poles(k) == 0.0 ? Text{"marginal (integrator)", "安定限界 (積分器)"}
                                                     : Text{"unstable", "不安定"}))});
   }
-  r.table({"K", tr(r, {"denominator", "分母"}), tr(r, {"pole 0.5 - K", "極 0.5 - K"}), tr(r, {"verdict", "判定"})}, rows);
-  chapter::json_vector(r, Ks, "ex6_1_K");
-  chapter::json_vector(r, poles, "ex6_1_poles");
+  r.table({"K", r.tr({"denominator", "分母"}), r.tr({"pole 0.5 - K", "極 0.5 - K"}), r.tr({"verdict", "判定"})}, rows);
+  r.json("ex6_1_K", Ks);
+  r.json("ex6_1_poles", poles);
 
   // 演習6-1: y(t) and the error r - y for a unit step r.
-  const VectorXd t = uniform(8.0, 0.01);
+  const VectorXd t = ctl::time_grid(8.0, 0.01);
   std::vector<ctl::Response> runs, errors;
   std::vector<std::string> labels;
   for (double K : {1.0, 1.5, 3.0, 10.0}) {
@@ -76,13 +70,13 @@ void example_6_1(Report& r) {
     e.y = (1.0 - y.y.array()).matrix();
     runs.push_back(y);
     errors.push_back(e);
-    labels.push_back("K = " + ctl::format_number(K));
+    labels.push_back("K = " + program::format_number(K));
   }
   const double one = 1.0;
-  ctl::Figure fig = ctl::response_figure("ex6-1_feedback_steps",
-                                         tr(r, {"Example 6-1: y(t) and r - y for u = r - Ky", "例 6-1 応答 y(t) と偏差 r - y"}),
+  program::Figure fig = program::response_figure("ex6-1_feedback_steps",
+                                         r.tr({"Example 6-1: y(t) and r - y for u = r - Ky", "例 6-1 応答 y(t) と偏差 r - y"}),
                                          runs, labels, "y", &one);
-  ctl::Figure err = ctl::response_figure("", "", errors, labels, "r - y");
+  program::Figure err = program::response_figure("", "", errors, labels, "r - y");
   err.axes[0].hlines.push_back({0.0, ""});
   fig.axes.push_back(err.axes[0]);
   r.figure(fig);
@@ -97,9 +91,9 @@ void example_6_2(Report& r) {
           "Checked against 1 - G_cl(0) and a simulation to t = 40 s:",
           "最終値の定理より e(∞) = lim s(R - Y) = (K - 1.5)/(K - 0.5)·r (6-4)、r = 1 のステップ。"
           "1 - G_cl(0) および t = 40 s までのシミュレーションと比較:"});
-  const TransferFunction G = ctl::tf(v({1}), v({1, -0.5}));
-  const VectorXd Ks = v({1.0, 1.5, 2.0, 3.0, 10.0});
-  const VectorXd t = uniform(40.0, 0.01);
+  const TransferFunction G = ctl::tf(vec({1}), vec({1, -0.5}));
+  const VectorXd Ks = vec({1.0, 1.5, 2.0, 3.0, 10.0});
+  const VectorXd t = ctl::time_grid(40.0, 0.01);
   VectorXd formula(Ks.size()), final_value(Ks.size()), simulated(Ks.size());
   std::vector<std::vector<std::string>> rows;
   for (Eigen::Index k = 0; k < Ks.size(); ++k) {
@@ -107,13 +101,13 @@ void example_6_2(Report& r) {
     formula(k) = (Ks(k) - 1.5) / (Ks(k) - 0.5);
     final_value(k) = chop(VectorXd::Constant(1, 1.0 - ctl::dcgain(T)))(0);
     simulated(k) = chop(VectorXd::Constant(1, 1.0 - ctl::step(T, t).y(t.size() - 1, 0)), 1e-9)(0);
-    rows.push_back({ctl::format_number(Ks(k)), fmt(formula(k), 6), fmt(final_value(k), 6), fmt(simulated(k), 6)});
+    rows.push_back({program::format_number(Ks(k)), fmt(formula(k), 6), fmt(final_value(k), 6), fmt(simulated(k), 6)});
   }
-  r.table({"K", "(K - 1.5)/(K - 0.5)", "1 - G_cl(0)", tr(r, {"simulated e(40)", "シミュレーション e(40)"})}, rows);
-  chapter::json_vector(r, Ks, "ex6_2_K");
-  chapter::json_vector(r, formula, "ex6_2_error_formula");
-  chapter::json_vector(r, final_value, "ex6_2_error_dcgain");
-  chapter::json_vector(r, simulated, "ex6_2_error_simulated");
+  r.table({"K", "(K - 1.5)/(K - 0.5)", "1 - G_cl(0)", r.tr({"simulated e(40)", "シミュレーション e(40)"})}, rows);
+  r.json("ex6_2_K", Ks);
+  r.json("ex6_2_error_formula", formula);
+  r.json("ex6_2_error_dcgain", final_value);
+  r.json("ex6_2_error_simulated", simulated);
   r.conclusion({"K = 1.5 makes the steady-state error 0, but then the pole is fixed at -1: speed and accuracy conflict",
                 "K = 1.5 で定常偏差は 0 になるが、極は -1 に固定される: 速応性と定常偏差は両立しない"});
 }
@@ -122,7 +116,7 @@ void example_6_2(Report& r) {
 void example_6_3(Report& r) {
   r.section({"6-3 例6-3"}, {"P, I and D control of 1/(s + 1) (6-5)-(6-10)", "過渡応答の改善 (PID 制御)"});
   const TransferFunction P = plant_6_3();
-  r.transfer_function({"P(s) (例 6-1 with K = 1.5)", "P(s) (例 6-1 で K = 1.5)"}, P, "ex6_3_plant");
+  r.transfer_function("ex6_3_plant", {"P(s) (例 6-1 with K = 1.5)", "P(s) (例 6-1 で K = 1.5)"}, P);
   struct Item {
     Text name;
     TransferFunction C;
@@ -133,9 +127,9 @@ void example_6_3(Report& r) {
   const std::vector<Item> items{
       {{"P, Kp = 1", "比例 Kp = 1"}, gain(1.0), 1.0 / (1.0 + 1.0), "1/(1 + Kp) (6-8)"},
       {{"P, Kp = 4", "比例 Kp = 4"}, gain(Kp), 1.0 / (1.0 + Kp), "1/(1 + Kp) (6-8)"},
-      {{"I, Ki = 1", "積分 Ki = 1"}, ctl::tf(v({Ki}), v({1, 0})), 0.0, "0 (6-9)"},
-      {{"D, Kd = 1", "微分 Kd = 1"}, ctl::tf(v({Kd, 0}), v({1})), 1.0, "r (6-10)"}};
-  const VectorXd t = uniform(40.0, 0.01);
+      {{"I, Ki = 1", "積分 Ki = 1"}, ctl::tf(vec({Ki}), vec({1, 0})), 0.0, "0 (6-9)"},
+      {{"D, Kd = 1", "微分 Kd = 1"}, ctl::tf(vec({Kd, 0}), vec({1})), 1.0, "r (6-10)"}};
+  const VectorXd t = ctl::time_grid(40.0, 0.01);
   VectorXd formula(4), final_value(4), simulated(4);
   std::vector<ctl::Response> runs;
   std::vector<std::string> labels;
@@ -148,18 +142,18 @@ void example_6_3(Report& r) {
     final_value(kk) = chop(VectorXd::Constant(1, 1.0 - ctl::dcgain(T)))(0);
     // the slowest closed-loop mode has decayed to about e^{-20} ≈ 2e-9 at t = 40 s
     simulated(kk) = chop(VectorXd::Constant(1, 1.0 - resp.y(t.size() - 1, 0)), 1e-8)(0);
-    rows.push_back({tr(r, items[k].name), chapter::ratio(T.num, T.den),
+    rows.push_back({r.tr(items[k].name), chapter::ratio(T.num, T.den),
                     items[k].formula + " = " + fmt(formula(kk)), fmt(final_value(kk), 6), fmt(simulated(kk), 6)});
     runs.push_back(resp);
-    labels.push_back(tr(r, items[k].name));
+    labels.push_back(r.tr(items[k].name));
   }
-  r.table({"C(s)", "Y/R", tr(r, {"e(∞) (lecture)", "e(∞) (講義)"}), "1 - G_cl(0)", tr(r, {"simulated e(40)", "シミュレーション e(40)"})},
+  r.table({"C(s)", "Y/R", r.tr({"e(∞) (lecture)", "e(∞) (講義)"}), "1 - G_cl(0)", r.tr({"simulated e(40)", "シミュレーション e(40)"})},
           rows);
-  chapter::json_vector(r, formula, "ex6_3_error_formula");
-  chapter::json_vector(r, final_value, "ex6_3_error_dcgain");
-  chapter::json_vector(r, simulated, "ex6_3_error_simulated");
+  r.json("ex6_3_error_formula", formula);
+  r.json("ex6_3_error_dcgain", final_value);
+  r.json("ex6_3_error_simulated", simulated);
   const double one = 1.0;
-  r.figure(ctl::response_figure("ex6-3_p_i_d_steps", tr(r, {"Example 6-3: P, I and D control of 1/(s + 1)", "例 6-3 P, I, D 制御のステップ応答"}),
+  r.figure(program::response_figure("ex6-3_p_i_d_steps", r.tr({"Example 6-3: P, I and D control of 1/(s + 1)", "例 6-3 P, I, D 制御のステップ応答"}),
                                 runs, labels, "y", &one));
   r.conclusion({"integral control removes the steady-state error whatever its gain; D alone does not track at all",
                 "積分制御はゲインによらず定常偏差を 0 にする。微分制御だけでは目標値に追従しない"});
@@ -180,9 +174,9 @@ void exercise_6_3(Report& r) {
   std::vector<std::vector<std::string>> rows;
   std::vector<ctl::Response> runs;
   std::vector<std::string> labels;
-  const VectorXd t = uniform(8.0, 0.005);
+  const VectorXd t = ctl::time_grid(8.0, 0.005);
   for (const Gains& g : sets) {
-    const TransferFunction C = ctl::tf(v({g.Kd, g.Kp, g.Ki}), v({1, 0}));
+    const TransferFunction C = ctl::tf(vec({g.Kd, g.Kp, g.Ki}), vec({1, 0}));
     const TransferFunction T = closed_loop(C, P);
     const ctl::StepInfo si = ctl::stepinfo(T);
     rows.push_back({fmt(g.Kp) + ", " + fmt(g.Ki) + ", " + fmt(g.Kd),
@@ -192,30 +186,30 @@ void exercise_6_3(Report& r) {
     runs.push_back(ctl::step(T, t));
     labels.push_back("Kp, Ki, Kd = " + fmt(g.Kp) + ", " + fmt(g.Ki) + ", " + fmt(g.Kd));
   }
-  r.table({"Kp, Ki, Kd", tr(r, {"poles", "極"}), tr(r, {"zeros", "零点"}), tr(r, {"rise", "立ち上がり"}),
-           tr(r, {"settling", "整定"}), tr(r, {"overshoot", "オーバーシュート"})},
+  r.table({"Kp, Ki, Kd", r.tr({"poles", "極"}), r.tr({"zeros", "零点"}), r.tr({"rise", "立ち上がり"}),
+           r.tr({"settling", "整定"}), r.tr({"overshoot", "オーバーシュート"})},
           rows);
   // The tuned set: Kp = Ki puts the PI zero -Ki/Kp on the plant pole -1, which cancels, leaving
   // Y/R = Kp/(s + Kp): first order, no overshoot, time constant 1/Kp.
   const Gains tuned{10, 10, 0};
-  const TransferFunction C = ctl::tf(v({tuned.Kd, tuned.Kp, tuned.Ki}), v({1, 0}));
+  const TransferFunction C = ctl::tf(vec({tuned.Kd, tuned.Kp, tuned.Ki}), vec({1, 0}));
   const TransferFunction T = closed_loop(C, P);
   r.text({"Tuned: Kp = Ki = 10, Kd = 0. The PI zero -Ki/Kp = -1 cancels the plant pole -1:",
           "調整結果: Kp = Ki = 10, Kd = 0。PI の零点 -Ki/Kp = -1 が制御対象の極 -1 と相殺する:"},
          true);
-  chapter::json_vector(r, v({tuned.Kp, tuned.Ki, tuned.Kd}), "ex6_3_pid_gains");
-  r.transfer_function("Y/R", T, "ex6_3_pid_T");
+  r.json("ex6_3_pid_gains", vec({tuned.Kp, tuned.Ki, tuned.Kd}));
+  r.transfer_function("ex6_3_pid_T", "Y/R", T);
   const TransferFunction Tm = ctl::minreal(T);
-  r.transfer_function({"minreal(Y/R)", "minreal(Y/R) (約分後)"}, Tm, "ex6_3_pid_T_minreal");
-  r.complex_vector({"closed-loop poles", "閉ループ極"}, chop(ctl::pole(T)), "ex6_3_pid_poles");
+  r.transfer_function("ex6_3_pid_T_minreal", {"minreal(Y/R)", "minreal(Y/R) (約分後)"}, Tm);
+  r.complex_vector("ex6_3_pid_poles", {"closed-loop poles", "閉ループ極"}, chop(ctl::pole(T)));
   const ctl::StepInfo si = ctl::stepinfo(T);
-  r.value({"rise time (10→90 %)", "立ち上がり時間 (10→90 %)"}, si.rise_time, "s", "ex6_3_pid_rise_time");
-  r.value({"settling time (2 %)", "整定時間 (2 %)"}, si.settling_time, "s", "ex6_3_pid_settling_time");
-  r.value({"overshoot", "オーバーシュート"}, std::abs(si.overshoot) < 1e-9 ? 0.0 : si.overshoot, "%", "ex6_3_pid_overshoot");
-  r.value({"steady-state error 1 - G_cl(0)", "定常偏差 1 - G_cl(0)"}, chop(VectorXd::Constant(1, 1.0 - ctl::dcgain(T)))(0),
-          "", "ex6_3_pid_error");
+  r.value("ex6_3_pid_rise_time", {"rise time (10→90 %)", "立ち上がり時間 (10→90 %)"}, si.rise_time, "s");
+  r.value("ex6_3_pid_settling_time", {"settling time (2 %)", "整定時間 (2 %)"}, si.settling_time, "s");
+  r.value("ex6_3_pid_overshoot", {"overshoot", "オーバーシュート"}, std::abs(si.overshoot) < 1e-9 ? 0.0 : si.overshoot, "%");
+  r.value("ex6_3_pid_error", {"steady-state error 1 - G_cl(0)", "定常偏差 1 - G_cl(0)"},
+          chop(VectorXd::Constant(1, 1.0 - ctl::dcgain(T)))(0));
   const double one = 1.0;
-  r.figure(ctl::response_figure("ex6-3_pid_tuning", tr(r, {"Exercise 6-3: PID step responses", "演習6-3 PID 制御のステップ応答"}),
+  r.figure(program::response_figure("ex6-3_pid_tuning", r.tr({"Exercise 6-3: PID step responses", "演習6-3 PID 制御のステップ応答"}),
                                 runs, labels, "y", &one));
   r.conclusion({"the remaining pole -10 sets the speed (settling ≈ 4/10 s); larger gains are faster but need more input, "
                 "and Kd > 0 makes Y/R bi-proper (a jump at t = 0)",
@@ -230,13 +224,13 @@ struct Loop {
 };
 
 std::vector<Loop> exercise_6_4_list() {
-  return {{"int", "1/s", ctl::tf(v({1}), v({1, 0}))},
-          {"diff", "s", ctl::tf(v({1, 0}), v({1}))},
-          {"lag1", "1/(s+1)", ctl::tf(v({1}), v({1, 1}))},
-          {"lead1", "s+1", ctl::tf(v({1, 1}), v({1}))},
-          {"second", "1/(s^2+s+1)", ctl::tf(v({1}), v({1, 1, 1}))},
-          {"second_zero", "(s+1)/(s^2+s+1)", ctl::tf(v({1, 1}), v({1, 1, 1}))},
-          {"third", "1/(s^3+s^2+s+2)", ctl::tf(v({1}), v({1, 1, 1, 2}))}};
+  return {{"int", "1/s", ctl::tf(vec({1}), vec({1, 0}))},
+          {"diff", "s", ctl::tf(vec({1, 0}), vec({1}))},
+          {"lag1", "1/(s+1)", ctl::tf(vec({1}), vec({1, 1}))},
+          {"lead1", "s+1", ctl::tf(vec({1, 1}), vec({1}))},
+          {"second", "1/(s^2+s+1)", ctl::tf(vec({1}), vec({1, 1, 1}))},
+          {"second_zero", "(s+1)/(s^2+s+1)", ctl::tf(vec({1, 1}), vec({1, 1, 1}))},
+          {"third", "1/(s^3+s^2+s+2)", ctl::tf(vec({1}), vec({1, 1, 1, 2}))}};
 }
 
 // 6-4, 演習6-4: Bode diagrams of the list.
@@ -244,7 +238,7 @@ void bode_diagrams(Report& r) {
   r.section({"6-4 演習6-4"}, {"Frequency response and Bode diagrams", "周波数応答とボード線図"});
   r.text({"Gain 20 log10 |G(jω)| [dB] and phase ∠G(jω) [deg] (continuous from the lowest frequency) at ω = 0.1, 1, 10 rad/s:",
           "ゲイン 20 log10 |G(jω)| [dB] と位相 ∠G(jω) [deg] (低周波側から連続) の ω = 0.1, 1, 10 rad/s での値:"});
-  const VectorXd w = v({0.1, 1.0, 10.0});
+  const VectorXd w = vec({0.1, 1.0, 10.0});
   std::vector<std::vector<std::string>> rows;
   for (const Loop& l : exercise_6_4_list()) {
     const ctl::BodeData b = ctl::bode(l.L, w);
@@ -252,15 +246,15 @@ void bode_diagrams(Report& r) {
     std::vector<std::string> row{l.label};
     for (Eigen::Index k = 0; k < w.size(); ++k) row.push_back(fmt(mag(k), 4) + " dB, " + fmt(ph(k), 4) + "°");
     rows.push_back(row);
-    chapter::json_vector(r, mag, "ex6_4_" + l.key + "_gain_db");
-    chapter::json_vector(r, ph, "ex6_4_" + l.key + "_phase_deg");
+    r.json("ex6_4_" + l.key + "_gain_db", mag);
+    r.json("ex6_4_" + l.key + "_phase_deg", ph);
     const ctl::BodeData full = ctl::bode(l.L);
     if (l.L.is_proper()) {
       const ctl::Margins m = ctl::margin(l.L);
       const bool any = std::isfinite(m.wcg) || std::isfinite(m.wcp);
-      r.figure(ctl::bode_figure("ex6-4_bode_" + l.key, "Bode: " + l.label, {full}, {l.label}, any ? &m : nullptr));
+      r.figure(program::bode_figure("ex6-4_bode_" + l.key, "Bode: " + l.label, {full}, {l.label}, any ? &m : nullptr));
     } else {
-      r.figure(ctl::bode_figure("ex6-4_bode_" + l.key, "Bode: " + l.label, {full}, {l.label}));
+      r.figure(program::bode_figure("ex6-4_bode_" + l.key, "Bode: " + l.label, {full}, {l.label}));
     }
   }
   r.table({"G(s)", "ω = 0.1", "ω = 1", "ω = 10"}, rows);
@@ -279,53 +273,53 @@ void margins(Report& r) {
   for (const Loop& l : exercise_6_4_list()) {
     const std::string key = "ex6_5_" + l.key;
     if (!l.L.is_proper()) {
-      rows.push_back({l.label, "—", "—", "—", "—", "—", tr(r, {"improper: no margins", "非プロパー: 余裕は定義しない"})});
-      chapter::json_flag(r, false, key + "_proper");
+      rows.push_back({l.label, "—", "—", "—", "—", "—", r.tr({"improper: no margins", "非プロパー: 余裕は定義しない"})});
+      r.json(key + "_proper", false);
       continue;
     }
     const ctl::Margins m = ctl::margin(l.L);
     const ctl::AllMargins all = ctl::allmargin(l.L);
     const bool cl_stable = ctl::is_stable(ctl::feedback(l.L, gain(1.0)));
     rows.push_back({l.label, fmt(m.gm), fmt(m.gm_db(), 4, " dB"), fmt(m.pm, 4, "°"), fmt(m.wcg), fmt(m.wcp),
-                    tr(r, cl_stable ? Text{"stable", "安定"} : Text{"unstable", "不安定"}) +
+                    r.tr(cl_stable ? Text{"stable", "安定"} : Text{"unstable", "不安定"}) +
                         (all.stable == cl_stable ? "" : " (allmargin disagrees)")});
-    chapter::json_flag(r, true, key + "_proper");
-    chapter::json_value(r, m.gm, key + "_gm");
-    chapter::json_value(r, m.gm_db(), key + "_gm_db");
-    chapter::json_value(r, m.pm, key + "_pm");
-    chapter::json_value(r, m.wcg, key + "_wcg");
-    chapter::json_value(r, m.wcp, key + "_wcp");
-    chapter::json_flag(r, all.stable, key + "_closed_loop_stable");
-    chapter::json_vector(r, all.phase_margins, key + "_all_pm");
-    chapter::json_vector(r, all.pm_frequencies, key + "_all_wcp");
-    chapter::json_vector(r, all.gain_margins, key + "_all_gm");
-    chapter::json_vector(r, all.gm_frequencies, key + "_all_wcg");
+    r.json(key + "_proper", true);
+    r.json(key + "_gm", m.gm);
+    r.json(key + "_gm_db", m.gm_db());
+    r.json(key + "_pm", m.pm);
+    r.json(key + "_wcg", m.wcg);
+    r.json(key + "_wcp", m.wcp);
+    r.json(key + "_closed_loop_stable", all.stable);
+    r.json(key + "_all_pm", all.phase_margins);
+    r.json(key + "_all_wcp", all.pm_frequencies);
+    r.json(key + "_all_gm", all.gain_margins);
+    r.json(key + "_all_wcg", all.gm_frequencies);
   }
-  r.table({"L(s)", "gm", "gm [dB]", "pm", "ω_cg [rad/s]", "ω_cp [rad/s]", tr(r, {"closed loop", "閉ループ"})}, rows);
+  r.table({"L(s)", "gm", "gm [dB]", "pm", "ω_cg [rad/s]", "ω_cp [rad/s]", r.tr({"closed loop", "閉ループ"})}, rows);
 
   // 1/(s³ + s² + s + 2): two gain crossovers.
-  const TransferFunction L = ctl::tf(v({1}), v({1, 1, 1, 2}));
+  const TransferFunction L = ctl::tf(vec({1}), vec({1, 1, 1, 2}));
   const ctl::AllMargins all = ctl::allmargin(L);
   const ctl::Margins m = ctl::margin(L);
   r.text({"L = 1/(s³ + s² + s + 2) in detail (allmargin): every crossover.", "L = 1/(s³ + s² + s + 2) の詳細 (allmargin): 全ての交点。"},
          true);
   rows.clear();
   for (Eigen::Index k = 0; k < all.pm_frequencies.size(); ++k)
-    rows.push_back({tr(r, {"gain crossover |L| = 1", "ゲイン交点 |L| = 1"}), fmt(all.pm_frequencies(k), 6),
+    rows.push_back({r.tr({"gain crossover |L| = 1", "ゲイン交点 |L| = 1"}), fmt(all.pm_frequencies(k), 6),
                     "pm = " + fmt(all.phase_margins(k), 5) + "°"});
   for (Eigen::Index k = 0; k < all.gm_frequencies.size(); ++k)
-    rows.push_back({tr(r, {"phase crossover ∠L = -180°", "位相交点 ∠L = -180°"}), fmt(all.gm_frequencies(k), 6),
+    rows.push_back({r.tr({"phase crossover ∠L = -180°", "位相交点 ∠L = -180°"}), fmt(all.gm_frequencies(k), 6),
                     "gm = " + fmt(all.gain_margins(k), 5)});
   if (all.gm_frequencies.size() == 0)
-    rows.push_back({tr(r, {"phase crossover ∠L = -180°", "位相交点 ∠L = -180°"}), tr(r, {"none", "なし"}), "gm = ∞"});
-  r.table({tr(r, {"crossover", "交点"}), "ω [rad/s]", tr(r, {"margin", "余裕"})}, rows);
+    rows.push_back({r.tr({"phase crossover ∠L = -180°", "位相交点 ∠L = -180°"}), r.tr({"none", "なし"}), "gm = ∞"});
+  r.table({r.tr({"crossover", "交点"}), "ω [rad/s]", r.tr({"margin", "余裕"})}, rows);
   r.text({"|L(jω)| = 1 ⟺ ω⁶ - ω⁴ - 3ω² + 3 = (ω² - 1)(ω⁴ - 3) = 0: ω = 1 (L = +1, phase 0°) and ω = 3^(1/4) ≈ 1.316. "
           "L(jω) is real only at ω = 0 and ω = 1, where it is positive, so the phase never reaches -180°.",
           "|L(jω)| = 1 ⟺ ω⁶ - ω⁴ - 3ω² + 3 = (ω² - 1)(ω⁴ - 3) = 0: ω = 1 (L = +1、位相 0°) と ω = 3^(1/4) ≈ 1.316。"
           "L(jω) が実数となるのは ω = 0, 1 のみで、いずれも正なので位相は -180° に達しない。"},
          true);
-  r.value({"margin(): pm", "margin(): pm"}, m.pm, "deg", "ex6_5_third_margin_pm");
-  r.value({"margin(): ω_cp", "margin(): ω_cp"}, m.wcp, "rad/s", "ex6_5_third_margin_wcp");
+  r.value("ex6_5_third_margin_pm", {"margin(): pm", "margin(): pm"}, m.pm, "deg");
+  r.value("ex6_5_third_margin_wcp", {"margin(): ω_cp", "margin(): ω_cp"}, m.wcp, "rad/s");
   r.text({"margin() reports, as MATLAB does, the phase margin closest to 0° (the crossover nearest to instability) and "
           "the gain margin closest to 0 dB; allmargin lists them all. The closed loop has the characteristic "
           "polynomial s³ + s² + s + 3 (1·1 < 3: two roots in the right half plane), and the open loop itself has two "
@@ -336,9 +330,10 @@ void margins(Report& r) {
           "開ループ自体が不安定な極を 2 個もつので、ここではボード線図の余裕だけでは安定性を判定できない "
           "(ナイキストの判別法では開ループの不安定極の数を数える)。"},
          true);
-  const ctl::RouthTable R = ctl::routh(v({1, 1, 1, 3}));
-  r.integer({"closed-loop poles with Re > 0 (Routh of s³ + s² + s + 3)", "閉ループの不安定極の数 (s³ + s² + s + 3 のラウス表)"},
-            R.sign_changes, "ex6_5_third_closed_loop_rhp");
+  const ctl::RouthTable R = ctl::routh(vec({1, 1, 1, 3}));
+  r.integer("ex6_5_third_closed_loop_rhp",
+            {"closed-loop poles with Re > 0 (Routh of s³ + s² + s + 3)", "閉ループの不安定極の数 (s³ + s² + s + 3 のラウス表)"},
+            R.sign_changes);
   const bool unstable = R.sign_changes > 0;
   r.conclusion({"pm = " + fmt(m.pm) + "°" + (unstable ? ": the loop 1/(s³ + s² + s + 2) is unstable when closed"
                                                       : ": the closed loop is stable"),
@@ -349,9 +344,9 @@ void margins(Report& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const ctl::ProgramInfo info{
+  const program::ProgramInfo info{
       "ch06_output_feedback",
-      {"Output feedback: stabilisation, steady-state error, PID, Bode, margins", "出力フィードバック制御"},
+      {"Output feedback: stabilization, steady-state error, PID, Bode, margins", "出力フィードバック制御"},
       "6-1 .. 6-5, (6-1)-(6-10), 例6-1, 6-2, 6-3, 演習6-1 .. 6-4",
       {{"ex6_1_K, ex6_1_poles", "gains K and closed-loop poles 0.5 - K of 例 6-1"},
        {"ex6_2_K", "gains of 例 6-2"},
@@ -372,7 +367,7 @@ int main(int argc, char** argv) {
        {"ex6_5_<L>_closed_loop_stable", "allmargin's closed-loop stability"},
        {"ex6_5_third_margin_pm, ex6_5_third_margin_wcp", "margin() of 1/(s^3+s^2+s+2)"},
        {"ex6_5_third_closed_loop_rhp", "closed-loop poles with Re > 0 of 1/(s^3+s^2+s+2)"}}};
-  return ctl::run_program(argc, argv, info, [](Report& r) {
+  return program::run_program(argc, argv, info, [](Report& r) {
     r.chapter("6", {"Output feedback control", "出力フィードバック制御"});
     example_6_1(r);
     example_6_2(r);

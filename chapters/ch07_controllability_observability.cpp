@@ -1,6 +1,6 @@
 // Chapter 7 可制御性・可観測性 (controllability and observability): the uncontrollable and
 // unobservable example (7-1)-(7-4), the rank tests (7-5), (7-6), (7-12), (7-13), the canonical
-// forms (7-7), (7-14), stabilisability (7-15)-(7-18), the dual system (7-19)-(7-21) and 演習7.
+// forms (7-7), (7-14), stabilizability (7-15)-(7-18), the dual system (7-19)-(7-21) and 演習7.
 // A readable script over the ctl library: what a student would type in MATLAB, line by line.
 #include <Eigen/Dense>
 #include <ctl/ctl.hpp>
@@ -13,10 +13,9 @@
 
 using chapter::chop;
 using chapter::sig;
-using chapter::tr;
-using chapter::v;
-using ctl::Report;
-using ctl::Text;
+using ctl::vec;
+using program::Report;
+using program::Text;
 using ctl::TransferFunction;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -41,7 +40,7 @@ MinimalPart minimal_part(const MatrixXd& A, const MatrixXd& B, const MatrixXd& C
   const int nc = sc.ncont;
   const MatrixXd Ac = sc.A.topLeftCorner(nc, nc), Bc = sc.B.topRows(nc), Cc = (C * sc.Tinv).leftCols(nc);
   MinimalPart out;
-  out.G = ctl::tf(v({0}), v({1}));
+  out.G = ctl::tf(vec({0}), vec({1}));
   if (nc == 0) return out;
   const ctl::ControllabilityStaircase so = ctl::controllability_staircase(Ac.transpose(), Cc.transpose());
   out.order = so.ncont;
@@ -80,22 +79,22 @@ ctl::StateSpace example_7_1() {
 void example_7_1_section(Report& r) {
   r.section("7-1", {"An uncontrollable, unobservable system (7-1)-(7-4)", "可制御性、可観測性 (不可制御、不可観測なシステム)"});
   const ctl::StateSpace sys = example_7_1();
-  r.state_space("(7-1)", sys);
+  r.state_space("", "(7-1)", sys);
   r.text({"(7-2): ẋ₁ = x₁ + x₂ + u, ẋ₂ = 2 x₂ — no input reaches x₂. (7-3), (7-4): y = ẏ = ÿ = x₁ - x₂ (u = 0) — "
           "the output sees only the difference:",
           "(7-2): ẋ₁ = x₁ + x₂ + u, ẋ₂ = 2 x₂ — どの入力でも x₂ は操作できない。(7-3), (7-4): y = ẏ = ÿ = x₁ - x₂ (u = 0) — "
           "出力からは状態の差しかわからない:"});
   const MatrixXd Cc = ctl::ctrb(sys.A, sys.B);
   const MatrixXd Co = ctl::obsv(sys.A, sys.C);
-  r.matrix({"(7-5) ctrb(A, b) = (b, Ab)", "(7-5) 可制御性行列 (b, Ab)"}, Cc, "eq7_1_ctrb");
-  r.integer({"rank", "ランク"}, ctl::rank(Cc), "eq7_1_ctrb_rank");
-  r.flag({"controllable (7-5)", "可制御 (7-5)"}, ctl::is_controllable(sys.A, sys.B), {"yes", "可制御"},
-         {"no (rank 1 < 2)", "不可制御 (ランク 1 < 2)"}, "eq7_1_controllable");
-  r.matrix({"(7-12) obsv(A, c) = (c; cA)", "(7-12) 可観測性行列 (c; cA)"}, Co, "eq7_1_obsv");
-  r.matrix({"c A² (the second derivative of y)", "c A² (y の 2 階微分)"}, sys.C * sys.A * sys.A);
-  r.integer({"rank", "ランク"}, ctl::rank(Co), "eq7_1_obsv_rank");
-  r.flag({"observable (7-12)", "可観測 (7-12)"}, ctl::is_observable(sys.A, sys.C), {"yes", "可観測"},
-         {"no (rank 1 < 2)", "不可観測 (ランク 1 < 2)"}, "eq7_1_observable");
+  r.matrix("eq7_1_ctrb", {"(7-5) ctrb(A, b) = (b, Ab)", "(7-5) 可制御性行列 (b, Ab)"}, Cc);
+  r.integer("eq7_1_ctrb_rank", {"rank", "ランク"}, ctl::rank(Cc));
+  r.flag("eq7_1_controllable", {"controllable (7-5)", "可制御 (7-5)"}, ctl::is_controllable(sys.A, sys.B), {"yes", "可制御"},
+         {"no (rank 1 < 2)", "不可制御 (ランク 1 < 2)"});
+  r.matrix("eq7_1_obsv", {"(7-12) obsv(A, c) = (c; cA)", "(7-12) 可観測性行列 (c; cA)"}, Co);
+  r.matrix("", {"c A² (the second derivative of y)", "c A² (y の 2 階微分)"}, sys.C * sys.A * sys.A);
+  r.integer("eq7_1_obsv_rank", {"rank", "ランク"}, ctl::rank(Co));
+  r.flag("eq7_1_observable", {"observable (7-12)", "可観測 (7-12)"}, ctl::is_observable(sys.A, sys.C), {"yes", "可観測"},
+         {"no (rank 1 < 2)", "不可観測 (ランク 1 < 2)"});
 
   r.text({"The PBH tests (7-6), (7-13) only need the eigenvalues λ = 1, 2 of A (elsewhere λI - A has full rank):",
           "PBH 判定 (7-6), (7-13) は A の固有値 λ = 1, 2 だけ調べればよい (それ以外では λI - A が正則):"});
@@ -105,16 +104,16 @@ void example_7_1_section(Report& r) {
     const double lambda = k + 1.0;
     rc(k) = ctl::rank(pbh_controllability(sys.A, sys.B, lambda));
     ro(k) = ctl::rank(pbh_observability(sys.A, sys.C, lambda));
-    rows.push_back({ctl::format_number(lambda), ctl::format_number(rc(k)), ctl::format_number(ro(k)),
-                    tr(r, rc(k) < 2 ? Text{"uncontrollable mode", "不可制御なモード"} : Text{"controllable", "可制御"}) +
-                        ", " + tr(r, ro(k) < 2 ? Text{"unobservable mode", "不可観測なモード"} : Text{"observable", "可観測"})});
+    rows.push_back({program::format_number(lambda), program::format_number(rc(k)), program::format_number(ro(k)),
+                    r.tr(rc(k) < 2 ? Text{"uncontrollable mode", "不可制御なモード"} : Text{"controllable", "可制御"}) +
+                        ", " + r.tr(ro(k) < 2 ? Text{"unobservable mode", "不可観測なモード"} : Text{"observable", "可観測"})});
   }
-  r.table({"λ", "rank(λI - A | b)", "rank(λI - A; c)", tr(r, {"mode e^{λt}", "モード e^{λt}"})}, rows);
-  chapter::json_vector(r, rc, "eq7_6_pbh_ranks");
-  chapter::json_vector(r, ro, "eq7_13_pbh_ranks");
+  r.table({"λ", "rank(λI - A | b)", "rank(λI - A; c)", r.tr({"mode e^{λt}", "モード e^{λt}"})}, rows);
+  r.json("eq7_6_pbh_ranks", rc);
+  r.json("eq7_13_pbh_ranks", ro);
   const TransferFunction G = ctl::ss2tf(sys);
-  r.transfer_function({"c(sI - A)⁻¹b", "c(sI - A)⁻¹b"}, G, "eq7_1_G");
-  r.transfer_function({"after minreal", "minreal (約分後)"}, ctl::minreal(G), "eq7_1_G_minreal");
+  r.transfer_function("eq7_1_G", {"c(sI - A)⁻¹b", "c(sI - A)⁻¹b"}, G);
+  r.transfer_function("eq7_1_G_minreal", {"after minreal", "minreal (約分後)"}, ctl::minreal(G));
   r.conclusion({"the mode e^{2t} is neither controllable nor observable: it cancels from the transfer function, which "
                 "shows only the pole 1",
                 "モード e^{2t} は不可制御かつ不可観測: 伝達関数では約分されて極 1 しか現れない"});
@@ -139,25 +138,26 @@ void controllable_canonical_section(Report& r) {
   const ctl::StateSpace sys = random_example();
   r.text({"A random example (integers from -3 to 3, seed 2024), controllable and observable:",
           "乱数による例 (-3 から 3 の整数、シード 2024)。可制御かつ可観測:"});
-  r.state_space({"(A, b, c)", "(A, b, c)"}, sys, "eq7_7_example");
+  r.state_space("eq7_7_example", {"(A, b, c)", "(A, b, c)"}, sys);
   const MatrixXd Cc = ctl::ctrb(sys.A, sys.B);
-  r.value({"det ctrb(A, b)", "det 可制御性行列"}, sig(Cc.determinant(), 12), "", "eq7_5_det");
+  r.value("eq7_5_det", {"det ctrb(A, b)", "det 可制御性行列"}, sig(Cc.determinant(), 12));
   const ctl::CanonicalForm cf = ctl::controllable_canonical(sys);
-  r.state_space({"controllable canonical form (7-7)", "可制御正準形 (7-7)"},
-                ctl::ss(chop(cf.sys.A), chop(cf.sys.B), chop(cf.sys.C), cf.sys.D), "eq7_7");
-  r.matrix({"T (x̃ = T x)", "T (x̃ = T x)"}, chop(cf.T), "eq7_7_T");
+  r.state_space("eq7_7", {"controllable canonical form (7-7)", "可制御正準形 (7-7)"},
+                ctl::ss(chop(cf.sys.A), chop(cf.sys.B), chop(cf.sys.C), cf.sys.D));
+  r.matrix("eq7_7_T", {"T (x̃ = T x)", "T (x̃ = T x)"}, chop(cf.T));
   const VectorXd p = ctl::charpoly(sys.A);
-  r.polynomial({"(7-8) |sI - A| (last row of Ã is -a₀ ... -a₂)", "(7-8) |sI - A| (Ã の最下行が -a₀ ... -a₂)"}, chop(p),
-               "eq7_8_charpoly");
+  r.polynomial("eq7_8_charpoly",
+               {"(7-8) |sI - A| (last row of Ã is -a₀ ... -a₂)", "(7-8) |sI - A| (Ã の最下行が -a₀ ... -a₂)"}, chop(p));
   const TransferFunction G = ctl::ss2tf(sys), Gc = ctl::ss2tf(cf.sys);
-  r.transfer_function({"(7-9) G(s) of the original", "(7-9) 元のシステムの G(s)"}, ctl::tf(chapter::tidy(G.num), chapter::tidy(G.den)),
-                      "eq7_9_G");
-  r.transfer_function({"(7-9) G(s) of the canonical form (numerator = c̃ reversed)", "(7-9) 正準形の G(s) (分子 = c̃ の逆順)"},
-                      ctl::tf(chapter::tidy(Gc.num), chapter::tidy(Gc.den)), "eq7_9_G_canonical");
+  r.transfer_function("eq7_9_G", {"(7-9) G(s) of the original", "(7-9) 元のシステムの G(s)"},
+                      ctl::tf(chapter::tidy(G.num), chapter::tidy(G.den)));
+  r.transfer_function("eq7_9_G_canonical",
+                      {"(7-9) G(s) of the canonical form (numerator = c̃ reversed)", "(7-9) 正準形の G(s) (分子 = c̃ の逆順)"},
+                      ctl::tf(chapter::tidy(Gc.num), chapter::tidy(Gc.den)));
   const MatrixXd Cc_canon = ctl::ctrb(cf.sys.A, cf.sys.B);
-  r.matrix({"(7-10), (7-11) ctrb(Ã, b̃)", "(7-10), (7-11) 正準形の可制御性行列"}, chop(Cc_canon), "eq7_11_ctrb");
+  r.matrix("eq7_11_ctrb", {"(7-10), (7-11) ctrb(Ã, b̃)", "(7-10), (7-11) 正準形の可制御性行列"}, chop(Cc_canon));
   const double det = Cc_canon.determinant();
-  r.value({"its determinant", "その行列式"}, sig(det, 12), "", "eq7_11_det");
+  r.value("eq7_11_det", {"its determinant", "その行列式"}, sig(det, 12));
   r.text({"Ones on the anti-diagonal and zeros above it: det = (-1)^(n(n-1)/2) = -1 for n = 3 (the lecture's "
           "\"determinant 1\" holds in absolute value), so the rank is n.",
           "反対角成分が 1、その上が 0: det = (-1)^(n(n-1)/2)、n = 3 では -1 (講義の「行列式が 1」は絶対値で成り立つ)。よってランク n。"});
@@ -169,42 +169,42 @@ void controllable_canonical_section(Report& r) {
 void observable_canonical_section(Report& r) {
   r.section("7-3", {"Observability and the observable canonical form (7-12)-(7-14)", "可観測性と可観測正準形"});
   const ctl::StateSpace sys = random_example();
-  r.value({"det obsv(A, c) of the example of 7-2", "7-2 の例の可観測性行列の行列式"}, sig(ctl::obsv(sys.A, sys.C).determinant(), 12),
-          "", "eq7_12_det");
+  r.value("eq7_12_det", {"det obsv(A, c) of the example of 7-2", "7-2 の例の可観測性行列の行列式"},
+          sig(ctl::obsv(sys.A, sys.C).determinant(), 12));
   const ctl::CanonicalForm of = ctl::observable_canonical(sys);
-  r.state_space({"observable canonical form (7-14)", "可観測正準形 (7-14)"},
-                ctl::ss(chop(of.sys.A), chop(of.sys.B), chop(of.sys.C), of.sys.D), "eq7_14");
+  r.state_space("eq7_14", {"observable canonical form (7-14)", "可観測正準形 (7-14)"},
+                ctl::ss(chop(of.sys.A), chop(of.sys.B), chop(of.sys.C), of.sys.D));
   const TransferFunction Go = ctl::ss2tf(of.sys);
-  r.transfer_function({"its G(s)", "その G(s)"}, ctl::tf(chapter::tidy(Go.num), chapter::tidy(Go.den)), "eq7_14_G");
+  r.transfer_function("eq7_14_G", {"its G(s)", "その G(s)"}, ctl::tf(chapter::tidy(Go.num), chapter::tidy(Go.den)));
   r.conclusion({"the same characteristic polynomial (7-8) and transfer function (7-9) as (7-7): the last column of Ã "
                 "holds -a₀ ... -aₙ₋₁",
                 "特性多項式 (7-8) と伝達関数 (7-9) は (7-7) と等しい。Ã の最右列が -a₀ ... -aₙ₋₁"});
 }
 
-// 7-4, (7-15)-(7-18): stabilisable but not controllable.
-void stabilisable_section(Report& r) {
+// 7-4, (7-15)-(7-18): stabilizable but not controllable.
+void stabilizable_section(Report& r) {
   r.section("7-4", {"Stabilisability and detectability (7-15)-(7-18)", "可安定性、可検出性"});
   MatrixXd A(2, 2), B(2, 1);
   A << 1, 0, 0, -1;
   B << 1, 0;
-  r.matrix("(7-15) A", A);
-  r.matrix("b", B);
+  r.matrix("", "(7-15) A", A);
+  r.matrix("", "b", B);
   const MatrixXd Cc = ctl::ctrb(A, B);
-  r.matrix({"(7-16) (b, Ab)", "(7-16) (b, Ab)"}, Cc, "eq7_16_ctrb");
-  r.integer({"rank", "ランク"}, ctl::rank(Cc), "eq7_16_rank");
-  r.flag({"controllable", "可制御"}, ctl::is_controllable(A, B), {"yes", "可制御"}, {"no", "不可制御"}, "eq7_15_controllable");
-  r.flag({"stabilisable (the uncontrollable mode -1 is stable)", "可安定 (不可制御なモード -1 は安定)"},
-         ctl::is_stabilizable(A, B), {"yes", "可安定"}, {"no", "可安定でない"}, "eq7_15_stabilizable");
+  r.matrix("eq7_16_ctrb", {"(7-16) (b, Ab)", "(7-16) (b, Ab)"}, Cc);
+  r.integer("eq7_16_rank", {"rank", "ランク"}, ctl::rank(Cc));
+  r.flag("eq7_15_controllable", {"controllable", "可制御"}, ctl::is_controllable(A, B), {"yes", "可制御"}, {"no", "不可制御"});
+  r.flag("eq7_15_stabilizable", {"stabilizable (the uncontrollable mode -1 is stable)", "可安定 (不可制御なモード -1 は安定)"},
+         ctl::is_stabilizable(A, B), {"yes", "可安定"}, {"no", "可安定でない"});
   const double k1 = 2.0;
   MatrixXd K(1, 2);
   K << k1, 0;
   r.text({"(7-17) u = -(k₁ 0) x with k₁ = 2 (u = -Kx, the sign of MATLAB's place/acker):",
           "(7-17) u = -(k₁ 0) x、k₁ = 2 (u = -Kx、MATLAB の place/acker と同じ符号):"});
   const MatrixXd Acl = A - B * K;
-  r.matrix({"(7-18) A - bK", "(7-18) A - bK"}, Acl, "eq7_18_A");
+  r.matrix("eq7_18_A", {"(7-18) A - bK", "(7-18) A - bK"}, Acl);
   const Eigen::VectorXcd p = ctl::pole(ctl::ss(Acl, B, MatrixXd::Zero(1, 2), zero11()));
-  r.string({"poles", "極"}, chapter::format_clusters(chapter::cluster_roots(p)));
-  chapter::json_complex(r, chop(p), "eq7_18_poles");
+  r.string("", {"poles", "極"}, chapter::format_clusters(chapter::cluster_roots(p)));
+  r.json("eq7_18_poles", chop(p));
   r.conclusion({"poles 1 - k₁ = -1 and -1: asymptotically stable although (A, b) is not controllable",
                 "極は 1 - k₁ = -1 と -1: 可制御ではないが漸近安定にできる (可安定)"});
 }
@@ -215,22 +215,23 @@ void dual_section(Report& r) {
   const ctl::StateSpace sys = random_example();
   const ctl::StateSpace d = ctl::dual(sys);
   r.text({"(7-21) for the example of 7-2: (Aᵀ, cᵀ, bᵀ).", "(7-21) 7-2 の例の双対システム (Aᵀ, cᵀ, bᵀ)。"});
-  r.state_space({"dual system (7-21)", "双対システム (7-21)"}, d, "eq7_21_dual");
+  r.state_space("eq7_21_dual", {"dual system (7-21)", "双対システム (7-21)"}, d);
   const double diff = (ctl::ctrb(sys.A, sys.B).transpose() - ctl::obsv(sys.A.transpose(), sys.B.transpose())).cwiseAbs().maxCoeff();
-  r.value({"(7-19) max |ctrb(A, b)ᵀ - obsv(Aᵀ, bᵀ)|", "(7-19) max |ctrb(A, b)ᵀ - obsv(Aᵀ, bᵀ)|"}, diff, "", "eq7_19_difference");
+  r.value("eq7_19_difference", {"(7-19) max |ctrb(A, b)ᵀ - obsv(Aᵀ, bᵀ)|", "(7-19) max |ctrb(A, b)ᵀ - obsv(Aᵀ, bᵀ)|"},
+          diff);
   const ctl::StateSpace s1 = example_7_1();
   const ctl::StateSpace d1 = ctl::dual(s1);
   std::vector<std::vector<std::string>> rows;
-  rows.push_back({tr(r, {"7-2 example", "7-2 の例"}), std::to_string(ctl::is_controllable(sys.A, sys.B)),
+  rows.push_back({r.tr({"7-2 example", "7-2 の例"}), std::to_string(ctl::is_controllable(sys.A, sys.B)),
                   std::to_string(ctl::is_observable(sys.A, sys.C)), std::to_string(ctl::is_controllable(d.A, d.B)),
                   std::to_string(ctl::is_observable(d.A, d.C))});
   rows.push_back({"(7-1)", std::to_string(ctl::is_controllable(s1.A, s1.B)), std::to_string(ctl::is_observable(s1.A, s1.C)),
                   std::to_string(ctl::is_controllable(d1.A, d1.B)), std::to_string(ctl::is_observable(d1.A, d1.C))});
-  r.table({tr(r, {"system", "システム"}), tr(r, {"controllable", "可制御"}), tr(r, {"observable", "可観測"}),
-           tr(r, {"dual controllable", "双対: 可制御"}), tr(r, {"dual observable", "双対: 可観測"})},
+  r.table({r.tr({"system", "システム"}), r.tr({"controllable", "可制御"}), r.tr({"observable", "可観測"}),
+           r.tr({"dual controllable", "双対: 可制御"}), r.tr({"dual observable", "双対: 可観測"})},
           rows);
-  chapter::json_flag(r, ctl::is_controllable(d1.A, d1.B), "eq7_21_dual_7_1_controllable");
-  chapter::json_flag(r, ctl::is_observable(d1.A, d1.C), "eq7_21_dual_7_1_observable");
+  r.json("eq7_21_dual_7_1_controllable", ctl::is_controllable(d1.A, d1.B));
+  r.json("eq7_21_dual_7_1_observable", ctl::is_observable(d1.A, d1.C));
   r.conclusion({"(A, b) controllable ⇔ (bᵀ, Aᵀ) observable, (c, A) observable ⇔ (Aᵀ, cᵀ) controllable (1 = yes)",
                 "(A, b) 可制御 ⇔ (bᵀ, Aᵀ) 可観測、(c, A) 可観測 ⇔ (Aᵀ, cᵀ) 可制御 (1 = はい)"});
 }
@@ -243,7 +244,7 @@ void exercise_7(Report& r) {
   const MatrixXd I = MatrixXd::Identity(4, 4);
   const std::vector<MatrixXd> bs{I.col(0), I.col(2)};
   const std::vector<MatrixXd> cs{I.row(1), I.row(0)};
-  r.matrix("A", A);
+  r.matrix("", "A", A);
   r.text({"b1 = (1 0 0 0)ᵀ, b2 = (0 0 1 0)ᵀ, c1 = (0 1 0 0), c2 = (1 0 0 0)", "b1 = (1 0 0 0)ᵀ, b2 = (0 0 1 0)ᵀ, c1 = (0 1 0 0), c2 = (1 0 0 0)"});
 
   r.text({"1. Controllability (7-5):", "1. 可制御性 (7-5):"}, true);
@@ -255,12 +256,12 @@ void exercise_7(Report& r) {
     controllable.push_back(ok);
     const std::string key = "ex7_1_b" + std::to_string(k + 1);
     rows.push_back({"(A, b" + std::to_string(k + 1) + ")", std::to_string(ctl::rank(Cc)),
-                    std::to_string(ctl::controllable_rank(A, bs[k])), tr(r, yes_no(ok, {"controllable", "可制御"}, {"not controllable", "不可制御"}))});
-    chapter::json_integer(r, ctl::rank(Cc), key + "_rank");
-    chapter::json_flag(r, ok, key + "_controllable");
-    if (!r.options().brief) r.matrix("ctrb(A, b" + std::to_string(k + 1) + ")", chop(Cc));
+                    std::to_string(ctl::controllable_rank(A, bs[k])), r.tr(yes_no(ok, {"controllable", "可制御"}, {"not controllable", "不可制御"}))});
+    r.json(key + "_rank", ctl::rank(Cc));
+    r.json(key + "_controllable", ok);
+    if (!r.options().brief) r.matrix("", "ctrb(A, b" + std::to_string(k + 1) + ")", chop(Cc));
   }
-  r.table({tr(r, {"pair", "組"}), "rank ctrb", tr(r, {"staircase rank", "階段形のランク"}), tr(r, {"verdict", "判定"})}, rows);
+  r.table({r.tr({"pair", "組"}), "rank ctrb", r.tr({"staircase rank", "階段形のランク"}), r.tr({"verdict", "判定"})}, rows);
 
   r.text({"2. Observability (7-12):", "2. 可観測性 (7-12):"}, true);
   rows.clear();
@@ -270,12 +271,12 @@ void exercise_7(Report& r) {
     observable.push_back(ok);
     const std::string key = "ex7_2_c" + std::to_string(k + 1);
     rows.push_back({"(c" + std::to_string(k + 1) + ", A)", std::to_string(ctl::rank(Co)),
-                    std::to_string(ctl::observable_rank(A, cs[k])), tr(r, yes_no(ok, {"observable", "可観測"}, {"not observable", "不可観測"}))});
-    chapter::json_integer(r, ctl::rank(Co), key + "_rank");
-    chapter::json_flag(r, ok, key + "_observable");
-    if (!r.options().brief) r.matrix("obsv(A, c" + std::to_string(k + 1) + ")", chop(Co));
+                    std::to_string(ctl::observable_rank(A, cs[k])), r.tr(yes_no(ok, {"observable", "可観測"}, {"not observable", "不可観測"}))});
+    r.json(key + "_rank", ctl::rank(Co));
+    r.json(key + "_observable", ok);
+    if (!r.options().brief) r.matrix("", "obsv(A, c" + std::to_string(k + 1) + ")", chop(Co));
   }
-  r.table({tr(r, {"pair", "組"}), "rank obsv", tr(r, {"staircase rank", "階段形のランク"}), tr(r, {"verdict", "判定"})}, rows);
+  r.table({r.tr({"pair", "組"}), "rank obsv", r.tr({"staircase rank", "階段形のランク"}), r.tr({"verdict", "判定"})}, rows);
 
   r.text({"3. Transfer functions c(sI - A)⁻¹b (3-20) with the full denominator |sI - A|, and of the controllable and "
           "observable part (Kalman decomposition by the staircase forms, MATLAB's minreal of the state-space model), "
@@ -296,8 +297,8 @@ void exercise_7(Report& r) {
       const TransferFunction& Gm = m.G;
       const TransferFunction G_clean = ctl::tf(chapter::tidy(G.num), chapter::tidy(G.den));
       const TransferFunction Gm_clean = ctl::tf(chapter::tidy(Gm.num), chapter::tidy(Gm.den));
-      r.transfer_function(name, G_clean, key);
-      r.transfer_function({"  minimal part", "  最小実現"}, Gm_clean, key + "_minreal");
+      r.transfer_function(key, name, G_clean);
+      r.transfer_function(key + "_minreal", {"  minimal part", "  最小実現"}, Gm_clean);
       const Eigen::VectorXcd full = ctl::roots(G.den);
       const Eigen::VectorXcd& kept = m.poles;
       tf_poles.push_back(kept);
@@ -305,27 +306,27 @@ void exercise_7(Report& r) {
       std::string why;
       if (cancelled > 0) {
         const bool unc = !controllable[j], uno = !observable[i];
-        why = unc && uno ? tr(r, {"b" + std::to_string(j + 1) + " uncontrollable and c" + std::to_string(i + 1) + " unobservable",
+        why = unc && uno ? r.tr({"b" + std::to_string(j + 1) + " uncontrollable and c" + std::to_string(i + 1) + " unobservable",
                                   "b" + std::to_string(j + 1) + " 不可制御かつ c" + std::to_string(i + 1) + " 不可観測"})
-              : unc     ? tr(r, {"(A, b" + std::to_string(j + 1) + ") uncontrollable", "(A, b" + std::to_string(j + 1) + ") が不可制御"})
-              : uno     ? tr(r, {"(c" + std::to_string(i + 1) + ", A) unobservable", "(c" + std::to_string(i + 1) + ", A) が不可観測"})
-                        : tr(r, {"(a cancellation in a minimal pair?)", "(最小実現なのに約分?)"});
+              : unc     ? r.tr({"(A, b" + std::to_string(j + 1) + ") uncontrollable", "(A, b" + std::to_string(j + 1) + ") が不可制御"})
+              : uno     ? r.tr({"(c" + std::to_string(i + 1) + ", A) unobservable", "(c" + std::to_string(i + 1) + ", A) が不可観測"})
+                        : r.tr({"(a cancellation in a minimal pair?)", "(最小実現なのに約分?)"});
       }
       rows.push_back({name, std::to_string(ctl::degree(G.den)), std::to_string(order),
                       chapter::format_clusters(chapter::cluster_roots(kept), 4),
-                      cancelled > 0 ? std::to_string(cancelled) + " (" + why + ")" : tr(r, {"none", "なし"})});
-      chapter::json_integer(r, order, key + "_order");
-      chapter::json_complex(r, chop(chapter::expand(chapter::cluster_roots(kept))), key + "_poles");
+                      cancelled > 0 ? std::to_string(cancelled) + " (" + why + ")" : r.tr({"none", "なし"})});
+      r.json(key + "_order", order);
+      r.json(key + "_poles", chop(chapter::expand(chapter::cluster_roots(kept))));
     }
-  r.table({"(c, A, b)", tr(r, {"deg |sI - A|", "|sI - A| の次数"}), tr(r, {"order of the minimal part", "最小実現の次数"}),
-           tr(r, {"remaining poles", "残る極"}), tr(r, {"cancelled", "約分された数"})},
+  r.table({"(c, A, b)", r.tr({"deg |sI - A|", "|sI - A| の次数"}), r.tr({"order of the minimal part", "最小実現の次数"}),
+           r.tr({"remaining poles", "残る極"}), r.tr({"cancelled", "約分された数"})},
           rows);
 
   r.text({"4. Poles:", "4. 極:"}, true);
   const auto eig = chapter::cluster_roots(ctl::roots(p));
-  r.polynomial({"i) |sI - A|", "i) |sI - A|"}, chapter::tidy(p), "ex7_4_charpoly");
-  r.string({"   roots of |sI - A| = 0", "   |sI - A| = 0 の根"}, chapter::format_clusters(eig));
-  chapter::json_complex(r, chapter::expand(eig), "ex7_4_poles");
+  r.polynomial("ex7_4_charpoly", {"i) |sI - A|", "i) |sI - A|"}, chapter::tidy(p));
+  r.string("", {"   roots of |sI - A| = 0", "   |sI - A| = 0 の根"}, chapter::format_clusters(eig));
+  r.json("ex7_4_poles", chapter::expand(eig));
   Eigen::Index total = 0;
   for (const auto& q : tf_poles) total += q.size();
   Eigen::VectorXcd all(total);
@@ -337,7 +338,7 @@ void exercise_7(Report& r) {
   // Distinct values among the denominators' roots (each transfer function lists a pole once).
   std::vector<chapter::RootCluster> distinct = chapter::cluster_roots(all);
   for (auto& c : distinct) c.multiplicity = 1;
-  r.string({"ii) roots of the denominators of 3. (distinct values)", "ii) 3. の伝達関数の分母 = 0 の根 (異なる値)"},
+  r.string("", {"ii) roots of the denominators of 3. (distinct values)", "ii) 3. の伝達関数の分母 = 0 の根 (異なる値)"},
            chapter::format_clusters(distinct));
   r.text({"The repeated eigenvalue is printed once with its multiplicity (×2): the solver returns two values about 1e-8 "
           "apart, whose mean is exact to rounding.",
@@ -350,7 +351,7 @@ void exercise_7(Report& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const ctl::ProgramInfo info{
+  const program::ProgramInfo info{
       "ch07_controllability_observability",
       {"Controllability and observability", "可制御性・可観測性"},
       "7-1 .. 7-5, (7-1)-(7-21), 演習7",
@@ -373,12 +374,12 @@ int main(int argc, char** argv) {
        {"ex7_3_c<i>b<j>, ex7_3_c<i>b<j>_minreal", "演習7 3.: c_i(sI-A)^-1 b_j, and of its controllable and observable part"},
        {"ex7_3_c<i>b<j>_order, ex7_3_c<i>b<j>_poles", "order and poles of that part"},
        {"ex7_4_charpoly, ex7_4_poles", "演習7 4. i): |sI - A| and its roots (repeated root as its mean)"}}};
-  return ctl::run_program(argc, argv, info, [](Report& r) {
+  return program::run_program(argc, argv, info, [](Report& r) {
     r.chapter("7", {"Controllability and observability", "可制御性・可観測性"});
     example_7_1_section(r);
     controllable_canonical_section(r);
     observable_canonical_section(r);
-    stabilisable_section(r);
+    stabilizable_section(r);
     dual_section(r);
     exercise_7(r);
   });

@@ -19,16 +19,14 @@
 #include "chapter_tools.hpp"
 
 using chapter::add_columns;
-using chapter::axes;
+using program::time_axes;
 using chapter::chop;
-using chapter::plot;
 using chapter::settling_time;
 using chapter::sig;
 using chapter::tidy;
-using chapter::tr;
-using chapter::v;
-using ctl::Report;
-using ctl::Text;
+using ctl::vec;
+using program::Report;
+using program::Text;
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
 using Eigen::VectorXd;
@@ -37,11 +35,12 @@ namespace {
 
 MatrixXd zero11() { return MatrixXd::Zero(1, 1); }
 
-// 0, dt, ..., t_end with an even number of intervals (for Simpson's rule).
-VectorXd time_grid(double t_end, double dt) {
+// The uniform grid 0, ..., t_end with steps of at most dt and an even number of intervals (for
+// Simpson's rule): ctl::time_grid with the step t_end / n, n = ⌈t_end / dt⌉ rounded up to even.
+VectorXd simpson_grid(double t_end, double dt) {
   auto intervals = static_cast<Eigen::Index>(std::ceil(t_end / dt));
   if (intervals % 2) ++intervals;
-  return VectorXd::LinSpaced(intervals + 1, 0.0, t_end);
+  return ctl::time_grid(t_end, t_end / static_cast<double>(intervals));
 }
 
 // ∫ f dt over a uniform grid with an even number of intervals, by Simpson's rule (error O(dt⁴)).
@@ -94,19 +93,19 @@ VectorXd grid_for(const VectorXcd& poles) {
     slow = std::min(slow, -poles(i).real());
     fast = std::max(fast, std::abs(poles(i)));
   }
-  return time_grid(25.0 / slow, std::min(0.01, 0.005 / fast));
+  return simpson_grid(25.0 / slow, std::min(0.01, 0.005 / fast));
 }
 
 // The gain written as a row (k₁ k₂ ...).
 std::string row(const MatrixXd& K, int digits = 6) {
   std::string s = "(";
-  for (Eigen::Index i = 0; i < K.size(); ++i) s += (i ? "  " : "") + ctl::format_number(K(i), digits);
+  for (Eigen::Index i = 0; i < K.size(); ++i) s += (i ? "  " : "") + program::format_number(K(i), digits);
   return s + ")";
 }
 
 std::string clustered(const VectorXcd& p) { return chapter::format_clusters(chapter::cluster_roots(p)); }
 
-std::string fmt(double x, int digits = 4) { return ctl::format_number(x, digits); }
+std::string fmt(double x, int digits = 4) { return program::format_number(x, digits); }
 
 // 8-1, (8-1)-(8-11): the example (8-6) placed at -1, -1.
 void pole_placement(Report& r) {
@@ -119,10 +118,10 @@ void pole_placement(Report& r) {
   MatrixXd A(2, 2), b(2, 1);
   A << 0, 1, 1, 2;
   b << 0, 1;
-  r.matrix("(8-6) A", A, "eq8_6_A");
-  r.matrix("b", b, "eq8_6_b");
+  r.matrix("eq8_6_A", "(8-6) A", A);
+  r.matrix("eq8_6_b", "b", b);
   const VectorXcd open = ctl::pole(ctl::ss(A, b, MatrixXd::Zero(1, 2), zero11()));
-  r.complex_vector({"poles of A", "A の極"}, chop(open), "eq8_6_poles");
+  r.complex_vector("eq8_6_poles", {"poles of A", "A の極"}, chop(open));
   r.text({"1 ± √2 = 2.41421, -0.414214: one pole in the right half plane, unstable.",
           "1 ± √2 = 2.41421, -0.414214: 右半平面に極があり不安定。"});
 
@@ -130,8 +129,8 @@ void pole_placement(Report& r) {
   const VectorXd a = tidy(ctl::charpoly(A));
   const VectorXcd desired = VectorXcd::Constant(2, -1.0);
   const VectorXd alpha = ctl::poly(desired);
-  r.polynomial({"|sI - A| (8-9) with k₁ = k₂ = 0", "|sI - A| ((8-9) で k₁ = k₂ = 0)"}, a, "eq8_9_charpoly_open");
-  r.polynomial({"(8-10) desired (s + 1)²", "(8-10) 目標の特性多項式 (s + 1)²"}, alpha, "eq8_10_desired");
+  r.polynomial("eq8_9_charpoly_open", {"|sI - A| (8-9) with k₁ = k₂ = 0", "|sI - A| ((8-9) で k₁ = k₂ = 0)"}, a);
+  r.polynomial("eq8_10_desired", {"(8-10) desired (s + 1)²", "(8-10) 目標の特性多項式 (s + 1)²"}, alpha);
   r.text({"A is already in the form (7-7) (last row 1 2 = -a₀ -a₁), so (8-9) is s² - (2 + k₂)s - (1 + k₁) and "
           "matching it with (8-10) coefficient by coefficient gives kᵢ = aᵢ - αᵢ (8-5):",
           "A はすでに可制御正準形 (7-7) (最下行 1 2 = -a₀ -a₁)。(8-9) は s² - (2 + k₂)s - (1 + k₁) で、(8-10) と係数比較すると "
@@ -139,37 +138,38 @@ void pole_placement(Report& r) {
   const Eigen::Index n = A.rows();
   MatrixXd K_lecture(1, n);
   for (Eigen::Index i = 0; i < n; ++i) K_lecture(i) = a(n - i) - alpha(n - i);
-  r.matrix({"(8-11) u = Kx (lecture's sign): K = (k₁ k₂)", "(8-11) u = Kx (講義の符号): K = (k₁ k₂)"}, K_lecture,
-           "eq8_11_K_lecture");
-  r.matrix({"(8-8) A + bK", "(8-8) A + bK"}, A + b * K_lecture, "eq8_8_closed_loop");
+  r.matrix("eq8_11_K_lecture", {"(8-11) u = Kx (lecture's sign): K = (k₁ k₂)", "(8-11) u = Kx (講義の符号): K = (k₁ k₂)"},
+           K_lecture);
+  r.matrix("eq8_8_closed_loop", {"(8-8) A + bK", "(8-8) A + bK"}, A + b * K_lecture);
 
   const MatrixXd K_acker = tidy(ctl::acker(A, b, desired));
-  const ctl::PlaceResult placed = ctl::place_report(A, b, desired);
+  const ctl::PlaceResult placed = ctl::place_checked(A, b, desired);
   r.text({"MATLAB: K = acker(A, b, [-1 -1]) and place(A, b, [-1 -1]) return the gain for u = -Kx (\"符号に注意\"):",
           "MATLAB: K = acker(A, b, [-1 -1]), place(A, b, [-1 -1]) は u = -Kx のゲインを返す (符号に注意):"});
-  r.matrix({"acker: K (u = -Kx)", "acker: K (u = -Kx)"}, K_acker, "eq8_11_K_acker");
-  r.matrix({"place: K (u = -Kx)", "place: K (u = -Kx)"}, tidy(placed.K), "eq8_11_K_place");
-  r.string({"place method", "place の方法"}, placed.method);
+  r.matrix("eq8_11_K_acker", {"acker: K (u = -Kx)", "acker: K (u = -Kx)"}, K_acker);
+  r.matrix("eq8_11_K_place", {"place: K (u = -Kx)", "place: K (u = -Kx)"}, tidy(placed.K));
+  r.string("", {"place method", "place の方法"}, placed.method);
   const VectorXd closed = tidy(ctl::charpoly(A - b * K_acker));
-  r.polynomial({"|sI - (A - bK)|", "|sI - (A - bK)|"}, closed, "eq8_11_closed_loop_charpoly");
-  r.string({"eig(A - bK)", "eig(A - bK)"}, clustered(ctl::pole(ctl::ss(A - b * K_acker, b, MatrixXd::Zero(1, 2), zero11()))));
-  chapter::json_complex(r, chapter::expand(chapter::cluster_roots(placed.poles)), "eq8_11_closed_loop_poles");
-  r.value({"place: characteristic-polynomial error", "place: 特性多項式の誤差"}, sig(placed.charpoly_error), "",
-          "eq8_11_place_charpoly_error");
+  r.polynomial("eq8_11_closed_loop_charpoly", {"|sI - (A - bK)|", "|sI - (A - bK)|"}, closed);
+  r.string("", {"eig(A - bK)", "eig(A - bK)"},
+           clustered(ctl::pole(ctl::ss(A - b * K_acker, b, MatrixXd::Zero(1, 2), zero11()))));
+  r.json("eq8_11_closed_loop_poles", chapter::expand(chapter::cluster_roots(placed.poles)));
+  r.value("eq8_11_place_charpoly_error", {"place: characteristic-polynomial error", "place: 特性多項式の誤差"},
+          sig(placed.charpoly_error));
   r.text({"The double pole -1 is checked through the polynomial: an eigenvalue solver returns a double root as two "
           "values about 1e-8 apart, the coefficients stay exact.",
           "重根 -1 は特性多項式で確かめる: 固有値計算では重根が約 1e-8 離れた 2 つの値になるが、係数は正確。"});
 
-  const VectorXd t = time_grid(8.0, 0.01);
-  const VectorXd x0 = v({1, 0});
+  const VectorXd t = simpson_grid(8.0, 0.01);
+  const VectorXd x0 = vec({1, 0});
   const Regulated run = regulate(A, b, MatrixXd::Identity(2, 2), K_acker, x0, t);
-  ctl::Axes xs = axes(tr(r, {"states", "状態"}), "x"), us = axes(tr(r, {"input u = Kx (lecture) = -Kx (MATLAB)", "入力 u"}), "u");
+  program::Axes xs = time_axes(r.tr({"states", "状態"}), "x"), us = time_axes(r.tr({"input u = Kx (lecture) = -Kx (MATLAB)", "入力 u"}), "u");
   add_columns(xs, t, run.resp.x, "x");
-  plot(us, "u", t, run.u.col(0));
-  r.figure(ctl::Figure{"fig8-1_pole_placement",
-                       tr(r, {"(8-6) with u = (-2 -4)x from x(0) = (1, 0)", "(8-6) に u = (-2 -4)x、x(0) = (1, 0)"}), {xs, us}});
+  us.plot("u", t, run.u.col(0));
+  r.figure(program::Figure{"fig8-1_pole_placement",
+                       r.tr({"(8-6) with u = (-2 -4)x from x(0) = (1, 0)", "(8-6) に u = (-2 -4)x、x(0) = (1, 0)"}), {xs, us}});
   r.conclusion({"u = (-2 -4)x in the lecture's sign = -(2 4)x in MATLAB's: both poles at -1, the unstable system is "
-                "stabilised",
+                "stabilized",
                 "講義の符号で u = (-2 -4)x、MATLAB の符号で K = (2 4): 極は 2 つとも -1 になり、不安定なシステムが安定化される"});
 }
 
@@ -182,32 +182,32 @@ void gain_and_input(Report& r) {
           "ẋ = x + u (8-12)、u = -kx (8-13) で ẋ = (1 - k)x (8-14)、x(t) = e^{(1-k)t} x(0) (8-15)、x(0) = 1。"
           "入力 u = -kx は t = 0 で最大: |u| の最大値 = k|x(0)|。評価関数 J = ∫(x² + u²)dt ((8-16) で q = r = 1) を数値積分:"});
   const MatrixXd A = MatrixXd::Ones(1, 1), B = MatrixXd::Ones(1, 1), Q = MatrixXd::Ones(1, 1), R = MatrixXd::Ones(1, 1);
-  const VectorXd ks = v({2, 3, 5, 10});
-  const VectorXd x0 = v({1});
+  const VectorXd ks = vec({2, 3, 5, 10});
+  const VectorXd x0 = vec({1});
   VectorXd pole(ks.size()), peak_u(ks.size()), settling(ks.size()), cost(ks.size());
   std::vector<std::vector<std::string>> rows;
-  ctl::Axes xs = axes("x(t)", "x"), us = axes("u(t) = -k x(t)", "u");
+  program::Axes xs = time_axes("x(t)", "x"), us = time_axes("u(t) = -k x(t)", "u");
   for (Eigen::Index i = 0; i < ks.size(); ++i) {
     const MatrixXd K = MatrixXd::Constant(1, 1, ks(i));
     pole(i) = (A - B * K)(0, 0);
-    const VectorXd t = time_grid(25.0 / (ks(i) - 1.0), 0.0005);
+    const VectorXd t = simpson_grid(25.0 / (ks(i) - 1.0), 0.0005);
     const Regulated run = regulate(A, B, MatrixXd::Ones(1, 1), K, x0, t, Q, R);
     peak_u(i) = run.peak_u;
     settling(i) = run.settling;
     cost(i) = run.cost;
     rows.push_back({fmt(ks(i)), fmt(pole(i)), fmt(settling(i)) + " s", fmt(peak_u(i)), fmt(cost(i), 6)});
-    const VectorXd ts = time_grid(4.0, 0.01);
+    const VectorXd ts = simpson_grid(4.0, 0.01);
     const Regulated shown = regulate(A, B, MatrixXd::Ones(1, 1), K, x0, ts);
-    plot(xs, "k = " + fmt(ks(i)), ts, shown.resp.x.col(0));
-    plot(us, "k = " + fmt(ks(i)), ts, shown.u.col(0));
+    xs.plot("k = " + fmt(ks(i)), ts, shown.resp.x.col(0));
+    us.plot("k = " + fmt(ks(i)), ts, shown.u.col(0));
   }
-  r.table({"k", tr(r, {"pole 1 - k", "極 1 - k"}), tr(r, {"2 % settling", "2 % 整定時間"}), "max |u|", "J = ∫(x² + u²)dt"}, rows);
-  chapter::json_vector(r, ks, "eq8_15_k");
-  chapter::json_vector(r, pole, "eq8_15_pole");
-  chapter::json_vector(r, settling, "eq8_15_settling_time");
-  chapter::json_vector(r, peak_u, "eq8_15_peak_u");
-  chapter::json_vector(r, cost, "eq8_15_cost");
-  r.figure(ctl::Figure{"fig8-2_gain_and_input", tr(r, {"(8-15): larger k, faster x, larger u", "(8-15): k が大きいほど x は速く収束し u は大きい"}),
+  r.table({"k", r.tr({"pole 1 - k", "極 1 - k"}), r.tr({"2 % settling", "2 % 整定時間"}), "max |u|", "J = ∫(x² + u²)dt"}, rows);
+  r.json("eq8_15_k", ks);
+  r.json("eq8_15_pole", pole);
+  r.json("eq8_15_settling_time", settling);
+  r.json("eq8_15_peak_u", peak_u);
+  r.json("eq8_15_cost", cost);
+  r.figure(program::Figure{"fig8-2_gain_and_input", r.tr({"(8-15): larger k, faster x, larger u", "(8-15): k が大きいほど x は速く収束し u は大きい"}),
                        {xs, us}});
   r.conclusion({"a larger k moves the pole 1 - k left (faster: settling ln 50/(k - 1)) but needs the input k|x(0)|; "
                 "J = (1 + k²)/(2(k - 1)) is smallest between k = 2 and k = 3",
@@ -218,14 +218,14 @@ void gain_and_input(Report& r) {
 // 8-2, (8-16)-(8-19): the LQR of the scalar example, in closed form and by lqr.
 void lqr_summary(Report& r) {
   r.section("8-2", {"Optimal regulator (LQR) (8-16)-(8-19)", "最適レギュレータ (まとめ)"});
-  r.text({"J = ∫(x'Qx + u'Ru)dt (8-16) is minimised by u = -R⁻¹B'Px (8-17), P the positive definite solution of "
+  r.text({"J = ∫(x'Qx + u'Ru)dt (8-16) is minimized by u = -R⁻¹B'Px (8-17), P the positive definite solution of "
           "PA + A'P - PBR⁻¹B'P + Q = 0 (8-18), and then J = x(0)'Px(0) (8-19). For ẋ = x + u with weights q, r, "
           "(8-18) reads 2P - P²/r + q = 0, so P = r + √(r² + qr) and k = P/r = 1 + √(1 + q/r):",
           "J = ∫(x'Qx + u'Ru)dt (8-16) を最小にする入力は u = -R⁻¹B'Px (8-17)、P は PA + A'P - PBR⁻¹B'P + Q = 0 (8-18) "
           "の正定解で、J = x(0)'Px(0) (8-19)。ẋ = x + u、重み q, r では (8-18) は 2P - P²/r + q = 0、よって "
           "P = r + √(r² + qr)、k = P/r = 1 + √(1 + q/r):"});
   const MatrixXd A = MatrixXd::Ones(1, 1), B = MatrixXd::Ones(1, 1);
-  const VectorXd qs = v({1, 10, 1}), rs = v({1, 1, 10});
+  const VectorXd qs = vec({1, 10, 1}), rs = vec({1, 1, 10});
   const double x0 = 1.0;
   const Eigen::Index m = qs.size();
   VectorXd P_formula(m), P_lqr(m), k(m), pole(m), residual(m), J_formula(m), J_sim(m);
@@ -237,27 +237,28 @@ void lqr_summary(Report& r) {
     P_lqr(i) = d.S(0, 0);
     k(i) = d.K(0, 0);
     pole(i) = d.poles(0).real();
-    residual(i) = ctl::care_report(A, B, Q, R).residual;
+    residual(i) = ctl::care_checked(A, B, Q, R).residual;
     J_formula(i) = x0 * P_lqr(i) * x0;
-    const Regulated run = regulate(A, B, MatrixXd::Ones(1, 1), d.K, v({x0}), grid_for(d.poles), Q, R);
+    const Regulated run = regulate(A, B, MatrixXd::Ones(1, 1), d.K, vec({x0}), grid_for(d.poles), Q, R);
     J_sim(i) = run.cost;
-    rows.push_back({fmt(qs(i)), fmt(rs(i)), ctl::format_number(P_formula(i), 10), ctl::format_number(P_lqr(i), 10),
-                    fmt(k(i), 6), fmt(pole(i), 6), ctl::format_number(sig(residual(i)), 2), ctl::format_number(J_sim(i), 10)});
+    rows.push_back({fmt(qs(i)), fmt(rs(i)), program::format_number(P_formula(i), 10), program::format_number(P_lqr(i), 10),
+                    fmt(k(i), 6), fmt(pole(i), 6), program::format_number(sig(residual(i)), 2), program::format_number(J_sim(i), 10)});
   }
-  r.table({"q", "r", "r + √(r² + qr)", tr(r, {"P = lqr S", "P (lqr の S)"}), "k = P/r", tr(r, {"pole 1 - k", "極 1 - k"}),
-           tr(r, {"CARE residual", "Riccati 残差"}), "∫(qx² + ru²)dt"},
+  r.table({"q", "r", "r + √(r² + qr)", r.tr({"P = lqr S", "P (lqr の S)"}), "k = P/r", r.tr({"pole 1 - k", "極 1 - k"}),
+           r.tr({"CARE residual", "Riccati 残差"}), "∫(qx² + ru²)dt"},
           rows);
-  chapter::json_vector(r, qs, "eq8_18_q");
-  chapter::json_vector(r, rs, "eq8_18_r");
-  chapter::json_vector(r, P_formula, "eq8_18_P_closed_form");
-  chapter::json_vector(r, P_lqr, "eq8_18_P");
-  chapter::json_vector(r, k, "eq8_17_k");
-  chapter::json_vector(r, pole, "eq8_17_pole");
-  chapter::json_vector(r, residual, "eq8_18_residual");
-  chapter::json_vector(r, J_formula, "eq8_19_J_formula");
-  chapter::json_vector(r, J_sim, "eq8_19_J_simulated");
-  r.value({"max |∫(qx² + ru²)dt - x(0)Px(0)| / J (8-19)", "max |∫(qx² + ru²)dt - x(0)Px(0)| / J (8-19)"},
-          sig(((J_sim - J_formula).array() / J_formula.array()).abs().maxCoeff()), "", "eq8_19_relative_difference");
+  r.json("eq8_18_q", qs);
+  r.json("eq8_18_r", rs);
+  r.json("eq8_18_P_closed_form", P_formula);
+  r.json("eq8_18_P", P_lqr);
+  r.json("eq8_17_k", k);
+  r.json("eq8_17_pole", pole);
+  r.json("eq8_18_residual", residual);
+  r.json("eq8_19_J_formula", J_formula);
+  r.json("eq8_19_J_simulated", J_sim);
+  r.value("eq8_19_relative_difference",
+          {"max |∫(qx² + ru²)dt - x(0)Px(0)| / J (8-19)", "max |∫(qx² + ru²)dt - x(0)Px(0)| / J (8-19)"},
+          sig(((J_sim - J_formula).array() / J_formula.array()).abs().maxCoeff()));
   r.conclusion({"q = r = 1 gives k = 1 + √2 = 2.414, the minimum of the table above; a larger r (input costs more) "
                 "gives a smaller k, a larger q a larger k; the simulated cost equals x(0)Px(0) (8-19)",
                 "q = r = 1 で k = 1 + √2 = 2.414 (上の表の最小値)。r を大きくすると (入力を重視) k は小さく、q を大きくすると k は大きい。"
@@ -272,21 +273,21 @@ void exercise_8_1(Report& r) {
   b << 0, 0, 1;
   c << 9, 0, 1;
   const ctl::StateSpace sys = ctl::ss(A, b, c, zero11());
-  r.state_space({"(A, b, c)", "(A, b, c)"}, sys);
+  r.state_space("", {"(A, b, c)", "(A, b, c)"}, sys);
   const VectorXd p = tidy(ctl::charpoly(A));
-  r.polynomial("|sI - A|", p, "ex8_1_charpoly");
+  r.polynomial("ex8_1_charpoly", "|sI - A|", p);
   const VectorXcd poles = chapter::expand(chapter::cluster_roots(ctl::pole(sys)));
-  r.complex_vector({"poles", "極"}, poles, "ex8_1_poles");
+  r.complex_vector("ex8_1_poles", {"poles", "極"}, poles);
   r.text({"|sI - A| = (s + 1)(s² + 9): a decaying mode e^{-t} and an undamped oscillation at ω = 3 rad/s (poles ±3j).",
           "|sI - A| = (s + 1)(s² + 9): 減衰するモード e^{-t} と、減衰しない角周波数 3 rad/s の振動モード (極 ±3j)。"});
   const ctl::TransferFunction G = ctl::ss2tf(sys);
-  r.transfer_function({"c(sI - A)⁻¹b", "c(sI - A)⁻¹b"}, ctl::tf(tidy(G.num), tidy(G.den)));
+  r.transfer_function("", {"c(sI - A)⁻¹b", "c(sI - A)⁻¹b"}, ctl::tf(tidy(G.num), tidy(G.den)));
   const ctl::TransferFunction Gm = ctl::minreal(G);
-  r.transfer_function({"after minreal", "約分後"}, ctl::tf(tidy(Gm.num), tidy(Gm.den)), "ex8_1_G_minreal");
-  r.integer({"rank obsv(A, c)", "rank obsv(A, c)"}, ctl::rank(ctl::obsv(A, c)), "ex8_1_obsv_rank");
-  r.matrix({"cA (= -c: c is a left eigenvector of A)", "cA (= -c: c は A の左固有ベクトル)"}, c * A, "ex8_1_cA");
+  r.transfer_function("ex8_1_G_minreal", {"after minreal", "約分後"}, ctl::tf(tidy(Gm.num), tidy(Gm.den)));
+  r.integer("ex8_1_obsv_rank", {"rank obsv(A, c)", "rank obsv(A, c)"}, ctl::rank(ctl::obsv(A, c)));
+  r.matrix("ex8_1_cA", {"cA (= -c: c is a left eigenvector of A)", "cA (= -c: c は A の左固有ベクトル)"}, c * A);
 
-  const VectorXd t = time_grid(20.0, 0.001);
+  const VectorXd t = simpson_grid(20.0, 0.001);
   const std::vector<double> show{1.0, 2.0, 5.0, 10.0};
   auto at = [&](const VectorXd& y) {
     VectorXd out(static_cast<Eigen::Index>(show.size()));
@@ -294,7 +295,7 @@ void exercise_8_1(Report& r) {
     return out;
   };
   // i) free responses from two initial states.
-  const VectorXd x0a = v({1, 0, 0}), x0b = v({0, 1, 0});
+  const VectorXd x0a = vec({1, 0, 0}), x0b = vec({0, 1, 0});
   const ctl::Response ia = ctl::initial(sys, x0a, t), ib = ctl::initial(sys, x0b, t);
   // ii) the step u = 1 and u = 5 sin t (first-order hold: exact for the piecewise-linear input,
   // second order in dt for the sine).
@@ -315,20 +316,21 @@ void exercise_8_1(Report& r) {
          true);
   r.table({"t [s]", "x₁ (1,0,0)", "y (1,0,0)", "x₁ (0,1,0)", "y (0,1,0)", "x₁ (u = 1)", "y (u = 1)", "x₁ (5 sin t)", "y (5 sin t)"},
           rows);
-  chapter::json_vector(r, v({1, 2, 5, 10}), "ex8_1_t");
-  chapter::json_vector(r, ya, "ex8_1_initial_100_y");
-  chapter::json_vector(r, x1a, "ex8_1_initial_100_x1");
-  chapter::json_vector(r, yb, "ex8_1_initial_010_y");
-  chapter::json_vector(r, x1b, "ex8_1_initial_010_x1");
-  chapter::json_vector(r, ys, "ex8_1_step_y");
-  chapter::json_vector(r, x1s, "ex8_1_step_x1");
-  chapter::json_vector(r, yn, "ex8_1_sine_y");
-  chapter::json_vector(r, x1n, "ex8_1_sine_x1");
+  r.json("ex8_1_t", vec({1, 2, 5, 10}));
+  r.json("ex8_1_initial_100_y", ya);
+  r.json("ex8_1_initial_100_x1", x1a);
+  r.json("ex8_1_initial_010_y", yb);
+  r.json("ex8_1_initial_010_x1", x1b);
+  r.json("ex8_1_step_y", ys);
+  r.json("ex8_1_step_x1", x1s);
+  r.json("ex8_1_sine_y", yn);
+  r.json("ex8_1_sine_x1", x1n);
   // the oscillation left in the states after e^{-t} has died out (t >= 10 s)
   const Eigen::Index tail = std::lround(10.0 / (t(1) - t(0)));
   const double swing = st.x.col(0).tail(t.size() - tail).maxCoeff() - st.x.col(0).tail(t.size() - tail).minCoeff();
-  r.value({"ii) step: peak-to-peak of x₁ over 10 ≤ t ≤ 20 s", "ii) ステップ: 10 ≤ t ≤ 20 s での x₁ の振れ幅 (峰-峰)"}, sig(swing, 6), "",
-          "ex8_1_step_x1_swing");
+  r.value("ex8_1_step_x1_swing",
+          {"ii) step: peak-to-peak of x₁ over 10 ≤ t ≤ 20 s", "ii) ステップ: 10 ≤ t ≤ 20 s での x₁ の振れ幅 (峰-峰)"},
+          sig(swing, 6));
 
   const std::vector<std::pair<std::string, const ctl::Response*>> runs{
       {"ex8-1_initial_100", &ia}, {"ex8-1_initial_010", &ib}, {"ex8-1_step", &st}, {"ex8-1_sine", &sn}};
@@ -337,10 +339,10 @@ void exercise_8_1(Report& r) {
                                  {"Exercise 8-1 ii) u = 1", "演習8-1 ii) u = 1"},
                                  {"Exercise 8-1 ii) u = 5 sin t", "演習8-1 ii) u = 5 sin t"}};
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    ctl::Axes xs = axes(tr(r, {"states", "状態"}), "x"), ys_ax = axes(tr(r, {"output y = 9x₁ + x₃", "出力 y = 9x₁ + x₃"}), "y");
+    program::Axes xs = time_axes(r.tr({"states", "状態"}), "x"), ys_ax = time_axes(r.tr({"output y = 9x₁ + x₃", "出力 y = 9x₁ + x₃"}), "y");
     add_columns(xs, t, runs[k].second->x, "x");
-    plot(ys_ax, "y", t, chop(VectorXd(runs[k].second->y.col(0))));
-    r.figure(ctl::Figure{runs[k].first, tr(r, titles[k]), {xs, ys_ax}});
+    ys_ax.plot("y", t, chop(VectorXd(runs[k].second->y.col(0))));
+    r.figure(program::Figure{runs[k].first, r.tr(titles[k]), {xs, ys_ax}});
   }
   r.conclusion({"the states carry the undamped mode ±3j (and the input modes); the output does not: cA = -c, so "
                 "ẏ = -y + u and y = e^{-t}y(0) for u = 0, G(s) = 1/(s + 1) — the oscillation is unobservable from y",
@@ -364,22 +366,22 @@ Plant4 plant4() {
 void exercise_8_2(Report& r) {
   r.section({"演習8-2, 8-3"}, {"Pole placement on the 4-state system and its responses", "極配置を行う状態フィードバック則と応答"});
   const Plant4 P = plant4();
-  r.matrix("A", P.A);
+  r.matrix("", "A", P.A);
   r.text({"b = (0 0 1 0)ᵀ, c = (1 0 0 0)", "b = (0 0 1 0)ᵀ, c = (1 0 0 0)"});
-  r.polynomial("|sI - A|", tidy(ctl::charpoly(P.A)), "ex8_2_charpoly_open");
-  r.string({"poles of A", "A の極"}, clustered(ctl::pole(ctl::ss(P.A, P.b, P.c, zero11()))));
-  r.flag({"(A, b) controllable (演習7)", "(A, b) 可制御 (演習7)"}, ctl::is_controllable(P.A, P.b), {"yes", "可制御"},
-         {"no", "不可制御"}, "ex8_2_controllable");
-  const VectorXd x0 = v({1, 0, 1, 0});
+  r.polynomial("ex8_2_charpoly_open", "|sI - A|", tidy(ctl::charpoly(P.A)));
+  r.string("", {"poles of A", "A の極"}, clustered(ctl::pole(ctl::ss(P.A, P.b, P.c, zero11()))));
+  r.flag("ex8_2_controllable", {"(A, b) controllable (演習7)", "(A, b) 可制御 (演習7)"}, ctl::is_controllable(P.A, P.b),
+         {"yes", "可制御"}, {"no", "不可制御"});
+  const VectorXd x0 = vec({1, 0, 1, 0});
   // The unstable mode e^t: its left eigenvector w (wA = w) measures how much of it x(0) holds.
-  const Eigen::RowVectorXd w = v({0, 0, 1, -1}).transpose();
+  const Eigen::RowVectorXd w = vec({0, 0, 1, -1}).transpose();
   r.text({"The unstable mode e^t has the left eigenvector w = (0 0 1 -1) (wA = w): x(0) = (1, 0, 1, 0) excites it "
           "(wx(0) = 1), x(0) = e₁ would not (we₁ = 0). The responses of 演習8-3, 8-6 and 演習9 start from this x(0).",
           "不安定なモード e^t の左固有ベクトルは w = (0 0 1 -1) (wA = w): x(0) = (1, 0, 1, 0) はこのモードを含む "
           "(wx(0) = 1) が、x(0) = e₁ は含まない (we₁ = 0)。演習8-3, 8-6 と演習9 の応答はこの x(0) から始める。"});
-  r.value({"max |wA - w|", "max |wA - w|"}, (w * P.A - w).cwiseAbs().maxCoeff(), "", "ex8_2_left_eigenvector_residual");
-  r.value({"w x(0)", "w x(0)"}, w.dot(x0.transpose()), "", "ex8_2_unstable_mode_in_x0");
-  const VectorXd t = time_grid(15.0, 0.005);
+  r.value("ex8_2_left_eigenvector_residual", {"max |wA - w|", "max |wA - w|"}, (w * P.A - w).cwiseAbs().maxCoeff());
+  r.value("ex8_2_unstable_mode_in_x0", {"w x(0)", "w x(0)"}, w.dot(x0.transpose()));
+  const VectorXd t = simpson_grid(15.0, 0.005);
   std::vector<std::vector<std::string>> rows;
   std::vector<double> settle, peak;
   for (double pole : {-1.0, -3.0}) {
@@ -389,39 +391,43 @@ void exercise_8_2(Report& r) {
     const std::string mark = pole == -1.0 ? "①" : "②";
     r.text({mark + " all poles at " + at + ":", mark + " 全ての極を " + at + " にする:"}, true);
     const MatrixXd Ka = ctl::acker(P.A, P.b, want);
-    const ctl::PlaceResult pr = ctl::place_report(P.A, P.b, want);
+    const ctl::PlaceResult pr = ctl::place_checked(P.A, P.b, want);
     const ctl::PlaceResult ea = ctl::placement_errors(P.A, P.b, Ka, want);
-    r.matrix({"acker(A, b, p): K for u = -Kx (MATLAB)", "acker(A, b, p): u = -Kx の K (MATLAB)"}, tidy(Ka), "ex8_2_" + d + "_K_acker");
-    r.matrix({"lecture's sign: u = Kx with K", "講義の符号: u = Kx の K"}, tidy(MatrixXd(-Ka)), "ex8_2_" + d + "_K_lecture");
-    r.matrix({"place(A, b, p): K (u = -Kx)", "place(A, b, p): K (u = -Kx)"}, tidy(pr.K), "ex8_2_" + d + "_K_place");
-    r.polynomial({"|sI - (A - bK)|", "|sI - (A - bK)|"}, tidy(ctl::charpoly(P.A - P.b * Ka)), "ex8_2_" + d + "_charpoly");
-    r.string({"expected (s - p)⁴", "目標 (s - p)⁴"}, ctl::format_polynomial(ctl::poly(want)));
-    r.value({"charpoly error: acker", "特性多項式の誤差: acker"}, sig(ea.charpoly_error), "", "ex8_2_" + d + "_acker_charpoly_error");
-    r.value({"charpoly error: place", "特性多項式の誤差: place"}, sig(pr.charpoly_error), "", "ex8_2_" + d + "_place_charpoly_error");
-    r.value({"max |K_acker - K_place|", "max |K_acker - K_place|"}, sig((Ka - pr.K).cwiseAbs().maxCoeff()), "",
-            "ex8_2_" + d + "_acker_place_difference");
+    r.matrix("ex8_2_" + d + "_K_acker",
+             {"acker(A, b, p): K for u = -Kx (MATLAB)", "acker(A, b, p): u = -Kx の K (MATLAB)"}, tidy(Ka));
+    r.matrix("ex8_2_" + d + "_K_lecture", {"lecture's sign: u = Kx with K", "講義の符号: u = Kx の K"}, tidy(MatrixXd(-Ka)));
+    r.matrix("ex8_2_" + d + "_K_place", {"place(A, b, p): K (u = -Kx)", "place(A, b, p): K (u = -Kx)"}, tidy(pr.K));
+    r.polynomial("ex8_2_" + d + "_charpoly", {"|sI - (A - bK)|", "|sI - (A - bK)|"},
+                 tidy(ctl::charpoly(P.A - P.b * Ka)));
+    r.string("", {"expected (s - p)⁴", "目標 (s - p)⁴"}, program::format_polynomial(ctl::poly(want)));
+    r.value("ex8_2_" + d + "_acker_charpoly_error", {"charpoly error: acker", "特性多項式の誤差: acker"},
+            sig(ea.charpoly_error));
+    r.value("ex8_2_" + d + "_place_charpoly_error", {"charpoly error: place", "特性多項式の誤差: place"},
+            sig(pr.charpoly_error));
+    r.value("ex8_2_" + d + "_acker_place_difference", {"max |K_acker - K_place|", "max |K_acker - K_place|"},
+            sig((Ka - pr.K).cwiseAbs().maxCoeff()));
 
     const Regulated run = regulate(P.A, P.b, P.c, Ka, x0, t);
-    chapter::json_value(r, run.peak_u, "ex8_3_" + d + "_peak_u");
-    chapter::json_value(r, run.peak_y, "ex8_3_" + d + "_peak_y");
-    chapter::json_value(r, run.settling, "ex8_3_" + d + "_settling_time");
+    r.json("ex8_3_" + d + "_peak_u", run.peak_u);
+    r.json("ex8_3_" + d + "_peak_y", run.peak_y);
+    r.json("ex8_3_" + d + "_settling_time", run.settling);
     rows.push_back({at + " (×4)", row(tidy(MatrixXd(-Ka)), 5), fmt(run.peak_y), fmt(run.peak_u), fmt(run.settling) + " s"});
     settle.push_back(run.settling);
     peak.push_back(run.peak_u);
-    ctl::Axes ys = axes(tr(r, {"output y = x₁", "出力 y = x₁"}), "y"), xs = axes(tr(r, {"states", "状態"}), "x"),
-              us = axes(tr(r, {"input u", "制御入力 u"}), "u");
-    plot(ys, "y", t, run.resp.y.col(0));
+    program::Axes ys = time_axes(r.tr({"output y = x₁", "出力 y = x₁"}), "y"), xs = time_axes(r.tr({"states", "状態"}), "x"),
+              us = time_axes(r.tr({"input u", "制御入力 u"}), "u");
+    ys.plot("y", t, run.resp.y.col(0));
     add_columns(xs, t, run.resp.x, "x");
-    plot(us, "u", t, run.u.col(0));
-    r.figure(ctl::Figure{"ex8-3_poles_" + d,
-                         tr(r, {"Exercise 8-3: all poles at " + at + ", x(0) = (1, 0, 1, 0)",
+    us.plot("u", t, run.u.col(0));
+    r.figure(program::Figure{"ex8-3_poles_" + d,
+                         r.tr({"Exercise 8-3: all poles at " + at + ", x(0) = (1, 0, 1, 0)",
                                 "演習8-3 全ての極を " + at + "、x(0) = (1, 0, 1, 0)"}),
                          {ys, xs, us}});
   }
   r.text({"演習8-3: the regulated responses from x(0) = (1, 0, 1, 0) (settling: ‖x(t)‖ stays below 2 % of ‖x(0)‖):",
           "演習8-3: x(0) = (1, 0, 1, 0) からの応答 (整定時間: ‖x(t)‖ が ‖x(0)‖ の 2 % 以下にとどまる時刻):"},
          true);
-  r.table({tr(r, {"poles", "極"}), tr(r, {"u = Kx (lecture)", "u = Kx (講義の符号)"}), "max |y|", "max |u|", tr(r, {"settling", "整定時間"})},
+  r.table({r.tr({"poles", "極"}), r.tr({"u = Kx (lecture)", "u = Kx (講義の符号)"}), "max |y|", "max |u|", r.tr({"settling", "整定時間"})},
           rows);
   r.conclusion({"poles at -3 settle in " + fmt(settle[1], 3) + " s instead of " + fmt(settle[0], 3) + " s but need max |u| = " +
                     fmt(peak[1], 3) + " instead of " + fmt(peak[0], 3),
@@ -438,43 +444,46 @@ void exercise_8_4(Report& r) {
     std::string key, label;
   };
   const std::vector<Weight> ws{{1, 1, "w1", "Q = I, r = 1"}, {1, 1000, "w2", "Q = I, r = 1000"}, {1000, 1, "w3", "Q = 1000 I, r = 1"}};
-  const VectorXd x0 = v({1, 0, 1, 0});
+  const VectorXd x0 = vec({1, 0, 1, 0});
   std::vector<std::vector<std::string>> rows;
-  ctl::Axes ys = axes(tr(r, {"output y = x₁", "出力 y = x₁"}), "y"), us = axes(tr(r, {"input u", "制御入力 u"}), "u"),
-            ns = axes("‖x(t)‖", "‖x‖");
-  ctl::Axes pz{tr(r, {"closed-loop poles", "閉ループ系の極"}), "Re", "Im", false, false, true, {}, {}, {}, {}};
-  const VectorXd t_show = time_grid(15.0, 0.005);
+  program::Axes ys = time_axes(r.tr({"output y = x₁", "出力 y = x₁"}), "y"), us = time_axes(r.tr({"input u", "制御入力 u"}), "u"),
+            ns = time_axes("‖x(t)‖", "‖x‖");
+  program::Axes pz{r.tr({"closed-loop poles", "閉ループ系の極"}), "Re", "Im", false, false, true, {}, {}, {}, {}};
+  const VectorXd t_show = simpson_grid(15.0, 0.005);
   std::vector<Regulated> runs;
   std::vector<VectorXcd> closed;
   for (const Weight& w : ws) {
     const MatrixXd Q = w.q * MatrixXd::Identity(4, 4), R = MatrixXd::Constant(1, 1, w.r);
     r.text({"④ " + w.label + ":", "④ " + w.label + ":"}, true);
     const ctl::LqrResult d = ctl::lqr(P.A, P.b, Q, R);
-    const ctl::CareResult cr = ctl::care_report(P.A, P.b, Q, R);
-    r.matrix({"K = lqr(A, b, Q, r) (u = -Kx)", "K = lqr(A, b, Q, r) (u = -Kx)"}, d.K, "ex8_4_" + w.key + "_K");
-    if (!r.options().brief) r.matrix({"P (8-18)", "P (8-18)"}, d.S);
-    chapter::json_vector(r, v({w.q, w.r}), "ex8_4_" + w.key + "_q_r");
-    if (r.options().json) r.matrix("", d.S, "ex8_4_" + w.key + "_P");
-    r.value({"CARE residual (care_report)", "Riccati 方程式の残差 (care_report)"}, sig(cr.residual), "", "ex8_4_" + w.key + "_residual");
-    r.value({"condition of P (care_report)", "P の条件数 (care_report)"}, sig(cr.condition, 3), "", "ex8_4_" + w.key + "_condition");
-    r.value({"max |P_lqr - X_care|", "max |P_lqr - X_care|"}, sig((d.S - cr.X).cwiseAbs().maxCoeff()), "");
-    r.complex_vector({"⑤ closed-loop poles eig(A - bK)", "⑤ 閉ループ系の極 eig(A - bK)"}, chop(d.poles), "ex8_5_" + w.key + "_poles");
+    const ctl::CareResult cr = ctl::care_checked(P.A, P.b, Q, R);
+    r.matrix("ex8_4_" + w.key + "_K", {"K = lqr(A, b, Q, r) (u = -Kx)", "K = lqr(A, b, Q, r) (u = -Kx)"}, d.K);
+    if (!r.options().brief) r.matrix("", {"P (8-18)", "P (8-18)"}, d.S);
+    r.json("ex8_4_" + w.key + "_q_r", vec({w.q, w.r}));
+    if (r.options().json) r.json("ex8_4_" + w.key + "_P", d.S);
+    r.value("ex8_4_" + w.key + "_residual", {"CARE residual (care_checked)", "Riccati 方程式の残差 (care_checked)"},
+            sig(cr.residual));
+    r.value("ex8_4_" + w.key + "_condition", {"condition of P (care_checked)", "P の条件数 (care_checked)"},
+            sig(cr.condition, 3));
+    r.value("", {"max |P_lqr - X_care|", "max |P_lqr - X_care|"}, sig((d.S - cr.X).cwiseAbs().maxCoeff()));
+    r.complex_vector("ex8_5_" + w.key + "_poles", {"⑤ closed-loop poles eig(A - bK)", "⑤ 閉ループ系の極 eig(A - bK)"},
+                     chop(d.poles));
 
     const Regulated run = regulate(P.A, P.b, P.c, d.K, x0, grid_for(d.poles), Q, R);
     const double J = x0.dot(d.S * x0);
-    chapter::json_value(r, run.peak_u, "ex8_6_" + w.key + "_peak_u");
-    chapter::json_value(r, run.peak_y, "ex8_6_" + w.key + "_peak_y");
-    chapter::json_value(r, run.settling, "ex8_6_" + w.key + "_settling_time");
-    chapter::json_value(r, J, "ex8_6_" + w.key + "_J_formula");
-    chapter::json_value(r, run.cost, "ex8_6_" + w.key + "_J_simulated");
-    chapter::json_value(r, run.state_energy, "ex8_6_" + w.key + "_state_energy");
-    chapter::json_value(r, run.input_energy, "ex8_6_" + w.key + "_input_energy");
+    r.json("ex8_6_" + w.key + "_peak_u", run.peak_u);
+    r.json("ex8_6_" + w.key + "_peak_y", run.peak_y);
+    r.json("ex8_6_" + w.key + "_settling_time", run.settling);
+    r.json("ex8_6_" + w.key + "_J_formula", J);
+    r.json("ex8_6_" + w.key + "_J_simulated", run.cost);
+    r.json("ex8_6_" + w.key + "_state_energy", run.state_energy);
+    r.json("ex8_6_" + w.key + "_input_energy", run.input_energy);
     rows.push_back({w.label, fmt(chapter::max_real(d.poles)), fmt(run.peak_u), fmt(run.settling) + " s", fmt(run.state_energy),
-                    fmt(run.input_energy), ctl::format_number(J, 8), ctl::format_number(run.cost, 8)});
+                    fmt(run.input_energy), program::format_number(J, 8), program::format_number(run.cost, 8)});
     const Regulated shown = regulate(P.A, P.b, P.c, d.K, x0, t_show);
-    plot(ys, w.label, t_show, shown.resp.y.col(0));
-    plot(us, w.label, t_show, shown.u.col(0));
-    plot(ns, w.label, t_show, row_norms(shown.resp.x));
+    ys.plot(w.label, t_show, shown.resp.y.col(0));
+    us.plot(w.label, t_show, shown.u.col(0));
+    ns.plot(w.label, t_show, row_norms(shown.resp.x));
     pz.add(w.label, d.poles.real(), d.poles.imag(), "x");
     runs.push_back(run);
     closed.push_back(d.poles);
@@ -485,13 +494,13 @@ void exercise_8_4(Report& r) {
           "the simulated response:",
           "⑥ x(0) = (1, 0, 1, 0) からの初期値応答。J = x(0)'Px(0) (8-19) とシミュレーションで積分した評価関数の比較:"},
          true);
-  r.table({tr(r, {"weights", "重み"}), tr(r, {"slowest pole", "最も遅い極"}), "max |u|", tr(r, {"settling", "整定時間"}), "∫x'x dt",
+  r.table({r.tr({"weights", "重み"}), r.tr({"slowest pole", "最も遅い極"}), "max |u|", r.tr({"settling", "整定時間"}), "∫x'x dt",
            "∫u² dt", "x(0)'Px(0)", "∫(x'Qx + ru²)dt"},
           rows);
-  r.figure(ctl::Figure{"ex8-6_lqr_initial",
-                       tr(r, {"Exercise 8-6: LQR initial responses, x(0) = (1, 0, 1, 0)", "演習8-6 最適レギュレータの初期値応答"}),
+  r.figure(program::Figure{"ex8-6_lqr_initial",
+                       r.tr({"Exercise 8-6: LQR initial responses, x(0) = (1, 0, 1, 0)", "演習8-6 最適レギュレータの初期値応答"}),
                        {ys, us, ns}});
-  r.figure(ctl::Figure{"ex8-5_lqr_poles", tr(r, {"Exercise 8-5: closed-loop poles", "演習8-5 閉ループ系の極"}), {pz}});
+  r.figure(program::Figure{"ex8-5_lqr_poles", r.tr({"Exercise 8-5: closed-loop poles", "演習8-5 閉ループ系の極"}), {pz}});
   r.conclusion({"r = 1000 (input expensive): ∫u² = " + fmt(runs[1].input_energy, 3) + " instead of " + fmt(runs[0].input_energy, 3) +
                     ", but ∫x'x = " + fmt(runs[1].state_energy, 3) + " instead of " + fmt(runs[0].state_energy, 3) +
                     " (the unstable pole 1 is just mirrored to about -1); Q = 1000 I (states expensive): ∫x'x = " +
@@ -509,7 +518,7 @@ void exercise_8_4(Report& r) {
 // transcribed by Hermite-Simpson collocation and solved by Ipopt, against the LQR of 演習8-4 (w1).
 void lq_as_nlp(Report& r) {
   r.section("8-2", {"The finite-horizon LQ problem as an NLP (Ipopt)", "有限時間 LQ 問題を非線形計画問題として解く (Ipopt)"});
-  r.text({"A first check of optimisation by NLP: minimise ∫₀ᵀ (x'Qx + u'Ru)dt for ẋ = Ax + Bu, x(0) = x0, x(T) free, "
+  r.text({"A first check of optimization by NLP: minimize ∫₀ᵀ (x'Qx + u'Ru)dt for ẋ = Ax + Bu, x(0) = x0, x(T) free, "
           "by direct collocation (Hermite-Simpson, h = 0.025, the states and inputs at the grid points are the unknowns, "
           "the dynamics are equality constraints) and Ipopt's interior-point method. The finite-horizon optimum "
           "J_T = x0'P(0)x0 grows with T towards the infinite-horizon cost x0'Sx0 (8-19), and u(0) tends to the LQR's "
@@ -520,7 +529,7 @@ void lq_as_nlp(Report& r) {
           "u(0) は LQR の -Kx0 (8-17) に近づく。演習8-2 の 4 次系、Q = I, r = 1, x(0) = (1, 0, 1, 0):"});
   const Plant4 P = plant4();
   const MatrixXd Q = MatrixXd::Identity(4, 4), R = MatrixXd::Ones(1, 1);
-  const VectorXd x0 = v({1, 0, 1, 0});
+  const VectorXd x0 = vec({1, 0, 1, 0});
   const ctl::LqrResult d = ctl::lqr(P.A, P.b, Q, R);
   const double J_inf = x0.dot(d.S * x0);
   const double u_inf = -(d.K * x0)(0);
@@ -533,7 +542,7 @@ void lq_as_nlp(Report& r) {
     using S = typename std::decay_t<decltype(x)>::Scalar;
     return S((x.transpose() * Q.cast<S>() * x).value() + (u.transpose() * R.cast<S>() * u).value());
   };
-  const VectorXd horizons = v({2, 5, 10});
+  const VectorXd horizons = vec({2, 5, 10});
   const Eigen::Index nh = horizons.size();
   VectorXd J(nh), gap(nh), u0(nh), iterations(nh), seconds(nh);
   bool solved = true;
@@ -554,35 +563,35 @@ void lq_as_nlp(Report& r) {
     u0(i) = res.U(0, 0);
     iterations(i) = res.nlp.iterations;
     seconds(i) = res.nlp.solve_seconds;
-    rows.push_back({fmt(horizons(i)), std::to_string(p.N), ctl::format_number(J(i), 10), ctl::format_number(J_inf, 10),
-                    ctl::format_number(sig(gap(i)), 2), ctl::format_number(u0(i), 8), ctl::format_number(u_inf, 8),
+    rows.push_back({fmt(horizons(i)), std::to_string(p.N), program::format_number(J(i), 10), program::format_number(J_inf, 10),
+                    program::format_number(sig(gap(i)), 2), program::format_number(u0(i), 8), program::format_number(u_inf, 8),
                     std::to_string(res.nlp.iterations) + " (" + ctl::status_name(res.nlp.status) + ")"});
   }
-  r.table({tr(r, {"horizon T", "区間 T"}), "N", tr(r, {"NLP cost J_T", "NLP の評価関数値 J_T"}), "x0'Sx0 (8-19)",
-           tr(r, {"relative gap", "相対差"}), "u(0)", "-Kx0 (8-17)", tr(r, {"Ipopt iterations", "Ipopt 反復回数"})},
+  r.table({r.tr({"horizon T", "区間 T"}), "N", r.tr({"NLP cost J_T", "NLP の評価関数値 J_T"}), "x0'Sx0 (8-19)",
+           r.tr({"relative gap", "相対差"}), "u(0)", "-Kx0 (8-17)", r.tr({"Ipopt iterations", "Ipopt 反復回数"})},
           rows);
-  chapter::json_vector(r, horizons, "lq_nlp_T");
-  chapter::json_vector(r, J, "lq_nlp_cost");
-  chapter::json_value(r, J_inf, "lq_nlp_J_lqr");
-  chapter::json_vector(r, gap, "lq_nlp_gap");
-  chapter::json_vector(r, u0, "lq_nlp_u0");
-  chapter::json_value(r, u_inf, "lq_nlp_minus_Kx0");
-  chapter::json_vector(r, iterations, "lq_nlp_iterations");
-  chapter::json_flag(r, solved, "lq_nlp_solved");
+  r.json("lq_nlp_T", horizons);
+  r.json("lq_nlp_cost", J);
+  r.json("lq_nlp_J_lqr", J_inf);
+  r.json("lq_nlp_gap", gap);
+  r.json("lq_nlp_u0", u0);
+  r.json("lq_nlp_minus_Kx0", u_inf);
+  r.json("lq_nlp_iterations", iterations);
+  r.json("lq_nlp_solved", solved);
   if (!solved)
     r.conclusion({"Ipopt did not solve every horizon: see the last column", "Ipopt がすべての T で解けたわけではない: 最後の列を参照"});
-  r.conclusion({"the gap (x0'Sx0 - J_T)/x0'Sx0 falls from " + ctl::format_number(sig(gap(0)), 2) + " (T = 2) to " +
-                    ctl::format_number(sig(gap(nh - 1)), 2) + " (T = 10), about as e^{2 max Re λ T} of the slowest closed-loop "
+  r.conclusion({"the gap (x0'Sx0 - J_T)/x0'Sx0 falls from " + program::format_number(sig(gap(0)), 2) + " (T = 2) to " +
+                    program::format_number(sig(gap(nh - 1)), 2) + " (T = 10), about as e^{2 max Re λ T} of the slowest closed-loop "
                     "pole: on a long horizon the optimal control is the LQR u = -Kx",
-                "相対差 (x0'Sx0 - J_T)/x0'Sx0 は " + ctl::format_number(sig(gap(0)), 2) + " (T = 2) から " +
-                    ctl::format_number(sig(gap(nh - 1)), 2) + " (T = 10) に減る (最も遅い閉ループ極で e^{2 max Re λ T} 程度): "
+                "相対差 (x0'Sx0 - J_T)/x0'Sx0 は " + program::format_number(sig(gap(0)), 2) + " (T = 2) から " +
+                    program::format_number(sig(gap(nh - 1)), 2) + " (T = 10) に減る (最も遅い閉ループ極で e^{2 max Re λ T} 程度): "
                     "長い区間の最適制御は LQR の u = -Kx になる"});
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const ctl::ProgramInfo info{
+  const program::ProgramInfo info{
       "ch08_regulator",
       {"Regulators: pole placement and LQR", "レギュレータ"},
       "8-1, 8-2, (8-1)-(8-19), 演習8-1 .. 8-6",
@@ -617,7 +626,7 @@ int main(int argc, char** argv) {
         "NLP costs J_T, x0'Sx0, relative gaps (x0'Sx0 - J_T)/x0'Sx0"},
        {"lq_nlp_u0, lq_nlp_minus_Kx0, lq_nlp_iterations, lq_nlp_solved",
         "the NLP's u(0) for each T, the LQR's -Kx0, Ipopt iterations, all solved"}}};
-  return ctl::run_program(argc, argv, info, [](Report& r) {
+  return program::run_program(argc, argv, info, [](Report& r) {
     r.chapter("8", {"Regulators", "レギュレータ"});
     pole_placement(r);
     gain_and_input(r);

@@ -18,16 +18,14 @@
 #include "chapter_tools.hpp"
 
 using chapter::add_columns;
-using chapter::axes;
+using program::time_axes;
 using chapter::chop;
-using chapter::plot;
 using chapter::settling_time;
 using chapter::sig;
 using chapter::tidy;
-using chapter::tr;
-using chapter::v;
-using ctl::Report;
-using ctl::Text;
+using ctl::vec;
+using program::Report;
+using program::Text;
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
 using Eigen::VectorXd;
@@ -36,12 +34,7 @@ namespace {
 
 MatrixXd zero11() { return MatrixXd::Zero(1, 1); }
 
-VectorXd time_grid(double t_end, double dt) {
-  const auto n = static_cast<Eigen::Index>(std::lround(t_end / dt)) + 1;
-  return VectorXd::LinSpaced(n, 0.0, t_end);
-}
-
-std::string fmt(double x, int digits = 4) { return ctl::format_number(x, digits); }
+std::string fmt(double x, int digits = 4) { return program::format_number(x, digits); }
 
 // Roots of a k-fold pole scatter by about eps^(1/k) relative (1e-4 for k = 4): grouped with a
 // tolerance of 1e-2, printed as the mean with its multiplicity and the largest spread.
@@ -49,7 +42,7 @@ std::string clustered(const VectorXcd& p) {
   const auto cs = chapter::cluster_roots(p, 1e-2);
   double spread = 0.0;
   for (const auto& c : cs) spread = std::max(spread, c.spread);
-  return chapter::format_clusters(cs) + (spread > 1e-12 ? "   (computed values within " + ctl::format_number(sig(spread), 2) + ")" : "");
+  return chapter::format_clusters(cs) + (spread > 1e-12 ? "   (computed values within " + program::format_number(sig(spread), 2) + ")" : "");
 }
 
 // The 4-state plant of 演習8-2 (演習9 uses it).
@@ -119,11 +112,11 @@ void full_order(Report& r) {
   const Eigen::Index n = plant.states(), p = plant.outputs();
   r.text({"The plant of 演習8-2 (x' = Ax + bu, y = cx, c = (1 0 0 0)); only y = x₁ is measured:",
           "演習8-2 のシステム (ẋ = Ax + bu, y = cx, c = (1 0 0 0))。測定できるのは y = x₁ だけ:"});
-  r.matrix("A", plant.A);
-  r.flag({"(c, A) observable (演習7)", "(c, A) 可観測 (演習7)"}, ctl::is_observable(plant.A, plant.C), {"yes", "可観測"},
-         {"no", "不可観測"}, "eq9_1_observable");
-  const VectorXd x0 = v({1, 0, 1, 0}), xhat0 = VectorXd::Zero(n);
-  const VectorXd t = time_grid(20.0, 0.005);
+  r.matrix("", "A", plant.A);
+  r.flag("eq9_1_observable", {"(c, A) observable (演習7)", "(c, A) 可観測 (演習7)"}, ctl::is_observable(plant.A, plant.C),
+         {"yes", "可観測"}, {"no", "不可観測"});
+  const VectorXd x0 = vec({1, 0, 1, 0}), xhat0 = VectorXd::Zero(n);
+  const VectorXd t = ctl::time_grid(20.0, 0.005);
   VectorXd z0(2 * n);
   z0 << x0, xhat0;
 
@@ -139,12 +132,12 @@ void full_order(Report& r) {
   const VectorXd open_at = norms_at(t, e_open);
   r.text({"(9-2) without correction (L = 0), x(0) = (1, 0, 1, 0), x̂(0) = 0: e' = Ae and A has the unstable pole 1:",
           "(9-2) 修正なし (L = 0)、x(0) = (1, 0, 1, 0)、x̂(0) = 0: e' = Ae、A は不安定な極 1 をもつ:"});
-  r.vector({"‖e(t)‖ at t = 1, 2, 5, 10 s", "t = 1, 2, 5, 10 s での ‖e(t)‖"}, open_at.unaryExpr([](double x) { return sig(x, 4); }),
-           "eq9_2_error_norm");
+  r.vector("eq9_2_error_norm", {"‖e(t)‖ at t = 1, 2, 5, 10 s", "t = 1, 2, 5, 10 s での ‖e(t)‖"},
+           open_at.unaryExpr([](double x) { return sig(x, 4); }));
 
-  ctl::Axes norm_ax{tr(r, {"‖x - x̂‖ (log scale)", "‖x - x̂‖ (対数)"}), "t [s]", "‖e‖", false, true, false, {}, {}, {}, {}};
-  plot(norm_ax, tr(r, {"L = 0 (9-2)", "L = 0 (9-2)"}), t, e_open.rowwise().norm());
-  std::vector<ctl::Axes> comp;
+  program::Axes norm_ax{r.tr({"‖x - x̂‖ (log scale)", "‖x - x̂‖ (対数)"}), "t [s]", "‖e‖", false, true, false, {}, {}, {}, {}};
+  norm_ax.plot(r.tr({"L = 0 (9-2)", "L = 0 (9-2)"}), t, e_open.rowwise().norm());
+  std::vector<program::Axes> comp;
   std::vector<std::vector<std::string>> rows;
   std::vector<double> settles;
   for (double pole : {-1.0, -3.0}) {
@@ -153,27 +146,30 @@ void full_order(Report& r) {
     r.text({mark + " all observer poles at " + at + ":", mark + " オブザーバの極を全て " + at + " にする:"}, true);
     const MatrixXd L = ctl::observer_gain(plant.A, plant.C, want);
     const MatrixXd La = ctl::observer_gain_acker(plant.A, plant.C, want);
-    r.matrix({"L = place(A', c', p)' (x̂' = Ax̂ + Bu + L(y - cx̂))", "L = place(A', c', p)' (x̂' = Ax̂ + Bu + L(y - cx̂))"}, tidy(L),
-             "eq9_4_" + d + "_L");
-    r.matrix({"lecture's sign (9-4): x̂' = Ax̂ + Bu - L(y - cx̂) with L", "講義の符号 (9-4): x̂' = Ax̂ + Bu - L(y - cx̂) の L"},
-             tidy(MatrixXd(-L)), "eq9_4_" + d + "_L_lecture");
-    r.matrix({"acker(A', c', p)'", "acker(A', c', p)'"}, tidy(La), "eq9_4_" + d + "_L_acker");
-    r.value({"max |L_place - L_acker|", "max |L_place - L_acker|"}, sig((L - La).cwiseAbs().maxCoeff()), "");
-    r.polynomial({"(9-5) |sI - (A - Lc)|", "(9-5) |sI - (A - Lc)| (講義: |sI - (A + Lc)|)"}, tidy(ctl::charpoly(plant.A - L * plant.C)),
-                 "eq9_5_" + d + "_charpoly");
+    r.matrix("eq9_4_" + d + "_L",
+             {"L = place(A', c', p)' (x̂' = Ax̂ + Bu + L(y - cx̂))", "L = place(A', c', p)' (x̂' = Ax̂ + Bu + L(y - cx̂))"},
+             tidy(L));
+    r.matrix("eq9_4_" + d + "_L_lecture",
+             {"lecture's sign (9-4): x̂' = Ax̂ + Bu - L(y - cx̂) with L", "講義の符号 (9-4): x̂' = Ax̂ + Bu - L(y - cx̂) の L"},
+             tidy(MatrixXd(-L)));
+    r.matrix("eq9_4_" + d + "_L_acker", {"acker(A', c', p)'", "acker(A', c', p)'"}, tidy(La));
+    r.value("", {"max |L_place - L_acker|", "max |L_place - L_acker|"}, sig((L - La).cwiseAbs().maxCoeff()));
+    r.polynomial("eq9_5_" + d + "_charpoly", {"(9-5) |sI - (A - Lc)|", "(9-5) |sI - (A - Lc)| (講義: |sI - (A + Lc)|)"},
+                 tidy(ctl::charpoly(plant.A - L * plant.C)));
     const ctl::Response run = ctl::initial(driven_by(with_observer(plant, ctl::full_order_observer(plant, L)), K), z0, t);
     const MatrixXd e = estimation_error(run, n, p);
     const double gap = error_law_gap(t, e, plant.A - L * plant.C, x0 - xhat0);
     const double settle = settling_time(t, e.rowwise().norm(), 0.02 * (x0 - xhat0).norm());
     const VectorXd at_t = norms_at(t, e);
-    r.value({"max |e(t) - e^{(A - Lc)t}e(0)| / ‖e(0)‖ (9-5)", "max |e(t) - e^{(A - Lc)t}e(0)| / ‖e(0)‖ (9-5)"}, sig(gap), "",
-            "eq9_5_" + d + "_error_law_gap");
-    chapter::json_vector(r, at_t, "eq9_5_" + d + "_error_norm");
-    chapter::json_value(r, settle, "eq9_5_" + d + "_settling_time");
+    r.value("eq9_5_" + d + "_error_law_gap",
+            {"max |e(t) - e^{(A - Lc)t}e(0)| / ‖e(0)‖ (9-5)", "max |e(t) - e^{(A - Lc)t}e(0)| / ‖e(0)‖ (9-5)"},
+            sig(gap));
+    r.json("eq9_5_" + d + "_error_norm", at_t);
+    r.json("eq9_5_" + d + "_settling_time", settle);
     rows.push_back({at + " (×4)", fmt(at_t(0)), fmt(at_t(1)), fmt(at_t(2)), fmt(at_t(3)), fmt(settle) + " s"});
     settles.push_back(settle);
-    plot(norm_ax, tr(r, {"poles " + at, "極 " + at}), t, e.rowwise().norm());
-    ctl::Axes ax = axes(tr(r, {"e = x - x̂, observer poles " + at, "e = x - x̂、オブザーバの極 " + at}), "e");
+    norm_ax.plot(r.tr({"poles " + at, "極 " + at}), t, e.rowwise().norm());
+    program::Axes ax = time_axes(r.tr({"e = x - x̂, observer poles " + at, "e = x - x̂、オブザーバの極 " + at}), "e");
     add_columns(ax, t, e, "e");
     comp.push_back(ax);
   }
@@ -181,10 +177,10 @@ void full_order(Report& r) {
   r.text({"演習9-1: the estimation error from x(0) = (1, 0, 1, 0), x̂(0) = 0:",
           "演習9-1: x(0) = (1, 0, 1, 0)、x̂(0) = 0 からの推定誤差:"},
          true);
-  r.table({tr(r, {"observer poles", "オブザーバの極"}), "‖e(1)‖", "‖e(2)‖", "‖e(5)‖", "‖e(10)‖", tr(r, {"2 % settling", "2 % 整定時間"})},
+  r.table({r.tr({"observer poles", "オブザーバの極"}), "‖e(1)‖", "‖e(2)‖", "‖e(5)‖", "‖e(10)‖", r.tr({"2 % settling", "2 % 整定時間"})},
           rows);
-  r.figure(ctl::Figure{"ex9-1_estimation_error",
-                       tr(r, {"Exercise 9-1: estimation error x - x̂, x(0) = (1, 0, 1, 0), x̂(0) = 0",
+  r.figure(program::Figure{"ex9-1_estimation_error",
+                       r.tr({"Exercise 9-1: estimation error x - x̂, x(0) = (1, 0, 1, 0), x̂(0) = 0",
                               "演習9-1 推定誤差 x - x̂、x(0) = (1, 0, 1, 0)、x̂(0) = 0"}),
                        {norm_ax, comp[0], comp[1]}});
   r.conclusion({"with L the error obeys e' = (A - Lc)e (the lecture's A + Lc) and dies out: below 2 % after " +
@@ -203,32 +199,29 @@ void minimal_order(Report& r) {
           "y = x₁ は測定できるので、推定するのは n - p = 3 個の z = Vx だけ: ẑ' = Tẑ + VLy + VBu (9-10)、"
           "x̂ = [C; V]⁻¹[y; ẑ] (9-9)、V(A - LC) = TV (9-8)。T の極は全て -3:"});
   const ctl::MinimalObserver mo = ctl::minimal_observer(plant.A, plant.B, plant.C, VectorXcd::Constant(n - p, -3.0));
-  r.matrix("T", chop(mo.T), "eq9_8_T");
-  r.matrix("V", chop(mo.V), "eq9_6_V");
-  r.matrix("L", chop(mo.L), "eq9_8_L");
-  r.matrix("VL (9-10)", chop(mo.VL), "eq9_10_VL");
-  r.matrix("VB (9-10)", chop(mo.VB), "eq9_10_VB");
+  r.matrix("eq9_8_T", "T", chop(mo.T));
+  r.matrix("eq9_6_V", "V", chop(mo.V));
+  r.matrix("eq9_8_L", "L", chop(mo.L));
+  r.matrix("eq9_10_VL", "VL (9-10)", chop(mo.VL));
+  r.matrix("eq9_10_VB", "VB (9-10)", chop(mo.VB));
   if (!r.options().brief) {
-    r.matrix({"[C; V]⁻¹ = (Ψ Θ): x̂ = Ψy + Θẑ (9-9)", "[C; V]⁻¹ = (Ψ Θ): x̂ = Ψy + Θẑ (9-9)"}, [&] {
-      MatrixXd M(n, n);
-      M << mo.Psi, mo.Theta;
-      return MatrixXd(chop(M));
-    }());
+    r.matrix("", {"[C; V]⁻¹ = (Ψ Θ): x̂ = Ψy + Θẑ (9-9)", "[C; V]⁻¹ = (Ψ Θ): x̂ = Ψy + Θẑ (9-9)"},
+             [&] { MatrixXd M(n, n); M << mo.Psi, mo.Theta; return MatrixXd(chop(M)); }());
   }
   if (r.options().json) {
-    r.matrix("", mo.Psi, "eq9_9_Psi");
-    r.matrix("", mo.Theta, "eq9_9_Theta");
+    r.json("eq9_9_Psi", mo.Psi);
+    r.json("eq9_9_Theta", mo.Theta);
   }
   MatrixXd CV(n, n);
   CV << plant.C, mo.V;
-  r.integer({"rank [C; V] (9-6)", "rank [C; V] (9-6)"}, ctl::rank(CV), "eq9_6_rank");
-  r.value({"cond [C; V]", "[C; V] の条件数"}, sig(mo.cond_CV, 3), "", "eq9_6_cond");
+  r.integer("eq9_6_rank", {"rank [C; V] (9-6)", "rank [C; V] (9-6)"}, ctl::rank(CV));
+  r.value("eq9_6_cond", {"cond [C; V]", "[C; V] の条件数"}, sig(mo.cond_CV, 3));
   const double res = (mo.V * (plant.A - mo.L * plant.C) - mo.T * mo.V).cwiseAbs().maxCoeff();
-  r.value({"max |V(A - LC) - TV| (9-8)", "max |V(A - LC) - TV| (9-8)"}, sig(res), "", "eq9_8_residual");
-  r.polynomial({"|sI - T|", "|sI - T|"}, tidy(ctl::charpoly(mo.T)), "eq9_13_charpoly_T");
+  r.value("eq9_8_residual", {"max |V(A - LC) - TV| (9-8)", "max |V(A - LC) - TV| (9-8)"}, sig(res));
+  r.polynomial("eq9_13_charpoly_T", {"|sI - T|", "|sI - T|"}, tidy(ctl::charpoly(mo.T)));
 
-  const VectorXd x0 = v({1, 0, 1, 0});
-  const VectorXd t = time_grid(10.0, 0.005);
+  const VectorXd x0 = vec({1, 0, 1, 0});
+  const VectorXd t = ctl::time_grid(10.0, 0.005);
   VectorXd z0 = VectorXd::Zero(n + (n - p));
   z0.head(n) = x0;
   const ctl::Response run = ctl::initial(driven_by(with_observer(plant, mo.system()), regulator_gain(plant)), z0, t);
@@ -239,20 +232,21 @@ void minimal_order(Report& r) {
   const VectorXd at_t = norms_at(t, e);
   const double settle = settling_time(t, e.rowwise().norm(), 0.02 * e.row(0).norm());
   r.text({"From x(0) = (1, 0, 1, 0), ẑ(0) = 0, u = -Kx as in 9-1:", "x(0) = (1, 0, 1, 0)、ẑ(0) = 0 から、u = -Kx は 9-1 と同じ:"}, true);
-  r.value({"‖x(0) - x̂(0)‖ (the measured y = x₁ is exact at once)", "‖x(0) - x̂(0)‖ (測定される y = x₁ は最初から正確)"},
-          sig(e.row(0).norm(), 6), "", "eq9_9_initial_error");
-  r.vector({"‖x - x̂‖ at t = 1, 2, 5, 10 s", "t = 1, 2, 5, 10 s での ‖x - x̂‖"}, at_t.unaryExpr([](double x) { return sig(x, 4); }),
-           "eq9_13_error_norm");
-  r.value({"max |e_z(t) - e^{Tt}e_z(0)| / ‖e_z(0)‖ (9-13)", "max |e_z(t) - e^{Tt}e_z(0)| / ‖e_z(0)‖ (9-13)"}, sig(gap), "",
-          "eq9_13_error_law_gap");
-  r.value({"2 % settling of ‖x - x̂‖", "‖x - x̂‖ の 2 % 整定時間"}, sig(settle, 4), "s", "eq9_13_settling_time");
-  ctl::Axes ax = axes(tr(r, {"x - x̂ (minimal-order observer, poles -3)", "x - x̂ (最小次元オブザーバ、極 -3)"}), "e");
+  r.value("eq9_9_initial_error",
+          {"‖x(0) - x̂(0)‖ (the measured y = x₁ is exact at once)", "‖x(0) - x̂(0)‖ (測定される y = x₁ は最初から正確)"},
+          sig(e.row(0).norm(), 6));
+  r.vector("eq9_13_error_norm", {"‖x - x̂‖ at t = 1, 2, 5, 10 s", "t = 1, 2, 5, 10 s での ‖x - x̂‖"},
+           at_t.unaryExpr([](double x) { return sig(x, 4); }));
+  r.value("eq9_13_error_law_gap",
+          {"max |e_z(t) - e^{Tt}e_z(0)| / ‖e_z(0)‖ (9-13)", "max |e_z(t) - e^{Tt}e_z(0)| / ‖e_z(0)‖ (9-13)"}, sig(gap));
+  r.value("eq9_13_settling_time", {"2 % settling of ‖x - x̂‖", "‖x - x̂‖ の 2 % 整定時間"}, sig(settle, 4), "s");
+  program::Axes ax = time_axes(r.tr({"x - x̂ (minimal-order observer, poles -3)", "x - x̂ (最小次元オブザーバ、極 -3)"}), "e");
   add_columns(ax, t, e, "e");
-  ctl::Axes zx = axes(tr(r, {"x₂ and its estimate", "x₂ とその推定値"}), "x₂");
-  plot(zx, "x₂", t, run.x.col(1));
-  plot(zx, "x̂₂", t, run.y.col(p + 1), "dashed");
-  r.figure(ctl::Figure{"fig9-2_minimal_observer",
-                       tr(r, {"9-2 minimal-order observer, x(0) = (1, 0, 1, 0), ẑ(0) = 0", "9-2 最小次元オブザーバ"}), {ax, zx}});
+  program::Axes zx = time_axes(r.tr({"x₂ and its estimate", "x₂ とその推定値"}), "x₂");
+  zx.plot("x₂", t, run.x.col(1));
+  zx.plot("x̂₂", t, run.y.col(p + 1), "dashed");
+  r.figure(program::Figure{"fig9-2_minimal_observer",
+                       r.tr({"9-2 minimal-order observer, x(0) = (1, 0, 1, 0), ẑ(0) = 0", "9-2 最小次元オブザーバ"}), {ax, zx}});
   r.conclusion({"a 3rd-order observer suffices: V(A - LC) = TV holds to rounding, e_z' = Te_z (9-13) and x̂ → x",
                 "3 次のオブザーバで十分: V(A - LC) = TV が丸め誤差の範囲で成り立ち、e_z' = Te_z (9-13)、x̂ → x"});
 }
@@ -274,28 +268,29 @@ void observer_regulator(Report& r) {
   const MatrixXd Kl = -K1, Ll = -L3;
   MatrixXd lecture(2 * n, 2 * n);
   lecture << plant.A, plant.B * Kl, -Ll * plant.C, plant.A + plant.B * Kl + Ll * plant.C;
-  r.matrix({"(9-15)", "(9-15)"}, tidy(cl.A), "eq9_15_A");
+  r.matrix("eq9_15_A", {"(9-15)", "(9-15)"}, tidy(cl.A));
   if (r.options().json) {
-    r.matrix("", K1, "eq9_15_K");
-    r.matrix("", L3, "eq9_15_L");
+    r.json("eq9_15_K", K1);
+    r.json("eq9_15_L", L3);
   }
-  r.value({"max |(9-15) in the lecture's signs - observer_regulator|", "max |講義の符号の (9-15) - observer_regulator|"},
-          sig((lecture - cl.A).cwiseAbs().maxCoeff()), "", "eq9_15_difference");
+  r.value("eq9_15_difference",
+          {"max |(9-15) in the lecture's signs - observer_regulator|", "max |講義の符号の (9-15) - observer_regulator|"},
+          sig((lecture - cl.A).cwiseAbs().maxCoeff()));
   const VectorXd whole = ctl::charpoly(cl.A);
   const VectorXd sep = ctl::conv(ctl::charpoly(plant.A - plant.B * K1), ctl::charpoly(plant.A - L3 * plant.C));
-  r.polynomial({"|sI - (9-15)|", "|sI - (9-15)|"}, tidy(whole), "eq9_16_charpoly");
-  r.polynomial({"|sI - (A - bK)| · |sI - (A - Lc)| (9-16)", "|sI - (A - bK)| · |sI - (A - Lc)| (9-16)"}, tidy(sep),
-               "eq9_16_charpoly_product");
+  r.polynomial("eq9_16_charpoly", {"|sI - (9-15)|", "|sI - (9-15)|"}, tidy(whole));
+  r.polynomial("eq9_16_charpoly_product",
+               {"|sI - (A - bK)| · |sI - (A - Lc)| (9-16)", "|sI - (A - bK)| · |sI - (A - Lc)| (9-16)"}, tidy(sep));
   VectorXd rel(whole.size());
   for (Eigen::Index k = 0; k < whole.size(); ++k) rel(k) = std::abs(whole(k) - sep(k)) / std::max(1.0, std::abs(sep(k)));
-  r.value({"max relative coefficient difference", "係数の最大相対差"}, sig(rel.maxCoeff()), "", "eq9_16_difference");
-  r.string({"poles of (9-15)", "(9-15) の極"}, clustered(ctl::pole(cl)));
+  r.value("eq9_16_difference", {"max relative coefficient difference", "係数の最大相対差"}, sig(rel.maxCoeff()));
+  r.string("", {"poles of (9-15)", "(9-15) の極"}, clustered(ctl::pole(cl)));
 
   // 演習9-2: every pairing of the gains (-1, -3) and observers (-1, -3), x(0) = (1, 0, 1, 0), x̂(0) = 0.
-  const VectorXd x0 = v({1, 0, 1, 0});
+  const VectorXd x0 = vec({1, 0, 1, 0});
   VectorXd z0 = VectorXd::Zero(2 * n);
   z0.head(n) = x0;
-  const VectorXd t = time_grid(30.0, 0.005);
+  const VectorXd t = ctl::time_grid(30.0, 0.005);
   std::vector<std::vector<std::string>> rows;
   struct Design {
     std::string key, k_at, l_at;
@@ -303,7 +298,7 @@ void observer_regulator(Report& r) {
   };
   const std::vector<Design> designs{{"K1_L1", "-1", "-1", K1, L1}, {"K1_L3", "-1", "-3", K1, L3},
                                     {"K3_L1", "-3", "-1", K3, L1}, {"K3_L3", "-3", "-3", K3, L3}};
-  std::vector<ctl::Axes> figs_y, figs_u;
+  std::vector<program::Axes> figs_y, figs_u;
   std::map<std::string, double> peak_y_of;
   for (const MatrixXd* K : {&K1, &K3}) {
     const std::string k_at = K == &K1 ? "-1" : "-3";
@@ -311,25 +306,25 @@ void observer_regulator(Report& r) {
     const MatrixXd u = -sf.x * K->transpose();
     const double settle = settling_time(t, sf.x.rowwise().norm(), 0.02 * x0.norm());
     peak_y_of[(K == &K1 ? "K1" : "K3") + std::string("_state_feedback")] = sf.y.cwiseAbs().maxCoeff();
-    rows.push_back({k_at, tr(r, {"(state feedback)", "(状態フィードバック)"}), fmt(sf.y.cwiseAbs().maxCoeff()), fmt(u.cwiseAbs().maxCoeff()),
+    rows.push_back({k_at, r.tr({"(state feedback)", "(状態フィードバック)"}), fmt(sf.y.cwiseAbs().maxCoeff()), fmt(u.cwiseAbs().maxCoeff()),
                     fmt(settle) + " s"});
-    ctl::Axes ya = axes(tr(r, {"y, regulator poles " + k_at, "y、レギュレータの極 " + k_at}), "y");
-    ctl::Axes ua = axes(tr(r, {"u, regulator poles " + k_at, "u、レギュレータの極 " + k_at}), "u");
-    plot(ya, tr(r, {"state feedback u = -Kx", "状態フィードバック"}), t, sf.y.col(0));
-    plot(ua, tr(r, {"state feedback u = -Kx", "状態フィードバック"}), t, u.col(0));
+    program::Axes ya = time_axes(r.tr({"y, regulator poles " + k_at, "y、レギュレータの極 " + k_at}), "y");
+    program::Axes ua = time_axes(r.tr({"u, regulator poles " + k_at, "u、レギュレータの極 " + k_at}), "u");
+    ya.plot(r.tr({"state feedback u = -Kx", "状態フィードバック"}), t, sf.y.col(0));
+    ua.plot(r.tr({"state feedback u = -Kx", "状態フィードバック"}), t, u.col(0));
     for (const Design& d : designs) {
       if (d.k_at != k_at) continue;
       const ctl::Response run = ctl::initial(ctl::observer_regulator(plant, d.K, d.L), z0, t);
       const MatrixXd uo = -run.x.rightCols(n) * d.K.transpose();
       const double peak_y = run.y.cwiseAbs().maxCoeff(), peak_u = uo.cwiseAbs().maxCoeff();
       const double s = settling_time(t, run.x.leftCols(n).rowwise().norm(), 0.02 * x0.norm());
-      chapter::json_value(r, peak_y, "ex9_2_" + d.key + "_peak_y");
+      r.json("ex9_2_" + d.key + "_peak_y", peak_y);
       peak_y_of[d.key] = peak_y;
-      chapter::json_value(r, peak_u, "ex9_2_" + d.key + "_peak_u");
-      chapter::json_value(r, s, "ex9_2_" + d.key + "_settling_time");
+      r.json("ex9_2_" + d.key + "_peak_u", peak_u);
+      r.json("ex9_2_" + d.key + "_settling_time", s);
       rows.push_back({d.k_at, d.l_at, fmt(peak_y), fmt(peak_u), fmt(s) + " s"});
-      plot(ya, tr(r, {"observer poles " + d.l_at, "オブザーバの極 " + d.l_at}), t, run.y.col(0), "dashed");
-      plot(ua, tr(r, {"observer poles " + d.l_at, "オブザーバの極 " + d.l_at}), t, uo.col(0), "dashed");
+      ya.plot(r.tr({"observer poles " + d.l_at, "オブザーバの極 " + d.l_at}), t, run.y.col(0), "dashed");
+      ua.plot(r.tr({"observer poles " + d.l_at, "オブザーバの極 " + d.l_at}), t, uo.col(0), "dashed");
     }
     figs_y.push_back(ya);
     figs_u.push_back(ua);
@@ -337,14 +332,14 @@ void observer_regulator(Report& r) {
   r.text({"演習9-2: responses from x(0) = (1, 0, 1, 0) with x̂(0) = 0 (settling: ‖x(t)‖ below 2 % of ‖x(0)‖ for good):",
           "演習9-2: x(0) = (1, 0, 1, 0)、x̂(0) = 0 からの応答 (整定時間: ‖x(t)‖ が ‖x(0)‖ の 2 % 以下にとどまる時刻):"},
          true);
-  r.table({tr(r, {"regulator poles", "レギュレータの極"}), tr(r, {"observer poles", "オブザーバの極"}), "max |y|", "max |u|",
-           tr(r, {"settling", "整定時間"})},
+  r.table({r.tr({"regulator poles", "レギュレータの極"}), r.tr({"observer poles", "オブザーバの極"}), "max |y|", "max |u|",
+           r.tr({"settling", "整定時間"})},
           rows);
-  r.figure(ctl::Figure{"ex9-2_observer_regulator_K_m1",
-                       tr(r, {"Exercise 9-2: regulator poles -1 with observers", "演習9-2 オブザーバを用いたレギュレータ (極 -1)"}),
+  r.figure(program::Figure{"ex9-2_observer_regulator_K_m1",
+                       r.tr({"Exercise 9-2: regulator poles -1 with observers", "演習9-2 オブザーバを用いたレギュレータ (極 -1)"}),
                        {figs_y[0], figs_u[0]}});
-  r.figure(ctl::Figure{"ex9-2_observer_regulator_K_m3",
-                       tr(r, {"Exercise 9-2: regulator poles -3 with observers", "演習9-2 オブザーバを用いたレギュレータ (極 -3)"}),
+  r.figure(program::Figure{"ex9-2_observer_regulator_K_m3",
+                       r.tr({"Exercise 9-2: regulator poles -3 with observers", "演習9-2 オブザーバを用いたレギュレータ (極 -3)"}),
                        {figs_y[1], figs_u[1]}});
   // With x̂(0) = 0 the loop is the output feedback u = -C(s)y, C(s) = K(sI - A + bK + Lc)⁻¹L.
   r.text({"With x̂(0) = 0 the observer and gain act as the output feedback u = -C(s)y, C(s) = K(sI - A + bK + Lc)⁻¹L "
@@ -359,8 +354,10 @@ void observer_regulator(Report& r) {
         ctl::ss2tf(ctl::ss(plant.A - plant.B * K - L * plant.C, L, K, zero11()));
     return ctl::tf(tidy(Cs.num), tidy(Cs.den));
   };
-  r.transfer_function({"C(s), K poles -1, L poles -3", "C(s)、K の極 -1、L の極 -3"}, controller(K1, L3), "ex9_2_controller_K1_L3");
-  r.transfer_function({"C(s), K poles -3, L poles -1", "C(s)、K の極 -3、L の極 -1"}, controller(K3, L1), "ex9_2_controller_K3_L1");
+  r.transfer_function("ex9_2_controller_K1_L3", {"C(s), K poles -1, L poles -3", "C(s)、K の極 -1、L の極 -3"},
+                      controller(K1, L3));
+  r.transfer_function("ex9_2_controller_K3_L1", {"C(s), K poles -3, L poles -1", "C(s)、K の極 -3、L の極 -1"},
+                      controller(K3, L1));
   const std::string sf1 = fmt(peak_y_of.at("K1_state_feedback")), l1 = fmt(peak_y_of.at("K1_L1")), l3 = fmt(peak_y_of.at("K1_L3"));
   r.conclusion({"the 8 poles are those of A - bK and of A - Lc (9-16): K and L are designed separately. With regulator poles "
                 "-1, max |y| = " + l3 + " with the observer at -3 and " + l1 + " at -1 (state feedback: " + sf1 +
@@ -373,7 +370,7 @@ void observer_regulator(Report& r) {
 void kalman(Report& r) {
   r.section("9-4", {"Kalman filter (9-17)-(9-20)", "カルマンフィルタ"});
   r.text({"ẋ = Ax + Bu + v, y = Cx + w (9-17), white noises with covariances Q, R. L = PC'R⁻¹ (9-19), "
-          "PA' + AP - PC'R⁻¹CP + Q = 0 (9-20) minimise E[e'e] (9-18). Example: the double integrator "
+          "PA' + AP - PC'R⁻¹CP + Q = 0 (9-20) minimize E[e'e] (9-18). Example: the double integrator "
           "(position x₁ of a mass pushed by noise, measured position) with Q = qI, R = r. With P = [p₁ p₂; p₂ p₃] "
           "(9-20) gives p₂ = √(qr), p₁ = √(r(q + 2p₂)), p₃ = p₁p₂/r:",
           "ẋ = Ax + Bu + v, y = Cx + w (9-17)、白色雑音の共分散 Q, R。L = PC'R⁻¹ (9-19)、"
@@ -385,29 +382,29 @@ void kalman(Report& r) {
   C << 1, 0;
   const double q = 1.0, rr = 1.0;
   const MatrixXd G = MatrixXd::Identity(2, 2), Q = q * MatrixXd::Identity(2, 2), R = MatrixXd::Constant(1, 1, rr);
-  chapter::json_vector(r, v({q, rr}), "eq9_17_q_r");
+  r.json("eq9_17_q_r", vec({q, rr}));
   r.text({"q = 1, r = 1:", "q = 1, r = 1:"});
   const ctl::LqeResult kf = ctl::lqe(A, G, C, Q, R);
-  r.matrix({"P (9-20)", "P (9-20)"}, kf.P, "eq9_20_P");
+  r.matrix("eq9_20_P", {"P (9-20)", "P (9-20)"}, kf.P);
   const double p2 = std::sqrt(q * rr), p1 = std::sqrt(rr * (q + 2.0 * p2));
   MatrixXd P_formula(2, 2);
   P_formula << p1, p2, p2, p1 * p2 / rr;
-  r.value({"max |P - closed form|", "max |P - 解析解|"}, sig((kf.P - P_formula).cwiseAbs().maxCoeff()), "", "eq9_20_closed_form_difference");
-  r.matrix({"L = lqe(A, G, C, Q, R) (9-19)", "L = lqe(A, G, C, Q, R) (9-19)"}, kf.L, "eq9_19_L");
-  r.value({"max |L - PC'R⁻¹|", "max |L - PC'R⁻¹|"}, sig((kf.L - kf.P * C.transpose() / rr).cwiseAbs().maxCoeff()), "",
-          "eq9_19_L_difference");
-  r.value({"relative residual of (9-20)", "(9-20) の相対残差"},
-          sig(ctl::care_residual(A.transpose(), C.transpose(), G * Q * G.transpose(), R, kf.P)), "", "eq9_20_residual");
-  r.complex_vector({"eig(A - LC) (the lecture's A + LC)", "eig(A - LC) (講義の A + LC)"}, chop(kf.poles), "eq9_19_poles");
+  r.value("eq9_20_closed_form_difference", {"max |P - closed form|", "max |P - 解析解|"},
+          sig((kf.P - P_formula).cwiseAbs().maxCoeff()));
+  r.matrix("eq9_19_L", {"L = lqe(A, G, C, Q, R) (9-19)", "L = lqe(A, G, C, Q, R) (9-19)"}, kf.L);
+  r.value("eq9_19_L_difference", {"max |L - PC'R⁻¹|", "max |L - PC'R⁻¹|"},
+          sig((kf.L - kf.P * C.transpose() / rr).cwiseAbs().maxCoeff()));
+  r.value("eq9_20_residual", {"relative residual of (9-20)", "(9-20) の相対残差"},
+          sig(ctl::care_residual(A.transpose(), C.transpose(), G * Q * G.transpose(), R, kf.P)));
+  r.complex_vector("eq9_19_poles", {"eig(A - LC) (the lecture's A + LC)", "eig(A - LC) (講義の A + LC)"}, chop(kf.poles));
   r.text({"The same filter for the plant of 演習8-2 (G = I, Q = I, R = 1):", "演習8-2 のシステムに対する同じフィルタ (G = I, Q = I, R = 1):"});
   const ctl::StateSpace p4 = plant4();
   const ctl::LqeResult kf4 = ctl::lqe(p4.A, MatrixXd::Identity(4, 4), p4.C, MatrixXd::Identity(4, 4), MatrixXd::Ones(1, 1));
-  r.matrix("L", kf4.L, "eq9_19_plant4_L");
-  if (r.options().json) r.matrix("", kf4.P, "eq9_20_plant4_P");
-  r.value({"relative residual of (9-20)", "(9-20) の相対残差"},
-          sig(ctl::care_residual(p4.A.transpose(), p4.C.transpose(), MatrixXd::Identity(4, 4), MatrixXd::Ones(1, 1), kf4.P)), "",
-          "eq9_20_plant4_residual");
-  r.complex_vector({"eig(A - Lc)", "eig(A - Lc)"}, chop(kf4.poles), "eq9_19_plant4_poles");
+  r.matrix("eq9_19_plant4_L", "L", kf4.L);
+  if (r.options().json) r.json("eq9_20_plant4_P", kf4.P);
+  r.value("eq9_20_plant4_residual", {"relative residual of (9-20)", "(9-20) の相対残差"},
+          sig(ctl::care_residual(p4.A.transpose(), p4.C.transpose(), MatrixXd::Identity(4, 4), MatrixXd::Ones(1, 1), kf4.P)));
+  r.complex_vector("eq9_19_plant4_poles", {"eig(A - Lc)", "eig(A - Lc)"}, chop(kf4.poles));
 
   // The sampled run: x[k+1] = Φx[k] + v[k], y[k] = Cx[k] + w[k] with Cov v = qTs·I, Cov w = r/Ts (the
   // sampled equivalents of the white noises, to first order in Ts).
@@ -418,23 +415,23 @@ void kalman(Report& r) {
   opt.steps = 20000;
   opt.burn_in = 200;
   opt.seed = 2024;
-  opt.x0 = v({1, 0});
-  opt.xhat0 = v({0, 0});
+  opt.x0 = vec({1, 0});
+  opt.xhat0 = vec({0, 0});
   const ctl::KalmanSimulation sim = ctl::simulate_kalman(plant_d, MatrixXd::Identity(2, 2), Qd, Rd, opt);
   r.text({"A sampled run (Ts = 0.1 s, Cov v = qTs·I, Cov w = r/Ts, seed 2024, 20000 steps, first 200 skipped), "
           "x(0) = (1, 0), x̂(0) = 0; the discrete filter of dlqe x̂[k|k] = x̂[k|k-1] + M(y[k] - Cx̂[k|k-1]):",
           "サンプル系での実験 (Ts = 0.1 s、Cov v = qTs·I、Cov w = r/Ts、シード 2024、20000 ステップ、最初の 200 は除外)、"
           "x(0) = (1, 0)、x̂(0) = 0。dlqe の離散フィルタ x̂[k|k] = x̂[k|k-1] + M(y[k] - Cx̂[k|k-1]):"},
          true);
-  chapter::json_value(r, Ts, "kalman_Ts");
-  chapter::json_integer(r, opt.steps, "kalman_steps");
-  chapter::json_integer(r, opt.burn_in, "kalman_burn_in");
+  r.json("kalman_Ts", Ts);
+  r.json("kalman_steps", opt.steps);
+  r.json("kalman_burn_in", opt.burn_in);
   if (r.options().json) {
-    r.matrix("", plant_d.A, "kalman_Phi");
-    r.matrix("", Qd, "kalman_Qd");
-    r.matrix("", Rd, "kalman_Rd");
+    r.json("kalman_Phi", plant_d.A);
+    r.json("kalman_Qd", Qd);
+    r.json("kalman_Rd", Rd);
   }
-  r.matrix({"M (innovation gain)", "M (イノベーションのゲイン)"}, sim.design.M, "kalman_M");
+  r.matrix("kalman_M", {"M (innovation gain)", "M (イノベーションのゲイン)"}, sim.design.M);
   std::vector<std::vector<std::string>> rows;
   const std::vector<std::pair<std::string, std::pair<int, int>>> entries{{"(1,1)", {0, 0}}, {"(1,2)", {0, 1}}, {"(2,2)", {1, 1}}};
   double worst = 0.0;
@@ -448,40 +445,42 @@ void kalman(Report& r) {
   const double S = (C * sim.design.P * C.transpose() + Rd)(0, 0), Se = sim.measurement_error_covariance(0, 0);
   worst = std::max(worst, std::abs(Se - S) / S);
   rows.push_back({"CPC' + R", fmt(S, 5), fmt(Se, 5), "", ""});
-  r.table({tr(r, {"entry", "成分"}), tr(r, {"P (dlqe)", "P (dlqe)"}), tr(r, {"measured E[ee'] a priori", "実測 (事前推定)"}),
-           tr(r, {"Z = (I - MC)P", "Z = (I - MC)P"}), tr(r, {"measured a posteriori", "実測 (事後推定)"})},
+  r.table({r.tr({"entry", "成分"}), r.tr({"P (dlqe)", "P (dlqe)"}), r.tr({"measured E[ee'] a priori", "実測 (事前推定)"}),
+           r.tr({"Z = (I - MC)P", "Z = (I - MC)P"}), r.tr({"measured a posteriori", "実測 (事後推定)"})},
           rows);
   if (r.options().json) {
-    r.matrix("", sim.design.P, "kalman_P");
-    r.matrix("", sim.design.Z, "kalman_Z");
-    r.matrix("", sim.error_covariance, "kalman_measured_P");
-    r.matrix("", sim.filtered_error_covariance, "kalman_measured_Z");
-    r.value("", S, "", "kalman_innovation_variance");
-    r.value("", Se, "", "kalman_measured_innovation_variance");
+    r.json("kalman_P", sim.design.P);
+    r.json("kalman_Z", sim.design.Z);
+    r.json("kalman_measured_P", sim.error_covariance);
+    r.json("kalman_measured_Z", sim.filtered_error_covariance);
+    r.json("kalman_innovation_variance", S);
+    r.json("kalman_measured_innovation_variance", Se);
   }
-  r.value({"largest relative deviation measured vs predicted", "実測と理論値の最大相対差"}, sig(worst, 2), "", "kalman_max_relative_deviation");
+  r.value("kalman_max_relative_deviation", {"largest relative deviation measured vs predicted", "実測と理論値の最大相対差"},
+          sig(worst, 2));
   const double mse_filter = (sim.x - sim.xfilt).row(0).tail(opt.steps - opt.burn_in).squaredNorm() / (opt.steps - opt.burn_in);
   const double mse_raw = (sim.y.row(0) - sim.x.row(0)).tail(opt.steps - opt.burn_in).squaredNorm() / (opt.steps - opt.burn_in);
-  r.value({"mean (x₁ - x̂₁[k|k])²", "(x₁ - x̂₁[k|k])² の平均"}, sig(mse_filter, 4), "", "kalman_position_mse_filter");
-  r.value({"mean (x₁ - y)² (the raw measurement)", "(x₁ - y)² の平均 (測定値そのもの)"}, sig(mse_raw, 4), "", "kalman_position_mse_measurement");
+  r.value("kalman_position_mse_filter", {"mean (x₁ - x̂₁[k|k])²", "(x₁ - x̂₁[k|k])² の平均"}, sig(mse_filter, 4));
+  r.value("kalman_position_mse_measurement", {"mean (x₁ - y)² (the raw measurement)", "(x₁ - y)² の平均 (測定値そのもの)"},
+          sig(mse_raw, 4));
 
   const Eigen::Index shown = 300;
   VectorXd tk(shown);
   for (Eigen::Index k = 0; k < shown; ++k) tk(k) = static_cast<double>(k) * Ts;
-  ctl::Axes ax1{tr(r, {"position x₁", "位置 x₁"}), "t [s]", "x₁", false, false, false, {}, {}, {}, {}};
-  ax1.add(tr(r, {"measurement y", "測定値 y"}), tk, sim.y.row(0).head(shown).transpose(), "markers");
-  ax1.add(tr(r, {"true x₁", "真値 x₁"}), tk, sim.x.row(0).head(shown).transpose());
-  ax1.add(tr(r, {"estimate x̂₁[k|k]", "推定値 x̂₁[k|k]"}), tk, sim.xfilt.row(0).head(shown).transpose(), "dashed");
-  ctl::Axes ax_e{tr(r, {"position errors", "位置の誤差"}), "t [s]", tr(r, {"error", "誤差"}), false, false, false, {}, {}, {}, {}};
-  ax_e.add(tr(r, {"y - x₁ (measurement)", "y - x₁ (測定値)"}), tk, (sim.y.row(0) - sim.x.row(0)).head(shown).transpose(), "markers");
-  ax_e.add(tr(r, {"x̂₁[k|k] - x₁ (filter)", "x̂₁[k|k] - x₁ (フィルタ)"}), tk, (sim.xfilt.row(0) - sim.x.row(0)).head(shown).transpose());
+  program::Axes ax1{r.tr({"position x₁", "位置 x₁"}), "t [s]", "x₁", false, false, false, {}, {}, {}, {}};
+  ax1.add(r.tr({"measurement y", "測定値 y"}), tk, sim.y.row(0).head(shown).transpose(), "markers");
+  ax1.add(r.tr({"true x₁", "真値 x₁"}), tk, sim.x.row(0).head(shown).transpose());
+  ax1.add(r.tr({"estimate x̂₁[k|k]", "推定値 x̂₁[k|k]"}), tk, sim.xfilt.row(0).head(shown).transpose(), "dashed");
+  program::Axes ax_e{r.tr({"position errors", "位置の誤差"}), "t [s]", r.tr({"error", "誤差"}), false, false, false, {}, {}, {}, {}};
+  ax_e.add(r.tr({"y - x₁ (measurement)", "y - x₁ (測定値)"}), tk, (sim.y.row(0) - sim.x.row(0)).head(shown).transpose(), "markers");
+  ax_e.add(r.tr({"x̂₁[k|k] - x₁ (filter)", "x̂₁[k|k] - x₁ (フィルタ)"}), tk, (sim.xfilt.row(0) - sim.x.row(0)).head(shown).transpose());
   const double two_sigma = 2.0 * std::sqrt(sim.design.Z(0, 0));
   ax_e.hlines.push_back({two_sigma, "±2√Z₁₁"});
   ax_e.hlines.push_back({-two_sigma, ""});
-  ctl::Axes ax2{tr(r, {"velocity x₂ (not measured)", "速度 x₂ (測定されない)"}), "t [s]", "x₂", false, false, false, {}, {}, {}, {}};
-  ax2.add(tr(r, {"true x₂", "真値 x₂"}), tk, sim.x.row(1).head(shown).transpose());
-  ax2.add(tr(r, {"estimate x̂₂[k|k]", "推定値 x̂₂[k|k]"}), tk, sim.xfilt.row(1).head(shown).transpose(), "dashed");
-  r.figure(ctl::Figure{"fig9-4_kalman", tr(r, {"9-4 Kalman filter on the sampled double integrator (seed 2024)",
+  program::Axes ax2{r.tr({"velocity x₂ (not measured)", "速度 x₂ (測定されない)"}), "t [s]", "x₂", false, false, false, {}, {}, {}, {}};
+  ax2.add(r.tr({"true x₂", "真値 x₂"}), tk, sim.x.row(1).head(shown).transpose());
+  ax2.add(r.tr({"estimate x̂₂[k|k]", "推定値 x̂₂[k|k]"}), tk, sim.xfilt.row(1).head(shown).transpose(), "dashed");
+  r.figure(program::Figure{"fig9-4_kalman", r.tr({"9-4 Kalman filter on the sampled double integrator (seed 2024)",
                                                "9-4 カルマンフィルタ (サンプル系の二重積分器、シード 2024)"}),
                        {ax1, ax_e, ax2}});
   r.conclusion({"the measured error covariances match P and Z of the Riccati equation (to sampling error of a few %), "
@@ -492,7 +491,7 @@ void kalman(Report& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const ctl::ProgramInfo info{
+  const program::ProgramInfo info{
       "ch09_observer",
       {"Observers and the Kalman filter", "オブザーバ"},
       "9-1 .. 9-4, (9-1)-(9-20), 演習9-1, 9-2",
@@ -517,7 +516,7 @@ int main(int argc, char** argv) {
        {"kalman_P, kalman_Z, kalman_measured_P, kalman_measured_Z", "predicted and measured error covariances (a priori, a posteriori)"},
        {"kalman_innovation_variance, kalman_measured_innovation_variance, kalman_max_relative_deviation", "CPC' + R and its measurement"},
        {"kalman_position_mse_filter, kalman_position_mse_measurement", "mean squared position error: filtered vs raw measurement"}}};
-  return ctl::run_program(argc, argv, info, [](Report& r) {
+  return program::run_program(argc, argv, info, [](Report& r) {
     r.chapter("9", {"Observers", "オブザーバ"});
     full_order(r);
     minimal_order(r);

@@ -17,10 +17,9 @@
 
 using chapter::chop;
 using chapter::sig;
-using chapter::tr;
-using chapter::v;
-using ctl::Report;
-using ctl::Text;
+using ctl::vec;
+using program::Report;
+using program::Text;
 using ctl::TransferFunction;
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
@@ -31,12 +30,7 @@ namespace {
 std::string fmt(double x, int digits = 6) {
   if (std::isinf(x)) return x > 0 ? "∞" : "-∞";
   if (std::isnan(x)) return "—";
-  return ctl::format_number(sig(x, digits), digits);
-}
-
-VectorXd uniform(double t_end, double dt) {
-  const auto n = static_cast<Eigen::Index>(std::lround(t_end / dt)) + 1;
-  return VectorXd::LinSpaced(n, 0.0, t_end);
+  return program::format_number(sig(x, digits), digits);
 }
 
 // Every k-th sample (figures do not need the 1 ms grid of the simulation).
@@ -66,9 +60,9 @@ void steady_state_error_section(Report& r) {
           "図 10-1 のフィードバック制御系の定常偏差は (10-1), (10-3)\n"
           "  e_ss = lim_{s→0} s·1/(1 + P(s)C_b(s))·r_d/s = r_d/(1 + P(0)C_b(0))\n"
           "となる。P か C_b が積分器を含めば (C_b = C_b'/s) 0 になる (10-4)。"});
-  const TransferFunction P = ctl::tf(v({2}), v({1, 1, 1}));
+  const TransferFunction P = ctl::tf(vec({2}), vec({1, 1, 1}));
   const double rd = 3.0;
-  r.transfer_function({"P(s) (演習10-1)", "P(s) (演習10-1)"}, P);
+  r.transfer_function("", {"P(s) (演習10-1)", "P(s) (演習10-1)"}, P);
   struct Item {
     Text name;
     TransferFunction C;
@@ -79,30 +73,30 @@ void steady_state_error_section(Report& r) {
   // makes the closed loop (s + 1)³ (the integrator removes the error, P and D speed up the transient).
   const double K = 1.0;
   const std::vector<Item> items{
-      {{"P: C_b = 1", "比例: C_b = 1"}, ctl::tf(v({K}), v({1})), "r_d/(1 + 2K) (10-3)", rd / (1.0 + 2.0 * K)},
-      {{"PID: C_b = (s² + s + 0.5)/s", "PID: C_b = (s² + s + 0.5)/s"}, ctl::tf(v({1, 1, 0.5}), v({1, 0})), "0 (10-4)", 0.0}};
-  const VectorXd t = uniform(60.0, 0.01);
+      {{"P: C_b = 1", "比例: C_b = 1"}, ctl::tf(vec({K}), vec({1})), "r_d/(1 + 2K) (10-3)", rd / (1.0 + 2.0 * K)},
+      {{"PID: C_b = (s² + s + 0.5)/s", "PID: C_b = (s² + s + 0.5)/s"}, ctl::tf(vec({1, 1, 0.5}), vec({1, 0})), "0 (10-4)", 0.0}};
+  const VectorXd t = ctl::time_grid(60.0, 0.01);
   std::vector<std::vector<std::string>> rows;
   VectorXd formula(2), library(2), simulated(2);
   for (std::size_t k = 0; k < items.size(); ++k) {
     const auto kk = static_cast<Eigen::Index>(k);
     const TransferFunction L = ctl::series(items[k].C, P);
-    const TransferFunction T = ctl::feedback(L, ctl::tf(v({1}), v({1})));
+    const TransferFunction T = ctl::feedback(L, ctl::tf(vec({1}), vec({1})));
     formula(kk) = items[k].value;
-    library(kk) = ctl::steady_state_error(L, v({rd}), v({1, 0}));
+    library(kk) = ctl::steady_state_error(L, vec({rd}), vec({1, 0}));
     simulated(kk) = chop(VectorXd::Constant(1, rd - ctl::lsim(T, VectorXd::Constant(t.size(), rd), t).y(t.size() - 1, 0)), 1e-8)(0);
-    rows.push_back({tr(r, items[k].name), std::to_string(ctl::system_type(L)), chapter::ratio(T.num, T.den),
+    rows.push_back({r.tr(items[k].name), std::to_string(ctl::system_type(L)), chapter::ratio(T.num, T.den),
                     items[k].formula + " = " + fmt(formula(kk)), fmt(library(kk)), fmt(simulated(kk))});
   }
   r.text({"r_d = 3:", "r_d = 3:"});
-  r.table({"C_b(s)", tr(r, {"type", "形"}), "Y/R", tr(r, {"e_ss (lecture)", "e_ss (講義)"}), "steady_state_error",
-           tr(r, {"simulated e(60)", "シミュレーション e(60)"})},
+  r.table({"C_b(s)", r.tr({"type", "形"}), "Y/R", r.tr({"e_ss (lecture)", "e_ss (講義)"}), "steady_state_error",
+           r.tr({"simulated e(60)", "シミュレーション e(60)"})},
           rows);
-  chapter::json_value(r, rd, "eq10_3_rd");
-  chapter::json_value(r, K, "eq10_3_K");
-  chapter::json_vector(r, formula, "eq10_3_error_formula");
-  chapter::json_vector(r, library, "eq10_3_error");
-  chapter::json_vector(r, simulated, "eq10_3_error_simulated");
+  r.json("eq10_3_rd", rd);
+  r.json("eq10_3_K", K);
+  r.json("eq10_3_error_formula", formula);
+  r.json("eq10_3_error", library);
+  r.json("eq10_3_error_simulated", simulated);
   r.conclusion({"the integrator makes the steady-state error 0 for any gains that keep the loop stable; P and D terms "
                 "only shape the transient (here the closed loop (s + 1)³)",
                 "積分器を含めると、閉ループが安定である限りゲインによらず定常偏差は 0。比例・微分要素は過渡応答を"
@@ -117,10 +111,10 @@ struct TypeExample {
 // Loops of type 0..3: 4/(s + 1) (closed loop s + 5), and for N = 1..3 loops whose closed loops are
 // d_L + n_L = (s + 1)^(N+1).
 std::vector<TypeExample> type_examples() {
-  return {{0, ctl::tf(v({4}), v({1, 1}))},
-          {1, ctl::tf(v({1}), v({1, 2, 0}))},
-          {2, ctl::tf(v({3, 1}), v({1, 3, 0, 0}))},
-          {3, ctl::tf(v({6, 4, 1}), v({1, 4, 0, 0, 0}))}};
+  return {{0, ctl::tf(vec({4}), vec({1, 1}))},
+          {1, ctl::tf(vec({1}), vec({1, 2, 0}))},
+          {2, ctl::tf(vec({3, 1}), vec({1, 3, 0, 0}))},
+          {3, ctl::tf(vec({6, 4, 1}), vec({1, 4, 0, 0, 0}))}};
 }
 
 // Table 10-1: the type N of L = P C_b and the steady-state errors for R = 1/s, 1/s², 1/s³.
@@ -141,10 +135,10 @@ void table_10_1(Report& r) {
     const TransferFunction& L = ex[k].L;
     const int N = ctl::system_type(L);
     types(kk) = N;
-    step(kk) = ctl::steady_state_error(L, v({1}), s_power(1));
-    ramp(kk) = ctl::steady_state_error(L, v({1}), s_power(2));
-    parabola(kk) = ctl::steady_state_error(L, v({1}), s_power(3));
-    constants(kk) = ctl::dcgain(ctl::series(ctl::tf(s_power(N), v({1})), L));  // lim s^N L
+    step(kk) = ctl::steady_state_error(L, vec({1}), s_power(1));
+    ramp(kk) = ctl::steady_state_error(L, vec({1}), s_power(2));
+    parabola(kk) = ctl::steady_state_error(L, vec({1}), s_power(3));
+    constants(kk) = ctl::dcgain(ctl::series(ctl::tf(s_power(N), vec({1})), L));  // lim s^N L
     // Table 10-1: 0 above the diagonal (k < N + 1), a nonzero constant on it, ∞ below.
     const VectorXd e = (VectorXd(3) << step(kk), ramp(kk), parabola(kk)).finished();
     for (int j = 0; j < 3; ++j) {
@@ -154,21 +148,21 @@ void table_10_1(Report& r) {
                                                  : std::isinf(e(j));
       agrees = agrees && ok;
     }
-    chapter::json_vector(r, L.num, "table10_1_type" + std::to_string(N) + "_num");
-    chapter::json_vector(r, L.den, "table10_1_type" + std::to_string(N) + "_den");
+    r.json("table10_1_type" + std::to_string(N) + "_num", L.num);
+    r.json("table10_1_type" + std::to_string(N) + "_den", L.den);
     rows.push_back({std::to_string(N), chapter::ratio(L.num, L.den), fmt(constants(kk)), fmt(step(kk)), fmt(ramp(kk)),
                     fmt(parabola(kk))});
   }
-  r.table({tr(r, {"type N", "システムの形"}), "L(s) = P(s)C_b(s)", "K_N", tr(r, {"step (position)", "定常位置偏差"}),
-           tr(r, {"ramp (velocity)", "定常速度偏差"}), tr(r, {"parabola (acceleration)", "定常加速度偏差"})},
+  r.table({r.tr({"type N", "システムの形"}), "L(s) = P(s)C_b(s)", "K_N", r.tr({"step (position)", "定常位置偏差"}),
+           r.tr({"ramp (velocity)", "定常速度偏差"}), r.tr({"parabola (acceleration)", "定常加速度偏差"})},
           rows);
-  chapter::json_vector(r, types, "table10_1_types");
-  chapter::json_vector(r, constants, "table10_1_constants");
-  chapter::json_vector(r, step, "table10_1_step");
-  chapter::json_vector(r, ramp, "table10_1_ramp");
-  chapter::json_vector(r, parabola, "table10_1_parabola");
-  r.flag({"pattern of table 10-1 (0 / constant ≠ 0 / ∞)", "表 10-1 のパターン (0 / 0 以外の定数 / ∞)"}, agrees,
-         {"reproduced", "再現された"}, {"NOT reproduced", "再現されない"}, "table10_1_agrees");
+  r.json("table10_1_types", types);
+  r.json("table10_1_constants", constants);
+  r.json("table10_1_step", step);
+  r.json("table10_1_ramp", ramp);
+  r.json("table10_1_parabola", parabola);
+  r.flag("table10_1_agrees", {"pattern of table 10-1 (0 / constant ≠ 0 / ∞)", "表 10-1 のパターン (0 / 0 以外の定数 / ∞)"}, agrees,
+         {"reproduced", "再現された"}, {"NOT reproduced", "再現されない"});
   r.conclusion({"each integrator in P C_b removes the error of one more polynomial order of the reference: type N follows "
                 "t^(N-1) exactly, t^N with the constant error 1/K_N, and t^(N+1) not at all",
                 "P C_b の積分器が一つ増えるごとに、一次高い多項式の目標値まで定常偏差が 0 になる: 形 N のシステムは "
@@ -201,7 +195,7 @@ void internal_model_section(Report& r) {
           "となる。① a c + b d を安定多項式にし、② a(s)c(s) が目標値の不安定モード r(s) を含めば (内部モデル原理)、"
           "偏差は 0 に収束する。b(s) が r(s) と共通の根を持つときは不可能。"},
          true);
-  r.text({"State-space form used here (MATLAB signs, u = -Kz): every output gets the companion realisation of 1/r(s), "
+  r.text({"State-space form used here (MATLAB signs, u = -Kz): every output gets the companion realization of 1/r(s), "
           "driven by the error, ξ' = A_r ξ + b_r (r - y); the augmented plant z = (x, ξ) is\n"
           "  z' = [A 0; -b_r C A_r] z + [B; -b_r D] u + [0; b_r] r,\n"
           "and u = -K_x x - K_ξ ξ places the poles of A_a - B_a K (condition ①) while the controller contains r(s) "
@@ -211,22 +205,23 @@ void internal_model_section(Report& r) {
           "  z' = [A 0; -b_r C A_r] z + [B; -b_r D] u + [0; b_r] r\n"
           "となり、u = -K_x x - K_ξ ξ で A_a - B_a K の極を配置する (条件 ①)。コントローラは r(s) を含む (条件 ②)。"
           "講義の符号 (u = Kx, 8-2) ではゲインは -K。"});
-  const ctl::StateSpace P = ctl::tf2ss(ctl::tf(v({2}), v({1, 1, 1})));
+  const ctl::StateSpace P = ctl::tf2ss(ctl::tf(vec({2}), vec({1, 1, 1})));
   r.text({"Example: the plant 2/(s² + s + 1) of 演習10 (controllable canonical form (7-7)) and r(s) = s² + 1 (y_d = sin t):",
           "例: 演習10 の制御対象 2/(s² + s + 1) (可制御正準形 (7-7)) と r(s) = s² + 1 (y_d = sin t):"});
-  const ctl::ServoPlant sp = ctl::servo_augment(P, v({1, 0, 1}));
+  const ctl::ServoPlant sp = ctl::servo_augment(P, vec({1, 0, 1}));
   if (!r.options().brief) {
-    r.matrix("A_a", chop(sp.A_a), "eq10_7_Aa");
-    r.matrix("B_a", chop(sp.B_a), "eq10_7_Ba");
-    r.matrix("B_r", chop(sp.B_r), "eq10_7_Br");
+    r.matrix("eq10_7_Aa", "A_a", chop(sp.A_a));
+    r.matrix("eq10_7_Ba", "B_a", chop(sp.B_a));
+    r.matrix("eq10_7_Br", "B_r", chop(sp.B_r));
   }
-  const ctl::ServoDesign d = ctl::servo_place(P, v({1, 0, 1}), chosen_poles(4));
+  const ctl::ServoDesign d = ctl::servo_place(P, vec({1, 0, 1}), chosen_poles(4));
   const TransferFunction E = error_tf(d);
-  r.transfer_function({"E(s)/R(s) of the servo (poles -2, -3, -4, -5)", "サーボ系の E(s)/R(s) (極 -2, -3, -4, -5)"}, E, "eq10_7_E");
-  const ctl::PolyDivision qr = ctl::deconv(E.num, v({1, 0, 1}));
-  r.polynomial({"numerator / r(s): quotient", "分子 / r(s) の商"}, chapter::tidy(qr.quotient, 1e-9), "eq10_7_quotient");
+  r.transfer_function("eq10_7_E",
+                      {"E(s)/R(s) of the servo (poles -2, -3, -4, -5)", "サーボ系の E(s)/R(s) (極 -2, -3, -4, -5)"}, E);
+  const ctl::PolyDivision qr = ctl::deconv(E.num, vec({1, 0, 1}));
+  r.polynomial("eq10_7_quotient", {"numerator / r(s): quotient", "分子 / r(s) の商"}, chapter::tidy(qr.quotient, 1e-9));
   const double remainder = qr.remainder.cwiseAbs().maxCoeff();
-  r.value({"remainder (max |coefficient|)", "余り (係数の最大絶対値)"}, sig(remainder), "", "eq10_7_remainder");
+  r.value("eq10_7_remainder", {"remainder (max |coefficient|)", "余り (係数の最大絶対値)"}, sig(remainder));
   r.conclusion({"the numerator a(s)c(s) of E/R contains r(s) = s² + 1: it cancels the reference's poles ±j and e → 0 (10-7)",
                 "E/R の分子 a(s)c(s) は r(s) = s² + 1 を含み、目標値の極 ±j を打ち消すので e → 0 (10-7)"});
 
@@ -235,13 +230,13 @@ void internal_model_section(Report& r) {
   bool refused = false;
   std::string message;
   try {
-    ctl::servo_augment(ctl::tf2ss(ctl::tf(v({1, 0}), v({1, 1, 1}))), v({1, 0}));
+    ctl::servo_augment(ctl::tf2ss(ctl::tf(vec({1, 0}), vec({1, 1, 1}))), vec({1, 0}));
   } catch (const ctl::StructureError& e) {
     refused = true;
     message = e.what();
   }
-  r.string({"refused", "拒否"}, refused ? message : tr(r, {"(accepted)", "(受理された)"}));
-  chapter::json_flag(r, refused, "eq10_7_shared_root_refused");
+  r.string("", {"refused", "拒否"}, refused ? message : r.tr({"(accepted)", "(受理された)"}));
+  r.json("eq10_7_shared_root_refused", refused);
   r.conclusion({"b(s) = s cancels the integrator of the controller: a c + b d then has the factor s and the error cannot vanish",
                 "b(s) = s がコントローラの積分器と約分され、a c + b d が因子 s を持つので偏差は 0 にならない"});
 }
@@ -289,20 +284,24 @@ void computed_torque_section(Report& r) {
           "u = q̈_d + K_v(q̇_d - q̇) + K_p(q_d - q) とする必要があり、ここではこれを用いる (ERRATA.md)。"},
          true);
   const double Kp = kArmOmega * kArmOmega, Kv = 2 * kArmOmega;
-  r.value({"gains K_p = ω² I, K_v = 2ω I (double pole at -ω) with ω", "ゲイン K_p = ω² I、K_v = 2ω I (-ω に重根) の ω"}, kArmOmega, "rad/s", "eq10_11_omega");
-  r.value({"K_p (each joint)", "K_p (各関節)"}, Kp, "1/s²", "eq10_11_Kp");
-  r.value({"K_v (each joint)", "K_v (各関節)"}, Kv, "1/s", "eq10_11_Kv");
-  r.complex_vector({"poles of (10-12), s² + K_v s + K_p", "(10-12) の極 s² + K_v s + K_p"},
-                   chop(ctl::roots(v({1, Kv, Kp}))), "eq10_12_poles");
-  r.complex_vector({"poles with the sign printed in (10-11), s² - K_v s - K_p", "(10-11) の印刷どおりの符号での極 s² - K_v s - K_p"},
-                   chop(ctl::roots(v({1, -Kv, -Kp}))), "eq10_11_printed_sign_poles");
+  r.value("eq10_11_omega",
+          {"gains K_p = ω² I, K_v = 2ω I (double pole at -ω) with ω", "ゲイン K_p = ω² I、K_v = 2ω I (-ω に重根) の ω"},
+          kArmOmega, "rad/s");
+  r.value("eq10_11_Kp", {"K_p (each joint)", "K_p (各関節)"}, Kp, "1/s²");
+  r.value("eq10_11_Kv", {"K_v (each joint)", "K_v (各関節)"}, Kv, "1/s");
+  r.complex_vector("eq10_12_poles", {"poles of (10-12), s² + K_v s + K_p", "(10-12) の極 s² + K_v s + K_p"},
+                   chop(ctl::roots(vec({1, Kv, Kp}))));
+  r.complex_vector("eq10_11_printed_sign_poles",
+                   {"poles with the sign printed in (10-11), s² - K_v s - K_p", "(10-11) の印刷どおりの符号での極 s² - K_v s - K_p"},
+                   chop(ctl::roots(vec({1, -Kv, -Kp}))));
 
   two_link_arm::Parameters nominal_p, loaded_p;
   loaded_p.payload = 0.1 * (nominal_p.m1 + nominal_p.m2);  // 10 % of the arm's mass, at the tip
   const auto nominal = two_link_arm::model(nominal_p);
   const auto loaded = two_link_arm::model(loaded_p);
-  r.value({"payload unknown to the controller (10 % of the arm's mass)", "制御器が知らない先端の負荷 (アーム質量の 10 %)"},
-          loaded_p.payload, "kg", "eq10_11_payload");
+  r.value("eq10_11_payload",
+          {"payload unknown to the controller (10 % of the arm's mass)", "制御器が知らない先端の負荷 (アーム質量の 10 %)"},
+          loaded_p.payload, "kg");
 
   const std::vector<ArmRun> runs{
       {"ff_exact", {"cancellation (10-9) with q̈_d", "打ち消し (10-9)、q̈_d を使用"}, {"exact", "正確"}, {"on q_d", "q_d 上"}, false, false, false},
@@ -314,10 +313,10 @@ void computed_torque_section(Report& r) {
   ctl::OdeOptions opt;
   opt.rtol = 1e-10;
   opt.atol = 1e-12;
-  opt.t_out = uniform(T, 0.01);
+  opt.t_out = ctl::time_grid(T, 0.01);
   std::vector<std::vector<std::string>> rows;
   std::map<std::string, double> max_error;
-  ctl::Axes ax = chapter::axes(tr(r, {"tracking error ‖q_d - q‖", "追従誤差 ‖q_d - q‖"}), "‖e‖ [rad]");
+  program::Axes ax = program::time_axes(r.tr({"tracking error ‖q_d - q‖", "追従誤差 ‖q_d - q‖"}), "‖e‖ [rad]");
   ax.ylog = true;
   for (const ArmRun& run : runs) {
     const auto& plant = run.payload ? loaded : nominal;
@@ -333,7 +332,7 @@ void computed_torque_section(Report& r) {
     const Reference r0 = reference(0.0);
     VectorXd x0(4);
     x0 << r0.q, r0.qd;
-    if (run.offset) x0.head(2) += v({0.1, -0.1});
+    if (run.offset) x0.head(2) += vec({0.1, -0.1});
     const ctl::Trajectory traj = ctl::dopri45(f, x0, 0.0, T, opt);
     VectorXd e(traj.t.size());
     double closed_form_gap = 0.0;
@@ -348,16 +347,16 @@ void computed_torque_section(Report& r) {
     const Eigen::Index half = e.size() / 2;
     const double max_e = e.maxCoeff(), tail_e = e.tail(e.size() - half).maxCoeff(), final_e = e[e.size() - 1];
     max_error[run.key] = max_e;
-    rows.push_back({tr(r, run.law), tr(r, run.model), tr(r, run.start), fmt(max_e, 3), fmt(tail_e, 3), fmt(final_e, 3)});
-    chapter::json_value(r, max_e, "eq10_11_" + run.key + "_max_error");
-    chapter::json_value(r, tail_e, "eq10_11_" + run.key + "_tail_error");
-    if (run.key == "pd_offset") chapter::json_value(r, closed_form_gap, "eq10_12_closed_form_gap");
+    rows.push_back({r.tr(run.law), r.tr(run.model), r.tr(run.start), fmt(max_e, 3), fmt(tail_e, 3), fmt(final_e, 3)});
+    r.json("eq10_11_" + run.key + "_max_error", max_e);
+    r.json("eq10_11_" + run.key + "_tail_error", tail_e);
+    if (run.key == "pd_offset") r.json("eq10_12_closed_form_gap", closed_form_gap);
     VectorXd shown = e.cwiseMax(1e-12);  // log axis
-    chapter::plot(ax, run.key, traj.t, shown);
+    ax.plot(run.key, traj.t, shown);
   }
-  r.table({tr(r, {"law", "制御則"}), tr(r, {"model", "モデル"}), "x(0)", "max ‖e‖", "max ‖e‖ (5-10 s)", "‖e(10)‖"}, rows);
-  r.figure(ctl::Figure{"fig10-3_computed_torque",
-                       tr(r, {"10-3 computed torque on a two-link arm: tracking error", "10-3 2 リンクアームの計算トルク法: 追従誤差"}), {ax}});
+  r.table({r.tr({"law", "制御則"}), r.tr({"model", "モデル"}), "x(0)", "max ‖e‖", "max ‖e‖ (5-10 s)", "‖e(10)‖"}, rows);
+  r.figure(program::Figure{"fig10-3_computed_torque",
+                       r.tr({"10-3 computed torque on a two-link arm: tracking error", "10-3 2 リンクアームの計算トルク法: 追従誤差"}), {ax}});
   const double ff_payload = max_error["ff_payload"], pd_payload = max_error["pd_payload"];
   r.conclusion({"cancellation alone tracks only with a perfect model and start; with PD feedback (10-11) the error obeys "
                 "(10-12), (1 + ωt)e^{-ωt} from an offset, and the unknown payload leaves an error of " + fmt(pd_payload, 2) +
@@ -382,21 +381,21 @@ double yd_sine(double t) { return std::sin(t); }
 
 const std::vector<Target>& targets() {
   static const std::vector<Target> list{
-      {"step", {"① constant position y_d = 3", "① 一定位置 y_d = 3"}, v({1, 0}), yd_step},
-      {"ramp", {"② constant velocity y_d = 2t", "② 一定速度 y_d = 2t"}, v({1, 0, 0}), yd_ramp},
-      {"sine", {"③ periodic motion y_d = sin t", "③ 周期運動 y_d = sin t"}, v({1, 0, 1}), yd_sine}};
+      {"step", {"① constant position y_d = 3", "① 一定位置 y_d = 3"}, vec({1, 0}), yd_step},
+      {"ramp", {"② constant velocity y_d = 2t", "② 一定速度 y_d = 2t"}, vec({1, 0, 0}), yd_ramp},
+      {"sine", {"③ periodic motion y_d = sin t", "③ 周期運動 y_d = sin t"}, vec({1, 0, 1}), yd_sine}};
   return list;
 }
 
 // One plant of 演習10: servo designs for the three references, simulated to t = 20 s.
 void exercise(Report& r, const std::string& number, const Text& title, const VectorXd& den) {
   r.section(number, title);
-  const TransferFunction G = ctl::tf(v({2}), den);
+  const TransferFunction G = ctl::tf(vec({2}), den);
   const ctl::StateSpace P = ctl::tf2ss(G);
   const bool first = number == "演習10-1";
   const std::string key = first ? "ex10_1" : "ex10_2";
-  r.transfer_function({"plant y = P(s)u", "制御対象 y = P(s)u"}, G, key + "_plant");
-  r.complex_vector({"its poles", "その極"}, chop(ctl::pole(G)));
+  r.transfer_function(key + "_plant", {"plant y = P(s)u", "制御対象 y = P(s)u"}, G);
+  r.complex_vector("", {"its poles", "その極"}, chop(ctl::pole(G)));
   r.text({"Design: u = -K_x x - K_ξ ξ with the internal model r(s) of each reference, closed-loop poles placed at "
           "-2, -3, -4 (, -5) (place on the augmented plant). Simulated with lsim (first-order hold, exact for the "
           "step and the ramp) to t = 20 s with dt = 1 ms; |e| is the largest error over the last 5 s.",
@@ -404,11 +403,11 @@ void exercise(Report& r, const std::string& number, const Text& title, const Vec
           "(拡大系に place)。lsim (一次ホールド、ステップとランプでは厳密) で t = 20 s まで dt = 1 ms で"
           "シミュレーションし、|e| は最後の 5 s の偏差の最大値。"});
   const double t_end = 20.0, dt = 1e-3, t_tail = 15.0;
-  const VectorXd t = uniform(t_end, dt);
+  const VectorXd t = ctl::time_grid(t_end, dt);
   const auto tail = static_cast<Eigen::Index>(std::lround(t_tail / dt));
   std::vector<std::vector<std::string>> rows;
-  ctl::Figure fig{first ? "ex10-1_servo_stable_plant" : "ex10-2_servo_unstable_plant", tr(r, {title.en + ": y and y_d", title.ja + ": y と y_d"}), {}};
-  const ctl::ServoDesign integral = ctl::servo_place(P, v({1, 0}), chosen_poles(3));
+  program::Figure fig{first ? "ex10-1_servo_stable_plant" : "ex10-2_servo_unstable_plant", r.tr({title.en + ": y and y_d", title.ja + ": y と y_d"}), {}};
+  const ctl::ServoDesign integral = ctl::servo_place(P, vec({1, 0}), chosen_poles(3));
   double ramp_predicted = 0.0, ramp_simulated = 0.0;
   for (const Target& target : targets()) {
     const ctl::ServoDesign d = ctl::servo_place(P, target.model, chosen_poles(2 + target.model.size() - 1));
@@ -418,40 +417,40 @@ void exercise(Report& r, const std::string& number, const Text& title, const Vec
     const double e_end = res.y(t.size() - 1, 1);
     const double e_tail = res.y.col(1).tail(t.size() - tail).cwiseAbs().maxCoeff();
     const std::string k = key + "_" + target.key;
-    rows.push_back({tr(r, target.name), ctl::format_polynomial(d.plant.reference_poly), ctl::format_matrix(chop(d.K), ""),
-                    ctl::format_matrix(chop(-d.K), ""), fmt(sig(e_tail, 2), 2)});
-    chapter::json_vector(r, d.plant.reference_poly, k + "_model");
-    chapter::json_vector(r, d.K.row(0).transpose(), k + "_K");
-    chapter::json_complex(r, chop(d.poles), k + "_poles");
-    chapter::json_value(r, e_end, k + "_final_error");
-    chapter::json_value(r, e_tail, k + "_tail_error");
+    rows.push_back({r.tr(target.name), program::format_polynomial(d.plant.reference_poly), program::format_matrix(chop(d.K), ""),
+                    program::format_matrix(chop(-d.K), ""), fmt(sig(e_tail, 2), 2)});
+    r.json(k + "_model", d.plant.reference_poly);
+    r.json(k + "_K", d.K.row(0).transpose());
+    r.json(k + "_poles", chop(d.poles));
+    r.json(k + "_final_error", e_end);
+    r.json(k + "_tail_error", e_tail);
 
-    ctl::Axes ax;
-    ax.title = tr(r, target.name);
+    program::Axes ax;
+    ax.title = r.tr(target.name);
     ax.xlabel = "t [s]";
     ax.ylabel = "y";
     const Eigen::Index step = 20;
     const VectorXd tp = every(t, step);
-    ax.add(tr(r, {"y (internal model ", "y (内部モデル "}) + ctl::format_polynomial(d.plant.reference_poly) + ")", tp,
+    ax.add(r.tr({"y (internal model ", "y (内部モデル "}) + program::format_polynomial(d.plant.reference_poly) + ")", tp,
            every(res.y.col(0), step));
     if (target.key != "step") {
       // For comparison: the integrator-only design of ① on this reference.
       const ctl::Response ri = ctl::lsim(integral.closed_loop, u, t, {}, ctl::Hold::FOH);
-      ax.add(tr(r, {"y (integrator s only)", "y (積分器 s のみ)"}), tp, every(ri.y.col(0), step), "dashed");
+      ax.add(r.tr({"y (integrator s only)", "y (積分器 s のみ)"}), tp, every(ri.y.col(0), step), "dashed");
       const double ei_end = ri.y(t.size() - 1, 1);
       const double ei_tail = ri.y.col(1).tail(t.size() - tail).cwiseAbs().maxCoeff();
-      chapter::json_value(r, ei_end, k + "_integrator_final_error");
-      chapter::json_value(r, ei_tail, k + "_integrator_tail_error");
-      rows.push_back({"  " + tr(r, {"(integrator s only)", "(積分器 s のみ)"}), "s", ctl::format_matrix(chop(integral.K), ""),
-                      ctl::format_matrix(chop(-integral.K), ""), fmt(sig(ei_tail, 4), 4)});
+      r.json(k + "_integrator_final_error", ei_end);
+      r.json(k + "_integrator_tail_error", ei_tail);
+      rows.push_back({"  " + r.tr({"(integrator s only)", "(積分器 s のみ)"}), "s", program::format_matrix(chop(integral.K), ""),
+                      program::format_matrix(chop(-integral.K), ""), fmt(sig(ei_tail, 4), 4)});
       if (target.key == "ramp") {
         // The classical prediction of table 10-1: the servo with u = -K_x x - K_ξ ξ, ξ' = e, is the
         // unity-feedback loop L = P'(s)·(-K_ξ/s) around the inner loop P' = C(sI - A + BK_x)⁻¹B.
         const ctl::StateSpace inner = ctl::ss(P.A - P.B * integral.Kx, P.B, P.C, P.D);
-        const TransferFunction L = ctl::series(ctl::tf(-integral.Kxi.row(0).transpose(), v({1, 0})), ctl::ss2tf(inner));
-        const double predicted = ctl::steady_state_error(L, v({2}), v({1, 0, 0}));
-        chapter::json_value(r, predicted, k + "_integrator_predicted_error");
-        chapter::json_vector(r, integral.K.row(0).transpose(), key + "_integrator_K");
+        const TransferFunction L = ctl::series(ctl::tf(-integral.Kxi.row(0).transpose(), vec({1, 0})), ctl::ss2tf(inner));
+        const double predicted = ctl::steady_state_error(L, vec({2}), vec({1, 0, 0}));
+        r.json(k + "_integrator_predicted_error", predicted);
+        r.json(key + "_integrator_K", integral.K.row(0).transpose());
         ramp_predicted = predicted;
         ramp_simulated = ei_end;
       }
@@ -459,29 +458,29 @@ void exercise(Report& r, const std::string& number, const Text& title, const Vec
     ax.add("y_d", tp, every(u, step), "dashed");
     fig.axes.push_back(ax);
   }
-  r.table({tr(r, {"reference", "目標値"}), "r(s)", "K (u = -Kz)", tr(r, {"lecture's K (u = Kz)", "講義の K (u = Kz)"}),
-           tr(r, {"|e| over 15-20 s", "15-20 s の |e|"})},
+  r.table({r.tr({"reference", "目標値"}), "r(s)", "K (u = -Kz)", r.tr({"lecture's K (u = Kz)", "講義の K (u = Kz)"}),
+           r.tr({"|e| over 15-20 s", "15-20 s の |e|"})},
           rows);
   const std::string hold = fmt(dt * dt / 12.0, 2);
   r.text({"The residual for sin t is the interpolation error of the first-order hold (≈ dt²/12 = " + hold +
               "), not a tracking error; the step and the ramp are simulated exactly.",
           "sin t の残差は一次ホールドの補間誤差 (≈ dt²/12 = " + hold + ") であり、追従誤差ではない。"
           "ステップとランプは厳密にシミュレーションされる。"});
-  r.value({"ramp, integrator only: e(∞) = 2/K_v by steady_state_error (type 1, table 10-1)",
-           "ランプ、積分器のみ: steady_state_error による e(∞) = 2/K_v (形 1、表 10-1)"},
+  r.value("",
+          {"ramp, integrator only: e(∞) = 2/K_v by steady_state_error (type 1, table 10-1)", "ランプ、積分器のみ: steady_state_error による e(∞) = 2/K_v (形 1、表 10-1)"},
           sig(ramp_predicted, 6));
-  r.value({"ramp, integrator only: simulated e(20)", "ランプ、積分器のみ: シミュレーション e(20)"}, sig(ramp_simulated, 6));
+  r.value("", {"ramp, integrator only: simulated e(20)", "ランプ、積分器のみ: シミュレーション e(20)"}, sig(ramp_simulated, 6));
   r.figure(fig);
 }
 
 void exercise_10(Report& r) {
-  exercise(r, "演習10-1", {"Servo for the plant 2/(s² + s + 1)", "サーボ系の構成 (安定な制御対象)"}, v({1, 1, 1}));
+  exercise(r, "演習10-1", {"Servo for the plant 2/(s² + s + 1)", "サーボ系の構成 (安定な制御対象)"}, vec({1, 1, 1}));
   r.conclusion({"with the model r(s) of each reference in the controller the error vanishes (to rounding); the "
                 "integrator alone leaves a constant error for the ramp and an oscillating one for sin t",
                 "各目標値の内部モデル r(s) をコントローラに入れると偏差は (丸め誤差まで) 0 になる。積分器だけでは"
                 "ランプに一定偏差、sin t に振動する偏差が残る"});
-  exercise(r, "演習10-2", {"Servo for the unstable plant 2/(s² - s + 1)", "サーボ系の構成 (不安定な制御対象)"}, v({1, -1, 1}));
-  r.conclusion({"the unstable poles 0.5 ± 0.866j are moved with the others: stabilisation (①) and the internal model (②) "
+  exercise(r, "演習10-2", {"Servo for the unstable plant 2/(s² - s + 1)", "サーボ系の構成 (不安定な制御対象)"}, vec({1, -1, 1}));
+  r.conclusion({"the unstable poles 0.5 ± 0.866j are moved with the others: stabilization (①) and the internal model (②) "
                 "are achieved together, so the unstable plant follows all three references as well",
                 "不安定極 0.5 ± 0.866j も他の極と同時に配置される: 安定化 (①) と内部モデル (②) を同時に満たすので、"
                 "不安定な制御対象も三つの目標値すべてに追従する"});
@@ -490,7 +489,7 @@ void exercise_10(Report& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const ctl::ProgramInfo info{
+  const program::ProgramInfo info{
       "ch10_servo",
       {"Servo systems", "サーボ系"},
       "10-1 .. 10-3, (10-1)-(10-12), table 10-1, 演習10",
@@ -518,7 +517,7 @@ int main(int argc, char** argv) {
        {"ex10_<i>_<ref>_integrator_final_error, ex10_<i>_<ref>_integrator_tail_error",
         "the same with the integrator only (ref = ramp, sine)"},
        {"ex10_<i>_ramp_integrator_predicted_error", "2/K_v from steady_state_error of the equivalent loop"}}};
-  return ctl::run_program(argc, argv, info, [](Report& r) {
+  return program::run_program(argc, argv, info, [](Report& r) {
     r.chapter("10", {"Servo systems", "サーボ系"});
     r.text({"Of the structures of 図 10-1 (feedforward, feedback, two degrees of freedom) this chapter uses feedback: "
             "the inverse system 1/P(s) of feedforward control is improper and unstable for unstable zeros, and "

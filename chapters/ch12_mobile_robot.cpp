@@ -14,7 +14,7 @@
 #include "wheeled_robot/robot.hpp"
 
 using chapter::sig;
-using ctl::Report;
+using program::Report;
 using robot::mm;
 
 namespace {
@@ -35,14 +35,15 @@ void model_section(Report& r) {
       },
       Eigen::VectorXd::Zero(3), 0.0, T, 1000);
   const Eigen::Index n = rk.t.size() - 1;
-  r.vector({"(x, y, θ) at 10 s, closed form", "10 s 後の (x, y, θ) 閉じた式"}, chapter::v({arc.x, arc.y, arc.theta}), "arc_pose");
-  r.value({"largest difference from RK4", "RK4 との差の最大"},
-          sig(std::max({std::abs(rk.x(n, 0) - arc.x), std::abs(rk.x(n, 1) - arc.y), std::abs(rk.x(n, 2) - arc.theta)})), "", "arc_rk4_difference");
+  r.vector("arc_pose", {"(x, y, θ) at 10 s, closed form", "10 s 後の (x, y, θ) 閉じた式"},
+           ctl::vec({arc.x, arc.y, arc.theta}));
+  r.value("arc_rk4_difference", {"largest difference from RK4", "RK4 との差の最大"},
+          sig(std::max({std::abs(rk.x(n, 0) - arc.x), std::abs(rk.x(n, 1) - arc.y), std::abs(rk.x(n, 2) - arc.theta)})));
   const robot::WheelSpeeds w = robot::wheel_speeds(v1, v2, 0.118);
   r.text({"Left and right wheel speeds (d = 0.118 m): v_r = v1 + v2 d/2, v_l = v1 - v2 d/2 (from (D-11), (D-13)):",
           "左右の車輪速度 (d = 0.118 m): v_r = v1 + v2 d/2、v_l = v1 - v2 d/2 ((D-11), (D-13) より):"});
-  r.value("v_r", w.right, "m/s", "v_right");
-  r.value("v_l", w.left, "m/s", "v_left");
+  r.value("v_right", "v_r", w.right, "m/s");
+  r.value("v_left", "v_l", w.left, "m/s");
 }
 
 void control_section(Report& r) {
@@ -60,8 +61,8 @@ void control_section(Report& r) {
     max_derivative_error = std::max(max_derivative_error, std::abs(p.ed - (-0.1 * std::exp(-t))));
   }
   const double integral_error = std::abs(p.ei - 0.1 * (1.0 - std::exp(-t)));
-  r.value({"largest |ed - de/dt|", "|ed - de/dt| の最大"}, sig(max_derivative_error), "m/s", "derivative_error");
-  r.value({"|ei - ∫e dt| at 5 s", "5 s での |ei - ∫e dt|"}, sig(integral_error), "m s", "integral_error");
+  r.value("derivative_error", {"largest |ed - de/dt|", "|ed - de/dt| の最大"}, sig(max_derivative_error), "m/s");
+  r.value("integral_error", {"|ei - ∫e dt| at 5 s", "5 s での |ei - ∫e dt|"}, sig(integral_error), "m s");
   r.conclusion({"Both are first order in dt: the backward difference lags by dt/2, the sum (taken at the end of each pass) by dt/2.",
                 "どちらも dt の 1 次の誤差: 後退差分も和も dt/2 の遅れに相当する。"});
 }
@@ -73,9 +74,9 @@ void experiment_section(Report& r) {
           "(case_wheeled_robot has the model, the odometry and the other runs). Lateral error in the odometry at the stop:",
           "Kp = 2.0, Ki = 8.0。① kp = 30, ki = 0, kd = 45、② kp = 30, ki = 10, kd = 45。モータの遅れと不感帯のあるロボット"
           "(モデル、オドメトリ、他の走行は case_wheeled_robot)。停止時のオドメトリ上の偏差:"});
-  r.value({"① y_r - y", "① y_r - y"}, run1.seen.final_error, "m", "exp1_final_error");
-  r.value({"② y_r - y", "② y_r - y"}, run2.seen.final_error, "m", "exp2_final_error");
-  r.value({"② overshoot", "② 行き過ぎ"}, run2.seen.overshoot, "m", "exp2_overshoot");
+  r.value("exp1_final_error", {"① y_r - y", "① y_r - y"}, run1.seen.final_error, "m");
+  r.value("exp2_final_error", {"② y_r - y", "② y_r - y"}, run2.seen.final_error, "m");
+  r.value("exp2_overshoot", {"② overshoot", "② 行き過ぎ"}, run2.seen.overshoot, "m");
   r.conclusion({"① keeps an offset of " + mm(std::abs(run1.seen.final_error)) + "; ② removes it after overshooting by " + mm(run2.seen.overshoot) + ".",
                 "① は " + mm(std::abs(run1.seen.final_error)) + " の定常偏差が残り、② は " + mm(run2.seen.overshoot) + " 行き過ぎた後に偏差がなくなる。"});
 }
@@ -83,21 +84,23 @@ void experiment_section(Report& r) {
 void nonlinear_section(Report& r) {
   r.section("12-5", {"Nonlinear control", "非線形制御"});
   r.text({"With x as the time axis, y'' = v2/(v1 cos³θ); v2 = w v1 cos³θ with w = k1 e + k2 e' + k0 ∫e dx (poles -20, -20, -4 "
-          "per metre) makes the error dynamics linear in x (chapter 11's exact linearisation). On the same robot as ②:",
+          "per metre) makes the error dynamics linear in x (chapter 11's exact linearization). On the same robot as ②:",
           "x を時間軸にとると y'' = v2/(v1 cos³θ)。v2 = w v1 cos³θ、w = k1 e + k2 e' + k0 ∫e dx (極 -20, -20, -4 [1/m]) で誤差の"
           "動特性が x について線形になる (第 11 章の厳密な線形化)。② と同じロボットで:"});
   robot::ExperimentConfig c = robot::experiment(2);
   c.steering = robot::Steering::time_axis;
   const robot::RunResult nl = robot::run_experiment(c), p = robot::run_experiment(robot::experiment(2));
-  r.value({"overshoot", "行き過ぎ"}, nl.seen.overshoot, "m", "nonlinear_overshoot");
-  r.value({"steady variation (std of e, x >= 1.2 m), nonlinear", "定常の変動 (e の標準偏差, x >= 1.2 m) 非線形"}, nl.seen.lateral_std, "m", "nonlinear_lateral_std");
-  r.value({"the same with PID ②", "PID ② の場合"}, p.seen.lateral_std, "m", "pid_lateral_std");
+  r.value("nonlinear_overshoot", {"overshoot", "行き過ぎ"}, nl.seen.overshoot, "m");
+  r.value("nonlinear_lateral_std",
+          {"steady variation (std of e, x >= 1.2 m), nonlinear", "定常の変動 (e の標準偏差, x >= 1.2 m) 非線形"},
+          nl.seen.lateral_std, "m");
+  r.value("pid_lateral_std", {"the same with PID ②", "PID ② の場合"}, p.seen.lateral_std, "m");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const ctl::ProgramInfo info{
+  const program::ProgramInfo info{
       "ch12_mobile_robot",
       {"Trajectory control of a mobile robot", "ロボットの軌道制御の例"},
       "12-1 .. 12-5",
@@ -109,7 +112,7 @@ int main(int argc, char** argv) {
        {"linear_vs_nonlinear", "12-4: ② on (12-12) and on (12-3)-(12-5)"},
        {"speed_loop_poles_ideal, speed_loop_poles_lag", "the program's speed loop as a discrete system"},
        {"nonlinear_overshoot, nonlinear_lateral_std, pid_lateral_std", "12-5 [m]"}}};
-  return ctl::run_program(argc, argv, info, [](Report& r) {
+  return program::run_program(argc, argv, info, [](Report& r) {
     r.chapter("12", {"Trajectory control of a mobile robot", "ロボットの軌道制御の例"});
     model_section(r);
     control_section(r);

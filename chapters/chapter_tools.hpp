@@ -1,16 +1,16 @@
 #pragma once
 // Small presentation helpers shared by the chapter programs (not control mathematics: that lives
-// in lib/). Vectors from lists, rounding of values that are zero up to rounding, and the grouping
-// of computed roots that belong to one repeated root.
+// in lib/, and so does ctl::vec for vectors from lists). Eigen vectors from std::vector, rounding
+// of values that are zero up to rounding, and the grouping of computed roots that belong to one
+// repeated root.
 #include <ctl/ctl.hpp>
+#include <program/program.hpp>
 
 #include <Eigen/Dense>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <initializer_list>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -21,13 +21,6 @@ namespace chapter {
 // A std::vector collected in a loop, as an Eigen vector.
 inline Eigen::VectorXd to_vector(const std::vector<double>& xs) {
   return Eigen::Map<const Eigen::VectorXd>(xs.data(), static_cast<Eigen::Index>(xs.size()));
-}
-
-inline Eigen::VectorXd v(std::initializer_list<double> xs) {
-  Eigen::VectorXd out(static_cast<Eigen::Index>(xs.size()));
-  Eigen::Index i = 0;
-  for (double x : xs) out(i++) = x;
-  return out;
 }
 
 // Entries that are zero up to rounding are printed as the zeros they are: real entries with
@@ -66,7 +59,7 @@ typename Derived::PlainObject tidy(const Eigen::MatrixBase<Derived>& M_in, doubl
 // num/den written inline: "1/(s^2 + s + 1)", "(s + 1)/(s^2 + s + 1)".
 inline std::string ratio(const Eigen::VectorXd& num, const Eigen::VectorXd& den) {
   auto wrap = [](const Eigen::VectorXd& p) {
-    const std::string s = ctl::format_polynomial(tidy(p));
+    const std::string s = program::format_polynomial(tidy(p));
     const bool sum = s.find(" + ") != std::string::npos || s.find(" - ") != std::string::npos;
     return sum ? "(" + s + ")" : s;
   };
@@ -149,10 +142,10 @@ inline std::string format_clusters(const std::vector<RootCluster>& cs, int digit
     if (c.value.imag() < 0) continue;  // written with its conjugate
     std::string item;
     if (c.value.imag() > 0)
-      item = (c.value.real() == 0.0 ? "±" : ctl::format_number(c.value.real(), digits) + " ± ") +
-             ctl::format_number(c.value.imag(), digits) + "j";
+      item = (c.value.real() == 0.0 ? "±" : program::format_number(c.value.real(), digits) + " ± ") +
+             program::format_number(c.value.imag(), digits) + "j";
     else
-      item = ctl::format_number(c.value.real(), digits);
+      item = program::format_number(c.value.real(), digits);
     if (c.multiplicity > 1) item += " (×" + std::to_string(c.multiplicity) + ")";
     s += (s.empty() ? "" : ",  ") + item;
   }
@@ -166,10 +159,10 @@ inline std::string factored(const std::vector<RootCluster>& cs) {
     if (c.value.imag() < 0) continue;
     Eigen::VectorXd f;
     if (c.value.imag() > 0)
-      f = v({1.0, -2.0 * c.value.real(), std::norm(c.value)});
+      f = ctl::vec({1.0, -2.0 * c.value.real(), std::norm(c.value)});
     else
-      f = v({1.0, -c.value.real()});
-    std::string term = f(f.size() - 1) == 0.0 && f.size() == 2 ? "s" : "(" + ctl::format_polynomial(f) + ")";
+      f = ctl::vec({1.0, -c.value.real()});
+    std::string term = f(f.size() - 1) == 0.0 && f.size() == 2 ? "s" : "(" + program::format_polynomial(f) + ")";
     if (c.multiplicity > 1) term += "^" + std::to_string(c.multiplicity);
     s += term;
   }
@@ -186,8 +179,8 @@ inline std::string sum_of_modes(const Eigen::VectorXcd& residues, const Eigen::V
     };
     const double c = snap(residues(k).real()), p = snap(poles(k).real());
     if (c == 0.0) continue;
-    std::string mode = p == 0.0 ? "" : std::string("e^{") + (p == -1.0 ? "-" : p == 1.0 ? "" : ctl::format_number(p, 4)) + "t}";
-    std::string coef = ctl::format_number(std::abs(c), 4);
+    std::string mode = p == 0.0 ? "" : std::string("e^{") + (p == -1.0 ? "-" : p == 1.0 ? "" : program::format_number(p, 4)) + "t}";
+    std::string coef = program::format_number(std::abs(c), 4);
     std::string term = mode.empty() ? coef : (std::abs(c) == 1.0 ? mode : coef + " " + mode);
     s += s.empty() ? (c < 0 ? "-" + term : term) : (c < 0 ? " - " : " + ") + term;
   }
@@ -212,46 +205,6 @@ inline double max_real(const Eigen::VectorXcd& p) {
   return m;
 }
 
-// Values that go to --json only (the text shows them in a table instead).
-inline void json_vector(ctl::Report& r, const Eigen::VectorXd& x, const std::string& key) {
-  if (r.options().json) r.vector("", x, key);
-}
-inline void json_complex(ctl::Report& r, const Eigen::VectorXcd& x, const std::string& key) {
-  if (r.options().json) r.complex_vector("", x, key);
-}
-inline void json_value(ctl::Report& r, double x, const std::string& key) {
-  if (r.options().json) r.value("", x, "", key);
-}
-inline void json_string(ctl::Report& r, const std::string& s, const std::string& key) {
-  if (r.options().json) r.string("", s, key);
-}
-inline void json_integer(ctl::Report& r, long long x, const std::string& key) {
-  if (r.options().json) r.integer("", x, key);
-}
-inline void json_flag(ctl::Report& r, bool x, const std::string& key) {
-  if (r.options().json) r.flag("", x, "", "", key);
-}
-
-// The numbers, strings and flags of `object` under the JSON pointer `at` of the report's --json
-// ("/pi_table/0": one row of a table of objects), nothing in the text.
-inline void json_object(ctl::Report& r, const std::string& at, const nlohmann::json& object) {
-  if (!r.options().json) return;
-  for (auto it = object.begin(); it != object.end(); ++it) {
-    const std::string key = at + "/" + it.key();
-    if (it->is_number_integer())
-      r.integer("", it->get<long long>(), key);
-    else if (it->is_number())
-      r.value("", it->get<double>(), "", key);
-    else if (it->is_boolean())
-      r.flag("", it->get<bool>(), "", "", key);
-    else if (it->is_string())
-      r.string("", it->get<std::string>(), key);
-  }
-}
-
-// A label in the report's language.
-inline std::string tr(const ctl::Report& r, const ctl::Text& t) { return t.in(r.lang()); }
-
 // The last time at which s(t) is above `level` (linear interpolation to the crossing below it):
 // the settling time of a decaying magnitude. NaN when the last sample is still above.
 inline double settling_time(const Eigen::VectorXd& t, const Eigen::VectorXd& s, double level) {
@@ -262,26 +215,10 @@ inline double settling_time(const Eigen::VectorXd& t, const Eigen::VectorXd& s, 
   return t(0);
 }
 
-// A time series on the axes, thinned to at most about 1000 intervals (the figure files stay small;
-// every kept point is a computed sample).
-inline void plot(ctl::Axes& ax, const std::string& label, const Eigen::VectorXd& t, const Eigen::VectorXd& y, const std::string& style = "line") {
-  const Eigen::Index stride = std::max<Eigen::Index>(1, (t.size() - 1) / 1000), m = (t.size() - 1) / stride + 1;
-  Eigen::VectorXd ts(m), ys(m);
-  for (Eigen::Index k = 0; k < m; ++k) {
-    ts(k) = t(k * stride);
-    ys(k) = y(k * stride);
-  }
-  ax.add(label, ts, ys, style);
-}
-
 // Every column of X as one series "<prefix>1", "<prefix>2", ...
-inline void add_columns(ctl::Axes& ax, const Eigen::VectorXd& t, const Eigen::MatrixXd& X, const std::string& prefix,
+inline void add_columns(program::Axes& ax, const Eigen::VectorXd& t, const Eigen::MatrixXd& X, const std::string& prefix,
                         const std::string& style = "line") {
-  for (Eigen::Index k = 0; k < X.cols(); ++k) plot(ax, prefix + std::to_string(k + 1), t, X.col(k), style);
-}
-
-inline ctl::Axes axes(const std::string& title, const std::string& ylabel) {
-  return ctl::Axes{title, "t [s]", ylabel, false, false, false, {}, {}, {}, {}};
+  for (Eigen::Index k = 0; k < X.cols(); ++k) ax.plot(prefix + std::to_string(k + 1), t, X.col(k), style);
 }
 
 }  // namespace chapter

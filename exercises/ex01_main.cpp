@@ -7,63 +7,64 @@
 #include <vector>
 
 #include "ex01.hpp"
-#include "exercise_driver.hpp"
+#include <program/exercise_driver.hpp>
 
 using Eigen::VectorXd;
-using exercise::Answers;
+using program::Report;
 using exercise::json;
 
 namespace {
 
-void item1(const json& d, Answers& out) {
+void item1(const json& d, program::Report& out) {
   const int base = exercise::integer(d, "base"), exponent = exercise::integer(d, "exponent"), digits = exercise::integer(d, "digits"),
             divisor = exercise::integer(d, "pi_divisor");
   const std::complex<double> z = exercise::complex_number(d.at("z"), "'z'");
   const ex01::Values v = ex01::item1_exact_and_approximate(base, exponent, digits, divisor, z);
   const std::string p = std::to_string(base) + "^" + std::to_string(exponent);
-  out.string(p + " (exact)", v.power_exact, "power_exact");
-  out.value(std::to_string(base) + ".^" + std::to_string(exponent), v.power, "power");
-  if (out.text()) out.string(std::to_string(base) + ".^" + std::to_string(exponent) + " to 17 digits", ctl::format_number(v.power, 17), "");
-  out.value("N[" + p + ", " + std::to_string(digits) + "]", v.power_rounded, "power_rounded");
-  out.value("Pi/" + std::to_string(divisor) + ".", v.pi_over, "pi_over");
-  out.complex("I*I", v.i_squared, "i_squared");
-  out.complex("I^3", v.i_cubed, "i_cubed");
-  out.complex("z^2 (z = " + ctl::format_complex(z) + ")", v.z_squared, "z_squared");
+  out.string("power_exact", p + " (exact)", v.power_exact);
+  out.value("power", std::to_string(base) + ".^" + std::to_string(exponent), v.power);
+  if (out.text_mode()) out.string("", std::to_string(base) + ".^" + std::to_string(exponent) + " to 17 digits",
+                             program::format_number(v.power, 17));
+  out.value("power_rounded", "N[" + p + ", " + std::to_string(digits) + "]", v.power_rounded);
+  out.value("pi_over", "Pi/" + std::to_string(divisor) + ".", v.pi_over);
+  out.complex("i_squared", "I*I", v.i_squared);
+  out.complex("i_cubed", "I^3", v.i_cubed);
+  out.complex("z_squared", "z^2 (z = " + program::format_complex(z) + ")", v.z_squared);
   out.conclusion({"the exact value has every digit; a double keeps about 16 significant digits",
                   "厳密値はすべての桁を持つ。double (近似値) は有効数字約 16 桁"});
 }
 
-void item2(const json& d, Answers& out) {
+void item2(const json& d, program::Report& out) {
   json roots = json::array();
   for (const VectorXd& p : exercise::vector_list(d, "polynomials")) {
     const Eigen::VectorXcd r = ex01::item2_roots(p);
-    out.complex_vector("roots of " + ctl::format_polynomial(p, "x"), r, "");
-    roots.push_back(exercise::to_json(r));
+    out.complex_vector("", "roots of " + program::format_polynomial(p, "x"), r);
+    roots.push_back(program::to_json(r));
   }
-  out.put("roots", roots);
+  out.json("roots", roots);
 }
 
-void item3(const json& d, Answers& out) {
+void item3(const json& d, program::Report& out) {
   const json& o = d.at("ode");
   const ex01::OdeComparison c = ex01::item3_ode(exercise::number(o, "a"), exercise::number(o, "u"), exercise::number(o, "x0"),
                                                 exercise::number(o, "t_end"), exercise::integer(o, "steps"));
   const int steps = exercise::integer(o, "steps");
   if (c.t.size() != steps + 1 || c.closed_form.size() != steps + 1 || c.rk4.size() != steps + 1)
     throw ctl::DimensionError("item 3: t, closed_form and rk4 must have steps + 1 entries");
-  out.put("t", exercise::to_json(c.t));
-  out.put("closed_form", exercise::to_json(c.closed_form));
-  out.put("rk4", exercise::to_json(c.rk4));
+  out.json("t", c.t);
+  out.json("closed_form", c.closed_form);
+  out.json("rk4", c.rk4);
   std::vector<std::vector<std::string>> rows;
   const int stride = std::max(1, steps / 10);
   for (int k = 0; k <= steps; k += stride)
-    rows.push_back({ctl::format_number(c.t(k)), ctl::format_number(c.closed_form(k), 10), ctl::format_number(c.rk4(k), 10),
-                    ctl::format_number(c.rk4(k) - c.closed_form(k), 3)});
+    rows.push_back({program::format_number(c.t(k)), program::format_number(c.closed_form(k), 10), program::format_number(c.rk4(k), 10),
+                    program::format_number(c.rk4(k) - c.closed_form(k), 3)});
   out.table({"t", out.tr({"closed form", "厳密解"}), "RK4", out.tr({"difference", "差"})}, rows);
-  out.value({"max |RK4 - closed form|", "max |RK4 - 厳密解|"}, c.max_error, "max_error");
-  ctl::Axes ax = exercise::time_axes("x' + a x = u", "x");
-  exercise::plot(ax, out.tr({"closed form", "厳密解"}), c.t, c.closed_form);
+  out.value("max_error", {"max |RK4 - closed form|", "max |RK4 - 厳密解|"}, c.max_error);
+  program::Axes ax = program::time_axes("x' + a x = u", "x");
+  ax.plot(out.tr({"closed form", "厳密解"}), c.t, c.closed_form);
   ax.add("RK4", c.t, c.rk4, "markers");
-  out.figure(ctl::Figure{"ex1-2_dsolve", "x' + a x = u", {ax}});
+  out.figure(program::Figure{"ex1-2_dsolve", "x' + a x = u", {ax}});
 }
 
 exercise::Exercise ex01_exercise() {

@@ -6,15 +6,15 @@
 #include <vector>
 
 #include "ex02.hpp"
-#include "exercise_driver.hpp"
+#include <program/exercise_driver.hpp>
 
 using Eigen::VectorXd;
-using exercise::Answers;
+using program::Report;
 using exercise::json;
 
 namespace {
 
-std::string fmt(double x) { return ctl::format_number(x, 6); }
+std::string fmt(double x) { return program::format_number(x, 6); }
 
 ex02::Pendulum pendulum(const json& d) {
   const json& p = d.at("pendulum");
@@ -24,7 +24,7 @@ ex02::Pendulum pendulum(const json& d) {
 }
 
 // θ̈ at every (θ, θ̇) of the data by one of the two methods.
-void accelerations(const json& d, Answers& out, double (*method)(const ex02::Pendulum&, double, double)) {
+void accelerations(const json& d, program::Report& out, double (*method)(const ex02::Pendulum&, double, double)) {
   const ex02::Pendulum p = pendulum(d);
   const std::vector<VectorXd> states = exercise::vector_list(d, "states");
   VectorXd acc(static_cast<Eigen::Index>(states.size()));
@@ -36,13 +36,13 @@ void accelerations(const json& d, Answers& out, double (*method)(const ex02::Pen
   }
   out.text("m = " + fmt(p.m) + ", l = " + fmt(p.l) + ", g = " + fmt(p.g) + ":");
   out.table({"θ [rad]", "θ̇ [rad/s]", "θ̈ [rad/s²]"}, rows);
-  out.vector("", acc, "theta_ddot");
+  out.vector("theta_ddot", "", acc);
 }
 
-void item1(const json& d, Answers& out) { accelerations(d, out, ex02::item1_newton); }
-void item2(const json& d, Answers& out) { accelerations(d, out, ex02::item2_lagrange); }
+void item1(const json& d, program::Report& out) { accelerations(d, out, ex02::item1_newton); }
+void item2(const json& d, program::Report& out) { accelerations(d, out, ex02::item2_lagrange); }
 
-void item3(const json& d, Answers& out) {
+void item3(const json& d, program::Report& out) {
   const VectorXd times = exercise::vector(d, "times"), v = exercise::vector(d, "v");
   const double m = exercise::number(d, "mass");
   const Eigen::Index n = times.size();
@@ -54,18 +54,18 @@ void item3(const json& d, Answers& out) {
     t2(k) = r.t_squared, e(k) = r.exp, lg(k) = r.log, inv(k) = r.inverse, sn(k) = r.sin, kin(k) = r.kinetic;
     rows.push_back({fmt(times(k)), fmt(t2(k)), fmt(e(k)), fmt(lg(k)), fmt(inv(k)), fmt(sn(k)), fmt(kin(k))});
   }
-  out.text("v(t) = " + ctl::format_polynomial(v, "t") + ", m = " + fmt(m) + ":");
+  out.text("v(t) = " + program::format_polynomial(v, "t") + ", m = " + fmt(m) + ":");
   out.table({"t", "d t²/dt", "d eᵗ/dt", "d log t/dt", "d 1/(t+1)/dt", "d sin t/dt", "d ½mv²/dt"}, rows);
-  out.put("t", exercise::to_json(times));
-  out.put("t_squared", exercise::to_json(t2));
-  out.put("exp", exercise::to_json(e));
-  out.put("log", exercise::to_json(lg));
-  out.put("inverse", exercise::to_json(inv));
-  out.put("sin", exercise::to_json(sn));
-  out.put("kinetic", exercise::to_json(kin));
+  out.json("t", times);
+  out.json("t_squared", t2);
+  out.json("exp", e);
+  out.json("log", lg);
+  out.json("inverse", inv);
+  out.json("sin", sn);
+  out.json("kinetic", kin);
 }
 
-void item4(const json& d, Answers& out) {
+void item4(const json& d, program::Report& out) {
   const VectorXd times = exercise::vector(d, "times"), x = exercise::vector(d, "x"), y = exercise::vector(d, "y");
   const double m = exercise::number(d, "mass");
   const Eigen::Index n = times.size();
@@ -77,14 +77,14 @@ void item4(const json& d, Answers& out) {
     dg.row(k) = r.ddt_dL_dqdot.transpose();
     rows.push_back({fmt(times(k)), fmt(g(k, 0)), fmt(g(k, 1)), fmt(dg(k, 0)), fmt(dg(k, 1))});
   }
-  out.text("L = ½ m (ẋ + ẏ)², m = " + fmt(m) + ", x(t) = " + ctl::format_polynomial(x, "t") + ", y(t) = " +
-           ctl::format_polynomial(y, "t") + ":");
+  out.text("L = ½ m (ẋ + ẏ)², m = " + fmt(m) + ", x(t) = " + program::format_polynomial(x, "t") + ", y(t) = " +
+           program::format_polynomial(y, "t") + ":");
   out.table({"t", "∂L/∂ẋ", "∂L/∂ẏ", "d/dt ∂L/∂ẋ", "d/dt ∂L/∂ẏ"}, rows);
-  out.put("t", exercise::to_json(times));
-  out.put("dL_dxdot", exercise::to_json(VectorXd(g.col(0))));
-  out.put("dL_dydot", exercise::to_json(VectorXd(g.col(1))));
-  out.put("ddt_dL_dxdot", exercise::to_json(VectorXd(dg.col(0))));
-  out.put("ddt_dL_dydot", exercise::to_json(VectorXd(dg.col(1))));
+  out.json("t", times);
+  out.json("dL_dxdot", program::to_json(VectorXd(g.col(0))));
+  out.json("dL_dydot", program::to_json(VectorXd(g.col(1))));
+  out.json("ddt_dL_dxdot", program::to_json(VectorXd(dg.col(0))));
+  out.json("ddt_dL_dydot", program::to_json(VectorXd(dg.col(1))));
   out.conclusion({"∂L/∂ẋ = ∂L/∂ẏ = m(ẋ + ẏ), and d/dt of both is m(ẍ + ÿ)", "∂L/∂ẋ = ∂L/∂ẏ = m(ẋ + ẏ)、その時間微分は m(ẍ + ÿ)"});
 }
 

@@ -37,7 +37,7 @@ struct InverseAnswer {
 };
 InverseAnswer item2_inverse_laplace(const ctl::TransferFunction& F, const Eigen::VectorXd& times);
 
-// 3-3: a state equation x' = Ax + Bu, y = Cx + Du of G(s) with deg den(G) states (any realisation).
+// 3-3: a state equation x' = Ax + Bu, y = Cx + Du of G(s) with deg den(G) states (any realization).
 ctl::StateSpace item3_state_equation(const ctl::TransferFunction& G);
 
 // 3-4: the state equation (3-17) of c/(s² + as + b) (3-12): x = (y, ẏ), A = [0 1; -b -a],

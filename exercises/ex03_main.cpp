@@ -6,16 +6,16 @@
 #include <vector>
 
 #include "ex03.hpp"
-#include "exercise_driver.hpp"
+#include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-using exercise::Answers;
+using program::Report;
 using exercise::json;
 
 namespace {
 
-std::string fmt(double x) { return ctl::format_number(x, 6); }
+std::string fmt(double x) { return program::format_number(x, 6); }
 
 // A list of {num, den}.
 std::vector<ctl::TransferFunction> transfer_functions(const json& d, const std::string& key) {
@@ -57,7 +57,7 @@ std::string signal_text(const ex03::Signal& f) {
   return "e^{" + a + "t} sin " + w + "t";
 }
 
-void item1(const json& d, Answers& out) {
+void item1(const json& d, program::Report& out) {
   const VectorXd s = exercise::vector(d, "s_points");
   if (!d.contains("functions") || !d["functions"].is_array()) throw ctl::ValueError("input: 'functions' must be a list");
   json list = json::array();
@@ -67,29 +67,29 @@ void item1(const json& d, Answers& out) {
     const ex03::LaplaceAnswer a = ex03::item1_laplace(f, s);
     if (a.numerical.size() != s.size()) throw ctl::DimensionError("item 1: one integral per s expected");
     json one = j;
-    one["F"] = exercise::to_json(a.F);
-    one["numerical"] = exercise::to_json(a.numerical);
+    one["F"] = program::to_json(a.F);
+    one["numerical"] = program::to_json(a.numerical);
     list.push_back(one);
     std::vector<std::string> row{signal_text(f), exercise::tf_text(a.F)};
     for (Eigen::Index k = 0; k < s.size(); ++k)
-      row.push_back(ctl::format_number(a.numerical(k), 8) + " / " + ctl::format_number(a.F(s(k)).real(), 8));
+      row.push_back(program::format_number(a.numerical(k), 8) + " / " + program::format_number(a.F(s(k)).real(), 8));
     rows.push_back(row);
   }
   std::vector<std::string> header{"f(t)", "F(s)"};
   for (Eigen::Index k = 0; k < s.size(); ++k) header.push_back("s = " + fmt(s(k)) + out.tr({": integral / F(s)", ": 積分 / F(s)"}));
   out.table(header, rows);
-  out.put("s", exercise::to_json(s));
-  out.put("functions", list);
+  out.json("s", s);
+  out.json("functions", list);
 }
 
 // (s - p) as s + 3, s - 2, s or s - (-0.5 + 0.866j).
 std::string pole_factor(std::complex<double> p) {
-  if (p.imag() != 0.0) return "(s - (" + ctl::format_complex(p, 4) + "))";
+  if (p.imag() != 0.0) return "(s - (" + program::format_complex(p, 4) + "))";
   if (p.real() == 0.0) return "s";
-  return std::string(p.real() < 0 ? "(s + " : "(s - ") + ctl::format_number(std::abs(p.real()), 4) + ")";
+  return std::string(p.real() < 0 ? "(s + " : "(s - ") + program::format_number(std::abs(p.real()), 4) + ")";
 }
 
-void item2(const json& d, Answers& out) {
+void item2(const json& d, program::Report& out) {
   const VectorXd times = exercise::vector(d, "times");
   json list = json::array();
   std::vector<std::vector<std::string>> rows;
@@ -99,56 +99,56 @@ void item2(const json& d, Answers& out) {
     if (r.poles.size() != r.residues.size() || static_cast<std::size_t>(r.poles.size()) != r.powers.size())
       throw ctl::DimensionError("item 2: residues, poles and powers must have the same length");
     if (a.f.size() != times.size()) throw ctl::DimensionError("item 2: one value of f per time expected");
-    list.push_back({{"F", exercise::to_json(F)}, {"residues", exercise::to_json(r.residues)}, {"poles", exercise::to_json(r.poles)},
-                    {"powers", r.powers}, {"direct", exercise::to_json(r.direct)}, {"f", exercise::to_json(a.f)}});
+    list.push_back({{"F", program::to_json(F)}, {"residues", program::to_json(r.residues)}, {"poles", program::to_json(r.poles)},
+                    {"powers", r.powers}, {"direct", program::to_json(r.direct)}, {"f", program::to_json(a.f)}});
     std::string terms;
     for (Eigen::Index k = 0; k < r.poles.size(); ++k)
-      terms += (k ? " + " : "") + ctl::format_complex(r.residues(k), 4) + "/" + pole_factor(r.poles(k)) +
+      terms += (k ? " + " : "") + program::format_complex(r.residues(k), 4) + "/" + pole_factor(r.poles(k)) +
                (r.powers[static_cast<std::size_t>(k)] > 1 ? "^" + std::to_string(r.powers[static_cast<std::size_t>(k)]) : "");
-    if (r.direct.size() > 0) terms += (terms.empty() ? "" : " + ") + ctl::format_polynomial(r.direct) + out.tr({" (δ(t))", " (δ(t))"});
+    if (r.direct.size() > 0) terms += (terms.empty() ? "" : " + ") + program::format_polynomial(r.direct) + out.tr({" (δ(t))", " (δ(t))"});
     std::string fs;
-    for (Eigen::Index k = 0; k < times.size(); ++k) fs += (k ? ", " : "") + ctl::format_number(a.f(k), 6);
+    for (Eigen::Index k = 0; k < times.size(); ++k) fs += (k ? ", " : "") + program::format_number(a.f(k), 6);
     rows.push_back({exercise::tf_text(F), terms, fs});
   }
   std::string ts;
   for (Eigen::Index k = 0; k < times.size(); ++k) ts += (k ? ", " : "") + fmt(times(k));
   out.table({"F(s)", out.tr({"partial fractions", "部分分数"}), "f(t), t = " + ts + " s"}, rows);
-  out.put("t", exercise::to_json(times));
-  out.put("transforms", list);
+  out.json("t", times);
+  out.json("transforms", list);
 }
 
-void item3(const json& d, Answers& out) {
+void item3(const json& d, program::Report& out) {
   json list = json::array();
   for (const ctl::TransferFunction& G : transfer_functions(d, "systems")) {
     if (!G.is_proper()) throw ctl::ValueError("input: every system must be proper");
     const ctl::StateSpace s = ex03::item3_state_equation(G);
     exercise::check_siso(s, G.order(), "item 3");
     out.text("G(s) = " + exercise::tf_text(G) + ":");
-    out.matrix("A", s.A, "");
-    out.matrix("B", s.B, "");
-    out.matrix("C", s.C, "");
-    out.matrix("D", s.D, "");
-    json one = exercise::to_json(s);
-    one["G"] = exercise::to_json(G);
+    out.matrix("", "A", s.A);
+    out.matrix("", "B", s.B);
+    out.matrix("", "C", s.C);
+    out.matrix("", "D", s.D);
+    json one = program::to_json(s);
+    one["G"] = program::to_json(G);
     list.push_back(one);
   }
-  out.put("systems", list);
+  out.json("systems", list);
 }
 
-void item4(const json& d, Answers& out) {
+void item4(const json& d, program::Report& out) {
   const double a = exercise::number(d, "a"), b = exercise::number(d, "b"), c = exercise::number(d, "c");
   const ex03::BackToG r = ex03::item4_back_to_transfer_function(a, b, c);
   exercise::check_siso(r.sys, 2, "item 4");
   out.text({"(3-17) for a = " + fmt(a) + ", b = " + fmt(b) + ", c = " + fmt(c) + ":",
             "(3-17)、a = " + fmt(a) + ", b = " + fmt(b) + ", c = " + fmt(c) + ":"});
-  out.matrix("A", r.sys.A, "");
-  out.matrix("B", r.sys.B, "");
-  out.matrix("C", r.sys.C, "");
-  out.put("state_space", exercise::to_json(r.sys));
-  out.string("C(sI - A)⁻¹B", exercise::tf_text(r.G), "");
-  out.put("G", exercise::to_json(r.G));
-  out.string({"(3-12) c/(s² + as + b)", "(3-12) c/(s² + as + b)"},
-             fmt(c) + "/(" + ctl::format_polynomial((VectorXd(3) << 1, a, b).finished()) + ")", "");
+  out.matrix("", "A", r.sys.A);
+  out.matrix("", "B", r.sys.B);
+  out.matrix("", "C", r.sys.C);
+  out.json("state_space", r.sys);
+  out.string("", "C(sI - A)⁻¹B", exercise::tf_text(r.G));
+  out.json("G", r.G);
+  out.string("", {"(3-12) c/(s² + as + b)", "(3-12) c/(s² + as + b)"},
+             fmt(c) + "/(" + program::format_polynomial((VectorXd(3) << 1, a, b).finished()) + ")");
 }
 
 exercise::Exercise ex03_exercise() {

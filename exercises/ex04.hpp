@@ -35,7 +35,7 @@ std::vector<Identities> item3_identities(const Eigen::MatrixXd& A, const Eigen::
 // 4-2: the response of ode(0)·ÿ + ode(1)·ẏ + ode(2)·y = u to the constant input u from
 // y(0) = ẏ(0) = 0, on the grid t, three ways: i) solving the differential equation (homogeneous
 // plus particular solution), ii) G(s) = Y(s)/U(s) and the inverse Laplace transform of G(s)·u/s,
-// iii) a state equation (sys, any realisation of G with y = Cx) and its solution (4-2).
+// iii) a state equation (sys, any realization of G with y = Cx) and its solution (4-2).
 struct ThreeWays {
   ctl::TransferFunction G;
   ctl::StateSpace sys;

@@ -6,16 +6,16 @@
 #include <vector>
 
 #include "ex04.hpp"
-#include "exercise_driver.hpp"
+#include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-using exercise::Answers;
+using program::Report;
 using exercise::json;
 
 namespace {
 
-std::string fmt(double x) { return ctl::format_number(x, 6); }
+std::string fmt(double x) { return program::format_number(x, 6); }
 
 MatrixXd square(const json& d) {
   const MatrixXd A = exercise::matrix(d, "A");
@@ -37,7 +37,7 @@ VectorXd at_times(const VectorXd& y, const VectorXd& t, const VectorXd& times) {
 }
 
 
-void item1(const json& d, Answers& out) {
+void item1(const json& d, program::Report& out) {
   const MatrixXd A = square(d);
   const VectorXd times = exercise::vector(d, "times");
   const std::vector<MatrixXd> E = ex04::item1_exponential(A, times);
@@ -46,13 +46,13 @@ void item1(const json& d, Answers& out) {
   for (Eigen::Index k = 0; k < times.size(); ++k) {
     const MatrixXd& Ek = E[static_cast<std::size_t>(k)];
     if (Ek.rows() != A.rows() || Ek.cols() != A.cols()) throw ctl::DimensionError("item 1: e^{At} must be n x n");
-    out.matrix("e^{At}, t = " + fmt(times(k)) + " s", Ek, "");
-    list.push_back({{"t", times(k)}, {"expm", exercise::to_json(Ek)}});
+    out.matrix("", "e^{At}, t = " + fmt(times(k)) + " s", Ek);
+    list.push_back({{"t", times(k)}, {"expm", program::to_json(Ek)}});
   }
-  out.put("exponentials", list);
+  out.json("exponentials", list);
 }
 
-void item2(const json& d, Answers& out) {
+void item2(const json& d, program::Report& out) {
   const MatrixXd A = square(d);
   const double t = exercise::number(d, "taylor_t"), tol = exercise::number(d, "taylor_tolerance");
   const int max_order = exercise::integer(d, "taylor_max_order");
@@ -61,18 +61,18 @@ void item2(const json& d, Answers& out) {
   if (a.errors.size() != max_order + 1) throw ctl::DimensionError("item 2: one error per order n = 0 .. taylor_max_order expected");
   std::vector<std::vector<std::string>> rows;
   for (Eigen::Index n = 0; n < a.errors.size(); ++n)
-    rows.push_back({std::to_string(n), ctl::format_number(100.0 * a.errors(n), 4) + " %"});
+    rows.push_back({std::to_string(n), program::format_number(100.0 * a.errors(n), 4) + " %"});
   out.text({"t = " + fmt(t) + " s; error = ‖T_n - e^{At}‖_F / ‖e^{At}‖_F (Frobenius norm, relative):",
             "t = " + fmt(t) + " s。誤差 = ‖T_n - e^{At}‖_F / ‖e^{At}‖_F (フロベニウスノルム、相対誤差):"});
   out.table({"n", out.tr({"relative error", "相対誤差"})}, rows);
-  out.put("errors", exercise::to_json(a.errors));
-  out.put("norm", "frobenius");
-  out.value({"smallest n with error <= " + ctl::format_number(100.0 * tol, 3) + " %",
-             "誤差が " + ctl::format_number(100.0 * tol, 3) + " % 以下となる最小の n"},
-            a.order, "order");
+  out.json("errors", a.errors);
+  out.json("norm", "frobenius");
+  out.value("order",
+            {"smallest n with error <= " + program::format_number(100.0 * tol, 3) + " %", "誤差が " + program::format_number(100.0 * tol, 3) + " % 以下となる最小の n"},
+            a.order);
 }
 
-void item3(const json& d, Answers& out) {
+void item3(const json& d, program::Report& out) {
   const MatrixXd A = square(d);
   const VectorXd times = exercise::vector(d, "times");
   const std::vector<ex04::Identities> ids = ex04::item3_identities(A, times);
@@ -85,26 +85,26 @@ void item3(const json& d, Answers& out) {
     for (const auto& [key, M] : {std::pair<std::string, const MatrixXd*>{"inverse", &a.inverse}, {"exp_minus", &a.exp_minus},
                                  {"derivative", &a.derivative}, {"A_exp", &a.A_exp}, {"inverse_laplace", &a.inverse_laplace}}) {
       if (M->rows() != A.rows() || M->cols() != A.cols()) throw ctl::DimensionError("item 3: " + key + " must be n x n");
-      one[key] = exercise::to_json(*M);
+      one[key] = program::to_json(*M);
     }
     list.push_back(one);
     const MatrixXd E = ctl::expm(A * times(k));
-    rows.push_back({fmt(times(k)), ctl::format_number((a.inverse - a.exp_minus).cwiseAbs().maxCoeff(), 2),
-                    ctl::format_number((a.derivative - a.A_exp).cwiseAbs().maxCoeff(), 2),
-                    ctl::format_number((a.inverse_laplace - E).cwiseAbs().maxCoeff(), 2)});
-    out.matrix("L⁻¹{(sI - A)⁻¹}, t = " + fmt(times(k)) + " s", a.inverse_laplace, "");
+    rows.push_back({fmt(times(k)), program::format_number((a.inverse - a.exp_minus).cwiseAbs().maxCoeff(), 2),
+                    program::format_number((a.derivative - a.A_exp).cwiseAbs().maxCoeff(), 2),
+                    program::format_number((a.inverse_laplace - E).cwiseAbs().maxCoeff(), 2)});
+    out.matrix("", "L⁻¹{(sI - A)⁻¹}, t = " + fmt(times(k)) + " s", a.inverse_laplace);
   }
-  out.put("identities", list);
+  out.json("identities", list);
   out.text({"Largest entry of the differences (5): against ctl::expm):", "差の最大要素 (5) は ctl::expm と比較):"});
   out.table({"t [s]", "3) (e^{At})⁻¹ - e^{-At}", "4) d/dt e^{At} - Ae^{At}", "5) L⁻¹{(sI - A)⁻¹} - e^{At}"}, rows);
 }
 
-void item4(const json& d, Answers& out) {
+void item4(const json& d, program::Report& out) {
   const VectorXd ode = exercise::vector(d, "ode");
   if (ode.size() != 3 || ode(0) == 0.0 || ode(2) == 0.0)
     throw ctl::ValueError("input: ode must be [a2, a1, a0] of a2 y'' + a1 y' + a0 y = u with a2 != 0 and a0 != 0");
   const double u = exercise::number(d, "u");
-  const VectorXd t = exercise::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
+  const VectorXd t = ctl::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
   const VectorXd times = exercise::vector(d, "sample_times");
   const ex04::ThreeWays a = ex04::item4_three_ways(ode, u, t);
   check_length(a.ode, t, "item 4: i) y");
@@ -112,36 +112,37 @@ void item4(const json& d, Answers& out) {
   check_length(a.state, t, "item 4: iii) y");
   const ctl::StateSpace& s = a.sys;
   exercise::check_siso(s, 2, "item 4: the state equation");
-  out.string({"ii) G(s) = Y(s)/U(s)", "ii) 伝達関数 G(s)"}, ctl::format_polynomial(a.G.num) + " / (" + ctl::format_polynomial(a.G.den) + ")", "");
-  out.put("G", exercise::to_json(a.G));
-  out.matrix({"iii) A", "iii) A"}, s.A, "");
-  out.matrix("B", s.B, "");
-  out.matrix("C", s.C, "");
-  out.put("state_space", exercise::to_json(s));
+  out.string("", {"ii) G(s) = Y(s)/U(s)", "ii) 伝達関数 G(s)"},
+             program::format_polynomial(a.G.num) + " / (" + program::format_polynomial(a.G.den) + ")");
+  out.json("G", a.G);
+  out.matrix("", {"iii) A", "iii) A"}, s.A);
+  out.matrix("", "B", s.B);
+  out.matrix("", "C", s.C);
+  out.json("state_space", s);
   const VectorXd yo = at_times(a.ode, t, times), yl = at_times(a.laplace, t, times), ys = at_times(a.state, t, times);
-  out.put("t", exercise::to_json(times));
-  out.put("y_ode", exercise::to_json(yo));
-  out.put("y_laplace", exercise::to_json(yl));
-  out.put("y_state", exercise::to_json(ys));
+  out.json("t", times);
+  out.json("y_ode", yo);
+  out.json("y_laplace", yl);
+  out.json("y_state", ys);
   std::vector<std::vector<std::string>> rows;
   for (Eigen::Index k = 0; k < times.size(); ++k) rows.push_back({fmt(times(k)), fmt(yo(k)), fmt(yl(k)), fmt(ys(k))});
   out.table({"t [s]", out.tr({"i) ODE", "i) 微分方程式"}), out.tr({"ii) inverse Laplace", "ii) 逆ラプラス変換"}),
              out.tr({"iii) state equation", "iii) 状態方程式"})},
             rows);
-  ctl::Axes ax = exercise::time_axes(out.tr({"4-2: three ways", "4-2: 3 種類の方法"}), "y");
-  exercise::plot(ax, "i)", t, a.ode);
-  exercise::plot(ax, "ii)", t, a.laplace);
-  exercise::plot(ax, "iii)", t, a.state);
-  out.figure(ctl::Figure{"ex4-2_three_ways", "4-2", {ax}});
+  program::Axes ax = program::time_axes(out.tr({"4-2: three ways", "4-2: 3 種類の方法"}), "y");
+  ax.plot("i)", t, a.ode);
+  ax.plot("ii)", t, a.laplace);
+  ax.plot("iii)", t, a.state);
+  out.figure(program::Figure{"ex4-2_three_ways", "4-2", {ax}});
 }
 
-void item5(const json& d, Answers& out) {
+void item5(const json& d, program::Report& out) {
   const std::vector<VectorXd> cases = exercise::vector_list(d, "cases");
-  const VectorXd t = exercise::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
+  const VectorXd t = ctl::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
   const VectorXd times = exercise::vector(d, "sample_times");
   json list = json::array();
   std::vector<std::vector<std::string>> rows;
-  ctl::Axes ax = exercise::time_axes(out.tr({"4-3: step responses of 1/(s² + as + b)", "4-3: 二次系のステップ応答"}), "y");
+  program::Axes ax = program::time_axes(out.tr({"4-3: step responses of 1/(s² + as + b)", "4-3: 二次系のステップ応答"}), "y");
   for (const VectorXd& c : cases) {
     if (c.size() != 2) throw ctl::ValueError("input: every case must be [a, b]");
     const ex04::SecondOrder a = ex04::item5_second_order(c(0), c(1), t);
@@ -150,19 +151,19 @@ void item5(const json& d, Answers& out) {
       throw ctl::ValueError("item 5: the kind must be real, double or complex, not '" + a.kind + "'");
     check_length(a.step, t, "item 5: the step response");
     const VectorXd y = at_times(a.step, t, times);
-    list.push_back({{"a", c(0)}, {"b", c(1)}, {"poles", exercise::to_json(a.poles)}, {"kind", a.kind}, {"y", exercise::to_json(y)}});
+    list.push_back({{"a", c(0)}, {"b", c(1)}, {"poles", program::to_json(a.poles)}, {"kind", a.kind}, {"y", program::to_json(y)}});
     std::string ys;
-    for (Eigen::Index k = 0; k < y.size(); ++k) ys += (k ? ", " : "") + ctl::format_number(y(k), 4);
-    rows.push_back({fmt(c(0)) + ", " + fmt(c(1)), ctl::format_complex(a.poles(0), 4) + ", " + ctl::format_complex(a.poles(1), 4),
+    for (Eigen::Index k = 0; k < y.size(); ++k) ys += (k ? ", " : "") + program::format_number(y(k), 4);
+    rows.push_back({fmt(c(0)) + ", " + fmt(c(1)), program::format_complex(a.poles(0), 4) + ", " + program::format_complex(a.poles(1), 4),
                     a.kind, ys});
-    exercise::plot(ax, "a = " + fmt(c(0)) + ", b = " + fmt(c(1)), t, a.step);
+    ax.plot("a = " + fmt(c(0)) + ", b = " + fmt(c(1)), t, a.step);
   }
-  out.put("t", exercise::to_json(times));
-  out.put("cases", list);
+  out.json("t", times);
+  out.json("cases", list);
   std::string ts;
   for (Eigen::Index k = 0; k < times.size(); ++k) ts += (k ? ", " : "") + fmt(times(k));
   out.table({"a, b", out.tr({"poles", "極"}), out.tr({"kind", "種類"}), "y(t), t = " + ts + " s"}, rows);
-  out.figure(ctl::Figure{"ex4-3_step", "4-3", {ax}});
+  out.figure(program::Figure{"ex4-3_step", "4-3", {ax}});
 }
 
 exercise::Exercise ex04_exercise() {

@@ -6,12 +6,12 @@
 #include <vector>
 
 #include "ex05.hpp"
-#include "exercise_driver.hpp"
+#include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
 using Eigen::VectorXd;
-using exercise::Answers;
+using program::Report;
 using exercise::json;
 
 namespace {
@@ -24,7 +24,7 @@ std::vector<VectorXd> polynomials(const json& d, const std::string& key) {
   return out;
 }
 
-void item1(const json& d, Answers& out) {
+void item1(const json& d, program::Report& out) {
   json list = json::array();
   std::vector<std::vector<std::string>> rows;
   for (const VectorXd& den : polynomials(d, "denominators")) {
@@ -32,36 +32,36 @@ void item1(const json& d, Answers& out) {
     if (a.poles.size() != den.size() - 1) throw ctl::DimensionError("item 1: 1/den has deg den poles");
     if (a.verdict != "stable" && a.verdict != "marginal" && a.verdict != "unstable")
       throw ctl::ValueError("item 1: the verdict must be stable, marginal or unstable, not '" + a.verdict + "'");
-    list.push_back({{"den", exercise::to_json(den)}, {"poles", exercise::to_json(a.poles)}, {"verdict", a.verdict}});
+    list.push_back({{"den", program::to_json(den)}, {"poles", program::to_json(a.poles)}, {"verdict", a.verdict}});
     std::string ps;
-    for (Eigen::Index k = 0; k < a.poles.size(); ++k) ps += (k ? ", " : "") + ctl::format_complex(a.poles(k), 4);
-    rows.push_back({"1/(" + ctl::format_polynomial(den) + ")", ps, a.verdict});
+    for (Eigen::Index k = 0; k < a.poles.size(); ++k) ps += (k ? ", " : "") + program::format_complex(a.poles(k), 4);
+    rows.push_back({"1/(" + program::format_polynomial(den) + ")", ps, a.verdict});
   }
-  out.put("systems", list);
+  out.json("systems", list);
   out.table({"G(s)", out.tr({"poles", "極"}), out.tr({"verdict", "判定"})}, rows);
 }
 
-void item2(const json& d, Answers& out) {
+void item2(const json& d, program::Report& out) {
   json list = json::array();
   std::vector<std::vector<std::string>> rows;
   for (const VectorXd& p : polynomials(d, "characteristic")) {
     const ex05::StabilityAnswer a = ex05::item2_stability(p);
-    list.push_back({{"p", exercise::to_json(p)}, {"right_half_plane", a.right_half_plane}, {"stable", a.stable}});
-    rows.push_back({ctl::format_polynomial(p) + " = 0", std::to_string(a.right_half_plane),
+    list.push_back({{"p", program::to_json(p)}, {"right_half_plane", a.right_half_plane}, {"stable", a.stable}});
+    rows.push_back({program::format_polynomial(p) + " = 0", std::to_string(a.right_half_plane),
                     out.tr({a.stable ? "stable" : "unstable", a.stable ? "安定" : "不安定"})});
   }
-  out.put("equations", list);
+  out.json("equations", list);
   out.table({out.tr({"characteristic equation", "特性方程式"}), "Re > 0", out.tr({"verdict", "判定"})}, rows);
 }
 
-void item3(const json& d, Answers& out) {
+void item3(const json& d, program::Report& out) {
   const MatrixXd A = exercise::matrix(d, "A");
   if (A.rows() != A.cols()) throw ctl::DimensionError("input: A must be square");
   const ex05::MatrixPoles a = ex05::item3_matrix_poles(A);
   if (a.charpoly.size() != A.rows() + 1 || a.poles.size() != A.rows())
     throw ctl::DimensionError("item 3: |sI - A| has n + 1 coefficients and n roots");
-  out.polynomial("|sI - A|", a.charpoly, "charpoly");
-  out.complex_vector({"poles", "極"}, a.poles, "poles");
+  out.polynomial("charpoly", "|sI - A|", a.charpoly);
+  out.complex_vector("poles", {"poles", "極"}, a.poles);
 }
 
 exercise::Exercise ex05_exercise() {

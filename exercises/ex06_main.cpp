@@ -7,20 +7,20 @@
 #include <vector>
 
 #include "ex06.hpp"
-#include "exercise_driver.hpp"
+#include <program/exercise_driver.hpp>
 
 using Eigen::VectorXcd;
 using Eigen::VectorXd;
-using exercise::Answers;
+using program::Report;
 using exercise::json;
 
 namespace {
 
-std::string fmt(double x) { return ctl::format_number(x, 6); }
+std::string fmt(double x) { return program::format_number(x, 6); }
 
 std::string roots_text(const VectorXcd& p) {
   std::string s;
-  for (Eigen::Index k = 0; k < p.size(); ++k) s += (k ? ", " : "") + ctl::format_complex(p(k), 4);
+  for (Eigen::Index k = 0; k < p.size(); ++k) s += (k ? ", " : "") + program::format_complex(p(k), 4);
   return s;
 }
 
@@ -38,7 +38,7 @@ struct Grid {
   VectorXd t, times;
 };
 Grid grid(const json& d) {
-  return {exercise::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt")), exercise::vector(d, "sample_times")};
+  return {ctl::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt")), exercise::vector(d, "sample_times")};
 }
 
 // A loop of items 1 and 2: its JSON (y and e at the sample times), a table row and a plotted run.
@@ -51,15 +51,15 @@ json loop_json(const ex06::Loop& L, const Grid& g, const std::string& what) {
     y(k) = L.y(i);
     e(k) = L.e(i);
   }
-  return {{"T", exercise::to_json(L.T)}, {"poles", exercise::to_json(L.poles)}, {"stable", L.stable}, {"y", exercise::to_json(y)},
-          {"e", exercise::to_json(e)}, {"steady_state_error", exercise::to_json(L.steady_state_error)}};
+  return {{"T", program::to_json(L.T)}, {"poles", program::to_json(L.poles)}, {"stable", L.stable}, {"y", program::to_json(y)},
+          {"e", program::to_json(e)}, {"steady_state_error", program::to_json(L.steady_state_error)}};
 }
 std::vector<std::string> loop_row(const std::string& label, const ex06::Loop& L, const json& j) {
   std::string ys;
-  for (const json& y : j["y"]) ys += (ys.empty() ? "" : ", ") + ctl::format_number(y.get<double>(), 4);
-  return {label, exercise::tf_text(L.T), roots_text(L.poles), L.stable ? "yes" : "no", ctl::format_number(L.steady_state_error, 6), ys};
+  for (const json& y : j["y"]) ys += (ys.empty() ? "" : ", ") + program::format_number(y.get<double>(), 4);
+  return {label, exercise::tf_text(L.T), roots_text(L.poles), L.stable ? "yes" : "no", program::format_number(L.steady_state_error, 6), ys};
 }
-void loop_table(Answers& out, const std::string& first, const Grid& g, const std::vector<std::vector<std::string>>& rows) {
+void loop_table(program::Report& out, const std::string& first, const Grid& g, const std::vector<std::vector<std::string>>& rows) {
   std::string ts;
   for (Eigen::Index k = 0; k < g.times.size(); ++k) ts += (k ? ", " : "") + fmt(g.times(k));
   out.table({first, "T(s) = Y(s)/R(s)", out.tr({"poles", "極"}), out.tr({"stable", "安定"}),
@@ -67,27 +67,27 @@ void loop_table(Answers& out, const std::string& first, const Grid& g, const std
             rows);
 }
 
-void item1(const json& d, Answers& out) {
+void item1(const json& d, program::Report& out) {
   const ctl::TransferFunction G = transfer_function(d, "plant");
   const VectorXd gains = exercise::vector(d, "gains");
   const Grid g = grid(d);
   json loops = json::array();
   std::vector<std::vector<std::string>> rows;
-  ctl::Axes ys = exercise::time_axes(out.tr({"output y", "出力 y"}), "y"), es = exercise::time_axes(out.tr({"error r - y", "偏差 r - y"}), "e");
+  program::Axes ys = program::time_axes(out.tr({"output y", "出力 y"}), "y"), es = program::time_axes(out.tr({"error r - y", "偏差 r - y"}), "e");
   for (Eigen::Index k = 0; k < gains.size(); ++k) {
     const ex06::Loop L = ex06::item1_static_feedback(G, gains(k), g.t);
     json j = loop_json(L, g, "item 1");
     j["K"] = gains(k);
     rows.push_back(loop_row("K = " + fmt(gains(k)), L, j));
     loops.push_back(j);
-    exercise::plot(ys, "K = " + fmt(gains(k)), g.t, L.y);
-    exercise::plot(es, "K = " + fmt(gains(k)), g.t, L.e);
+    ys.plot("K = " + fmt(gains(k)), g.t, L.y);
+    es.plot("K = " + fmt(gains(k)), g.t, L.e);
   }
   out.text({"G(s) = " + exercise::tf_text(G) + ", u = r - Ky (6-2), r = 1:", "G(s) = " + exercise::tf_text(G) + "、u = r - Ky (6-2)、r = 1:"});
   loop_table(out, "K", g, rows);
-  out.put("t", exercise::to_json(g.times));
-  out.put("loops", loops);
-  out.figure(ctl::Figure{"ex6-1_static_feedback", "6-1", {ys, es}});
+  out.json("t", g.times);
+  out.json("loops", loops);
+  out.figure(program::Figure{"ex6-1_static_feedback", "6-1", {ys, es}});
 }
 
 std::vector<VectorXd> gain_sets(const json& d, const std::string& key) {
@@ -98,30 +98,30 @@ std::vector<VectorXd> gain_sets(const json& d, const std::string& key) {
 }
 std::string gains_text(const VectorXd& k) { return "K_P = " + fmt(k(0)) + ", K_I = " + fmt(k(1)) + ", K_D = " + fmt(k(2)); }
 
-void item2(const json& d, Answers& out) {
+void item2(const json& d, program::Report& out) {
   const ctl::TransferFunction G = transfer_function(d, "plant");
   const double inner = exercise::number(d, "inner_gain");
   const Grid g = grid(d);
   json loops = json::array();
   std::vector<std::vector<std::string>> rows;
-  ctl::Axes ys = exercise::time_axes(out.tr({"output y", "出力 y"}), "y");
+  program::Axes ys = program::time_axes(out.tr({"output y", "出力 y"}), "y");
   for (const VectorXd& k : gain_sets(d, "pid_sets")) {
     const ex06::Loop L = ex06::item2_pid(G, inner, k, g.t);
     json j = loop_json(L, g, "item 2");
-    j["gains"] = exercise::to_json(k);
+    j["gains"] = program::to_json(k);
     rows.push_back(loop_row(gains_text(k), L, j));
     loops.push_back(j);
-    exercise::plot(ys, gains_text(k), g.t, L.y);
+    ys.plot(gains_text(k), g.t, L.y);
   }
   out.text({"図 6-2 with K = " + fmt(inner) + ", C(s) = K_P + K_I/s + K_D s, r = 1:",
             "図 6-2、K = " + fmt(inner) + "、C(s) = K_P + K_I/s + K_D s、r = 1:"});
   loop_table(out, "K_P, K_I, K_D", g, rows);
-  out.put("t", exercise::to_json(g.times));
-  out.put("loops", loops);
-  out.figure(ctl::Figure{"ex6-2_pid", "6-2", {ys}});
+  out.json("t", g.times);
+  out.json("loops", loops);
+  out.figure(program::Figure{"ex6-2_pid", "6-2", {ys}});
 }
 
-void item3(const json& d, Answers& out) {
+void item3(const json& d, program::Report& out) {
   const ctl::TransferFunction G = transfer_function(d, "plant");
   const double inner = exercise::number(d, "inner_gain"), target = exercise::number(d, "settling_time");
   const VectorXd gains = exercise::vector(d, "pid");
@@ -129,11 +129,11 @@ void item3(const json& d, Answers& out) {
   if (!(target > 0)) throw ctl::ValueError("input: settling_time must be > 0");
   const ex06::Tuning a = ex06::item3_pid_design(G, inner, gains, target);
   if (a.tuned_gains.size() != 3) throw ctl::DimensionError("item 3: the tuned gains must be (K_P, K_I, K_D)");
-  out.string("Y(s)/R(s), " + gains_text(gains), exercise::tf_text(a.T), "");
-  out.put("T", exercise::to_json(a.T));
-  out.string({"tuned gains", "調整したゲイン"}, gains_text(a.tuned_gains), "");
-  out.complex_vector({"poles of the tuned loop", "調整後の極"}, a.tuned_poles, "");
-  out.put("tuned", {{"gains", exercise::to_json(a.tuned_gains)}, {"poles", exercise::to_json(a.tuned_poles)}});
+  out.string("", "Y(s)/R(s), " + gains_text(gains), exercise::tf_text(a.T));
+  out.json("T", a.T);
+  out.string("", {"tuned gains", "調整したゲイン"}, gains_text(a.tuned_gains));
+  out.complex_vector("", {"poles of the tuned loop", "調整後の極"}, a.tuned_poles);
+  out.json("tuned", program::json({{"gains", program::to_json(a.tuned_gains)}, {"poles", program::to_json(a.tuned_poles)}}));
   // what the tuned gains achieve, measured here
   const ctl::TransferFunction P = ctl::feedback(G, ctl::tf(VectorXd::Constant(1, inner), VectorXd::Ones(1)));
   const VectorXd& k = a.tuned_gains;
@@ -146,22 +146,22 @@ void item3(const json& d, Answers& out) {
                     "調整後のループには整定時間がない (非プロパー、または T(0) = 0)"});
   } else {
     const ctl::StepInfo info = ctl::stepinfo(T);
-    out.text({"The tuned loop: steady-state error " + ctl::format_number(1.0 - ctl::dcgain(T), 3) + ", settling time (2 %) " +
-                  ctl::format_number(info.settling_time, 4) + " s (target " + fmt(target) + " s), overshoot " +
-                  ctl::format_number(info.overshoot, 3) + " %",
-              "調整後: 定常偏差 " + ctl::format_number(1.0 - ctl::dcgain(T), 3) + "、整定時間 (2 %) " +
-                  ctl::format_number(info.settling_time, 4) + " s (目標 " + fmt(target) + " s)、オーバーシュート " +
-                  ctl::format_number(info.overshoot, 3) + " %"});
+    out.text({"The tuned loop: steady-state error " + program::format_number(1.0 - ctl::dcgain(T), 3) + ", settling time (2 %) " +
+                  program::format_number(info.settling_time, 4) + " s (target " + fmt(target) + " s), overshoot " +
+                  program::format_number(info.overshoot, 3) + " %",
+              "調整後: 定常偏差 " + program::format_number(1.0 - ctl::dcgain(T), 3) + "、整定時間 (2 %) " +
+                  program::format_number(info.settling_time, 4) + " s (目標 " + fmt(target) + " s)、オーバーシュート " +
+                  program::format_number(info.overshoot, 3) + " %"});
   }
 }
 
-void item4(const json& d, Answers& out) {
+void item4(const json& d, program::Report& out) {
   const VectorXd w = exercise::vector(d, "frequencies");
   if (!d.contains("bode") || !d["bode"].is_array()) throw ctl::ValueError("input: 'bode' must be a list of {num, den}");
   json systems = json::array();
   std::vector<std::vector<std::string>> rows;
-  std::vector<ctl::Axes> axes;
-  ctl::Axes mag{out.tr({"gain", "ゲイン"}), "ω [rad/s]", "[dB]", true, false, false, {}, {}, {}, {}},
+  std::vector<program::Axes> axes;
+  program::Axes mag{out.tr({"gain", "ゲイン"}), "ω [rad/s]", "[dB]", true, false, false, {}, {}, {}, {}},
       phase{out.tr({"phase", "位相"}), "ω [rad/s]", "[deg]", true, false, false, {}, {}, {}, {}};
   const VectorXd grid = ctl::logspace(-2, 2, 400);
   for (std::size_t i = 0; i < d["bode"].size(); ++i) {
@@ -169,21 +169,21 @@ void item4(const json& d, Answers& out) {
     const ex06::BodeAnswer a = ex06::item4_bode(L, w);
     if (a.mag_db.size() != w.size() || a.phase_deg.size() != w.size())
       throw ctl::DimensionError("item 4: one gain and one phase per frequency expected");
-    json j{{"num", exercise::to_json(L.num)}, {"den", exercise::to_json(L.den)}, {"mag_db", exercise::to_json(a.mag_db)},
-           {"phase_deg", exercise::to_json(a.phase_deg)}, {"proper", a.proper}};
+    json j{{"num", program::to_json(L.num)}, {"den", program::to_json(L.den)}, {"mag_db", program::to_json(a.mag_db)},
+           {"phase_deg", program::to_json(a.phase_deg)}, {"proper", a.proper}};
     std::string m = "-";
     if (a.proper) {
-      j["margins"] = {{"gm", exercise::to_json(a.margins.gm)}, {"gm_db", exercise::to_json(a.margins.gm_db())},
-                      {"pm", exercise::to_json(a.margins.pm)}, {"wcg", exercise::to_json(a.margins.wcg)},
-                      {"wcp", exercise::to_json(a.margins.wcp)}};
-      m = ctl::format_number(a.margins.gm_db(), 4) + " dB @ " + ctl::format_number(a.margins.wcg, 4) + ", " +
-          ctl::format_number(a.margins.pm, 4) + "° @ " + ctl::format_number(a.margins.wcp, 4);
+      j["margins"] = {{"gm", program::to_json(a.margins.gm)}, {"gm_db", program::to_json(a.margins.gm_db())},
+                      {"pm", program::to_json(a.margins.pm)}, {"wcg", program::to_json(a.margins.wcg)},
+                      {"wcp", program::to_json(a.margins.wcp)}};
+      m = program::format_number(a.margins.gm_db(), 4) + " dB @ " + program::format_number(a.margins.wcg, 4) + ", " +
+          program::format_number(a.margins.pm, 4) + "° @ " + program::format_number(a.margins.wcp, 4);
     }
     systems.push_back(j);
     std::string g, p;
     for (Eigen::Index k = 0; k < w.size(); ++k) {
-      g += (k ? ", " : "") + ctl::format_number(a.mag_db(k), 4);
-      p += (k ? ", " : "") + ctl::format_number(a.phase_deg(k), 4);
+      g += (k ? ", " : "") + program::format_number(a.mag_db(k), 4);
+      p += (k ? ", " : "") + program::format_number(a.phase_deg(k), 4);
     }
     rows.push_back({exercise::tf_text(L), g, p, m});
     const ctl::BodeData B = ctl::bode(L, grid);
@@ -196,9 +196,9 @@ void item4(const json& d, Answers& out) {
             "- for an improper L):",
             "ω = " + ws + " rad/s。余裕: ゲイン余裕 [dB] @ ω_cg、位相余裕 [deg] @ ω_cp (MATLAB の margin、非プロパーは -):"});
   out.table({"L(s)", out.tr({"gain [dB]", "ゲイン [dB]"}), out.tr({"phase [deg]", "位相 [deg]"}), out.tr({"margins", "余裕"})}, rows);
-  out.put("w", exercise::to_json(w));
-  out.put("systems", systems);
-  out.figure(ctl::Figure{"ex6-4_bode", "6-4", {mag, phase}});
+  out.json("w", w);
+  out.json("systems", systems);
+  out.figure(program::Figure{"ex6-4_bode", "6-4", {mag, phase}});
 }
 
 exercise::Exercise ex06_exercise() {

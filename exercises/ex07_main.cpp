@@ -6,12 +6,12 @@
 #include <vector>
 
 #include "ex07.hpp"
-#include "exercise_driver.hpp"
+#include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
 using Eigen::VectorXd;
-using exercise::Answers;
+using program::Report;
 using exercise::json;
 
 namespace {
@@ -36,7 +36,7 @@ Data data(const json& d) {
   return p;
 }
 
-void item1(const json& d, Answers& out) {
+void item1(const json& d, program::Report& out) {
   const Data p = data(d);
   json pairs = json::array();
   std::vector<std::vector<std::string>> rows;
@@ -46,11 +46,11 @@ void item1(const json& d, Answers& out) {
     rows.push_back({"(A, b" + std::to_string(j + 1) + ")", std::to_string(a.rank),
                     out.tr({a.full ? "controllable" : "not controllable", a.full ? "可制御" : "不可制御"})});
   }
-  out.put("pairs", pairs);
+  out.json("pairs", pairs);
   out.table({out.tr({"pair", "組"}), "rank ctrb", out.tr({"verdict", "判定"})}, rows);
 }
 
-void item2(const json& d, Answers& out) {
+void item2(const json& d, program::Report& out) {
   const Data p = data(d);
   json pairs = json::array();
   std::vector<std::vector<std::string>> rows;
@@ -60,12 +60,12 @@ void item2(const json& d, Answers& out) {
     rows.push_back({"(c" + std::to_string(i + 1) + ", A)", std::to_string(a.rank),
                     out.tr({a.full ? "observable" : "not observable", a.full ? "可観測" : "不可観測"})});
   }
-  out.put("pairs", pairs);
+  out.json("pairs", pairs);
   out.table({out.tr({"pair", "組"}), "rank obsv", out.tr({"verdict", "判定"})}, rows);
 }
 
 
-void item3(const json& d, Answers& out) {
+void item3(const json& d, program::Report& out) {
   const Data p = data(d);
   json pairs = json::array();
   for (std::size_t i = 0; i < p.cs.size(); ++i)
@@ -73,14 +73,16 @@ void item3(const json& d, Answers& out) {
       const ex07::TransferFunctions a = ex07::item3_transfer_functions(p.A, p.bs[j], p.cs[i]);
       const std::string name = "(c" + std::to_string(i + 1) + ", A, b" + std::to_string(j + 1) + ")";
       out.text(name + ":");
-      out.string({"  c(sI - A)^-1 b", "  c(sI - A)^-1 b"}, ctl::format_polynomial(a.raw.num) + "  /  " + ctl::format_polynomial(a.raw.den), "");
-      out.string({"  minimal", "  最小実現"}, ctl::format_polynomial(a.minimal.num) + "  /  " + ctl::format_polynomial(a.minimal.den), "");
-      pairs.push_back({{"c", i}, {"b", j}, {"raw", exercise::to_json(a.raw)}, {"minimal", exercise::to_json(a.minimal)}});
+      out.string("", {"  c(sI - A)^-1 b", "  c(sI - A)^-1 b"},
+                 program::format_polynomial(a.raw.num) + "  /  " + program::format_polynomial(a.raw.den));
+      out.string("", {"  minimal", "  最小実現"},
+                 program::format_polynomial(a.minimal.num) + "  /  " + program::format_polynomial(a.minimal.den));
+      pairs.push_back({{"c", i}, {"b", j}, {"raw", program::to_json(a.raw)}, {"minimal", program::to_json(a.minimal)}});
     }
-  out.put("pairs", pairs);
+  out.json("pairs", pairs);
 }
 
-void item4(const json& d, Answers& out) {
+void item4(const json& d, program::Report& out) {
   const Data p = data(d);
   json pairs = json::array();
   for (std::size_t i = 0; i < p.cs.size(); ++i)
@@ -88,11 +90,11 @@ void item4(const json& d, Answers& out) {
       const ex07::Poles a = ex07::item4_poles(p.A, p.bs[j], p.cs[i]);
       if (a.from_A.size() != p.A.rows()) throw ctl::DimensionError("item 4: |sI - A| = 0 has n roots");
       const std::string name = "(c" + std::to_string(i + 1) + ", A, b" + std::to_string(j + 1) + ")";
-      if (i == 0 && j == 0) out.complex_vector({"i) roots of |sI - A| = 0", "i) |sI - A| = 0 の根"}, a.from_A, "");
-      out.complex_vector({"ii) poles of the minimal G " + name, "ii) 最小実現の伝達関数の極 " + name}, a.from_tf, "");
-      pairs.push_back({{"c", i}, {"b", j}, {"from_A", exercise::to_json(a.from_A)}, {"from_tf", exercise::to_json(a.from_tf)}});
+      if (i == 0 && j == 0) out.complex_vector("", {"i) roots of |sI - A| = 0", "i) |sI - A| = 0 の根"}, a.from_A);
+      out.complex_vector("", {"ii) poles of the minimal G " + name, "ii) 最小実現の伝達関数の極 " + name}, a.from_tf);
+      pairs.push_back({{"c", i}, {"b", j}, {"from_A", program::to_json(a.from_A)}, {"from_tf", program::to_json(a.from_tf)}});
     }
-  out.put("pairs", pairs);
+  out.json("pairs", pairs);
 }
 
 exercise::Exercise ex07_exercise() {

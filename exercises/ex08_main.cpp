@@ -8,17 +8,17 @@
 #include <vector>
 
 #include "ex08.hpp"
-#include "exercise_driver.hpp"
+#include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
 using Eigen::VectorXd;
-using exercise::Answers;
+using program::Report;
 using exercise::json;
 
 namespace {
 
-std::string fmt(double x) { return ctl::format_number(x, 6); }
+std::string fmt(double x) { return program::format_number(x, 6); }
 
 // A response from a student's function: the sizes it must have on the grid t.
 void check_response(const ctl::Response& r, const VectorXd& t, Eigen::Index states, bool with_u, const std::string& what) {
@@ -41,10 +41,10 @@ json samples(const ctl::Response& r, const VectorXd& t, const VectorXd& times, b
     y(k) = r.y(i, 0);
     if (with_u) u(k) = r.u(i, 0);
   }
-  json s{{"x", exercise::to_json(x)}, {"y", exercise::to_json(y)}, {"peak_y", exercise::to_json(r.y.cwiseAbs().maxCoeff())}};
+  json s{{"x", program::to_json(x)}, {"y", program::to_json(y)}, {"peak_y", program::to_json(r.y.cwiseAbs().maxCoeff())}};
   if (with_u) {
-    s["u"] = exercise::to_json(u);
-    s["peak_u"] = exercise::to_json(r.u.cwiseAbs().maxCoeff());
+    s["u"] = program::to_json(u);
+    s["peak_u"] = program::to_json(r.u.cwiseAbs().maxCoeff());
   }
   return s;
 }
@@ -83,11 +83,11 @@ std::vector<Weight> weights(const json& d) {
 
 std::string weight_label(const Weight& w) { return "Q = " + fmt(w.q) + " I, r = " + fmt(w.r); }
 
-void item1(const json& d, Answers& out) {
+void item1(const json& d, program::Report& out) {
   const Plant p = plant(d, "1");
   const std::vector<VectorXd> x0s = exercise::vector_list(d, "x0s1");
   const double amp = exercise::number(d, "sine_amplitude"), omega = exercise::number(d, "sine_omega");
-  const VectorXd t = exercise::time_grid(exercise::number(d, "t_end1"), exercise::number(d, "dt1"));
+  const VectorXd t = ctl::time_grid(exercise::number(d, "t_end1"), exercise::number(d, "dt1"));
   const VectorXd times = exercise::vector(d, "sample_times");
   for (const VectorXd& x0 : x0s)
     if (x0.size() != p.A.rows()) throw ctl::DimensionError("input: every x0 of x0s1 must have n entries");
@@ -98,18 +98,18 @@ void item1(const json& d, Answers& out) {
   for (const auto& r : a.initial) check_response(r, t, n, false, "item 1 initial response");
   check_response(a.step, t, n, false, "item 1 step response");
   check_response(a.sine, t, n, false, "item 1 sine response");
-  out.polynomial("|sI - A|", a.charpoly, "charpoly");
-  out.complex_vector({"poles", "極"}, a.poles, "poles");
+  out.polynomial("charpoly", "|sI - A|", a.charpoly);
+  out.complex_vector("poles", {"poles", "極"}, a.poles);
   json initial = json::array();
   for (std::size_t k = 0; k < x0s.size(); ++k) {
     json s = samples(a.initial[k], t, times, false);
-    s["x0"] = exercise::to_json(x0s[k]);
+    s["x0"] = program::to_json(x0s[k]);
     initial.push_back(s);
   }
-  out.put("t", exercise::to_json(times));
-  out.put("initial", initial);
-  out.put("step", samples(a.step, t, times, false));
-  out.put("sine", samples(a.sine, t, times, false));
+  out.json("t", times);
+  out.json("initial", initial);
+  out.json("step", samples(a.step, t, times, false));
+  out.json("sine", samples(a.sine, t, times, false));
   std::vector<std::string> header{"t [s]"};
   for (std::size_t k = 0; k < x0s.size(); ++k) header.push_back("y (x0 #" + std::to_string(k + 1) + ")");
   header.push_back("y (u = 1)");
@@ -129,32 +129,32 @@ void item1(const json& d, Answers& out) {
   runs.push_back({"ex8-1_step", &a.step});
   runs.push_back({"ex8-1_sine", &a.sine});
   for (const auto& [name, r] : runs) {
-    ctl::Axes xs = exercise::time_axes(out.tr({"states", "状態"}), "x"), ys = exercise::time_axes(out.tr({"output", "出力"}), "y");
-    for (Eigen::Index j = 0; j < n; ++j) exercise::plot(xs, "x" + std::to_string(j + 1), t, r->x.col(j));
-    exercise::plot(ys, "y", t, r->y.col(0));
-    out.figure(ctl::Figure{name, name, {xs, ys}});
+    program::Axes xs = program::time_axes(out.tr({"states", "状態"}), "x"), ys = program::time_axes(out.tr({"output", "出力"}), "y");
+    for (Eigen::Index j = 0; j < n; ++j) xs.plot("x" + std::to_string(j + 1), t, r->x.col(j));
+    ys.plot("y", t, r->y.col(0));
+    out.figure(program::Figure{name, name, {xs, ys}});
   }
 }
 
-void item2(const json& d, Answers& out) {
+void item2(const json& d, program::Report& out) {
   const Plant p = plant(d, "");
   json gains = json::array();
   for (const VectorXcd& poles : pole_sets(d, p.A.rows())) {
     const MatrixXd K = ex08::item2_pole_placement(p.A, p.b, poles);
     if (K.rows() != 1 || K.cols() != p.A.rows()) throw ctl::DimensionError("item 2: K must be 1 x n");
-    out.complex_vector({"poles", "極"}, poles, "");
-    out.matrix({"K (u = -Kx)", "K (u = -Kx)"}, K, "");
-    out.polynomial("|sI - (A - bK)|", ctl::charpoly(p.A - p.b * K), "");
-    gains.push_back({{"poles", exercise::to_json(poles)}, {"K", exercise::to_json(K)}});
+    out.complex_vector("", {"poles", "極"}, poles);
+    out.matrix("", {"K (u = -Kx)", "K (u = -Kx)"}, K);
+    out.polynomial("", "|sI - (A - bK)|", ctl::charpoly(p.A - p.b * K));
+    gains.push_back({{"poles", program::to_json(poles)}, {"K", program::to_json(K)}});
   }
-  out.put("gains", gains);
+  out.json("gains", gains);
 }
 
-void item3(const json& d, Answers& out) {
+void item3(const json& d, program::Report& out) {
   const Plant p = plant(d, "");
   const VectorXd x0 = exercise::vector(d, "x0");
   if (x0.size() != p.A.rows()) throw ctl::DimensionError("input: x0 must have n entries");
-  const VectorXd t = exercise::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
+  const VectorXd t = ctl::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
   const VectorXd times = exercise::vector(d, "sample_times");
   json runs = json::array();
   std::vector<std::vector<std::string>> rows;
@@ -162,22 +162,22 @@ void item3(const json& d, Answers& out) {
     const ctl::Response r = ex08::item3_closed_loop_response(p.A, p.b, p.c, poles, x0, t);
     check_response(r, t, p.A.rows(), true, "item 3 response");
     json s = samples(r, t, times, true);
-    s["poles"] = exercise::to_json(poles);
+    s["poles"] = program::to_json(poles);
     runs.push_back(s);
-    rows.push_back({ctl::format_complex(poles(0)) + ", ...", fmt(s["peak_y"].get<double>()), fmt(s["peak_u"].get<double>())});
-    ctl::Axes ys = exercise::time_axes(out.tr({"output y", "出力 y"}), "y"), us = exercise::time_axes(out.tr({"input u", "制御入力 u"}), "u"),
-              xs = exercise::time_axes(out.tr({"states", "状態"}), "x");
-    exercise::plot(ys, "y", t, r.y.col(0));
-    exercise::plot(us, "u", t, r.u.col(0));
-    for (Eigen::Index j = 0; j < r.x.cols(); ++j) exercise::plot(xs, "x" + std::to_string(j + 1), t, r.x.col(j));
-    out.figure(ctl::Figure{"ex8-3_poles_" + std::to_string(runs.size()), "8-3 poles " + ctl::format_complex(poles(0)), {ys, xs, us}});
+    rows.push_back({program::format_complex(poles(0)) + ", ...", fmt(s["peak_y"].get<double>()), fmt(s["peak_u"].get<double>())});
+    program::Axes ys = program::time_axes(out.tr({"output y", "出力 y"}), "y"), us = program::time_axes(out.tr({"input u", "制御入力 u"}), "u"),
+              xs = program::time_axes(out.tr({"states", "状態"}), "x");
+    ys.plot("y", t, r.y.col(0));
+    us.plot("u", t, r.u.col(0));
+    for (Eigen::Index j = 0; j < r.x.cols(); ++j) xs.plot("x" + std::to_string(j + 1), t, r.x.col(j));
+    out.figure(program::Figure{"ex8-3_poles_" + std::to_string(runs.size()), "8-3 poles " + program::format_complex(poles(0)), {ys, xs, us}});
   }
-  out.put("t", exercise::to_json(times));
-  out.put("runs", runs);
+  out.json("t", times);
+  out.json("runs", runs);
   out.table({out.tr({"poles", "極"}), "max |y|", "max |u|"}, rows);
 }
 
-void item4(const json& d, Answers& out) {
+void item4(const json& d, program::Report& out) {
   const Plant p = plant(d, "");
   const Eigen::Index n = p.A.rows();
   json designs = json::array();
@@ -186,36 +186,36 @@ void item4(const json& d, Answers& out) {
     if (a.K.rows() != 1 || a.K.cols() != n || a.P.rows() != n || a.P.cols() != n)
       throw ctl::DimensionError("item 4: K must be 1 x n and P n x n");
     out.text(weight_label(w) + ":");
-    out.matrix({"K (u = -Kx)", "K (u = -Kx)"}, a.K, "");
-    out.matrix({"P (8-18)", "P (8-18)"}, a.P, "");
-    designs.push_back({{"q", w.q}, {"r", w.r}, {"K", exercise::to_json(a.K)}, {"P", exercise::to_json(a.P)}});
+    out.matrix("", {"K (u = -Kx)", "K (u = -Kx)"}, a.K);
+    out.matrix("", {"P (8-18)", "P (8-18)"}, a.P);
+    designs.push_back({{"q", w.q}, {"r", w.r}, {"K", program::to_json(a.K)}, {"P", program::to_json(a.P)}});
   }
-  out.put("designs", designs);
+  out.json("designs", designs);
 }
 
-void item5(const json& d, Answers& out) {
+void item5(const json& d, program::Report& out) {
   const Plant p = plant(d, "");
   const Eigen::Index n = p.A.rows();
   json designs = json::array();
   for (const Weight& w : weights(d)) {
     const VectorXcd poles = ex08::item5_closed_loop_poles(p.A, p.b, w.q * MatrixXd::Identity(n, n), MatrixXd::Constant(1, 1, w.r));
     if (poles.size() != n) throw ctl::DimensionError("item 5: n closed-loop poles expected");
-    out.complex_vector(weight_label(w), poles, "");
-    designs.push_back({{"q", w.q}, {"r", w.r}, {"poles", exercise::to_json(poles)}});
+    out.complex_vector("", weight_label(w), poles);
+    designs.push_back({{"q", w.q}, {"r", w.r}, {"poles", program::to_json(poles)}});
   }
-  out.put("designs", designs);
+  out.json("designs", designs);
 }
 
-void item6(const json& d, Answers& out) {
+void item6(const json& d, program::Report& out) {
   const Plant p = plant(d, "");
   const Eigen::Index n = p.A.rows();
   const VectorXd x0 = exercise::vector(d, "x0");
   if (x0.size() != n) throw ctl::DimensionError("input: x0 must have n entries");
-  const VectorXd t = exercise::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
+  const VectorXd t = ctl::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
   const VectorXd times = exercise::vector(d, "sample_times");
   json runs = json::array();
   std::vector<std::vector<std::string>> rows;
-  ctl::Axes ys = exercise::time_axes(out.tr({"output y", "出力 y"}), "y"), us = exercise::time_axes(out.tr({"input u", "制御入力 u"}), "u");
+  program::Axes ys = program::time_axes(out.tr({"output y", "出力 y"}), "y"), us = program::time_axes(out.tr({"input u", "制御入力 u"}), "u");
   for (const Weight& w : weights(d)) {
     const ctl::Response r =
         ex08::item6_lqr_initial_response(p.A, p.b, p.c, w.q * MatrixXd::Identity(n, n), MatrixXd::Constant(1, 1, w.r), x0, t);
@@ -225,13 +225,13 @@ void item6(const json& d, Answers& out) {
     s["r"] = w.r;
     runs.push_back(s);
     rows.push_back({weight_label(w), fmt(s["peak_y"].get<double>()), fmt(s["peak_u"].get<double>())});
-    exercise::plot(ys, weight_label(w), t, r.y.col(0));
-    exercise::plot(us, weight_label(w), t, r.u.col(0));
+    ys.plot(weight_label(w), t, r.y.col(0));
+    us.plot(weight_label(w), t, r.u.col(0));
   }
-  out.put("t", exercise::to_json(times));
-  out.put("runs", runs);
+  out.json("t", times);
+  out.json("runs", runs);
   out.table({out.tr({"weights", "重み"}), "max |y|", "max |u|"}, rows);
-  out.figure(ctl::Figure{"ex8-6_lqr_initial", "8-6 LQR initial responses", {ys, us}});
+  out.figure(program::Figure{"ex8-6_lqr_initial", "8-6 LQR initial responses", {ys, us}});
 }
 
 exercise::Exercise ex08_exercise() {

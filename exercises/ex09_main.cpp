@@ -6,17 +6,17 @@
 #include <vector>
 
 #include "ex09.hpp"
-#include "exercise_driver.hpp"
+#include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
 using Eigen::VectorXd;
-using exercise::Answers;
+using program::Report;
 using exercise::json;
 
 namespace {
 
-std::string fmt(double x) { return ctl::format_number(x, 6); }
+std::string fmt(double x) { return program::format_number(x, 6); }
 
 struct Data {
   MatrixXd A, b, c;
@@ -28,7 +28,7 @@ Data data(const json& d) {
   const Eigen::Index n = p.A.rows();
   if (p.A.cols() != n || p.b.rows() != n || p.c.cols() != n) throw ctl::DimensionError("input: A must be n x n, b n x 1, c 1 x n");
   if (p.x0.size() != n || p.xhat0.size() != n) throw ctl::DimensionError("input: x0 and xhat0 must have n entries");
-  p.t = exercise::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
+  p.t = ctl::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
   for (Eigen::Index k = 0; k < p.times.size(); ++k) (void)exercise::grid_index(p.t, p.times(k));
   return p;
 }
@@ -45,30 +45,30 @@ std::vector<VectorXcd> pole_sets(const json& d, const std::string& key, Eigen::I
 
 std::string label(const VectorXcd& poles) {
   std::string s;
-  for (Eigen::Index k = 0; k < poles.size(); ++k) s += (k ? ", " : "") + ctl::format_complex(poles(k));
+  for (Eigen::Index k = 0; k < poles.size(); ++k) s += (k ? ", " : "") + program::format_complex(poles(k));
   return s;
 }
 
-void item1(const json& d, Answers& out) {
+void item1(const json& d, program::Report& out) {
   const Data p = data(d);
   json gains = json::array();
   for (const VectorXcd& poles : pole_sets(d, "observer_pole_sets", p.A.rows())) {
     const MatrixXd L = ex09::item1_observer_gain(p.A, p.c, poles);
     if (L.rows() != p.A.rows() || L.cols() != 1) throw ctl::DimensionError("item 1: L must be n x 1");
-    out.complex_vector({"observer poles", "オブザーバの極"}, poles, "");
-    out.matrix({"L (x̂' = Ax̂ + bu + L(y - cx̂))", "L (x̂' = Ax̂ + bu + L(y - cx̂)、講義の -L)"}, L, "");
-    out.polynomial("|sI - (A - Lc)|", ctl::charpoly(p.A - L * p.c), "");
-    gains.push_back({{"poles", exercise::to_json(poles)}, {"L", exercise::to_json(L)}});
+    out.complex_vector("", {"observer poles", "オブザーバの極"}, poles);
+    out.matrix("", {"L (x̂' = Ax̂ + bu + L(y - cx̂))", "L (x̂' = Ax̂ + bu + L(y - cx̂)、講義の -L)"}, L);
+    out.polynomial("", "|sI - (A - Lc)|", ctl::charpoly(p.A - L * p.c));
+    gains.push_back({{"poles", program::to_json(poles)}, {"L", program::to_json(L)}});
   }
-  out.put("gains", gains);
+  out.json("gains", gains);
 }
 
-void item2(const json& d, Answers& out) {
+void item2(const json& d, program::Report& out) {
   const Data p = data(d);
   const Eigen::Index n = p.A.rows();
   json runs = json::array();
   std::vector<std::vector<std::string>> rows;
-  ctl::Axes norms = exercise::time_axes(out.tr({"‖x - x̂‖", "‖x - x̂‖"}), "‖e‖");
+  program::Axes norms = program::time_axes(out.tr({"‖x - x̂‖", "‖x - x̂‖"}), "‖e‖");
   for (const VectorXcd& poles : pole_sets(d, "observer_pole_sets", n)) {
     const MatrixXd e = ex09::item2_estimation_error(p.A, p.b, p.c, poles, p.x0, p.xhat0, p.t);
     if (e.rows() != p.t.size() || e.cols() != n)
@@ -83,28 +83,28 @@ void item2(const json& d, Answers& out) {
       row.push_back(fmt(nrm(k)));
     }
     rows.push_back(row);
-    runs.push_back({{"poles", exercise::to_json(poles)}, {"e", exercise::to_json(at)}, {"error_norm", exercise::to_json(nrm)}});
-    exercise::plot(norms, label(poles), p.t, e.rowwise().norm());
-    ctl::Axes comp = exercise::time_axes(out.tr({"e = x - x̂, poles ", "e = x - x̂、極 "}) + label(poles), "e");
-    for (Eigen::Index j = 0; j < n; ++j) exercise::plot(comp, "e" + std::to_string(j + 1), p.t, e.col(j));
-    out.figure(ctl::Figure{"ex9-1_error_" + std::to_string(runs.size()), "9-1 e = x - x̂, poles " + label(poles), {comp}});
+    runs.push_back({{"poles", program::to_json(poles)}, {"e", program::to_json(at)}, {"error_norm", program::to_json(nrm)}});
+    norms.plot(label(poles), p.t, e.rowwise().norm());
+    program::Axes comp = program::time_axes(out.tr({"e = x - x̂, poles ", "e = x - x̂、極 "}) + label(poles), "e");
+    for (Eigen::Index j = 0; j < n; ++j) comp.plot("e" + std::to_string(j + 1), p.t, e.col(j));
+    out.figure(program::Figure{"ex9-1_error_" + std::to_string(runs.size()), "9-1 e = x - x̂, poles " + label(poles), {comp}});
   }
-  out.put("t", exercise::to_json(p.times));
-  out.put("runs", runs);
+  out.json("t", p.times);
+  out.json("runs", runs);
   std::vector<std::string> header{out.tr({"observer poles", "オブザーバの極"})};
   for (Eigen::Index k = 0; k < p.times.size(); ++k) header.push_back("‖e(" + fmt(p.times(k)) + ")‖");
   out.table(header, rows);
-  out.figure(ctl::Figure{"ex9-1_error_norms", "9-1 ‖x - x̂‖", {norms}});
+  out.figure(program::Figure{"ex9-1_error_norms", "9-1 ‖x - x̂‖", {norms}});
 }
 
-void item3(const json& d, Answers& out) {
+void item3(const json& d, program::Report& out) {
   const Data p = data(d);
   const Eigen::Index n = p.A.rows();
   json runs = json::array();
   std::vector<std::vector<std::string>> rows;
   for (const VectorXcd& kp : pole_sets(d, "pole_sets", n)) {
-    ctl::Axes ys = exercise::time_axes(out.tr({"output y, regulator poles ", "出力 y、レギュレータの極 "}) + label(kp), "y"),
-              us = exercise::time_axes(out.tr({"input u, regulator poles ", "制御入力 u、レギュレータの極 "}) + label(kp), "u");
+    program::Axes ys = program::time_axes(out.tr({"output y, regulator poles ", "出力 y、レギュレータの極 "}) + label(kp), "y"),
+              us = program::time_axes(out.tr({"input u, regulator poles ", "制御入力 u、レギュレータの極 "}) + label(kp), "u");
     for (const VectorXcd& lp : pole_sets(d, "observer_pole_sets", n)) {
       const ctl::Response r = ex09::item3_observer_regulator(p.A, p.b, p.c, kp, lp, p.x0, p.xhat0, p.t);
       const Eigen::Index N = p.t.size();
@@ -119,17 +119,17 @@ void item3(const json& d, Answers& out) {
         u(k) = r.u(i, 0);
       }
       const double peak_y = r.y.cwiseAbs().maxCoeff(), peak_u = r.u.cwiseAbs().maxCoeff();
-      runs.push_back({{"k_poles", exercise::to_json(kp)}, {"l_poles", exercise::to_json(lp)}, {"x", exercise::to_json(x)},
-                      {"y", exercise::to_json(y)}, {"u", exercise::to_json(u)}, {"peak_y", exercise::to_json(peak_y)},
-                      {"peak_u", exercise::to_json(peak_u)}});
+      runs.push_back({{"k_poles", program::to_json(kp)}, {"l_poles", program::to_json(lp)}, {"x", program::to_json(x)},
+                      {"y", program::to_json(y)}, {"u", program::to_json(u)}, {"peak_y", program::to_json(peak_y)},
+                      {"peak_u", program::to_json(peak_u)}});
       rows.push_back({label(kp), label(lp), fmt(peak_y), fmt(peak_u)});
-      exercise::plot(ys, out.tr({"observer poles ", "オブザーバの極 "}) + label(lp), p.t, r.y.col(0));
-      exercise::plot(us, out.tr({"observer poles ", "オブザーバの極 "}) + label(lp), p.t, r.u.col(0));
+      ys.plot(out.tr({"observer poles ", "オブザーバの極 "}) + label(lp), p.t, r.y.col(0));
+      us.plot(out.tr({"observer poles ", "オブザーバの極 "}) + label(lp), p.t, r.u.col(0));
     }
-    out.figure(ctl::Figure{"ex9-2_regulator_" + std::to_string(rows.size()), "9-2 regulator poles " + label(kp), {ys, us}});
+    out.figure(program::Figure{"ex9-2_regulator_" + std::to_string(rows.size()), "9-2 regulator poles " + label(kp), {ys, us}});
   }
-  out.put("t", exercise::to_json(p.times));
-  out.put("runs", runs);
+  out.json("t", p.times);
+  out.json("runs", runs);
   out.table({out.tr({"regulator poles", "レギュレータの極"}), out.tr({"observer poles", "オブザーバの極"}), "max |y|", "max |u|"}, rows);
 }
 

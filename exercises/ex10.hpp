@@ -4,7 +4,7 @@
 // lecture's plants 2/(s² + s + 1) and 2/(s² - s + 1), or --input FILE.json), calls these
 // functions for every plant and reference and prints their answers.
 //
-// The plant y = num(s)/den(s) u is realised by ctl::tf2ss (the controllable canonical form) and
+// The plant y = num(s)/den(s) u is realized by ctl::tf2ss (the controllable canonical form) and
 // augmented by the internal model of the reference as ctl::servo_augment does (10-5)-(10-7):
 // z = (x, ξ), ξ' = A_r ξ + b_r (r - y). Gains are for u = -Kz (MATLAB's sign; the lecture's gain
 // is -K).

@@ -7,17 +7,17 @@
 #include <vector>
 
 #include "ex10.hpp"
-#include "exercise_driver.hpp"
+#include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
 using Eigen::VectorXd;
-using exercise::Answers;
+using program::Report;
 using exercise::json;
 
 namespace {
 
-std::string fmt(double x) { return ctl::format_number(x, 6); }
+std::string fmt(double x) { return program::format_number(x, 6); }
 
 struct Plant {
   VectorXd num, den;
@@ -73,10 +73,10 @@ VectorXcd design_poles(const json& d, Eigen::Index count) {
 }
 
 std::string plant_label(const Plant& p) {
-  return ctl::format_polynomial(p.num) + " / (" + ctl::format_polynomial(p.den) + ")";
+  return program::format_polynomial(p.num) + " / (" + program::format_polynomial(p.den) + ")";
 }
 
-void item1(const json& d, Answers& out) {
+void item1(const json& d, program::Report& out) {
   json models = json::array();
   std::vector<std::vector<std::string>> rows;
   const std::vector<ex10::Reference> refs = references(d);
@@ -84,14 +84,14 @@ void item1(const json& d, Answers& out) {
     const VectorXd r = ex10::item1_internal_model(refs[j]);
     if (r.size() != model_degree(refs[j]) + 1)
       throw ctl::DimensionError("item 1: r(s) for " + describe(refs[j]) + " must have degree " + std::to_string(model_degree(refs[j])));
-    models.push_back({{"reference", j}, {"model", exercise::to_json(r)}});
-    rows.push_back({describe(refs[j]), ctl::format_polynomial(r)});
+    models.push_back({{"reference", j}, {"model", program::to_json(r)}});
+    rows.push_back({describe(refs[j]), program::format_polynomial(r)});
   }
-  out.put("models", models);
+  out.json("models", models);
   out.table({out.tr({"reference", "目標値"}), "r(s)"}, rows);
 }
 
-void item2(const json& d, Answers& out) {
+void item2(const json& d, program::Report& out) {
   json designs = json::array();
   std::vector<std::vector<std::string>> rows;
   const std::vector<ex10::Reference> refs = references(d);
@@ -104,20 +104,20 @@ void item2(const json& d, Answers& out) {
       if (a.K.rows() != 1 || a.K.cols() != n + q)
         throw ctl::DimensionError("item 2: K must be 1 x (n + q) = 1 x " + std::to_string(n + q));
       if (a.poles.size() != n + q) throw ctl::DimensionError("item 2: n + q closed-loop poles expected");
-      designs.push_back({{"plant", i}, {"reference", j}, {"K", exercise::to_json(a.K)}, {"poles", exercise::to_json(a.poles)}});
-      rows.push_back({plant_label(ps[i]), describe(refs[j]), ctl::format_matrix(a.K, ""), ctl::format_matrix(MatrixXd(-a.K), "")});
-      if (out.text()) out.complex_vector({plant_label(ps[i]) + ", " + describe(refs[j]) + ": closed-loop poles",
-                                          plant_label(ps[i]) + "、" + describe(refs[j]) + ": 閉ループ極"},
-                                         a.poles, "");
+      designs.push_back({{"plant", i}, {"reference", j}, {"K", program::to_json(a.K)}, {"poles", program::to_json(a.poles)}});
+      rows.push_back({plant_label(ps[i]), describe(refs[j]), program::format_matrix(a.K, ""), program::format_matrix(MatrixXd(-a.K), "")});
+      if (out.text_mode()) out.complex_vector("",
+                                         {plant_label(ps[i]) + ", " + describe(refs[j]) + ": closed-loop poles", plant_label(ps[i]) + "、" + describe(refs[j]) + ": 閉ループ極"},
+                                         a.poles);
     }
-  out.put("designs", designs);
+  out.json("designs", designs);
   out.table({out.tr({"plant", "制御対象"}), out.tr({"reference", "目標値"}), "K (u = -Kz)",
              out.tr({"lecture's K (u = Kz)", "講義の K (u = Kz)"})},
             rows);
 }
 
-void item3(const json& d, Answers& out) {
-  const VectorXd t = exercise::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
+void item3(const json& d, program::Report& out) {
+  const VectorXd t = ctl::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
   const double t_tail = exercise::number(d, "t_tail");
   const VectorXd times = exercise::vector(d, "sample_times");
   const Eigen::Index tail = exercise::grid_index(t, t_tail);
@@ -126,7 +126,7 @@ void item3(const json& d, Answers& out) {
   const std::vector<ex10::Reference> refs = references(d);
   const std::vector<Plant> ps = plants(d);
   for (std::size_t i = 0; i < ps.size(); ++i) {
-    std::vector<ctl::Axes> axes;
+    std::vector<program::Axes> axes;
     for (std::size_t j = 0; j < refs.size(); ++j) {
       const Eigen::Index n = ps[i].den.size() - 1, q = model_degree(refs[j]);
       const ex10::Tracking r = ex10::item3_tracking(ps[i].num, ps[i].den, refs[j], design_poles(d, n + q), t);
@@ -139,18 +139,18 @@ void item3(const json& d, Answers& out) {
         es(k) = r.e(at);
       }
       const double final_error = r.e(t.size() - 1), tail_error = r.e.tail(t.size() - tail).cwiseAbs().maxCoeff();
-      runs.push_back({{"plant", i}, {"reference", j}, {"y", exercise::to_json(ys)}, {"e", exercise::to_json(es)},
-                      {"final_error", exercise::to_json(final_error)}, {"tail_error", exercise::to_json(tail_error)}});
+      runs.push_back({{"plant", i}, {"reference", j}, {"y", program::to_json(ys)}, {"e", program::to_json(es)},
+                      {"final_error", program::to_json(final_error)}, {"tail_error", program::to_json(tail_error)}});
       rows.push_back({plant_label(ps[i]), describe(refs[j]), fmt(final_error), fmt(tail_error)});
-      ctl::Axes ax = exercise::time_axes(describe(refs[j]), "y");
-      exercise::plot(ax, "y", t, r.y);
-      exercise::plot(ax, "y_d", t, r.y + r.e);
+      program::Axes ax = program::time_axes(describe(refs[j]), "y");
+      ax.plot("y", t, r.y);
+      ax.plot("y_d", t, r.y + r.e);
       axes.push_back(ax);
     }
-    out.figure(ctl::Figure{"ex10_plant_" + std::to_string(i + 1), "10 " + plant_label(ps[i]) + ": y and y_d", axes});
+    out.figure(program::Figure{"ex10_plant_" + std::to_string(i + 1), "10 " + plant_label(ps[i]) + ": y and y_d", axes});
   }
-  out.put("t", exercise::to_json(times));
-  out.put("runs", runs);
+  out.json("t", times);
+  out.json("runs", runs);
   out.table({out.tr({"plant", "制御対象"}), out.tr({"reference", "目標値"}), "e(t_end)",
              "max |e| (t >= " + fmt(t_tail) + ")"},
             rows);
@@ -166,7 +166,7 @@ exercise::Exercise ex10_exercise() {
       {"items.2", "designs [{plant, reference, K, poles}] (indices into plants and references; K for u = -Kz)"},
       {"items.3", "t (= sample_times), runs [{plant, reference, y, e, final_error, tail_error}]"}};
   ex.input_schema =
-      "  plants          list of {num, den}: y = num(s)/den(s) u (realised by ctl::tf2ss)\n"
+      "  plants          list of {num, den}: y = num(s)/den(s) u (realized by ctl::tf2ss)\n"
       "  references      list of {kind: step | ramp | sine, amplitude, omega (sine)}: y_d = a, a t, a sin(omega t)\n"
       "  poles           closed-loop poles of the augmented system; a design uses the first n + q\n"
       "  t_end, dt       time grid 0:dt:t_end (from rest)\n"

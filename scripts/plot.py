@@ -2,7 +2,7 @@
 
 Usage: plot.py DIR_OR_FILE...   (each *.json figure becomes a .png next to it)
 
-The figure format is documented in lib/include/ctl/figure.hpp. This script only draws: every
+The figure format is documented in lib/program/include/program/figure.hpp. This script only draws: every
 number in a figure was computed in C++.
 """
 import json
@@ -51,7 +51,7 @@ _use_cjk_font()
 
 
 def values(v):
-    return [math.nan if x is None else x for x in v]
+    return [float(x) if isinstance(x, str) else x for x in v]  # "nan", "inf", "-inf" (json_codec.hpp)
 
 
 def render(path: pathlib.Path) -> pathlib.Path:

@@ -4,6 +4,6 @@
 foreach(ex ${CTL_EXERCISES})
   if(TARGET ${ex}_driver AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${ex}.cpp)
     ctl_add_program(${ex}_solution ${ex}.cpp $<TARGET_OBJECTS:${ex}_driver>)
-    target_link_libraries(${ex}_solution PRIVATE ctl_exercise_driver)
+    target_link_libraries(${ex}_solution PRIVATE ${ex}_driver)
   endif()
 endforeach()

@@ -3,10 +3,9 @@
 #include "ex03.hpp"
 
 #include <ctl/ctl.hpp>
+#include <program/program.hpp>
 
 #include <cmath>
-
-#include "vectors.hpp"
 
 namespace ex03 {
 
@@ -15,7 +14,7 @@ using Eigen::VectorXd;
 
 namespace {
 
-using exercise::v;
+using ctl::vec;
 
 double value(const Signal& f, double t) {
   if (f.kind == "step") return f.k;
@@ -29,13 +28,13 @@ double value(const Signal& f, double t) {
 
 ctl::TransferFunction table(const Signal& f) {
   const double a = f.a, w = f.w;
-  if (f.kind == "step") return ctl::tf(v({f.k}), v({1, 0}));
-  if (f.kind == "ramp") return ctl::tf(v({f.k}), v({1, 0, 0}));
-  if (f.kind == "sin") return ctl::tf(v({w}), v({1, 0, w * w}));
-  if (f.kind == "cos") return ctl::tf(v({1, 0}), v({1, 0, w * w}));
-  if (f.kind == "exp") return ctl::tf(v({1}), v({1, a}));
-  if (f.kind == "t_exp") return ctl::tf(v({1}), v({1, 2 * a, a * a}));
-  if (f.kind == "exp_sin") return ctl::tf(v({w}), v({1, 2 * a, a * a + w * w}));
+  if (f.kind == "step") return ctl::tf(vec({f.k}), vec({1, 0}));
+  if (f.kind == "ramp") return ctl::tf(vec({f.k}), vec({1, 0, 0}));
+  if (f.kind == "sin") return ctl::tf(vec({w}), vec({1, 0, w * w}));
+  if (f.kind == "cos") return ctl::tf(vec({1, 0}), vec({1, 0, w * w}));
+  if (f.kind == "exp") return ctl::tf(vec({1}), vec({1, a}));
+  if (f.kind == "t_exp") return ctl::tf(vec({1}), vec({1, 2 * a, a * a}));
+  if (f.kind == "exp_sin") return ctl::tf(vec({w}), vec({1, 2 * a, a * a + w * w}));
   throw ctl::ValueError("item1_laplace: unknown kind '" + f.kind + "' of f");
 }
 
@@ -44,7 +43,7 @@ double laplace_integral(const Signal& f, double s) {
   const bool decays = f.kind == "exp" || f.kind == "t_exp" || f.kind == "exp_sin";
   const double sigma = decays ? -f.a : 0.0;
   if (!(s > sigma))
-    throw ctl::ValueError("item1_laplace: s = " + ctl::format_number(s) + " must exceed the growth rate " + ctl::format_number(sigma));
+    throw ctl::ValueError("item1_laplace: s = " + program::format_number(s) + " must exceed the growth rate " + program::format_number(sigma));
   const double T = 40.0 / (s - sigma);
   const int n = 200000;  // even
   const double h = T / n;

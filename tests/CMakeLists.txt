@@ -8,11 +8,11 @@ configure_file(support/test_paths.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/test_paths.
 add_library(ctl_test_support STATIC ${SUPPORT_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp)
 # Tests also read the models the programs share (chapters/*.hpp), e.g. the capstone's cart-pole.
 target_include_directories(ctl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/chapters)
-target_link_libraries(ctl_test_support PUBLIC ctl GTest::gtest nlohmann_json::nlohmann_json ctl_warnings)
+target_link_libraries(ctl_test_support PUBLIC ctl ctl_optimize ctl_program GTest::gtest ctl_warnings)
 # Test code (and the grader, which shares this precompiled header set) at -O1, after the build
 # type's -O3 on the command line: it compiles in about 60 % of the time, and what the tests
 # measure is the library's code, which stays at -O3 (docs/BUILD.md has the numbers). At -O1 gcc 12
-# warns "may be used uninitialized" inside Eigen's comma initialiser (a known false positive).
+# warns "may be used uninitialized" inside Eigen's comma initializer (a known false positive).
 target_compile_options(ctl_test_support PUBLIC -O1 $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(CTL_USE_PCH)
   target_precompile_headers(ctl_test_support PUBLIC <Eigen/Dense> <gtest/gtest.h> <nlohmann/json.hpp> <ctl/ctl.hpp>
@@ -80,7 +80,7 @@ endif()
 # What the grader reads from a graded program (no GoogleTest: the fuzz target links it too).
 add_library(ctl_grader_output STATIC grading/grader_output.cpp)
 target_include_directories(ctl_grader_output PUBLIC grading)
-target_link_libraries(ctl_grader_output PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ctl_warnings)
+target_link_libraries(ctl_grader_output PUBLIC ctl_program PRIVATE ctl_warnings)
 
 # The autograder of the exercises (tests/grading/CMakeLists.txt says what CTest runs).
 add_subdirectory(grading)
@@ -110,7 +110,7 @@ if(CTL_BUILD_BENCHMARKS)
   endif()
   if(BENCH_SOURCES)
     add_executable(ctl_bench ${BENCH_SOURCES})
-    target_link_libraries(ctl_bench PRIVATE ctl benchmark::benchmark_main nlohmann_json::nlohmann_json ctl_warnings)
+    target_link_libraries(ctl_bench PRIVATE ctl ctl_optimize ctl_program benchmark::benchmark_main ctl_warnings)
     if(CTL_USE_PCH)
       target_precompile_headers(ctl_bench REUSE_FROM ctl_program_pch)
     endif()

@@ -1,7 +1,8 @@
 #include "design.hpp"
 
+#include <ctl/optimize.hpp>
+
 #include <cmath>
-#include <initializer_list>
 #include <type_traits>
 #include <complex>
 #include <limits>
@@ -12,12 +13,7 @@ namespace {
 
 const double kPi = std::acos(-1.0);
 double rad(double deg) { return deg * kPi / 180; }
-Eigen::VectorXd poly(std::initializer_list<double> c) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(c.size()));
-  Eigen::Index i = 0;
-  for (double x : c) v(i++) = x;
-  return v;
-}
+using ctl::vec;
 
 }  // namespace
 
@@ -27,19 +23,19 @@ LoopFigures loop_figures(const ctl::TransferFunction& L) {
   return {m.wcp, m.pm, m.gm_db(), static_cast<int>(all.pm_frequencies.size()), all.stable};
 }
 
-ctl::TransferFunction p_loop(double Kq, double tau, double K) { return ctl::tf(poly({K * Kq}), poly({tau, 1, 0})); }
+ctl::TransferFunction p_loop(double Kq, double tau, double K) { return ctl::tf(vec({K * Kq}), vec({tau, 1, 0})); }
 
 ctl::TransferFunction pi_loop(double Kq, double tau, double K, double Ti) {
-  return ctl::tf(poly({K * Kq * Ti, K * Kq}), poly({Ti * tau, Ti, 0, 0}));
+  return ctl::tf(vec({K * Kq * Ti, K * Kq}), vec({Ti * tau, Ti, 0, 0}));
 }
 
 ctl::TransferFunction pid_loop(double Kq, double tau, double K, double Ti, double Td) {
-  return ctl::tf(poly({Kq * K * Td, Kq * K, Kq * K / Ti}), poly({tau, 1, 0, 0}));
+  return ctl::tf(vec({Kq * K * Td, Kq * K, Kq * K / Ti}), vec({tau, 1, 0, 0}));
 }
 
 ctl::TransferFunction pid_disturbance(double Kq, double tau, double K, double inv_Ti, double Td) {
   // P/(1 + CP) = Kq s/(s²(τs + 1) + Kq K (Td s² + s + 1/Ti)).
-  return ctl::tf(poly({Kq, 0}), poly({tau, 1 + Kq * K * Td, Kq * K, Kq * K * inv_Ti}));
+  return ctl::tf(vec({Kq, 0}), vec({tau, 1 + Kq * K * Td, Kq * K, Kq * K * inv_Ti}));
 }
 
 double p_gain_for_crossover(double Kq, double tau, double wc) { return wc * std::sqrt(1 + wc * wc * tau * tau) / Kq; }
@@ -65,9 +61,9 @@ PiIpopt pi_optimal_ipopt(double Kq, double tau, double pm_deg) {
   };
   const double inf = std::numeric_limits<double>::infinity();
   // Start from the P-control crossover with a generous integral time (feasible).
-  ctl::Nlp nlp = ctl::autodiff_nlp(f, g, poly({0.5 / tau, 100 * tau}), poly({0.0}), poly({inf}));
-  nlp.x_lower = poly({1e-3 / tau, tau});
-  nlp.x_upper = poly({1e3 / tau, 1e4 * tau});
+  ctl::Nlp nlp = ctl::autodiff_nlp(f, g, vec({0.5 / tau, 100 * tau}), vec({0.0}), vec({inf}));
+  nlp.x_lower = vec({1e-3 / tau, tau});
+  nlp.x_upper = vec({1e3 / tau, 1e4 * tau});
   const ctl::NlpResult res = ctl::solve_nlp(nlp);
   const double wc = res.x[0], Ti = res.x[1];
   return {{pm_deg, wc, pi_gain_for_crossover(Kq, tau, Ti, wc), Ti}, res.iterations, ctl::status_name(res.status)};

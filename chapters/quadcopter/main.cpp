@@ -1,6 +1,6 @@
 // Case study: the quadcopter of 「マルチコプタの運動と制御」基礎のきそ, the whole lecture simulated.
 // Model (1)-(13) with the lecture's parameters and inertias computed from the geometry, hover
-// equilibrium and linearisation (14) onward checked against a numerical Jacobian, the four plant
+// equilibrium and linearization (14) onward checked against a numerical Jacobian, the four plant
 // transfer functions and the mixer, rate control by P, PI (図A, 図B, the PM design table, Ipopt's
 // optimal line) and PID from PM and crossover (the text's Ti tables), the cascade angle and
 // altitude loops, the discrete controller at 500 Hz and dead time, and the nonlinear flight.
@@ -17,18 +17,16 @@
 #include "attitude.hpp"
 #include "chapter_tools.hpp"
 #include "design.hpp"
-#include "linearisation.hpp"
+#include "linearization.hpp"
 #include "model.hpp"
 #include "parameters.hpp"
 #include "simulation.hpp"
 
-using chapter::axes;
-using chapter::plot;
-using chapter::tr;
-using chapter::v;
-using ctl::Report;
-using ctl::Text;
-using ctl::format_number;
+using program::time_axes;
+using ctl::vec;
+using program::Report;
+using program::Text;
+using program::format_number;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
@@ -60,16 +58,16 @@ void model_section(Report& r, Case& c) {
           "姿勢はクオータニオン (7) で積分し (出力はオイラー角 (6))、E は (8)/(10)、逆変換は (9)/(11)、位置は (13)。"
           "符号: (4) の推力は -z 向き (下向き正)、(5) のロール・ピッチモーメントは印刷どおり (+z 向きとして) 扱う。"
           "講義のミキシングと設計は (5) の印刷どおりの符号に従うので、モデルもそれに従う。"});
-  r.value({"total mass m", "全備重量 m"}, p.mass(), "kg", "mass");
-  r.value({"C_T", "推力係数 C_T"}, p.CT, "N s²/rad²");
-  r.value({"C_Q", "トルク係数 C_Q"}, p.CQ, "N m s²/rad²");
-  r.value({"R", "巻線抵抗 R"}, p.R, "Ω");
-  r.value({"K", "トルク定数 K"}, p.K, "N m/A");
-  r.value({"J (rotor, not printed)", "J (ロータ、本文になし)"}, p.J, "kg m²");
-  r.value({"l (motor spacing, not printed)", "l (モータ間隔、本文になし)"}, p.l, "m");
-  r.value({"L/R (electrical time constant, neglected)", "L/R (電気的時定数、無視)"}, p.L / p.R, "s", "electrical_time_constant");
+  r.value("mass", {"total mass m", "全備重量 m"}, p.mass(), "kg");
+  r.value("", {"C_T", "推力係数 C_T"}, p.CT, "N s²/rad²");
+  r.value("", {"C_Q", "トルク係数 C_Q"}, p.CQ, "N m s²/rad²");
+  r.value("", {"R", "巻線抵抗 R"}, p.R, "Ω");
+  r.value("", {"K", "トルク定数 K"}, p.K, "N m/A");
+  r.value("", {"J (rotor, not printed)", "J (ロータ、本文になし)"}, p.J, "kg m²");
+  r.value("", {"l (motor spacing, not printed)", "l (モータ間隔、本文になし)"}, p.l, "m");
+  r.value("electrical_time_constant", {"L/R (electrical time constant, neglected)", "L/R (電気的時定数、無視)"}, p.L / p.R, "s");
   const quad::Heights h = quad::part_heights(p);
-  r.text({"Heights of the centres from the centre of gravity (z down), solved from the spacings: motor " + fmt(h.motor) + ", frame " +
+  r.text({"Heights of the centers from the center of gravity (z down), solved from the spacings: motor " + fmt(h.motor) + ", frame " +
               fmt(h.frame) + ", battery " + fmt(h.battery) + ", leg " + fmt(h.leg) + " m.",
           "間隔から求めた各部品の重心高さ (z 下向き): モータ " + fmt(h.motor) + "、フレーム " + fmt(h.frame) + "、バッテリー " +
               fmt(h.battery) + "、脚 " + fmt(h.leg) + " m。"});
@@ -83,30 +81,30 @@ void model_section(Report& r, Case& c) {
   r.text({"Inertias [kg m²]: printed by the lecture, and computed from the geometry (notebook formulas; the gains use these).",
           "慣性モーメント [kg m²]: 講義の印刷値と、形状からの計算値 (ノートブックの式; ゲインはこちらを使う)。"},
          true);
-  const std::string printed = tr(r, {" printed", " 印刷値"}), computed = tr(r, {" computed", " 計算値"});
+  const std::string printed = r.tr({" printed", " 印刷値"}), computed = r.tr({" computed", " 計算値"});
   r.table({"", "Ix" + printed, "Iy" + printed, "Iz" + printed, "Ix" + computed, "Iy" + computed, "Iz" + computed},
-          {row(tr(r, {"motor+propeller", "プロペラとモータ"}), pr.motor, nb.motor), row(tr(r, {"leg", "脚"}), pr.leg, nb.leg),
-           row(tr(r, {"battery", "バッテリー"}), pr.battery, nb.battery),
-           row(tr(r, {"frame (not printed)", "フレーム (印刷なし)"}), quad::Inertia{NAN, NAN, NAN}, nb.frame),
-           row(tr(r, {"body", "機体"}), pr.body, p.inertia)});
+          {row(r.tr({"motor+propeller", "プロペラとモータ"}), pr.motor, nb.motor), row(r.tr({"leg", "脚"}), pr.leg, nb.leg),
+           row(r.tr({"battery", "バッテリー"}), pr.battery, nb.battery),
+           row(r.tr({"frame (not printed)", "フレーム (印刷なし)"}), quad::Inertia{NAN, NAN, NAN}, nb.frame),
+           row(r.tr({"body", "機体"}), pr.body, p.inertia)});
   r.text({"Consistent formulas (thin-plate frame Ix = Iy = Iz/2, legs as upright cylinders): frame " + fmt(cs.frame.x, 3) + ", " +
               fmt(cs.frame.z, 3) + "; leg " + fmt(cs.leg.x, 3) + ", " + fmt(cs.leg.z, 3) + "; body Ix, Iy, Iz = " + fmt(body_cs.x, 4) +
               ", " + fmt(body_cs.y, 4) + ", " + fmt(body_cs.z, 4) + " (ERRATA.md).",
           "整合した式 (薄板のフレーム Ix = Iy = Iz/2、脚は直立円柱): フレーム " + fmt(cs.frame.x, 3) + "、" + fmt(cs.frame.z, 3) + "、脚 " +
               fmt(cs.leg.x, 3) + "、" + fmt(cs.leg.z, 3) + "、機体 Ix, Iy, Iz = " + fmt(body_cs.x, 4) + "、" + fmt(body_cs.y, 4) + "、" +
               fmt(body_cs.z, 4) + " (ERRATA.md)。"});
-  r.value({"Ix (computed, used)", "Ix (計算値、使用)"}, p.inertia.x, "kg m²", "Ix");
-  r.value({"Iy (computed, used)", "Iy (計算値、使用)"}, p.inertia.y, "kg m²", "Iy");
-  r.value({"Iz (computed, used)", "Iz (計算値、使用)"}, p.inertia.z, "kg m²", "Iz");
-  chapter::json_value(r, pr.body.x, "Ix_printed");
-  chapter::json_value(r, pr.body.y, "Iy_printed");
-  chapter::json_value(r, pr.body.z, "Iz_printed");
-  chapter::json_value(r, nb.battery.z, "battery_Iz");
-  chapter::json_value(r, nb.motor.x, "motor_Ix");
-  chapter::json_value(r, nb.motor.z, "motor_Iz");
-  chapter::json_value(r, body_cs.x, "Ix_consistent");
-  chapter::json_value(r, body_cs.y, "Iy_consistent");
-  chapter::json_value(r, body_cs.z, "Iz_consistent");
+  r.value("Ix", {"Ix (computed, used)", "Ix (計算値、使用)"}, p.inertia.x, "kg m²");
+  r.value("Iy", {"Iy (computed, used)", "Iy (計算値、使用)"}, p.inertia.y, "kg m²");
+  r.value("Iz", {"Iz (computed, used)", "Iz (計算値、使用)"}, p.inertia.z, "kg m²");
+  r.json("Ix_printed", pr.body.x);
+  r.json("Iy_printed", pr.body.y);
+  r.json("Iz_printed", pr.body.z);
+  r.json("battery_Iz", nb.battery.z);
+  r.json("motor_Ix", nb.motor.x);
+  r.json("motor_Iz", nb.motor.z);
+  r.json("Ix_consistent", body_cs.x);
+  r.json("Iy_consistent", body_cs.y);
+  r.json("Iz_consistent", body_cs.z);
   r.conclusion({"the printed body inertias (6.10e-3, 6.53e-3, 1.16e-2) are not those of the geometry; the printed gains are",
                 "印刷された機体の慣性モーメント (6.10e-3, 6.53e-3, 1.16e-2) は形状からの値ではないが、印刷されたゲインは形状からの値に対応する"});
   c.corrected.push_back("body inertias: computed " + fmt(p.inertia.x, 3) + ", " + fmt(p.inertia.y, 3) + ", " + fmt(p.inertia.z, 3) +
@@ -114,33 +112,34 @@ void model_section(Report& r, Case& c) {
   c.corrected.push_back("battery Iz: " + fmt(nb.battery.z, 3) + " instead of 5.24e-4");
 }
 
-void linearisation_section(Report& r, Case& c) {
+void linearization_section(Report& r, Case& c) {
   r.section("2", {"Linearisation at the hover and transfer functions (14)-", "微小擾乱法による運動方程式等の線形化とマルチコプタの伝達関数"});
   const quad::Parameters& p = c.p;
   c.hover = quad::hover(p);
   c.k = quad::gains(p);
-  r.value({"hover speed ω0 = ½√(mg/C_T)", "ホバリング時のプロペラ角速度 ω0"}, c.hover.omega0, "rad/s", "omega0");
-  r.value({"hover voltage e0", "ホバリング時の入力電圧 e0"}, c.hover.e0, "V", "e0");
+  r.value("omega0", {"hover speed ω0 = ½√(mg/C_T)", "ホバリング時のプロペラ角速度 ω0"}, c.hover.omega0, "rad/s");
+  r.value("e0", {"hover voltage e0", "ホバリング時の入力電圧 e0"}, c.hover.e0, "V");
   const quad::State dx = quad::derivative(p, quad::hover_state(p), quad::Voltages::Constant(c.hover.e0));
-  r.value({"|ẋ| of the nonlinear model at (ω0, e0)", "平衡点での非線形モデルの |ẋ|"}, dx.norm(), "", "hover_residual");
+  r.value("hover_residual", {"|ẋ| of the nonlinear model at (ω0, e0)", "平衡点での非線形モデルの |ẋ|"}, dx.norm());
   const quad::Linear lec = quad::lecture_linear_model(p), num = quad::numerical_linear_model(p);
   const double dA = (lec.A - num.A).cwiseAbs().maxCoeff() / lec.A.cwiseAbs().maxCoeff();
   const double dB = (lec.B - num.B).cwiseAbs().maxCoeff() / lec.B.cwiseAbs().maxCoeff();
-  r.text({"The linearised equations of the text (並進, 回転, オイラー角, 位置, motors) as A (16×16), B (16×4), and the same from "
+  r.text({"The linearized equations of the text (並進, 回転, オイラー角, 位置, motors) as A (16×16), B (16×4), and the same from "
           "central differences of the nonlinear model at the hover (angles φ ≈ 2q1, θ ≈ 2q2, ψ ≈ 2q3).",
           "本文の線形化方程式 (並進・回転・オイラー角・位置・モータ) を A (16×16)、B (16×4) とし、非線形モデルの中心差分による"
           "ヤコビアン (φ ≈ 2q1, θ ≈ 2q2, ψ ≈ 2q3) と比べる。"});
-  r.value({"max |A_text - A_jacobian| / max|A|", "max |A_本文 - A_ヤコビアン| / max|A|"}, dA, "", "jacobian_error_A");
-  r.value({"max |B_text - B_jacobian| / max|B|", "max |B_本文 - B_ヤコビアン| / max|B|"}, dB, "", "jacobian_error_B");
+  r.value("jacobian_error_A", {"max |A_text - A_jacobian| / max|A|", "max |A_本文 - A_ヤコビアン| / max|A|"}, dA);
+  r.value("jacobian_error_B", {"max |B_text - B_jacobian| / max|B|", "max |B_本文 - B_ヤコビアン| / max|B|"}, dB);
   r.conclusion({dA < 1e-6 && dB < 1e-6 ? Text{"the closed forms and the numerical Jacobian agree", "本文の式と数値ヤコビアンは一致する"}
                                        : Text{"the closed forms and the numerical Jacobian DISAGREE", "本文の式と数値ヤコビアンが一致しない"}});
-  r.value({"τ (printed 1.93e-2)", "モータ+プロペラ系の時定数 τ (印刷 1.93e-2)"}, c.k.tau, "s", "tau");
-  r.value({"Kw (printed 0.524)", "上下運動のゲイン Kw (印刷 0.524)"}, c.k.Kw, "", "Kw");
-  r.value({"Kp (printed 10.3)", "ロール運動のゲイン Kp (印刷 10.3)"}, c.k.Kp, "", "Kp");
-  r.value({"Kq (printed 9.11)", "ピッチ運動のゲイン Kq (印刷 9.11)"}, c.k.Kq, "", "Kq");
-  r.value({"Kr (printed 2.15)", "ヨー運動のゲイン Kr (印刷 2.15)"}, c.k.Kr, "", "Kr");
-  r.value({"1/τ", "1/τ"}, 1 / c.k.tau, "rad/s", "inv_tau");
-  r.value({"1/τ in Hz (the text says about 50 Hz)", "1/τ [Hz] (本文は約 50 Hz)"}, 1 / c.k.tau / (2 * kPi), "Hz", "inv_tau_hz");
+  r.value("tau", {"τ (printed 1.93e-2)", "モータ+プロペラ系の時定数 τ (印刷 1.93e-2)"}, c.k.tau, "s");
+  r.value("Kw", {"Kw (printed 0.524)", "上下運動のゲイン Kw (印刷 0.524)"}, c.k.Kw);
+  r.value("Kp", {"Kp (printed 10.3)", "ロール運動のゲイン Kp (印刷 10.3)"}, c.k.Kp);
+  r.value("Kq", {"Kq (printed 9.11)", "ピッチ運動のゲイン Kq (印刷 9.11)"}, c.k.Kq);
+  r.value("Kr", {"Kr (printed 2.15)", "ヨー運動のゲイン Kr (印刷 2.15)"}, c.k.Kr);
+  r.value("inv_tau", {"1/τ", "1/τ"}, 1 / c.k.tau, "rad/s");
+  r.value("inv_tau_hz", {"1/τ in Hz (the text says about 50 Hz)", "1/τ [Hz] (本文は約 50 Hz)"}, 1 / c.k.tau / (2 * kPi),
+          "Hz");
   c.corrected.push_back("1/τ ≈ " + fmt(1 / c.k.tau, 3) + " rad/s = " + fmt(1 / c.k.tau / (2 * kPi), 2) + " Hz, not 50 Hz");
   const quad::Parameters pc = [&] {
     quad::Parameters q = p;
@@ -150,29 +149,29 @@ void linearisation_section(Report& r, Case& c) {
   const quad::Gains kc = quad::gains(pc);
   r.text({"With the consistent inertias the gains would be Kp = " + fmt(kc.Kp) + ", Kq = " + fmt(kc.Kq) + ", Kr = " + fmt(kc.Kr) + ".",
           "整合した慣性モーメントではゲインは Kp = " + fmt(kc.Kp) + "、Kq = " + fmt(kc.Kq) + "、Kr = " + fmt(kc.Kr) + " となる。"});
-  chapter::json_value(r, kc.Kp, "Kp_consistent");
-  chapter::json_value(r, kc.Kq, "Kq_consistent");
-  r.transfer_function({"Δw/δT = -Kw/(s(τs + 1))", "上下運動 Δw/δT"}, quad::rate_plant(-c.k.Kw, c.k.tau), "G_w");
-  r.transfer_function({"Δp/δa = Kp/(s(τs + 1))", "ロールレート Δp/δa"}, quad::rate_plant(c.k.Kp, c.k.tau), "G_p");
-  r.transfer_function({"Δq/δe = Kq/(s(τs + 1))", "ピッチレート Δq/δe"}, quad::rate_plant(c.k.Kq, c.k.tau), "G_q");
-  r.transfer_function({"Δr/δr = Kr/(s(τs + 1))", "ヨーレート Δr/δr"}, quad::rate_plant(c.k.Kr, c.k.tau), "G_r");
+  r.json("Kp_consistent", kc.Kp);
+  r.json("Kq_consistent", kc.Kq);
+  r.transfer_function("G_w", {"Δw/δT = -Kw/(s(τs + 1))", "上下運動 Δw/δT"}, quad::rate_plant(-c.k.Kw, c.k.tau));
+  r.transfer_function("G_p", {"Δp/δa = Kp/(s(τs + 1))", "ロールレート Δp/δa"}, quad::rate_plant(c.k.Kp, c.k.tau));
+  r.transfer_function("G_q", {"Δq/δe = Kq/(s(τs + 1))", "ピッチレート Δq/δe"}, quad::rate_plant(c.k.Kq, c.k.tau));
+  r.transfer_function("G_r", {"Δr/δr = Kr/(s(τs + 1))", "ヨーレート Δr/δr"}, quad::rate_plant(c.k.Kr, c.k.tau));
   MatrixXd M(4, 4), Minv(4, 4);
   for (int j = 0; j < 4; ++j) {
     M.col(j) = quad::controls_from_voltages(quad::Voltages::Unit(j));
     Minv.col(j) = quad::mix(Eigen::Vector4d::Unit(j));
   }
-  r.matrix({"(δT, δa, δe, δr) = M (Δe_FR, Δe_FL, Δe_RR, Δe_RL)", "4つの舵面 (δT, δa, δe, δr) = M Δe"}, M, "mixer_M");
-  r.matrix({"mixing Δe = M⁻¹ δ (各舵面から各モータ入力算出)", "ミキシング Δe = M⁻¹ δ"}, Minv, "mixer_Minv");
-  r.value({"|M·M⁻¹ - I|", "|M·M⁻¹ - I|"}, (M * Minv - MatrixXd::Identity(4, 4)).norm(), "", "mixer_error");
+  r.matrix("mixer_M", {"(δT, δa, δe, δr) = M (Δe_FR, Δe_FL, Δe_RR, Δe_RL)", "4つの舵面 (δT, δa, δe, δr) = M Δe"}, M);
+  r.matrix("mixer_Minv", {"mixing Δe = M⁻¹ δ (各舵面から各モータ入力算出)", "ミキシング Δe = M⁻¹ δ"}, Minv);
+  r.value("mixer_error", {"|M·M⁻¹ - I|", "|M·M⁻¹ - I|"}, (M * Minv - MatrixXd::Identity(4, 4)).norm());
   const VectorXd w = ctl::logspace(-1, 3, 400);
   std::vector<ctl::BodeData> rates, angles;
   for (double K : {c.k.Kw, c.k.Kp, c.k.Kq, c.k.Kr}) {
     rates.push_back(ctl::bode(quad::rate_plant(K, c.k.tau), w));
-    angles.push_back(ctl::bode(ctl::tf(v({K}), v({c.k.tau, 1, 0, 0})), w));
+    angles.push_back(ctl::bode(ctl::tf(vec({K}), vec({c.k.tau, 1, 0, 0})), w));
   }
-  r.figure(ctl::bode_figure("bode_rates", tr(r, {"Speed and rate plants K/(s(τs+1))", "速度・角速度系のボード線図"}), rates,
+  r.figure(program::bode_figure("bode_rates", r.tr({"Speed and rate plants K/(s(τs+1))", "速度・角速度系のボード線図"}), rates,
                             {"w/δT (-)", "p/δa", "q/δe", "r/δr"}));
-  r.figure(ctl::bode_figure("bode_angles", tr(r, {"Altitude and angle plants K/(s²(τs+1))", "上下位置と角度のボード線図"}), angles,
+  r.figure(program::bode_figure("bode_angles", r.tr({"Altitude and angle plants K/(s²(τs+1))", "上下位置と角度のボード線図"}), angles,
                             {"Z/δT (-)", "φ/δa", "θ/δe", "ψ/δr"}));
 }
 
@@ -184,21 +183,23 @@ void p_section(Report& r, const Case& c) {
   const quad::LoopFigures lf = quad::loop_figures(quad::p_loop(Kq, tau, Kqp));
   r.text({"L(s) = Kqp Kq/(s(τs + 1)); the P curve of 図A is PM = 90° - atan(ωc τ). Gain chosen for ωc = 30 rad/s.",
           "L(s) = Kqp Kq/(s(τs + 1))。図A の比例制御の曲線は PM = 90° - atan(ωc τ)。ゲインは ωc = 30 rad/s となるように選ぶ。"});
-  r.value({"Kqp", "Kqp"}, Kqp, "", "p_Kqp");
-  r.value({"crossover ωc", "ゲイン交差周波数 ωc"}, lf.wc, "rad/s", "p_wc");
-  r.value({"phase margin", "位相余裕"}, lf.pm_deg, "deg", "p_pm_deg");
-  r.value({"gain margin", "ゲイン余裕"}, lf.gm_db, "dB");
-  chapter::json_object(r, "/p_control", {{"Kqp", Kqp}, {"wc", lf.wc}, {"pm_deg", lf.pm_deg}});
-  const ctl::TransferFunction one = ctl::tf(v({1}), v({1}));
+  r.value("p_Kqp", {"Kqp", "Kqp"}, Kqp);
+  r.value("p_wc", {"crossover ωc", "ゲイン交差周波数 ωc"}, lf.wc, "rad/s");
+  r.value("p_pm_deg", {"phase margin", "位相余裕"}, lf.pm_deg, "deg");
+  r.value("", {"gain margin", "ゲイン余裕"}, lf.gm_db, "dB");
+  r.json("/p_control", program::json({{"Kqp", Kqp}, {"wc", lf.wc}, {"pm_deg", lf.pm_deg}}));
+  const ctl::TransferFunction one = ctl::tf(vec({1}), vec({1}));
   const ctl::StepInfo si = ctl::stepinfo(ctl::feedback(quad::p_loop(Kq, tau, Kqp), one));
-  r.value({"closed-loop step: overshoot", "閉ループのステップ応答: オーバーシュート"}, si.overshoot, "%", "p_overshoot");
-  r.value({"settling time (2 %)", "整定時間 (2 %)"}, si.settling_time, "s", "p_settling_time");
+  r.value("p_overshoot", {"closed-loop step: overshoot", "閉ループのステップ応答: オーバーシュート"}, si.overshoot, "%");
+  r.value("p_settling_time", {"settling time (2 %)", "整定時間 (2 %)"}, si.settling_time, "s");
   const ctl::TransferFunction Gd = quad::pid_disturbance(Kq, tau, Kqp, 0.0, 0.0);
   const VectorXd t = VectorXd::LinSpaced(2001, 0.0, 1.0);
   const ctl::Response d = ctl::step(Gd, t);
-  r.value({"disturbance step: q(∞) by the final value theorem, 1/Kqp", "定常外乱: 最終値の定理 q(∞) = 1/Kqp"}, 1 / Kqp, "rad/s per V",
-          "p_disturbance_final");
-  r.value({"q(1 s) simulated (linear)", "q(1 s) (線形シミュレーション)"}, d.y(d.y.rows() - 1, 0), "rad/s per V", "p_disturbance_simulated");
+  r.value("p_disturbance_final",
+          {"disturbance step: q(∞) by the final value theorem, 1/Kqp", "定常外乱: 最終値の定理 q(∞) = 1/Kqp"}, 1 / Kqp,
+          "rad/s per V");
+  r.value("p_disturbance_simulated", {"q(1 s) simulated (linear)", "q(1 s) (線形シミュレーション)"}, d.y(d.y.rows() - 1, 0),
+          "rad/s per V");
   r.conclusion({"P control leaves a steady error 1/Kqp to a step disturbance", "比例制御では定常外乱の影響 1/Kqp が残る"});
 }
 
@@ -206,16 +207,16 @@ void pi_section(Report& r, const Case& c) {
   r.section("4", {"Rate control by PI, Figures A and B", "角速度制御：比例積分（PI）制御、図A・図B"});
   const double Kq = c.k.Kq, tau = c.k.tau;
   // Hurwitz: Ti τ s³ + Ti s² + K Kq Ti s + K Kq; stable iff Ti > τ.
-  auto stable = [&](double Ti) { return chapter::max_real(ctl::pole(ctl::feedback(quad::pi_loop(Kq, tau, 1.5, Ti), ctl::tf(v({1}), v({1}))))) < 0; };
-  r.flag({"Ti = 0.9τ stable", "Ti = 0.9τ で安定"}, stable(0.9 * tau), {"yes", "はい"}, {"no", "いいえ"}, "pi_stable_below_tau");
-  r.flag({"Ti = 1.1τ stable", "Ti = 1.1τ で安定"}, stable(1.1 * tau), {"yes", "はい"}, {"no", "いいえ"}, "pi_stable_above_tau");
+  auto stable = [&](double Ti) { return chapter::max_real(ctl::pole(ctl::feedback(quad::pi_loop(Kq, tau, 1.5, Ti), ctl::tf(vec({1}), vec({1}))))) < 0; };
+  r.flag("pi_stable_below_tau", {"Ti = 0.9τ stable", "Ti = 0.9τ で安定"}, stable(0.9 * tau), {"yes", "はい"}, {"no", "いいえ"});
+  r.flag("pi_stable_above_tau", {"Ti = 1.1τ stable", "Ti = 1.1τ で安定"}, stable(1.1 * tau), {"yes", "はい"}, {"no", "いいえ"});
   r.conclusion({"stability condition Ti > τ confirmed", "安定の条件 Ti > τ を確認"});
   // Figure A / B sweeps.
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<double> Tis = {0.03, 0.05, 0.08, 0.12, 0.2, 0.3, 0.5};
   const VectorXd K = ctl::logspace(-1, 1.5, 400);
-  ctl::Axes fa{tr(r, {"Figure A: crossover vs phase margin", "図A ゲイン交差周波数と位相余裕"}), "ωc [rad/s]", "PM [deg]", true, false, false, {}, {}, {}, {}};
-  ctl::Axes fb{tr(r, {"Figure B: gain vs phase margin", "図B 比例ゲインと位相余裕"}), "Kqp", "PM [deg]", true, false, false, {}, {}, {}, {}};
+  program::Axes fa{r.tr({"Figure A: crossover vs phase margin", "図A ゲイン交差周波数と位相余裕"}), "ωc [rad/s]", "PM [deg]", true, false, false, {}, {}, {}, {}};
+  program::Axes fb{r.tr({"Figure B: gain vs phase margin", "図B 比例ゲインと位相余裕"}), "Kqp", "PM [deg]", true, false, false, {}, {}, {}, {}};
   std::vector<double> peak_w, peak_pm;
   double worst = 0.0;
   for (double Ti : Tis) {
@@ -228,7 +229,7 @@ void pi_section(Report& r, const Case& c) {
     worst = std::max(worst, std::abs(cv.pm_deg(cv.peak) - pm_exact));
   }
   const double sweep_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  fa.add(tr(r, {"peaks (sweep)", "ピーク (掃引)"}), chapter::to_vector(peak_w), chapter::to_vector(peak_pm), "markers");
+  fa.add(r.tr({"peaks (sweep)", "ピーク (掃引)"}), chapter::to_vector(peak_w), chapter::to_vector(peak_pm), "markers");
   VectorXd pw(60), pp(60), ppw(60), ppp(60);
   for (int i = 0; i < 60; ++i) {
     const quad::PiDesign d = quad::pi_optimal(Kq, tau, 15 + i);
@@ -237,11 +238,11 @@ void pi_section(Report& r, const Case& c) {
     ppw(i) = std::pow(10.0, 0.3 + 2.2 * i / 59.0);
     ppp(i) = 90 - std::atan(ppw(i) * tau) * kDeg;
   }
-  fa.add(tr(r, {"optimal line", "位相余裕の最適線"}), pw, pp, "dashed");
-  fa.add(tr(r, {"P control", "比例制御"}), ppw, ppp, "dashed");
-  r.figure(ctl::Figure{"figure_A_B", tr(r, {"PI: Figures A and B", "PI制御: 図A・図B"}), {fa, fb}});
-  r.value({"sweep time (7 Ti × 400 Kqp margins)", "掃引時間 (7 Ti × 400 Kqp)"}, sweep_seconds, "s", "pi_sweep_seconds");
-  r.value({"largest |PM peak (sweep) - closed form|", "|掃引のピーク - 解析解| の最大値"}, worst, "deg", "pi_sweep_peak_error");
+  fa.add(r.tr({"optimal line", "位相余裕の最適線"}), pw, pp, "dashed");
+  fa.add(r.tr({"P control", "比例制御"}), ppw, ppp, "dashed");
+  r.figure(program::Figure{"figure_A_B", r.tr({"PI: Figures A and B", "PI制御: 図A・図B"}), {fa, fb}});
+  r.value("pi_sweep_seconds", {"sweep time (7 Ti × 400 Kqp margins)", "掃引時間 (7 Ti × 400 Kqp)"}, sweep_seconds, "s");
+  r.value("pi_sweep_peak_error", {"largest |PM peak (sweep) - closed form|", "|掃引のピーク - 解析解| の最大値"}, worst, "deg");
   // Design table.
   const double printed[4][4] = {{30, 30, 3.3, 0.058}, {40, 24.2, 2.7, 0.090}, {50, 18.9, 2.1, 0.15}, {60, 13.9, 1.5, 0.27}};
   std::vector<std::vector<std::string>> rows;
@@ -254,16 +255,17 @@ void pi_section(Report& r, const Case& c) {
     const quad::LoopFigures lf = quad::loop_figures(quad::pi_loop(Kq, tau, d.Kp, d.Ti));
     rows.push_back({fmt(pr[0], 2), fmt(d.wc), fmt(d.Kp), fmt(d.Ti), fmt(pr[1], 3) + " / " + fmt(pr[2], 2) + " / " + fmt(pr[3], 2),
                     fmt(lf.wc) + ", " + fmt(lf.pm_deg), fmt(ip.design.Ti) + " (" + std::to_string(ip.iterations) + ")"});
-    chapter::json_object(r, "/pi_table/" + std::to_string(row++), {{"pm_deg", pr[0]}, {"wc", d.wc}, {"Kp", d.Kp}, {"Ti", d.Ti}, {"wc_fed_back", lf.wc}, {"pm_fed_back", lf.pm_deg},
-                     {"Ti_ipopt", ip.design.Ti}, {"wc_ipopt", ip.design.wc}, {"ipopt_status", ip.status}});
+    r.json("/pi_table/" + std::to_string(row++), program::json({{"pm_deg", pr[0]}, {"wc", d.wc}, {"Kp", d.Kp}, {"Ti", d.Ti}, {"wc_fed_back", lf.wc}, {"pm_fed_back", lf.pm_deg},
+                     {"Ti_ipopt", ip.design.Ti}, {"wc_ipopt", ip.design.wc}, {"ipopt_status", ip.status}}));
   }
   r.text({"Design table on the optimal line (printed values read from the graphs: ωc / Kqp / Ti):",
           "最適線上の設計表 (印刷値はグラフからの読み取り: ωc / 比例ゲイン / 積分時間):"},
          true);
-  r.table({"PM [deg]", "ωc [rad/s]", "Kqp", "Ti [s]", tr(r, {"printed", "印刷値"}), tr(r, {"fed back ωc, PM", "フィードバック ωc, PM"}),
+  r.table({"PM [deg]", "ωc [rad/s]", "Kqp", "Ti [s]", r.tr({"printed", "印刷値"}), r.tr({"fed back ωc, PM", "フィードバック ωc, PM"}),
            "Ti Ipopt (iter)"},
           rows);
-  r.value({"largest relative |Ipopt - closed form| (Ti, ωc)", "Ipopt と解析解の相対差の最大値 (Ti, ωc)"}, worst_ipopt, "", "pi_ipopt_error");
+  r.value("pi_ipopt_error", {"largest relative |Ipopt - closed form| (Ti, ωc)", "Ipopt と解析解の相対差の最大値 (Ti, ωc)"},
+          worst_ipopt);
   r.conclusion({"the optimal line is √(Ti/τ) = tan(45° + PM/2), ωc = 1/√(Ti τ); sweep, closed form and Ipopt agree",
                 "最適線は √(Ti/τ) = tan(45° + PM/2)、ωc = 1/√(Ti τ)。掃引・解析解・Ipopt は一致する"});
 }
@@ -271,7 +273,7 @@ void pi_section(Report& r, const Case& c) {
 void pid_section(Report& r, Case& c) {
   r.section("5", {"PID from phase margin and crossover", "位相余裕とゲイン交差周波数を使ったPID制御系設計"});
   const double Kq = c.k.Kq, tau = c.k.tau;
-  const ctl::TransferFunction P = quad::rate_plant(Kq, tau), one = ctl::tf(v({1}), v({1}));
+  const ctl::TransferFunction P = quad::rate_plant(Kq, tau), one = ctl::tf(vec({1}), vec({1}));
   struct Family {
     double pm, wc;
     std::vector<double> Ti, Td_printed;
@@ -286,9 +288,9 @@ void pid_section(Report& r, Case& c) {
   double recipe_diff = 0.0;
   int multi = 0;
   const VectorXd t = VectorXd::LinSpaced(1501, 0.0, 1.5);
-  ctl::Axes sa = axes(tr(r, {"Step response (PM 60°, ωc 30 rad/s)", "ステップ応答 (PM 60°, ωc 30 rad/s)"}), "q");
-  ctl::Axes ia = axes(tr(r, {"Impulse response", "インパルス応答"}), "q");
-  ctl::Axes da = axes(tr(r, {"Disturbance step response", "外乱ステップ応答"}), "q");
+  program::Axes sa = time_axes(r.tr({"Step response (PM 60°, ωc 30 rad/s)", "ステップ応答 (PM 60°, ωc 30 rad/s)"}), "q");
+  program::Axes ia = time_axes(r.tr({"Impulse response", "インパルス応答"}), "q");
+  program::Axes da = time_axes(r.tr({"Disturbance step response", "外乱ステップ応答"}), "q");
   for (std::size_t f = 0; f < families.size(); ++f) {
     const Family& fam = families[f];
     for (std::size_t i = 0; i < fam.Ti.size(); ++i) {
@@ -303,14 +305,14 @@ void pid_section(Report& r, Case& c) {
       rows.push_back({fmt(fam.pm, 2), fmt(d.Kqp, 5) + " (" + fmt(fam.Kqp_printed, 5) + ")", fmt(d.Ti, 3), fmt(d.Td, 3) + " (" + fmt(fam.Td_printed[i], 3) + ")",
                       fmt(lf.wc) + ", " + fmt(lf.pm_deg) + (lf.crossings > 1 ? " ×" + std::to_string(lf.crossings) : ""), fmt(bound, 3),
                       fmt(si.overshoot, 3)});
-      chapter::json_object(r, "/pid_table/" + std::to_string(row++), {{"pm_deg", fam.pm}, {"wc", fam.wc}, {"Kqp", d.Kqp}, {"Ti", d.Ti}, {"Td", d.Td}, {"Td_printed", fam.Td_printed[i]},
+      r.json("/pid_table/" + std::to_string(row++), program::json({{"pm_deg", fam.pm}, {"wc", fam.wc}, {"Kqp", d.Kqp}, {"Ti", d.Ti}, {"Td", d.Td}, {"Td_printed", fam.Td_printed[i]},
                        {"Kqp_printed", fam.Kqp_printed}, {"wc_fed_back", lf.wc}, {"pm_fed_back", lf.pm_deg}, {"crossings", lf.crossings},
-                       {"Td_bound", bound}, {"overshoot", si.overshoot}, {"stable", lf.stable}});
+                       {"Td_bound", bound}, {"overshoot", si.overshoot}, {"stable", lf.stable}}));
       if (f == 0) {
         const std::string lab = "Ti = " + fmt(d.Ti, 3);
-        plot(sa, lab, t, ctl::step(ctl::feedback(L, one), t).y.col(0));
-        plot(ia, lab, t, ctl::impulse(ctl::feedback(L, one), t).y.col(0));
-        plot(da, lab, t, ctl::step(quad::pid_disturbance(Kq, tau, d.Kqp, 1 / d.Ti, d.Td), t).y.col(0));
+        sa.plot(lab, t, ctl::step(ctl::feedback(L, one), t).y.col(0));
+        ia.plot(lab, t, ctl::impulse(ctl::feedback(L, one), t).y.col(0));
+        da.plot(lab, t, ctl::step(quad::pid_disturbance(Kq, tau, d.Kqp, 1 / d.Ti, d.Td), t).y.col(0));
       }
     }
   }
@@ -319,15 +321,15 @@ void pid_section(Report& r, Case& c) {
           "本文の積分時間の表 (括弧内は印刷値)。フィードバックした余裕 (×n: 0 dB 交差が n 回)、フルビッツの条件 "
           "Td > (τ - Ti)/(Kq Kqp Ti)、閉ループのオーバーシュート:"},
          true);
-  r.table({"PM", "Kqp", "Ti [s]", "Td [s]", "ωc, PM", tr(r, {"Td bound", "Td の下限"}), tr(r, {"overshoot %", "オーバーシュート %"})}, rows);
-  r.value({"largest relative difference, closed forms vs P(jωc) recipe", "本文の式と P(jωc) からの一般解の相対差の最大値"}, recipe_diff, "",
-          "pid_recipe_error");
-  r.integer({"designs whose |L| crosses 0 dB more than once", "0 dB を複数回横切る設計の数"}, multi, "pid_multiple_crossings");
-  r.figure(ctl::Figure{"pid_responses", tr(r, {"PID (PM 60°, ωc 30 rad/s) for Ti = 0.001..1", "PID制御の過渡応答 (微分時間変化時)"}), {sa, ia, da}});
+  r.table({"PM", "Kqp", "Ti [s]", "Td [s]", "ωc, PM", r.tr({"Td bound", "Td の下限"}), r.tr({"overshoot %", "オーバーシュート %"})}, rows);
+  r.value("pid_recipe_error",
+          {"largest relative difference, closed forms vs P(jωc) recipe", "本文の式と P(jωc) からの一般解の相対差の最大値"}, recipe_diff);
+  r.integer("pid_multiple_crossings", {"designs whose |L| crosses 0 dB more than once", "0 dB を複数回横切る設計の数"}, multi);
+  r.figure(program::Figure{"pid_responses", r.tr({"PID (PM 60°, ωc 30 rad/s) for Ti = 0.001..1", "PID制御の過渡応答 (微分時間変化時)"}), {sa, ia, da}});
   c.rate_pid = quad::pid_closed_form(Kq, tau, 60, 30, 0.1);
   const ctl::TransferFunction L = quad::pid_loop(Kq, tau, c.rate_pid.Kqp, c.rate_pid.Ti, c.rate_pid.Td);
   const ctl::Margins m = ctl::margin(L);
-  r.figure(ctl::bode_figure("bode_pid_loop", tr(r, {"PID loop (PM 60°, ωc 30 rad/s, Ti 0.1 s) with its margins", "PID制御の一巡伝達関数と余裕"}),
+  r.figure(program::bode_figure("bode_pid_loop", r.tr({"PID loop (PM 60°, ωc 30 rad/s, Ti 0.1 s) with its margins", "PID制御の一巡伝達関数と余裕"}),
                             {ctl::bode(L, ctl::logspace(-1, 3, 400))}, {"L(jω)"}, &m));
   r.conclusion({"Kqp depends only on PM and ωc; each Ti fixes Td. The lecture's choice Ti = 0.1 s gives Td = " + fmt(c.rate_pid.Td, 4) + " s",
                 "Kqp は PM と ωc だけで決まり、Ti ごとに Td が決まる。講義の選択 Ti = 0.1 s では Td = " + fmt(c.rate_pid.Td, 4) + " s"});
@@ -336,7 +338,7 @@ void pid_section(Report& r, Case& c) {
 void cascade_section(Report& r, Case& c) {
   r.section("6", {"Cascade: angle and altitude loops", "姿勢角制御系とスラスト制御系 (2重ループ)"});
   const quad::Gains& k = c.k;
-  const ctl::TransferFunction one = ctl::tf(v({1}), v({1}));
+  const ctl::TransferFunction one = ctl::tf(vec({1}), vec({1}));
   auto axis = [&](double Kplant, bool derivative) {
     quad::AxisControl a;
     if (derivative) {
@@ -361,11 +363,11 @@ void cascade_section(Report& r, Case& c) {
           "内側ループ: ロール・ピッチレートは PID (PM 60°, ωc 30 rad/s, Ti 0.1 s)、ヨーレートと上下速度は最適線上の PI (PM 60°)。"
           "外側の角度・高度の比例ループは閉じた内側ループに対して PM 60° で設計。上下は Δw/δT = -Kw/(s(τs + 1)) なので "
           "δT = -C(s)(w_ref - w)。"});
-  r.value({"pitch angle gain Kθ", "ピッチ角ゲイン Kθ"}, c.control.pitch.outer, "1/s", "pitch_outer_gain");
-  r.value({"roll angle gain Kφ", "ロール角ゲイン Kφ"}, c.control.roll.outer, "1/s", "roll_outer_gain");
-  r.value({"yaw angle gain Kψ", "ヨー角ゲイン Kψ"}, c.control.yaw.outer, "1/s", "yaw_outer_gain");
-  r.value({"altitude gain Kz", "高度ゲイン Kz"}, c.control.altitude.outer, "1/s", "altitude_outer_gain");
-  r.value({"vertical speed PI gain", "上下速度 PI の比例ゲイン"}, c.control.altitude.rate.K, "V s/m", "altitude_rate_K");
+  r.value("pitch_outer_gain", {"pitch angle gain Kθ", "ピッチ角ゲイン Kθ"}, c.control.pitch.outer, "1/s");
+  r.value("roll_outer_gain", {"roll angle gain Kφ", "ロール角ゲイン Kφ"}, c.control.roll.outer, "1/s");
+  r.value("yaw_outer_gain", {"yaw angle gain Kψ", "ヨー角ゲイン Kψ"}, c.control.yaw.outer, "1/s");
+  r.value("altitude_outer_gain", {"altitude gain Kz", "高度ゲイン Kz"}, c.control.altitude.outer, "1/s");
+  r.value("altitude_rate_K", {"vertical speed PI gain", "上下速度 PI の比例ゲイン"}, c.control.altitude.rate.K, "V s/m");
 }
 
 void discrete_section(Report& r, const Case& c) {
@@ -376,23 +378,25 @@ void discrete_section(Report& r, const Case& c) {
   // Positional PID with a rectangular integral and a backward difference:
   // C(z) = K(1 + (Ts/Ti) z/(z - 1) + (Td/Ts)(z - 1)/z) = K((z² - z) + (Ts/Ti)z² + (Td/Ts)(z - 1)²)/(z² - z).
   const double a = Ts / d.Ti, b = d.Td / Ts;
-  const ctl::TransferFunction Cz = ctl::tf(d.Kqp * v({1 + a + b, -1 - 2 * b, b}), v({1, -1, 0}), Ts);
+  const ctl::TransferFunction Cz = ctl::tf(d.Kqp * vec({1 + a + b, -1 - 2 * b, b}), vec({1, -1, 0}), Ts);
   const quad::LoopFigures lz = quad::loop_figures(ctl::series(Cz, Pz));
   const quad::LoopFigures lc = quad::loop_figures(quad::pid_loop(Kq, tau, d.Kqp, d.Ti, d.Td));
-  r.value({"continuous PM", "連続時間の位相余裕"}, lc.pm_deg, "deg", "continuous_pm_deg");
-  r.value({"discrete PM (ZOH plant, PID at 500 Hz)", "離散時間の位相余裕 (ZOH、500 Hz)"}, lz.pm_deg, "deg", "discrete_pm_deg");
-  r.value({"discrete crossover", "離散時間のゲイン交差周波数"}, lz.wc, "rad/s", "discrete_wc");
-  r.value({"the ZOH's half-sample delay alone: ωc Ts/2", "ZOH の半サンプル遅れ ωc Ts/2"}, lc.wc * Ts / 2 * kDeg, "deg", "zoh_pm_loss_deg");
+  r.value("continuous_pm_deg", {"continuous PM", "連続時間の位相余裕"}, lc.pm_deg, "deg");
+  r.value("discrete_pm_deg", {"discrete PM (ZOH plant, PID at 500 Hz)", "離散時間の位相余裕 (ZOH、500 Hz)"}, lz.pm_deg, "deg");
+  r.value("discrete_wc", {"discrete crossover", "離散時間のゲイン交差周波数"}, lz.wc, "rad/s");
+  r.value("zoh_pm_loss_deg", {"the ZOH's half-sample delay alone: ωc Ts/2", "ZOH の半サンプル遅れ ωc Ts/2"},
+          lc.wc * Ts / 2 * kDeg, "deg");
   // Dead time: e^{-sL} keeps |L| and lowers the phase by ωc L.
   std::vector<std::vector<std::string>> rows;
   std::size_t row = 0;
   for (double L : {0.0, 0.002, 0.005, 0.01, 0.02}) {
     const double pm = lc.pm_deg - lc.wc * L * kDeg;
     rows.push_back({fmt(L * 1000, 3), fmt(pm, 4)});
-    chapter::json_object(r, "/dead_time/" + std::to_string(row++), {{"delay", L}, {"pm_deg", pm}});
+    r.json("/dead_time/" + std::to_string(row++), program::json({{"delay", L}, {"pm_deg", pm}}));
   }
-  r.table({tr(r, {"dead time [ms]", "無駄時間 [ms]"}), "PM [deg]"}, rows);
-  r.value({"dead time that removes the whole margin, PM/ωc", "位相余裕を使い切る無駄時間 PM/ωc"}, lc.pm_deg / kDeg / lc.wc, "s", "dead_time_limit");
+  r.table({r.tr({"dead time [ms]", "無駄時間 [ms]"}), "PM [deg]"}, rows);
+  r.value("dead_time_limit", {"dead time that removes the whole margin, PM/ωc", "位相余裕を使い切る無駄時間 PM/ωc"},
+          lc.pm_deg / kDeg / lc.wc, "s");
   // The two PID forms on the same error sequence.
   quad::DiscretePid pos({d.Kqp, 1 / d.Ti, d.Td}, Ts, quad::PidForm::positional), inc({d.Kqp, 1 / d.Ti, d.Td}, Ts, quad::PidForm::incremental);
   double diff = 0.0;
@@ -400,7 +404,8 @@ void discrete_section(Report& r, const Case& c) {
     const double e = std::sin(0.01 * k) + (k > 100 ? 0.5 : 0.0);
     diff = std::max(diff, std::abs(pos.update(e) - inc.update(e)));
   }
-  r.value({"max |positional - incremental| over 1000 samples", "位置型と速度型の差の最大値 (1000 サンプル)"}, diff, "V", "pid_forms_difference");
+  r.value("pid_forms_difference", {"max |positional - incremental| over 1000 samples", "位置型と速度型の差の最大値 (1000 サンプル)"},
+          diff, "V");
 }
 
 struct Compare {
@@ -436,12 +441,14 @@ void simulation_section(Report& r, Case& c) {
   const ctl::TransferFunction Gp = quad::cascade_closed_loop(
       quad::pid_loop(k.Kq, k.tau, c.control.pitch.rate.K, 1 / c.control.pitch.rate.inv_Ti, c.control.pitch.rate.Td), c.control.pitch.outer);
   const Compare cp = compare(pf, pf.euler.col(1), Gp, pitch_plan.t_step, theta_ref);
-  r.value({"pitch step 5°: settling time (2 %), nonlinear", "ピッチ 5° ステップ: 整定時間 (2 %)、非線形"}, cp.settling_sim, "s", "pitch_settling_time");
-  r.value({"settling time, linear prediction", "整定時間、線形予測"}, cp.settling_lin, "s", "pitch_settling_time_linear");
-  r.value({"overshoot, nonlinear", "オーバーシュート、非線形"}, cp.overshoot_sim, "%", "pitch_overshoot");
-  r.value({"max |θ_nonlinear - θ_linear| / θ_ref", "max |θ_非線形 - θ_線形| / θ_ref"}, cp.max_error / theta_ref, "", "pitch_max_error");
-  r.integer({"controller samples with a clipped voltage", "電圧が飽和したサンプル数"}, pf.clipped_samples, "pitch_clipped_samples");
-  r.value({"simulation time for 2 s of flight", "2 s の飛行の計算時間"}, seconds, "s", "simulation_seconds");
+  r.value("pitch_settling_time", {"pitch step 5°: settling time (2 %), nonlinear", "ピッチ 5° ステップ: 整定時間 (2 %)、非線形"},
+          cp.settling_sim, "s");
+  r.value("pitch_settling_time_linear", {"settling time, linear prediction", "整定時間、線形予測"}, cp.settling_lin, "s");
+  r.value("pitch_overshoot", {"overshoot, nonlinear", "オーバーシュート、非線形"}, cp.overshoot_sim, "%");
+  r.value("pitch_max_error", {"max |θ_nonlinear - θ_linear| / θ_ref", "max |θ_非線形 - θ_線形| / θ_ref"},
+          cp.max_error / theta_ref);
+  r.integer("pitch_clipped_samples", {"controller samples with a clipped voltage", "電圧が飽和したサンプル数"}, pf.clipped_samples);
+  r.value("simulation_seconds", {"simulation time for 2 s of flight", "2 s の飛行の計算時間"}, seconds, "s");
   quad::FlightPlan alt_plan;
   alt_plan.t_end = 4.0;
   alt_plan.Z = -0.1;  // 10 cm up: the vertical PI (Kw is small) saturates the motors for steps much larger
@@ -449,11 +456,15 @@ void simulation_section(Report& r, Case& c) {
   const ctl::TransferFunction Ga = quad::cascade_closed_loop(
       quad::pi_loop(k.Kw, k.tau, c.control.altitude.rate.K, 1 / c.control.altitude.rate.inv_Ti), c.control.altitude.outer);
   const Compare ca = compare(af, af.x.col(quad::iZ), Ga, alt_plan.t_step, alt_plan.Z);
-  r.value({"altitude step 10 cm up: settling time (2 %), nonlinear", "高度 10 cm 上昇ステップ: 整定時間 (2 %)、非線形"}, ca.settling_sim, "s", "altitude_settling_time");
-  r.value({"settling time, linear prediction", "整定時間、線形予測"}, ca.settling_lin, "s", "altitude_settling_time_linear");
-  r.value({"overshoot, nonlinear", "オーバーシュート、非線形"}, ca.overshoot_sim, "%", "altitude_overshoot");
-  r.value({"max |Z_nonlinear - Z_linear| / |Z_ref|", "max |Z_非線形 - Z_線形| / |Z_ref|"}, ca.max_error / std::abs(alt_plan.Z), "", "altitude_max_error");
-  r.integer({"controller samples with a clipped voltage", "電圧が飽和したサンプル数"}, af.clipped_samples, "altitude_clipped_samples");
+  r.value("altitude_settling_time",
+          {"altitude step 10 cm up: settling time (2 %), nonlinear", "高度 10 cm 上昇ステップ: 整定時間 (2 %)、非線形"},
+          ca.settling_sim, "s");
+  r.value("altitude_settling_time_linear", {"settling time, linear prediction", "整定時間、線形予測"}, ca.settling_lin, "s");
+  r.value("altitude_overshoot", {"overshoot, nonlinear", "オーバーシュート、非線形"}, ca.overshoot_sim, "%");
+  r.value("altitude_max_error", {"max |Z_nonlinear - Z_linear| / |Z_ref|", "max |Z_非線形 - Z_線形| / |Z_ref|"},
+          ca.max_error / std::abs(alt_plan.Z));
+  r.integer("altitude_clipped_samples", {"controller samples with a clipped voltage", "電圧が飽和したサンプル数"},
+            af.clipped_samples);
   // Disturbance: rate loops only, 0.2 V on δe, P (gain of the PID) against the PI of the optimal line.
   quad::FlightPlan dist;
   dist.outer_loops = false;
@@ -465,39 +476,40 @@ void simulation_section(Report& r, Case& c) {
   withPI.pitch.rate = {pi.Kp, 1 / pi.Ti, 0.0};
   const quad::Flight fP = quad::fly(p, withP, dist), fPI = quad::fly(p, withPI, dist);
   const Eigen::Index last = fP.t.size() - 1;
-  r.value({"P: q at the end", "P: 最後の q"}, fP.x(last, quad::iq), "rad/s", "disturbance_q_P");
-  r.value({"0.2/Kqp (final value theorem)", "0.2/Kqp (最終値の定理)"}, 0.2 / c.rate_pid.Kqp, "rad/s", "disturbance_q_P_predicted");
-  r.value({"PI (PM 50°): q at the end", "PI (PM 50°): 最後の q"}, fPI.x(last, quad::iq), "rad/s", "disturbance_q_PI");
+  r.value("disturbance_q_P", {"P: q at the end", "P: 最後の q"}, fP.x(last, quad::iq), "rad/s");
+  r.value("disturbance_q_P_predicted", {"0.2/Kqp (final value theorem)", "0.2/Kqp (最終値の定理)"}, 0.2 / c.rate_pid.Kqp,
+          "rad/s");
+  r.value("disturbance_q_PI", {"PI (PM 50°): q at the end", "PI (PM 50°): 最後の q"}, fPI.x(last, quad::iq), "rad/s");
   r.conclusion({"the disturbance is rejected by PI but not by P", "外乱は PI 制御では抑制され、比例制御では残る"});
   // Figures.
-  ctl::Axes at = axes(tr(r, {"attitude (pitch step)", "姿勢角 (ピッチステップ)"}), "[deg]");
-  plot(at, "θ", pf.t, pf.euler.col(1) * kDeg);
-  plot(at, "φ", pf.t, pf.euler.col(0) * kDeg);
+  program::Axes at = time_axes(r.tr({"attitude (pitch step)", "姿勢角 (ピッチステップ)"}), "[deg]");
+  at.plot("θ", pf.t, pf.euler.col(1) * kDeg);
+  at.plot("φ", pf.t, pf.euler.col(0) * kDeg);
   const Eigen::Index k0 = static_cast<Eigen::Index>(std::lround(pitch_plan.t_step * 500));
   const VectorXd tl = pf.t.tail(pf.t.size() - k0);
-  plot(at, tr(r, {"θ linear", "θ 線形"}), tl, theta_ref * kDeg * ctl::step(Gp, (tl.array() - pitch_plan.t_step).matrix()).y.col(0), "dashed");
-  ctl::Axes ar = axes(tr(r, {"rates", "角速度"}), "[rad/s]");
-  plot(ar, "p", pf.t, pf.x.col(quad::ip));
-  plot(ar, "q", pf.t, pf.x.col(quad::iq));
-  plot(ar, "r", pf.t, pf.x.col(quad::ir));
-  ctl::Axes av = axes(tr(r, {"motor voltages", "モータ電圧"}), "e [V]");
+  at.plot(r.tr({"θ linear", "θ 線形"}), tl, theta_ref * kDeg * ctl::step(Gp, (tl.array() - pitch_plan.t_step).matrix()).y.col(0), "dashed");
+  program::Axes ar = time_axes(r.tr({"rates", "角速度"}), "[rad/s]");
+  ar.plot("p", pf.t, pf.x.col(quad::ip));
+  ar.plot("q", pf.t, pf.x.col(quad::iq));
+  ar.plot("r", pf.t, pf.x.col(quad::ir));
+  program::Axes av = time_axes(r.tr({"motor voltages", "モータ電圧"}), "e [V]");
   const char* names[4] = {"FR", "FL", "RR", "RL"};
-  for (int m = 0; m < 4; ++m) plot(av, names[m], pf.t, pf.volts.col(m));
-  r.figure(ctl::Figure{"flight_pitch_step", tr(r, {"Pitch step of 5° (nonlinear)", "ピッチ 5° ステップ (非線形)"}), {at, ar, av}});
-  ctl::Axes az = axes(tr(r, {"altitude", "高度"}), "-Z [m]");
-  plot(az, tr(r, {"nonlinear", "非線形"}), af.t, -af.x.col(quad::iZ));
-  ctl::Axes top{tr(r, {"trajectory seen from the side (pitch step)", "軌跡 (側面、ピッチステップ)"}), "X [m]", "-Z [m]", false, false, false, {}, {}, {}, {}};
-  plot(top, "X, -Z", pf.x.col(quad::iX), -pf.x.col(quad::iZ));
-  ctl::Axes ad = axes(tr(r, {"pitch rate under a 0.2 V disturbance", "0.2 V の外乱に対するピッチレート"}), "q [rad/s]");
-  plot(ad, "P", fP.t, fP.x.col(quad::iq));
-  plot(ad, "PI", fPI.t, fPI.x.col(quad::iq));
-  r.figure(ctl::Figure{"flight_altitude_disturbance", tr(r, {"Altitude step, trajectory, disturbance", "高度ステップ、軌跡、外乱"}), {az, top, ad}});
+  for (int m = 0; m < 4; ++m) av.plot(names[m], pf.t, pf.volts.col(m));
+  r.figure(program::Figure{"flight_pitch_step", r.tr({"Pitch step of 5° (nonlinear)", "ピッチ 5° ステップ (非線形)"}), {at, ar, av}});
+  program::Axes az = time_axes(r.tr({"altitude", "高度"}), "-Z [m]");
+  az.plot(r.tr({"nonlinear", "非線形"}), af.t, -af.x.col(quad::iZ));
+  program::Axes top{r.tr({"trajectory seen from the side (pitch step)", "軌跡 (側面、ピッチステップ)"}), "X [m]", "-Z [m]", false, false, false, {}, {}, {}, {}};
+  top.plot("X, -Z", pf.x.col(quad::iX), -pf.x.col(quad::iZ));
+  program::Axes ad = time_axes(r.tr({"pitch rate under a 0.2 V disturbance", "0.2 V の外乱に対するピッチレート"}), "q [rad/s]");
+  ad.plot("P", fP.t, fP.x.col(quad::iq));
+  ad.plot("PI", fPI.t, fPI.x.col(quad::iq));
+  r.figure(program::Figure{"flight_altitude_disturbance", r.tr({"Altitude step, trajectory, disturbance", "高度ステップ、軌跡、外乱"}), {az, top, ad}});
   c.measured = "pitch 5° settles in " + fmt(cp.settling_sim, 3) + " s (linear " + fmt(cp.settling_lin, 3) + " s), altitude 10 cm in " +
                fmt(ca.settling_sim, 3) + " s (linear " + fmt(ca.settling_lin, 3) + " s); P leaves q = " + fmt(fP.x(last, quad::iq), 3) +
                " rad/s under 0.2 V, PI " + fmt(std::abs(fPI.x(last, quad::iq)), 2) + " rad/s; 2 s of flight computed in " +
                fmt(seconds * 1000, 2) + " ms.";
-  chapter::json_object(r, "/simulation", {{"pitch_settling_time", cp.settling_sim}, {"pitch_settling_time_linear", cp.settling_lin},
-                                          {"altitude_settling_time", ca.settling_sim}, {"altitude_settling_time_linear", ca.settling_lin}});
+  r.json("/simulation", program::json({{"pitch_settling_time", cp.settling_sim}, {"pitch_settling_time_linear", cp.settling_lin},
+                                          {"altitude_settling_time", ca.settling_sim}, {"altitude_settling_time_linear", ca.settling_lin}}));
 }
 
 void closing_section(Report& r, const Case& c) {
@@ -518,13 +530,13 @@ void closing_section(Report& r, const Case& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const ctl::ProgramInfo info{
+  const program::ProgramInfo info{
       "case_quadcopter",
       {"Case study: the quadcopter", "ケーススタディ: マルチコプタの運動と制御"},
       "マルチコプタの運動と制御 (1)-(14), 伝達関数, P/PI/PID",
       {{"mass, Ix, Iy, Iz, Ix_printed, Iy_printed, Iz_printed", "total mass and the body inertias (computed, used; printed)"},
        {"omega0, e0, hover_residual", "hover equilibrium and |xdot| of the nonlinear model there"},
-       {"jacobian_error_A, jacobian_error_B", "closed-form linearisation vs numerical Jacobian"},
+       {"jacobian_error_A, jacobian_error_B", "closed-form linearization vs numerical Jacobian"},
        {"tau, Kw, Kp, Kq, Kr", "transfer-function parameters"},
        {"p_control {Kqp, wc, pm_deg}", "P rate control"},
        {"pi_table [{pm_deg, wc, Kp, Ti, ...}]", "PI designs on the optimal line, with Ipopt's"},
@@ -532,14 +544,14 @@ int main(int argc, char** argv) {
        {"dead_time [{delay, pm_deg}]", "phase margin of the PID loop with a dead time"},
        {"pitch_*, altitude_*, disturbance_*", "the nonlinear flights and their linear predictions"},
        {"simulation {…settling times}", "settling figures of the simulation"}}};
-  const ctl::Options options = ctl::parse_options(argc, argv, info);
+  const program::Options options = program::parse_options(argc, argv, info);
   try {
     Report r(info, options);
     r.chapter("quadcopter", {"The quadcopter", "マルチコプタの運動と制御"});
     Case c;
     c.p = quad::make_parameters();
     model_section(r, c);
-    linearisation_section(r, c);
+    linearization_section(r, c);
     p_section(r, c);
     pi_section(r, c);
     pid_section(r, c);

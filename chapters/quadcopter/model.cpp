@@ -1,5 +1,7 @@
 #include "model.hpp"
 
+#include <ctl/ode.hpp>
+
 #include "attitude.hpp"
 
 namespace quad {
@@ -37,11 +39,8 @@ State derivative(const Parameters& p, const State& x, const Voltages& e, const E
 }
 
 State rk4_step(const Parameters& p, const State& x, const Voltages& e, double h, const Eigen::Vector3d& d) {
-  const State k1 = derivative(p, x, e, d);
-  const State k2 = derivative(p, x + 0.5 * h * k1, e, d);
-  const State k3 = derivative(p, x + 0.5 * h * k2, e, d);
-  const State k4 = derivative(p, x + h * k3, e, d);
-  return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  const ctl::OdeRhs f = [&](double, const Eigen::VectorXd& z) { return Eigen::VectorXd(derivative(p, z, e, d)); };
+  return ctl::rk4_step(f, 0.0, x, h);
 }
 
 Eigen::Vector4d controls_from_voltages(const Voltages& de) {

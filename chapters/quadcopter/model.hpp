@@ -35,7 +35,7 @@ Eigen::Vector3d rotor_moments(const Parameters& p, const Eigen::Vector4d& omega)
 // ẋ of the whole model at motor voltages e; `moment_disturbance` adds to the moments of (5) [Nm].
 State derivative(const Parameters& p, const State& x, const Voltages& e,
                  const Eigen::Vector3d& moment_disturbance = Eigen::Vector3d::Zero());
-// One classical Runge-Kutta step of `derivative` with e held.
+// One classical Runge-Kutta step (ctl::rk4_step) of `derivative` with e held.
 State rk4_step(const Parameters& p, const State& x, const Voltages& e, double h,
                const Eigen::Vector3d& moment_disturbance = Eigen::Vector3d::Zero());
 

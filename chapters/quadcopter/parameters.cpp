@@ -36,7 +36,7 @@ Inertia frame_plate(double m, double e, double a, InertiaModel model) {
   const double area = 4 * a * w + w * w;
   const double m_full = m * e * e / area;   // the square if the corners were filled
   const double m_corner = m * a * a / area; // one corner square
-  const double d = (e - a) / std::sqrt(2.0);  // centre of the frame to a corner square's centre
+  const double d = (e - a) / std::sqrt(2.0);  // center of the frame to a corner square's center
   const double iz = m_full * e * e / 6 - 4 * (m_corner * a * a / 6 + m_corner * d * d);
   if (model == InertiaModel::consistent) return {iz / 2, iz / 2, iz};
   const double m_bar = m * e * w / area, m_arm = m * a * w / area;

@@ -5,7 +5,7 @@
 // ¼ m r² + 1/12 m L², parallel-axis theorem I = I_cg + m d²). Inputs the text omits (g, J, l, the
 // part sizes and spacings) are those of the author's notebook (seeds/quadcopter_facts.md).
 //
-// Body axes: x forward, y right, z down; the centre of gravity is the origin.
+// Body axes: x forward, y right, z down; the center of gravity is the origin.
 namespace quad {
 
 // Principal moments of inertia about the part's (or the body's) own x, y, z axes [kg m²].
@@ -19,14 +19,14 @@ struct Geometry {
   double frame_arm = 0.127;                             // each arm's length from its root
   double leg_diameter = 0.030, leg_height = 0.036;      // solid cylinder under each motor
   double battery_x = 0.150, battery_y = 0.050, battery_z = 0.016;
-  // Vertical spacing between the parts' centres [m].
+  // Vertical spacing between the parts' centers [m].
   double motor_to_leg = 0.046, frame_to_battery = 0.018, frame_to_leg = 0.028;
 };
 
 struct Parameters {
   double g = 9.80665;                                       // [m/s²]
   double motor_mass = 0.045, frame_mass = 0.190, leg_mass = 0.020, battery_mass = 0.260;  // [kg]
-  double l = 0.18;        // distance between neighbouring motor centres [m]; lever arm l/2, (5)
+  double l = 0.18;        // distance between neighbouring motor centers [m]; lever arm l/2, (5)
   double J = 3.4e-6;      // rotor inertia of motor + propeller [kg m²], (3)
   double L = 3.7e-6;      // coil inductance [H], neglected in (2)
   double R = 0.12;        // coil resistance [Ω]
@@ -42,7 +42,7 @@ struct Parameters {
   double mass() const { return 4 * motor_mass + frame_mass + 4 * leg_mass + battery_mass; }
 };
 
-// Heights z of the parts' centres (z down) that put the centre of gravity at the origin, solved
+// Heights z of the parts' centers (z down) that put the center of gravity at the origin, solved
 // from the stated spacings: motor above leg by motor_to_leg, leg below frame by frame_to_leg,
 // battery below the frame by frame_to_battery (the notebook's layout).
 struct Heights {
@@ -50,7 +50,7 @@ struct Heights {
 };
 Heights part_heights(const Parameters& p);
 
-// The parts' own inertias about their centres.
+// The parts' own inertias about their centers.
 struct PartInertias {
   Inertia motor, frame, leg, battery;
 };

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "attitude.hpp"
-#include "linearisation.hpp"
+#include "linearization.hpp"
 
 namespace quad {
 

@@ -34,7 +34,7 @@ struct HeadingPID {
   double update(double e, long dt_ms);
 };
 
-/// Exact linearisation of (12-3)-(12-5) with x as the time axis (section 12-5, the time-axis state
+/// Exact linearization of (12-3)-(12-5) with x as the time axis (section 12-5, the time-axis state
 /// control form): y' = dy/dx = tan θ and y'' = v2/(v1 cos³θ), so v2 = w·v1·cos³θ makes y'' = w,
 /// linear in the new input. w = y_r'' + k1 e + k2 e' + k0 ∫e dx with e = y_r - y puts the error
 /// poles (in x, per metre) at the roots of s³ + k2 s² + k1 s + k0.

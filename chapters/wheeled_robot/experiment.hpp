@@ -13,7 +13,7 @@ namespace robot {
 /// The heading law of a run.
 enum class Steering {
   pid,        ///< (12-10) in the program's discrete form
-  time_axis,  ///< the exact-linearisation law of section 12-5
+  time_axis,  ///< the exact-linearization law of section 12-5
 };
 
 struct ExperimentConfig {

@@ -1,6 +1,7 @@
 #include "lane_change.hpp"
 
 #include <ctl/ctl.hpp>
+#include <ctl/collocation.hpp>
 
 #include <algorithm>
 #include <cmath>

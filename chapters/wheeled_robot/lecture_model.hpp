@@ -1,6 +1,6 @@
 #pragma once
 // The lecture's own analysis of the trajectory control (12-4): the ideal robot (12-3)-(12-5) or
-// its linearisation (12-11) under assumption 1 (v1 constant) with the PID law (12-10) in
+// its linearization (12-11) under assumption 1 (v1 constant) with the PID law (12-10) in
 // continuous form, the closed-loop polynomials of (12-14), and the program's speed loop (12-7) as
 // the discrete system it is at the loop's period.
 #include <Eigen/Dense>

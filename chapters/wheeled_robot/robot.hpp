@@ -27,7 +27,7 @@ WheelSpeeds wheel_speeds(double v1, double v2, double track);
 /// (D-11), (D-13): v1 and v2 from the wheel speeds.
 void body_speeds(const WheelSpeeds& w, double track, double& v1, double& v2);
 
-/// Position (x, y) of the axle centre [m] and heading θ [rad] in the ground frame (図 12-1).
+/// Position (x, y) of the axle center [m] and heading θ [rad] in the ground frame (図 12-1).
 struct Pose {
   double x = 0.0, y = 0.0, theta = 0.0;
 };

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "test_values.hpp"
+#include <ctl/linalg.hpp>
 
 namespace badinput {
 
@@ -32,8 +32,8 @@ std::vector<Case> nonlinear_cases(); // mechanics, optimize, collocation, figure
 
 /// Row-major matrix from a list of values (rows x cols).
 Eigen::MatrixXd mat(Eigen::Index rows, Eigen::Index cols, std::initializer_list<double> values);
-/// Column vector (the shared test helper).
-using ctl_test::vec;
+/// Column vector from a list (the library's).
+using ctl::vec;
 /// Complex column vector.
 Eigen::VectorXcd cvec(std::initializer_list<std::complex<double>> values);
 /// NaN and +Inf.

@@ -10,7 +10,7 @@ std::vector<Case> design_cases() {
   const Eigen::MatrixXd A = mat(2, 2, {0, 1, -2, -3}), B = mat(2, 1, {0, 1}), C = mat(1, 2, {1, 0}),
                         D = Eigen::MatrixXd::Zero(1, 1), I2 = Eigen::MatrixXd::Identity(2, 2), R1 = mat(1, 1, {1});
   const Eigen::MatrixXd nanA = mat(2, 2, {0, nan(), -2, -3}), rect = Eigen::MatrixXd::Ones(2, 3);
-  // Unstable mode 1 that the input does not reach (not stabilisable) and that the output does
+  // Unstable mode 1 that the input does not reach (not stabilizable) and that the output does
   // not see (not detectable).
   const Eigen::MatrixXd Au = mat(2, 2, {1, 0, 0, -1}), bu = mat(2, 1, {0, 1}), cu = mat(1, 2, {0, 1});
   const Eigen::VectorXcd p2 = cvec({-1, -2}), unpaired = cvec({{-1, 1}, {-2, 0}});
@@ -41,7 +41,7 @@ std::vector<Case> design_cases() {
       {"place_unpaired_complex", K::Value, {"place", "poles", "conjugat"}, [=] { ctl::place(A, I2, unpaired); }},
       {"place_uncontrollable", K::Structure, {"place", "not controllable"}, [=] { ctl::place(Au, bu, p2); }},
       {"place_inf_B", K::Value, {"place", "B"}, [=] { ctl::place(A, mat(2, 1, {inf(), 1}), p2); }},
-      {"place_report_unpaired", K::Value, {"place_report", "poles"}, [=] { ctl::place_report(A, B, unpaired); }},
+      {"place_report_unpaired", K::Value, {"place_checked", "poles"}, [=] { ctl::place_checked(A, B, unpaired); }},
       {"placement_errors_K_size", K::Dimension, {"placement_errors", "K"},
        [=] { ctl::placement_errors(A, B, mat(1, 3, {1, 1, 1}), p2); }},
       {"placement_errors_K_nan", K::Value, {"placement_errors", "K"},
@@ -52,21 +52,21 @@ std::vector<Case> design_cases() {
       {"care_R_size", K::Dimension, {"care", "R"}, [=] { ctl::care(A, B, I2, I2); }},
       {"care_Q_size", K::Dimension, {"care", "Q"}, [=] { ctl::care(A, B, R1, R1); }},
       {"care_nan_A", K::Value, {"care", "A"}, [=] { ctl::care(nanA, B, I2, R1); }},
-      {"care_not_stabilisable", K::Structure, {"care", "stabilis"}, [=] { ctl::care(Au, bu, I2, R1); }},
+      {"care_not_stabilizable", K::Structure, {"care", "stabilizable"}, [=] { ctl::care(Au, bu, I2, R1); }},
       {"care_hamiltonian_on_axis", K::Structure, {"care", "imaginary axis"},
        [] { ctl::care(mat(2, 2, {0, 1, -1, 0}), mat(2, 1, {0, 1}), Eigen::MatrixXd::Zero(2, 2), mat(1, 1, {1})); }},
       {"care_cross_term_indefinite", K::Value, {"care", "N"},
        [=] { ctl::care(A, B, I2, R1, mat(2, 1, {5, 5})); }},
-      {"care_report_Q_not_symmetric", K::Value, {"care_report", "Q"}, [=] { ctl::care_report(A, B, nonsym, R1); }},
+      {"care_report_Q_not_symmetric", K::Value, {"care_checked", "Q"}, [=] { ctl::care_checked(A, B, nonsym, R1); }},
       {"care_residual_X_size", K::Dimension, {"care_residual", "X"}, [=] { ctl::care_residual(A, B, I2, R1, R1); }},
       {"care_residual_R_indefinite", K::Value, {"care_residual", "R"},
        [=] { ctl::care_residual(A, B, I2, mat(1, 1, {0}), I2); }},
       {"dare_R_indefinite", K::Value, {"dare", "R"}, [=] { ctl::dare(A, B, I2, mat(1, 1, {-1})); }},
       {"dare_Q_not_symmetric", K::Value, {"dare", "Q"}, [=] { ctl::dare(A, B, nonsym, R1); }},
-      {"dare_not_stabilisable", K::Structure, {"dare", "stabilis"},
+      {"dare_not_stabilizable", K::Structure, {"dare", "stabilizable"},
        [=] { ctl::dare(mat(2, 2, {2, 0, 0, 0.5}), bu, I2, R1); }},
       {"dare_B_rows", K::Dimension, {"dare", "B"}, [=] { ctl::dare(A, R1, I2, R1); }},
-      {"dare_report_nan_Q", K::Value, {"dare_report", "Q"}, [=] { ctl::dare_report(A, B, nanA, R1); }},
+      {"dare_report_nan_Q", K::Value, {"dare_checked", "Q"}, [=] { ctl::dare_checked(A, B, nanA, R1); }},
       {"lyap_not_square", K::Dimension, {"lyap", "A"}, [=] { ctl::lyap(rect, I2); }},
       {"lyap_Q_size", K::Dimension, {"lyap", "Q"}, [=] { ctl::lyap(A, R1); }},
       {"lyap_singular_operator", K::Structure, {"lyap", "unique"}, [=] { ctl::lyap(mat(2, 2, {0, 1, -1, 0}), I2); }},
@@ -81,13 +81,13 @@ std::vector<Case> design_cases() {
       // regulator.hpp
       {"lqr_Q_indefinite", K::Value, {"lqr", "Q"}, [=] { ctl::lqr(A, B, indefinite, R1); }},
       {"lqr_R_indefinite", K::Value, {"lqr", "R"}, [=] { ctl::lqr(A, B, I2, mat(1, 1, {-2})); }},
-      {"lqr_not_stabilisable", K::Structure, {"lqr", "stabilis"}, [=] { ctl::lqr(Au, bu, I2, R1); }},
+      {"lqr_not_stabilizable", K::Structure, {"lqr", "stabilizable"}, [=] { ctl::lqr(Au, bu, I2, R1); }},
       {"lqr_B_rows", K::Dimension, {"lqr", "B"}, [=] { ctl::lqr(A, R1, I2, R1); }},
       {"lqr_nan_R", K::Value, {"lqr", "R"}, [=] { ctl::lqr(A, B, I2, mat(1, 1, {nan()})); }},
       {"lqr_cross_term_size", K::Dimension, {"lqr", "N"}, [=] { ctl::lqr(A, B, I2, R1, I2); }},
       {"lqr_sys_Q_size", K::Dimension, {"lqr", "Q"}, [=] { ctl::lqr(plant, R1, R1); }},
       {"dlqr_R_indefinite", K::Value, {"dlqr", "R"}, [=] { ctl::dlqr(A, B, I2, mat(1, 1, {-1})); }},
-      {"dlqr_not_stabilisable", K::Structure, {"dlqr", "stabilis"},
+      {"dlqr_not_stabilizable", K::Structure, {"dlqr", "stabilizable"},
        [=] { ctl::dlqr(mat(2, 2, {2, 0, 0, 0.5}), bu, I2, R1); }},
       {"lqe_R_indefinite", K::Value, {"lqe", "R"}, [=] { ctl::lqe(A, I2, C, I2, mat(1, 1, {-1})); }},
       {"lqe_not_detectable", K::Structure, {"lqe", "detectab"}, [=] { ctl::lqe(Au, I2, cu, I2, R1); }},

@@ -115,6 +115,8 @@ std::vector<Case> model_cases() {
       {"observable_rank_C_cols", K::Dimension, {"observable_rank", "C"}, [=] { ctl::observable_rank(A, B); }},
       {"is_stabilizable_nan", K::Value, {"is_stabilizable", "A"}, [=] { ctl::is_stabilizable(nanA, B); }},
       {"is_detectable_C_cols", K::Dimension, {"is_detectable", "C"}, [=] { ctl::is_detectable(A, B); }},
+      {"is_stabilizable_sys_nan", K::Value, {"is_stabilizable", "sys.A"}, [=] { ctl::is_stabilizable(nan_model); }},
+      {"is_detectable_sys_nan", K::Value, {"is_detectable", "sys.A"}, [=] { ctl::is_detectable(nan_model); }},
   };
 }
 

@@ -1,5 +1,7 @@
 // Bad inputs of mechanics.hpp, optimize.hpp, collocation.hpp and figure.hpp.
 #include <ctl/ctl.hpp>
+#include <ctl/collocation.hpp>
+#include <program/program.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -145,17 +147,17 @@ std::vector<Case> nonlinear_cases() {
       {"figure_write_blocked_folder", K::Value, {"Figure::write", "ctl_badinput_not_a_folder"},
        [=] {
          std::ofstream(blocked) << "a file where the folder should be\n";
-         ctl::Figure f;
+         program::Figure f;
          f.name = "fig";
          f.write(blocked);
        }},
       {"axes_add_sizes", K::Dimension, {"Axes::add", "y"},
        [] {
-         ctl::Axes a;
+         program::Axes a;
          a.add("curve", vec({0, 1, 2}), vec({0, 1}));
        }},
       {"bode_figure_labels", K::Dimension, {"bode_figure", "labels"},
-       [] { ctl::bode_figure("f", "t", {ctl::bode(ctl::tf(vec({1}), vec({1, 1})))}, {}); }},
+       [] { program::bode_figure("f", "t", {ctl::bode(ctl::tf(vec({1}), vec({1, 1})))}, {}); }},
   };
 }
 

@@ -90,6 +90,10 @@ std::vector<Case> response_cases() {
       {"margin_zero_den", K::Value, {"margin", "L.den"}, [=] { ctl::margin(zero_den); }},
       // ode.hpp
       {"rk4_zero_steps", K::Value, {"rk4", "steps"}, [=] { ctl::rk4(decay, x0, 0, 1, 0); }},
+      {"rk4_step_zero_h", K::Value, {"rk4_step", "h"}, [=] { ctl::rk4_step(decay, 0, x0, 0); }},
+      {"rk4_step_empty_x", K::Dimension, {"rk4_step", "x"}, [=] { ctl::rk4_step(decay, 0, Eigen::VectorXd(), 0.1); }},
+      {"time_grid_not_a_multiple", K::Value, {"time_grid", "t_end", "dt"}, [=] { ctl::time_grid(1.0, 0.3); }},
+      {"time_grid_nan_dt", K::Value, {"time_grid", "dt"}, [=] { ctl::time_grid(1.0, nan()); }},
       {"rk4_t1_before_t0", K::Value, {"rk4", "t1"}, [=] { ctl::rk4(decay, x0, 1, 0, 10); }},
       {"rk4_nan_time", K::Value, {"rk4", "t0"}, [=] { ctl::rk4(decay, x0, nan(), 1, 10); }},
       {"rk4_empty_f", K::Value, {"rk4", "f"}, [=] { ctl::rk4(ctl::OdeRhs(), x0, 0, 1, 10); }},

@@ -21,8 +21,8 @@
 //   frequency.hpp     freqresp, bode, logspace, allmargin, margin
 //   ode.hpp           rk4, dopri45, close_loop
 //   lyapunov_function.hpp  lyapunov_trace
-//   placement.hpp     acker, place, place_report, placement_errors
-//   riccati.hpp       care (with and without N), care_report, care_residual, dare, dare_report, lyap,
+//   placement.hpp     acker, place, place_checked, placement_errors
+//   riccati.hpp       care (with and without N), care_checked, care_residual, dare, dare_checked, lyap,
 //                     sylvester, dlyap, gram (type enum, char, matrices)
 //   regulator.hpp     lqr (matrices, N, model), dlqr, lqe, dlqe
 //   kalman.hpp        simulate_kalman
@@ -40,13 +40,14 @@
 #include <gtest/gtest.h>
 
 #include <ctl/ctl.hpp>
+#include <ctl/collocation.hpp>
 
 #include <cmath>
 #include <limits>
 #include <set>
-#include <typeinfo>
 
 #include "badinput_case.hpp"
+#include "expect_error.hpp"
 
 namespace badinput {
 
@@ -70,24 +71,13 @@ double inf() { return std::numeric_limits<double>::infinity(); }
 
 namespace {
 
-const char* kind_name(Kind k) {
-  switch (k) {
-    case Kind::Dimension: return "DimensionError";
-    case Kind::Value: return "ValueError";
-    case Kind::Structure: return "StructureError";
-    case Kind::Convergence: return "ConvergenceError";
-  }
-  return "?";
-}
-
-bool is_kind(const ctl::Error& e, Kind k) {
-  switch (k) {
-    case Kind::Dimension: return dynamic_cast<const ctl::DimensionError*>(&e) != nullptr;
-    case Kind::Value: return dynamic_cast<const ctl::ValueError*>(&e) != nullptr;
-    case Kind::Structure: return dynamic_cast<const ctl::StructureError*>(&e) != nullptr;
-    case Kind::Convergence: return dynamic_cast<const ctl::ConvergenceError*>(&e) != nullptr;
-  }
-  return false;
+// The row's call throws E whose message starts with the function (checks.hpp: "<function>:
+// <argument> ...") and contains every word of the row.
+template <class E>
+void expect_row(const Case& c) {
+  std::vector<std::string> parts = c.words;
+  parts.push_back("^" + c.words.front() + ":");
+  EXPECT_THROW_MESSAGE(c.call(), E, parts) << c.id;
 }
 
 std::vector<Case> all_cases() {
@@ -103,20 +93,11 @@ class BadInput : public ::testing::TestWithParam<Case> {};
 
 TEST_P(BadInput, ThrowsTheRightKindNamingFunctionAndArgument) {
   const Case& c = GetParam();
-  try {
-    c.call();
-    ADD_FAILURE() << c.id << ": returned normally; expected ctl::" << kind_name(c.kind);
-  } catch (const ctl::Error& e) {
-    const std::string what = e.what();
-    EXPECT_TRUE(is_kind(e, c.kind)) << c.id << ": expected ctl::" << kind_name(c.kind) << ", got " << typeid(e).name()
-                                    << ": " << what;
-    // The message starts with the function (checks.hpp: "<function>: <argument> ...").
-    EXPECT_EQ(what.rfind(c.words.front() + ":", 0), 0u) << c.id << ": message does not start with \"" << c.words.front()
-                                                        << ":\": " << what;
-    for (const std::string& w : c.words)
-      EXPECT_NE(what.find(w), std::string::npos) << c.id << ": message lacks \"" << w << "\": " << what;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << c.id << ": threw " << typeid(e).name() << " (not a ctl::Error): " << e.what();
+  switch (c.kind) {
+    case Kind::Dimension: return expect_row<ctl::DimensionError>(c);
+    case Kind::Value: return expect_row<ctl::ValueError>(c);
+    case Kind::Structure: return expect_row<ctl::StructureError>(c);
+    case Kind::Convergence: return expect_row<ctl::ConvergenceError>(c);
   }
 }
 

@@ -42,7 +42,7 @@ TEST(Borderline, MarginallyStableSystemIsNotStableButSimulates) {
   const ctl::Response r = ctl::step(osc, t);
   ASSERT_TRUE(r.y.allFinite());
   for (Eigen::Index k = 0; k < t.size(); ++k) EXPECT_NEAR(r.y(k, 0), 1.0 - std::cos(t(k)), 1e-12);
-  // An integrator is stabilisable through its input and has an LQR (the textbook double integrator).
+  // An integrator is stabilizable through its input and has an LQR (the textbook double integrator).
   const ctl::LqrResult lq = ctl::lqr(mat(2, 2, {0, 1, 0, 0}), mat(2, 1, {0, 1}), Eigen::MatrixXd::Identity(2, 2),
                                      mat(1, 1, {1}));
   EXPECT_NEAR(lq.K(0, 0), 1.0, 1e-10);
@@ -79,7 +79,7 @@ TEST(Borderline, ZeroToleranceAndSingleStepAreValid) {
 TEST(Borderline, SingularRIsAcceptedByDareWhenRPlusBXBIsDefinite) {
   // dare needs R + B'XB ≻ 0, not R ≻ 0 (riccati.hpp): a free input weight is legal in discrete time.
   const Eigen::MatrixXd A = mat(1, 1, {2}), B = mat(1, 1, {1}), Q = mat(1, 1, {1}), R = mat(1, 1, {0});
-  const ctl::DareResult d = ctl::dare_report(A, B, Q, R);
+  const ctl::DareResult d = ctl::dare_checked(A, B, Q, R);
   // X = A²X - A²X²/X + Q = Q when R = 0: X = 1, K = A = 2 (deadbeat), pole 0.
   EXPECT_NEAR(d.X(0, 0), 1.0, 1e-12);
   EXPECT_NEAR(d.K(0, 0), 2.0, 1e-12);

@@ -1,8 +1,10 @@
 // Lagrange's equations by automatic differentiation: the cost of one forward-dynamics evaluation
-// q̈ = M⁻¹(F − h) of the capstone's cart-pole (target: under 2 µs), and of its linearisation.
+// q̈ = M⁻¹(F − h) of the capstone's cart-pole (target: under 2 µs), and of its linearization.
 #include <benchmark/benchmark.h>
 
 #include "cart_pole.hpp"
+
+#include <ctl/collocation.hpp>
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "design.hpp"
-#include "linearisation.hpp"
+#include "linearization.hpp"
 #include "model.hpp"
 
 namespace {

@@ -12,12 +12,12 @@ import json
 import sys
 from pathlib import Path
 
-# Cases that have no stabilising solution in double precision (see the notes in care.json):
+# Cases that have no stabilizing solution in double precision (see the notes in care.json):
 #   carex_2.5 (eps = 0): the Hamiltonian has eigenvalues exactly at ±i (a double pair);
 #   carex_2.5_eps1e-12: after rounding, the stored data's Hamiltonian is on the axis too;
 #   carex_2.8_eps1e-09 / 1e-12: closed-loop abscissa -5e-19 / -5e-25, far below the
 #   resolution eps·‖H‖ ≈ 1e-15 of the data (condition estimate 5e16 / 2e16).
-# For the first two a double-precision solver finds the "almost stabilising" solution to ~1e-8
+# For the first two a double-precision solver finds the "almost stabilizing" solution to ~1e-8
 # or reports failure; both are accepted ("either"). The last two must raise StructureError.
 EXPECT = {
     "carex_2.5": "either",

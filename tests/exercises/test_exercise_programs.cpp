@@ -431,7 +431,7 @@ TEST(Ex06Solution, SameNumbersAsTheChapterProgram) {
 
 // 演習3 on the lecture's data: the numbers of the chapter program ch03_system_representation (held
 // to the lecture by its program test): f(t) of 1/s, K/(s + T), w/(s² + w²) (corrected, ERRATA) and
-// 1/(s² + s + 1) for K = 2, T = 3, w = 2 at t = 0, 0.5, 1, 2; the realisations of 演習3-3 and
+// 1/(s² + s + 1) for K = 2, T = 3, w = 2 at t = 0, 0.5, 1, 2; the realizations of 演習3-3 and
 // (3-17) with C(sI - A)⁻¹B = 2/(s² + 3s + 2). 演習3-1: every numerical integral equals F(s).
 TEST(Ex03Solution, SameNumbersAsTheChapterProgram) {
   if (!have("ex03_solution")) GTEST_SKIP() << "no solutions/ in this course";

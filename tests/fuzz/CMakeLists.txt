@@ -8,7 +8,7 @@
 add_library(ctl_fuzz_targets STATIC targets/grader_output_target.cpp targets/figure_target.cpp
             ${PROJECT_SOURCE_DIR}/tests/grading/grader_output.cpp)
 target_include_directories(ctl_fuzz_targets PUBLIC targets ${PROJECT_SOURCE_DIR}/tests/grading)
-target_link_libraries(ctl_fuzz_targets PUBLIC ctl nlohmann_json::nlohmann_json PRIVATE ctl_warnings)
+target_link_libraries(ctl_fuzz_targets PUBLIC ctl ctl_program PRIVATE ctl_warnings)
 
 foreach(target fuzz_grader_output fuzz_figure_file)
   add_executable(${target} ${target}.cpp)
@@ -19,14 +19,14 @@ endforeach()
 # The exercise programs: the driver, and each exNN_main.cpp with its main() renamed fuzz_main_exNN
 # (a preprocessor definition; the program's source is untouched) linked with the solution.
 set(exercises ${PROJECT_SOURCE_DIR}/exercises)
-add_executable(fuzz_exercise_input fuzz_exercise_input.cpp ${exercises}/exercise_driver.cpp)
+add_executable(fuzz_exercise_input fuzz_exercise_input.cpp)
 target_include_directories(fuzz_exercise_input PRIVATE targets ${exercises})
-target_link_libraries(fuzz_exercise_input PRIVATE ctl nlohmann_json::nlohmann_json ctl_warnings)
+target_link_libraries(fuzz_exercise_input PRIVATE ctl_program ctl_warnings)
 target_link_options(fuzz_exercise_input PRIVATE -fsanitize=fuzzer)
 foreach(n 01 02 03 04 05 06 07 08 09 10)
   add_library(fuzz_ex${n} OBJECT ${exercises}/ex${n}_main.cpp ${PROJECT_SOURCE_DIR}/solutions/ex${n}.cpp)
   target_include_directories(fuzz_ex${n} PRIVATE ${exercises})
-  target_link_libraries(fuzz_ex${n} PRIVATE ctl nlohmann_json::nlohmann_json ctl_warnings)
+  target_link_libraries(fuzz_ex${n} PRIVATE ctl_program ctl_warnings)
   set_source_files_properties(${exercises}/ex${n}_main.cpp
                               PROPERTIES COMPILE_DEFINITIONS main=fuzz_main_ex${n})
   target_sources(fuzz_exercise_input PRIVATE $<TARGET_OBJECTS:fuzz_ex${n}>)

@@ -56,7 +56,7 @@ int uniform_int(std::mt19937_64& g, int lo, int hi);
 // when |got - want| > atol + rtol·max|want| anywhere, or when the sizes differ. NaN never passes.
 bool close(const std::string& what, const Eigen::MatrixXd& got, const Eigen::MatrixXd& want, double rtol, double atol);
 bool close(const std::string& what, double got, double want, double rtol, double atol);
-// Polynomials compared after normalising both to monic (the leading coefficient 1).
+// Polynomials compared after normalizing both to monic (the leading coefficient 1).
 bool same_polynomial(const std::string& what, const Eigen::VectorXd& got, const Eigen::VectorXd& want, double rtol);
 // A set of roots compared through the coefficients of the polynomial they make (independent of
 // order and robust for repeated roots): poly(got) against the monic `want`.

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ctl/errors.hpp"
+
 namespace grade {
 
 std::string clip(const std::string& s, std::size_t n) {
@@ -41,58 +43,19 @@ const json& get(const json& j, const std::string& key) {
   return j.at(key);
 }
 double number(const json& j) {
-  if (j.is_number()) return j.get<double>();
-  if (j.is_string()) {
-    const std::string s = j.get<std::string>();
-    if (s == "inf") return INFINITY;
-    if (s == "-inf") return -INFINITY;
+  try {
+    return program::number_from_json(j, "a number");
+  } catch (const ctl::Error&) {
+    return NAN;  // no comparison passes
   }
-  return NAN;
 }
-Eigen::VectorXd vector(const json& j, const std::string& what) {
-  if (!j.is_array()) throw std::runtime_error("'" + what + "' is not a list of numbers: " + clip(json_text(j), 100));
-  Eigen::VectorXd v(static_cast<Eigen::Index>(j.size()));
-  for (std::size_t i = 0; i < j.size(); ++i) v(static_cast<Eigen::Index>(i)) = number(j[i]);
-  return v;
-}
-Eigen::MatrixXd matrix(const json& j, const std::string& what) {
-  if (!j.is_array() || j.empty() || !j[0].is_array()) throw std::runtime_error("'" + what + "' is not a list of rows: " + clip(json_text(j), 100));
-  Eigen::MatrixXd M(static_cast<Eigen::Index>(j.size()), static_cast<Eigen::Index>(j[0].size()));
-  for (std::size_t i = 0; i < j.size(); ++i) {
-    if (!j[i].is_array() || j[i].size() != j[0].size()) throw std::runtime_error("the rows of '" + what + "' differ in length");
-    for (std::size_t k = 0; k < j[i].size(); ++k) M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = number(j[i][k]);
-  }
-  return M;
-}
+Eigen::VectorXd vector(const json& j, const std::string& what) { return program::vector_from_json(j, "'" + what + "'"); }
+Eigen::MatrixXd matrix(const json& j, const std::string& what) { return program::matrix_from_json(j, "'" + what + "'"); }
 std::complex<double> complex_number(const json& j, const std::string& what) {
-  if (j.is_number()) return {j.get<double>(), 0.0};
-  if (j.is_array() && j.size() == 2) return {number(j[0]), number(j[1])};
-  throw std::runtime_error("'" + what + "' is not a complex number [re, im]: " + clip(json_text(j), 100));
+  return program::complex_from_json(j, "'" + what + "'");
 }
 Eigen::VectorXcd complex_vector(const json& j, const std::string& what) {
-  if (!j.is_array()) throw std::runtime_error("'" + what + "' is not a list of [re, im]");
-  Eigen::VectorXcd v(static_cast<Eigen::Index>(j.size()));
-  for (std::size_t i = 0; i < j.size(); ++i) v(static_cast<Eigen::Index>(i)) = complex_number(j[i], what);
-  return v;
-}
-json to_json(const Eigen::MatrixXd& M) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    json r = json::array();
-    for (Eigen::Index k = 0; k < M.cols(); ++k) r.push_back(M(i, k));
-    rows.push_back(r);
-  }
-  return rows;
-}
-json to_json(const Eigen::VectorXd& v) {
-  json a = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
-}
-json to_json(const Eigen::VectorXcd& v) {
-  json a = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(json::array({v(i).real(), v(i).imag()}));
-  return a;
+  return program::complex_vector_from_json(j, "'" + what + "'");
 }
 
 }  // namespace grade

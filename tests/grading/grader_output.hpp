@@ -5,12 +5,13 @@
 #include <Eigen/Dense>
 #include <complex>
 #include <cstddef>
-#include <nlohmann/json.hpp>
+#include <program/json_codec.hpp>
 #include <string>
 
 namespace grade {
 
-using json = nlohmann::json;
+using program::json;
+using program::to_json;
 
 // The item K of a program's --json output: status "answered" (answers is the item's object),
 // "open" (problem is the skeleton's hint), "error" (problem is the item's message) or
@@ -27,16 +28,14 @@ std::string clip(const std::string& s, std::size_t n);
 // JSON text with invalid UTF-8 (from a program's output) written as U+FFFD instead of throwing.
 std::string json_text(const json& j, int indent = -1);
 
-// Reading an answer: throws std::runtime_error naming the key when it is missing or malformed.
-// Non-numbers read as NaN (which no comparison passes); "inf" and "-inf" as infinities.
+// Reading an answer in the form of program/json_codec.hpp: throws std::runtime_error (a ctl::Error
+// from the codec) naming the key when it is missing or malformed. number() reads a non-number as
+// NaN (which no comparison passes).
 const json& get(const json& j, const std::string& key);
 double number(const json& j);
 Eigen::MatrixXd matrix(const json& j, const std::string& what);
 Eigen::VectorXd vector(const json& j, const std::string& what);
 Eigen::VectorXcd complex_vector(const json& j, const std::string& what);
 std::complex<double> complex_number(const json& j, const std::string& what);
-json to_json(const Eigen::MatrixXd& M);
-json to_json(const Eigen::VectorXd& v);
-json to_json(const Eigen::VectorXcd& v);
 
 }  // namespace grade

@@ -5,6 +5,7 @@
 // program under test, and never with numbers written into this file (the lecture's data is data).
 #include <Eigen/Dense>
 #include <ctl/ctl.hpp>
+#include <program/program.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -132,13 +133,13 @@ bool same_values(const std::string& what, const Tf& got, const Tf& want) {
 }
 
 // The state equation {A, B, C, D} of an answer (one input, one output) against the transfer function want.
-bool same_realisation(const std::string& what, const json& sys, const Tf& want, Eigen::Index order) {
+bool same_realization(const std::string& what, const json& sys, const Tf& want, Eigen::Index order) {
   const MatrixXd A = grade::matrix(grade::get(sys, "A"), what + ": A"), B = grade::matrix(grade::get(sys, "B"), what + ": B"),
                  C = grade::matrix(grade::get(sys, "C"), what + ": C"), D = grade::matrix(grade::get(sys, "D"), what + ": D");
   if (A.rows() != order || A.cols() != order || B.rows() != order || B.cols() != 1 || C.rows() != 1 || C.cols() != order ||
       D.size() != 1)
     return grade::wrong(what + ": expected A " + std::to_string(order) + " x " + std::to_string(order) + ", B " +
-                        std::to_string(order) + " x 1, C 1 x " + std::to_string(order) + ", D 1 x 1 (a minimal realisation)");
+                        std::to_string(order) + " x 1, C 1 x " + std::to_string(order) + ", D 1 x 1 (a minimal realization)");
   return same_values(what + ": C(sI - A)^-1 B + D", [&](std::complex<double> s) { return ss_value(A, B, C, D(0, 0), s); }, want);
 }
 
@@ -907,7 +908,7 @@ TEST(ex10, item1_internal_model) {
 
 TEST(ex10, item2_servo_design) {
   GRADE(3, "演習10: for each plant and reference, the gain K (1 x (n + q)) for u = -Kz on the augmented state z = (x, ξ) of "
-           "the plant realised by ctl::tf2ss with the internal model of item 1, placing the first n + q poles, and the "
+           "the plant realized by ctl::tf2ss with the internal model of item 1, placing the first n + q poles, and the "
            "closed-loop poles. Reread 10-2 (10-5)-(10-7); ctl::servo_place.");
   for (const grade::Variant& v : variants(ex10_lecture(), "ex10.item2", ex10_random)) {
     SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
@@ -1364,7 +1365,7 @@ TEST(ex05, item1_poles) {
     }
     for (std::size_t k = 0; k < systems.size(); ++k) {
       const VectorXd den = grade::vector(v.data["denominators"][k], "den");
-      const std::string what = v.label + ", 1/(" + ctl::format_polynomial(den) + ")";
+      const std::string what = v.label + ", 1/(" + program::format_polynomial(den) + ")";
       if (!grade::same_roots(what + ": poles", grade::complex_vector(grade::get(systems[k], "poles"), "poles"), den, 1e-8)) return;
       const json& verdict = grade::get(systems[k], "verdict");
       const std::string want = ex05_verdict(den);
@@ -1393,7 +1394,7 @@ TEST(ex05, item2_stability) {
       const VectorXcd z = ctl::roots(p);
       int rhp = 0;
       for (Eigen::Index i = 0; i < z.size(); ++i) rhp += z(i).real() > 0 ? 1 : 0;
-      const std::string what = v.label + ", " + ctl::format_polynomial(p) + " = 0";
+      const std::string what = v.label + ", " + program::format_polynomial(p) + " = 0";
       if (!grade::close(what + ": roots with Re > 0", grade::number(grade::get(eqs[k], "right_half_plane")), rhp, 0.0, 0.0)) return;
       const json& stable = grade::get(eqs[k], "stable");
       if (!stable.is_boolean() || stable.get<bool>() != (rhp == 0)) {
@@ -1558,7 +1559,7 @@ TEST(ex04, item3_identities) {
 
 TEST(ex04, item4_three_ways) {
   GRADE(3, "演習4-2: the step response of a2 y'' + a1 y' + a0 y = u from rest three ways: i) the ODE's solution, ii) G(s) "
-           "and the inverse Laplace transform of G(s)u/s, iii) a state equation (any realisation of G) and its solution. "
+           "and the inverse Laplace transform of G(s)u/s, iii) a state equation (any realization of G) and its solution. "
            "Reread 3-2, 4-1, 4-2; ctl::roots, ctl::tf, ctl::residue, ctl::impulse_from_residues, ctl::tf2ss, ctl::lsim.");
   for (const grade::Variant& v : variants(ex04_lecture(), "ex04.item4", ex04_random)) {
     SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
@@ -1567,7 +1568,7 @@ TEST(ex04, item4_three_ways) {
     const VectorXd ode = grade::vector(v.data["ode"], "ode"), times = grade::vector(v.data["sample_times"], "sample_times");
     const Tf G = [&](std::complex<double> s) { return 1.0 / ctl::polyval(ode, s); };
     if (!same_values(v.label + ": ii) G(s)", tf_of(grade::get(*a, "G"), "G"), G)) return;
-    if (!same_realisation(v.label + ": iii) the state equation", grade::get(*a, "state_space"), G, 2)) return;
+    if (!same_realization(v.label + ": iii) the state equation", grade::get(*a, "state_space"), G, 2)) return;
     const VectorXd y = ex04_step(ode, v.data["u"].get<double>(), times);
     for (const char* key : {"y_ode", "y_laplace", "y_state"})
       if (!grade::close(v.label + ": " + key + " at the sample times", grade::vector(grade::get(*a, key), key), y, 1e-6, 1e-9)) return;
@@ -1590,7 +1591,7 @@ TEST(ex04, item5_second_order) {
     for (std::size_t k = 0; k < cases.size(); ++k) {
       const double ca = v.data["cases"][k][0].get<double>(), cb = v.data["cases"][k][1].get<double>();
       const VectorXd den = (VectorXd(3) << 1, ca, cb).finished();
-      const std::string what = v.label + ", 1/(" + ctl::format_polynomial(den) + ")";
+      const std::string what = v.label + ", 1/(" + program::format_polynomial(den) + ")";
       if (!grade::same_roots(what + ": poles", grade::complex_vector(grade::get(cases[k], "poles"), "poles"), den, 1e-8)) return;
       const double disc = ca * ca - 4.0 * cb;
       const std::string kind = disc == 0.0 ? "double" : disc > 0.0 ? "real" : "complex";
@@ -1670,7 +1671,7 @@ Ex06Tf ex06_pid_loop(const VectorXd& nG, const VectorXd& dG, double inner, const
 }
 
 // A loop of items 1 and 2 against T = num/den: the transfer function by its values, the poles, the
-// verdict, y and e at the sample times (exact exponential of a realisation) and the steady-state error.
+// verdict, y and e at the sample times (exact exponential of a realization) and the steady-state error.
 bool ex06_check_loop(const std::string& what, const json& got, const Ex06Tf& T, const VectorXd& times) {
   if (!same_values(what + ": T(s)", tf_of(grade::get(got, "T"), what + ": T"),
                    [&](std::complex<double> s) { return ctl::polyval(T.num, s) / ctl::polyval(T.den, s); }))
@@ -1812,7 +1813,7 @@ TEST(ex06, item4_bode) {
     const VectorXd w = grade::vector(v.data["frequencies"], "frequencies");
     for (std::size_t i = 0; i < systems.size(); ++i) {
       const VectorXd num = grade::vector(v.data["bode"][i]["num"], "num"), den = grade::vector(v.data["bode"][i]["den"], "den");
-      const std::string what = v.label + ", L = (" + ctl::format_polynomial(num) + ")/(" + ctl::format_polynomial(den) + ")";
+      const std::string what = v.label + ", L = (" + program::format_polynomial(num) + ")/(" + program::format_polynomial(den) + ")";
       VectorXd mag(w.size()), phase_err(w.size());
       const VectorXd phase = grade::vector(grade::get(systems[i], "phase_deg"), "phase_deg");
       if (phase.size() != w.size()) {
@@ -1955,7 +1956,7 @@ TEST(ex03, item2_inverse_laplace) {
     const VectorXd times = grade::vector(v.data["times"], "times");
     for (std::size_t i = 0; i < list.size(); ++i) {
       const VectorXd num = grade::vector(v.data["transforms"][i]["num"], "num"), den = grade::vector(v.data["transforms"][i]["den"], "den");
-      const std::string what = v.label + ", F = (" + ctl::format_polynomial(num) + ")/(" + ctl::format_polynomial(den) + ")";
+      const std::string what = v.label + ", F = (" + program::format_polynomial(num) + ")/(" + program::format_polynomial(den) + ")";
       const VectorXcd res = grade::complex_vector(grade::get(list[i], "residues"), "residues"),
                       poles = grade::complex_vector(grade::get(list[i], "poles"), "poles");
       const VectorXd powers = grade::vector(grade::get(list[i], "powers"), "powers"), direct = grade::vector(grade::get(list[i], "direct"), "direct");
@@ -1970,7 +1971,7 @@ TEST(ex03, item2_inverse_laplace) {
       };
       if (!same_values(what + ": Σ r/(s - p)^k + direct", sum, [&](std::complex<double> s) { return ctl::polyval(num, s) / ctl::polyval(den, s); }))
         return;
-      // f(t) = c e^{At} b of a realisation of the strictly proper part
+      // f(t) = c e^{At} b of a realization of the strictly proper part
       const ctl::StateSpace sys = ctl::tf2ss(ctl::tf(num, den));
       VectorXd f(times.size());
       for (Eigen::Index k = 0; k < times.size(); ++k)
@@ -1982,7 +1983,7 @@ TEST(ex03, item2_inverse_laplace) {
 
 TEST(ex03, item3_state_equations) {
   GRADE(2, "演習3-3: for each G(s), a state equation (A, B, C, D) with deg den states whose transfer function C(sI - A)^-1 B "
-           "+ D is G (any realisation). Reread 3-3 (3-14)-(3-17); ctl::tf2ss.");
+           "+ D is G (any realization). Reread 3-3 (3-14)-(3-17); ctl::tf2ss.");
   for (const grade::Variant& v : variants(ex03_lecture(), "ex03.item3", ex03_random)) {
     SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
     const auto a = grade::run_item("3", v.data, v.label);
@@ -1994,8 +1995,8 @@ TEST(ex03, item3_state_equations) {
     }
     for (std::size_t i = 0; i < list.size(); ++i) {
       const VectorXd num = grade::vector(v.data["systems"][i]["num"], "num"), den = grade::vector(v.data["systems"][i]["den"], "den");
-      const std::string what = v.label + ", G = (" + ctl::format_polynomial(num) + ")/(" + ctl::format_polynomial(den) + ")";
-      if (!same_realisation(what, list[i], [&](std::complex<double> s) { return ctl::polyval(num, s) / ctl::polyval(den, s); },
+      const std::string what = v.label + ", G = (" + program::format_polynomial(num) + ")/(" + program::format_polynomial(den) + ")";
+      if (!same_realization(what, list[i], [&](std::complex<double> s) { return ctl::polyval(num, s) / ctl::polyval(den, s); },
                             den.size() - 1))
         return;
     }

@@ -11,6 +11,8 @@
 
 #include <ctl/ctl.hpp>
 
+#include "expect_error.hpp"
+
 namespace {
 
 using cd = std::complex<double>;
@@ -24,16 +26,6 @@ void expect_same_points(const Eigen::VectorXcd& got, const std::vector<cd>& want
   std::sort(w.begin(), w.end(), [](cd a, cd b) { return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag(); });
   for (std::size_t i = 0; i < w.size(); ++i)
     EXPECT_LT(std::abs(got(static_cast<Eigen::Index>(i)) - w[i]), tol) << "point " << i << ": " << got.transpose();
-}
-
-template <typename F>
-void expect_throw_with(F f, const std::string& substring) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one containing \"" << substring << "\"";
-  } catch (const ctl::Error& e) {
-    EXPECT_NE(std::string(e.what()).find(substring), std::string::npos) << e.what();
-  }
 }
 
 // 演習5-3 / 演習7: the 4x4 coefficient matrix.
@@ -65,7 +57,7 @@ TEST(AnalysisLecture, Example7_1IsUncontrollableAndUnobservable) {
   EXPECT_FALSE(ctl::is_controllable(A, b));
   EXPECT_FALSE(ctl::is_observable(A, c));
   // The uncontrollable mode is x2' = 2x2 (unstable), and the unobservable direction (1, 1)
-  // is the eigenvector of λ = 2 (7-4): neither stabilisable nor detectable.
+  // is the eigenvector of λ = 2 (7-4): neither stabilizable nor detectable.
   EXPECT_FALSE(ctl::is_stabilizable(A, b));
   EXPECT_FALSE(ctl::is_detectable(A, c));
   // The staircase exposes the uncontrollable mode 2 in its last block.
@@ -76,7 +68,7 @@ TEST(AnalysisLecture, Example7_1IsUncontrollableAndUnobservable) {
   EXPECT_EQ(st.B(1, 0), 0.0);
 }
 
-TEST(AnalysisLecture, Example7_15NotControllableButStabilisable) {
+TEST(AnalysisLecture, Example7_15NotControllableButStabilizable) {
   Eigen::MatrixXd A(2, 2), b(2, 1), W(2, 2);
   A << 1, 0, 0, -1;
   b << 1, 0;
@@ -194,7 +186,7 @@ TEST(AnalysisExercise7, ControllabilityAndObservability) {
   O1 << 0, 1, 0, 0, 0, -1, -2, 2, 0, 1, 0, 0, 0, -1, -2, 2;
   EXPECT_EQ(ctl::obsv(A, c1), O1);
   // Stabilisable / detectable: the uncontrollable modes of (A, b1) are {1, -1} (the pole at +1
-  // cannot be moved: not stabilisable); the unobservable modes of (c1, A) are {-1, -2} (c1 sees
+  // cannot be moved: not stabilizable); the unobservable modes of (c1, A) are {-1, -2} (c1 sees
   // exactly the poles ±1 of -2/(s² - 1)): not observable, but detectable.
   EXPECT_FALSE(ctl::is_stabilizable(A, b1));
   EXPECT_TRUE(ctl::is_detectable(A, c1));
@@ -288,7 +280,7 @@ TEST(AnalysisPoles, StabilityBoundaryTolerance) {
   EXPECT_TRUE(ctl::is_stable(ctl::ss(Eigen::MatrixXd::Constant(1, 1, -1e-9), Eigen::MatrixXd::Ones(1, 1),
                                      Eigen::MatrixXd::Ones(1, 1), zero11())));
   EXPECT_TRUE(ctl::is_stable(ctl::ss(osc - 0.01 * Eigen::MatrixXd::Identity(2, 2), b, c, zero11())));
-  // An uncontrollable mode on the imaginary axis is not stabilisable (closed region of (7-6)).
+  // An uncontrollable mode on the imaginary axis is not stabilizable (closed region of (7-6)).
   Eigen::MatrixXd A3 = Eigen::MatrixXd::Zero(3, 3);
   A3.topLeftCorner(2, 2) = osc;
   A3(2, 2) = -1;
@@ -307,12 +299,18 @@ TEST(AnalysisPoles, DiscreteStabilityUsesUnitCircle) {
   EXPECT_FALSE(ctl::is_stable(ctl::ss(R, b, c, zero11(), 0.1)));
   EXPECT_TRUE(ctl::is_stable(ctl::TransferFunction{Eigen::VectorXd::Ones(1), Eigen::Vector3d(1, 0, -0.25), 0.1}));
   EXPECT_FALSE(ctl::is_stable(ctl::TransferFunction{Eigen::VectorXd::Ones(1), Eigen::Vector3d(1, 0, -1.0), 0.1}));
-  // Discrete stabilisability: the uncontrollable mode 0.5 is inside the unit circle, 2 is not.
+  // Discrete stabilizability: the uncontrollable mode 0.5 is inside the unit circle, 2 is not.
   const Eigen::MatrixXd D1 = Eigen::Vector2d(2.0, 0.5).asDiagonal();
-  EXPECT_TRUE(ctl::is_stabilizable(D1, Eigen::Vector2d(1, 0), true));
-  EXPECT_FALSE(ctl::is_stabilizable(D1, Eigen::Vector2d(0, 1), true));
-  EXPECT_FALSE(ctl::is_stabilizable(D1, Eigen::Vector2d(1, 0), false));  // 0.5 > 0 is unstable in s
-  EXPECT_TRUE(ctl::is_detectable(D1, Eigen::RowVector2d(1, 0), true));
+  // A model carries its time (docs/ARCHITECTURE.md): Ts = 0.1 makes |z| < 1 the stable region.
+  auto sampled = [&](const Eigen::Vector2d& b, const Eigen::RowVector2d& c) { return ctl::ss(D1, b, c, zero11(), 0.1); };
+  EXPECT_TRUE(ctl::is_stabilizable(sampled({1, 0}, {1, 0})));
+  EXPECT_FALSE(ctl::is_stabilizable(sampled({0, 1}, {1, 0})));
+  EXPECT_FALSE(ctl::is_stabilizable(D1, Eigen::Vector2d(1, 0)));  // 0.5 > 0 is unstable in s
+  EXPECT_TRUE(ctl::is_detectable(sampled({1, 0}, {1, 0})));
+  EXPECT_FALSE(ctl::is_detectable(sampled({1, 0}, {0, 1})));
+  EXPECT_FALSE(ctl::is_detectable(D1, Eigen::RowVector2d(1, 0)));
+  // The same matrices as a continuous model agree with the matrix form.
+  EXPECT_FALSE(ctl::is_stabilizable(ctl::ss(D1, Eigen::Vector2d(1, 0), Eigen::RowVector2d(1, 0), zero11())));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -344,7 +342,7 @@ TEST(AnalysisZeros, SisoZerosAndDirectFeedthrough) {
 
 TEST(AnalysisZeros, MimoTransmissionZeroThatNoElementHas) {
   // G(s) = [1/(s+1)  2/(s+3); 1/(s+1)  1/(s+1)]: no element has a finite zero but
-  // det G = (1 - s)/((s+1)²(s+3)), so s = 1 is a transmission zero. Minimal realisation with
+  // det G = (1 - s)/((s+1)²(s+3)), so s = 1 is a transmission zero. Minimal realization with
   // states (1/(s+1) of u1, 2/(s+3) of u2, 1/(s+1) of u2).
   Eigen::MatrixXd A = Eigen::Vector3d(-1, -3, -1).asDiagonal(), B(3, 2), C(2, 3);
   B << 1, 0, 0, 1, 0, 1;
@@ -530,26 +528,29 @@ TEST(AnalysisHard, KalmanDecompositionOfExercise7Variants) {
 
 TEST(AnalysisErrors, MessagesNameFunctionAndArgument) {
   const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(3, 3);
-  expect_throw_with([] { ctl::ctrb(Eigen::MatrixXd::Ones(2, 3), Eigen::MatrixXd::Ones(2, 1)); }, "ctrb: A must be square");
-  expect_throw_with([&] { ctl::ctrb(A, Eigen::MatrixXd::Ones(2, 1)); }, "ctrb: B must have 3 rows");
-  expect_throw_with([&] { ctl::ctrb(A, Eigen::MatrixXd(3, 0)); }, "ctrb: B must have at least one column");
-  expect_throw_with([&] { ctl::obsv(A, Eigen::MatrixXd::Ones(1, 2)); }, "obsv: C must have 3 columns");
+  EXPECT_THROW_MESSAGE(ctl::ctrb(Eigen::MatrixXd::Ones(2, 3), Eigen::MatrixXd::Ones(2, 1)), ctl::Error,
+                       "ctrb: A must be square");
+  EXPECT_THROW_MESSAGE(ctl::ctrb(A, Eigen::MatrixXd::Ones(2, 1)), ctl::Error, "ctrb: B must have 3 rows");
+  EXPECT_THROW_MESSAGE(ctl::ctrb(A, Eigen::MatrixXd(3, 0)), ctl::Error, "ctrb: B must have at least one column");
+  EXPECT_THROW_MESSAGE(ctl::obsv(A, Eigen::MatrixXd::Ones(1, 2)), ctl::Error, "obsv: C must have 3 columns");
   Eigen::MatrixXd Bn = Eigen::MatrixXd::Ones(3, 1);
   Bn(1) = std::numeric_limits<double>::quiet_NaN();
-  expect_throw_with([&] { ctl::is_controllable(A, Bn); }, "is_controllable: B must be finite");
-  expect_throw_with([&] { ctl::is_stabilizable(A, Bn); }, "is_stabilizable: B must be finite");
-  expect_throw_with([&] { ctl::observable_rank(A, Eigen::MatrixXd(0, 3)); }, "observable_rank: C must have at least one row");
-  expect_throw_with([&] { ctl::is_detectable(Eigen::MatrixXd(0, 0), Eigen::MatrixXd(1, 0)); }, "is_detectable: A must not be empty");
-  expect_throw_with([] { ctl::pole(ctl::TransferFunction{Eigen::VectorXd::Ones(1), Eigen::Vector2d(0, 0)}); },
-                    "pole: G.den must not be the zero polynomial");
-  expect_throw_with([] { ctl::pole(ctl::TransferFunction{Eigen::VectorXd::Ones(1), Eigen::VectorXd()}); },
-                    "pole: G.den must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::is_controllable(A, Bn), ctl::Error, "is_controllable: B must be finite");
+  EXPECT_THROW_MESSAGE(ctl::is_stabilizable(A, Bn), ctl::Error, "is_stabilizable: B must be finite");
+  EXPECT_THROW_MESSAGE(ctl::observable_rank(A, Eigen::MatrixXd(0, 3)), ctl::Error,
+                       "observable_rank: C must have at least one row");
+  EXPECT_THROW_MESSAGE(ctl::is_detectable(Eigen::MatrixXd(0, 0), Eigen::MatrixXd(1, 0)), ctl::Error,
+                       "is_detectable: A must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::pole(ctl::TransferFunction{Eigen::VectorXd::Ones(1), Eigen::Vector2d(0, 0)}), ctl::Error,
+                       "pole: G.den must not be the zero polynomial");
+  EXPECT_THROW_MESSAGE(ctl::pole(ctl::TransferFunction{Eigen::VectorXd::Ones(1), Eigen::VectorXd()}), ctl::Error,
+                       "pole: G.den must not be empty");
   ctl::StateSpace bad = ctl::ss(A, Eigen::MatrixXd::Ones(3, 1), Eigen::MatrixXd::Ones(1, 3), zero11());
   bad.D = Eigen::MatrixXd::Zero(2, 2);
-  expect_throw_with([&] { ctl::zero(bad); }, "zero: sys.D must be 1x1");
+  EXPECT_THROW_MESSAGE(ctl::zero(bad), ctl::Error, "zero: sys.D must be 1x1");
   bad.D = zero11();
   bad.A(0, 0) = std::numeric_limits<double>::infinity();
-  expect_throw_with([&] { ctl::pole(bad); }, "pole: sys.A must be finite");
+  EXPECT_THROW_MESSAGE(ctl::pole(bad), ctl::Error, "pole: sys.A must be finite");
   EXPECT_THROW(ctl::is_stable(bad), ctl::ValueError);
   EXPECT_THROW(ctl::zero(bad), ctl::ValueError);
 }

@@ -8,6 +8,8 @@
 
 #include <ctl/ctl.hpp>
 
+#include "expect_error.hpp"
+
 namespace {
 
 using cd = std::complex<double>;
@@ -38,16 +40,6 @@ Planted planted(const Eigen::VectorXd& a /* a0..a_{n-1} */, const Eigen::VectorX
   Eigen::MatrixXd T0 = Eigen::MatrixXd::Identity(n, n) * 2.0;
   for (Eigen::Index i = 0; i < T0.size(); ++i) T0(i) += 0.5 * u(gen);
   return {c, ctl::ss2ss(c, T0), T0};
-}
-
-template <typename F>
-void expect_throw_with(F f, const std::string& substring) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one containing \"" << substring << "\"";
-  } catch (const ctl::Error& e) {
-    EXPECT_NE(std::string(e.what()).find(substring), std::string::npos) << e.what();
-  }
 }
 
 TEST(CanonicalForms, ControllableFormRecoversCoefficientsAndTransform) {
@@ -85,7 +77,7 @@ TEST(CanonicalForms, ObservableFormIsTheDual) {
   const ctl::CanonicalForm cd_ = ctl::controllable_canonical(ctl::dual(p.sys));
   EXPECT_LT((ctl::dual(cd_.sys).A - of.sys.A).norm(), 1e-12);
   EXPECT_LT((ctl::dual(cd_.sys).B - of.sys.B).norm(), 1e-11);
-  // Same transfer function (7-9) for all three realisations.
+  // Same transfer function (7-9) for all three realizations.
   for (cd s : {cd(0.5, 1.0), cd(-3.0, 0.2), cd(2.0, -4.0)}) {
     const cd g = frequency_response(p.sys, s);
     EXPECT_LT(std::abs(frequency_response(of.sys, s) - g), 1e-12 * std::max(1.0, std::abs(g)));
@@ -144,13 +136,16 @@ TEST(CanonicalForms, ErrorPaths) {
   Eigen::MatrixXd A(2, 2);
   A << 1, 1, 0, 2;
   const ctl::StateSpace s71 = ctl::ss(A, Eigen::Vector2d(1, 0), Eigen::RowVector2d(1, -1), Eigen::MatrixXd::Zero(1, 1));
-  expect_throw_with([&] { ctl::controllable_canonical(s71); }, "controllable_canonical: (A, B) is not controllable (rank 1 < 2)");
-  expect_throw_with([&] { ctl::observable_canonical(s71); }, "observable_canonical: (C, A) is not observable (rank 1 < 2)");
+  EXPECT_THROW_MESSAGE(ctl::controllable_canonical(s71), ctl::Error,
+                       "controllable_canonical: (A, B) is not controllable (rank 1 < 2)");
+  EXPECT_THROW_MESSAGE(ctl::observable_canonical(s71), ctl::Error,
+                       "observable_canonical: (C, A) is not observable (rank 1 < 2)");
   EXPECT_THROW(ctl::controllable_canonical(s71), ctl::StructureError);
   const ctl::StateSpace mimo = ctl::ss(A, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Identity(2, 2),
                                        Eigen::MatrixXd::Zero(2, 2));
-  expect_throw_with([&] { ctl::controllable_canonical(mimo); }, "controllable_canonical: sys.B must have 1 columns");
-  expect_throw_with([&] { ctl::observable_canonical(mimo); }, "observable_canonical: sys.C must have 1 rows");
+  EXPECT_THROW_MESSAGE(ctl::controllable_canonical(mimo), ctl::Error,
+                       "controllable_canonical: sys.B must have 1 columns");
+  EXPECT_THROW_MESSAGE(ctl::observable_canonical(mimo), ctl::Error, "observable_canonical: sys.C must have 1 rows");
   EXPECT_THROW(ctl::observable_canonical(mimo), ctl::DimensionError);
 }
 

@@ -13,6 +13,7 @@
 #include "ctl/errors.hpp"
 #include "ctl/riccati.hpp"
 
+#include "expect_error.hpp"
 #include "test_values.hpp"
 
 namespace {
@@ -35,7 +36,7 @@ ctl::CareResult schur_report(const MatrixXd& A, const MatrixXd& B, const MatrixX
   Be.topRows(n) = B;
   Qe.topLeftCorner(n, n) = Q;
   Qe.bottomRightCorner(e, e).setIdentity();
-  return ctl::care_report(Ae, Be, Qe, R);
+  return ctl::care_checked(Ae, Be, Qe, R);
 }
 
 TEST(CareSign, AgreesWithSchurOnRandomSystems) {
@@ -48,7 +49,7 @@ TEST(CareSign, AgreesWithSchurOnRandomSystems) {
       const Index m = 1 + trial % 2;
       const MatrixXd A = randn(n, n, gen), B = randn(n, m, gen), C = randn(n, n, gen);
       const MatrixXd Q = C.transpose() * C, R = MatrixXd::Identity(m, m);
-      const ctl::CareResult sign = ctl::care_report(A, B, Q, R);
+      const ctl::CareResult sign = ctl::care_checked(A, B, Q, R);
       const ctl::CareResult schur = schur_report(A, B, Q, R);
       ASSERT_EQ(schur.method, "hamiltonian-schur");
       ASSERT_TRUE(sign.method == "hamiltonian-sign" || sign.method == "hamiltonian-schur") << sign.method;
@@ -72,7 +73,7 @@ TEST(CareSign, AgreesWithSchurOnRandomSystems) {
 TEST(CareSign, ReportsThePathAndTheAxisMargin) {
   // Scalar a = 2, b = q = r = 1: H = [2 -1; -1 -2] needs no balancing, ‖H‖₁ = 3, the closed
   // loop is -√5, so the axis margin is √5/3 and X = 2 + √5.
-  const ctl::CareResult r = ctl::care_report(m1(2), m1(1), m1(1), m1(1));
+  const ctl::CareResult r = ctl::care_checked(m1(2), m1(1), m1(1), m1(1));
   EXPECT_EQ(r.method, "hamiltonian-sign");
   EXPECT_NEAR(r.X(0, 0), 2 + std::sqrt(5.0), 4 * kEps * r.X(0, 0));
   EXPECT_NEAR(r.axis_margin, std::sqrt(5.0) / 3, 1e-14);
@@ -80,7 +81,7 @@ TEST(CareSign, ReportsThePathAndTheAxisMargin) {
   std::mt19937 gen(2004);
   for (int n : {4, 8, 9}) {
     const MatrixXd A = randn(n, n, gen) / std::sqrt(static_cast<double>(n)), B = randn(n, 1, gen);
-    const ctl::CareResult rn = ctl::care_report(A, B, MatrixXd::Identity(n, n), m1(1));
+    const ctl::CareResult rn = ctl::care_checked(A, B, MatrixXd::Identity(n, n), m1(1));
     EXPECT_EQ(rn.method, n <= 8 ? "hamiltonian-sign" : "hamiltonian-schur") << "n = " << n;
     EXPECT_LT(rn.residual, 1e-15) << "n = " << n;
   }
@@ -89,7 +90,7 @@ TEST(CareSign, ReportsThePathAndTheAxisMargin) {
 TEST(CareSign, NearTheImaginaryAxisTheSchurMethodSolves) {
   // a = 0, q = 1e-20: H has eigenvalues ±1e-10 (relative margin about 1e-10 < 1e-2): the sign
   // iteration converges, its solution is not trusted, the Schur method returns X = √q.
-  const ctl::CareResult r = ctl::care_report(m1(0), m1(1), m1(1e-20), m1(1));
+  const ctl::CareResult r = ctl::care_checked(m1(0), m1(1), m1(1e-20), m1(1));
   EXPECT_EQ(r.method, "hamiltonian-schur");
   EXPECT_NEAR(r.X(0, 0), 1e-10, 1e-10 * 1e-12);
   EXPECT_LT(r.axis_margin, 1e-8);
@@ -100,15 +101,8 @@ TEST(CareSign, NearTheImaginaryAxisTheSchurMethodSolves) {
   A << 0, 1, -1, 0;
   Bc << 0, 1;
   const MatrixXd Q = MatrixXd::Zero(2, 2);
-  std::string msg;
-  try {
-    ctl::care(A, Bc, Q, m1(1));
-  } catch (const ctl::StructureError& e) {
-    msg = e.what();
-  }
-  EXPECT_NE(msg.find("care: no stabilising solution (Hamiltonian has eigenvalues on the imaginary axis"),
-            std::string::npos)
-      << msg;
+  EXPECT_THROW_MESSAGE(ctl::care(A, Bc, Q, m1(1)), ctl::StructureError,
+                       "care: no stabilizing solution (Hamiltonian has eigenvalues on the imaginary axis");
 }
 
 }  // namespace

@@ -13,10 +13,9 @@
 
 #include "ctl/collocation.hpp"
 #include "ctl/errors.hpp"
+#include "ctl/linalg.hpp"
 #include "ctl/ode.hpp"
 #include "ctl/regulator.hpp"
-
-#include "test_values.hpp"
 
 namespace {
 
@@ -28,7 +27,7 @@ const double inf = std::numeric_limits<double>::infinity();
 template <class X>
 using Vec = Eigen::Matrix<typename std::decay_t<X>::Scalar, Eigen::Dynamic, 1>;
 
-using ctl_test::vec;
+using ctl::vec;
 
 const char* name(Collocation m) { return m == Collocation::trapezoidal ? "trapezoidal" : "Hermite-Simpson"; }
 
@@ -269,7 +268,7 @@ TEST(Collocation, FiniteHorizonLqApproachesTheLqr) {
   }
   EXPECT_GT(gaps[0], gaps[1]);
   EXPECT_GT(gaps[1], gaps[2]);
-  EXPECT_GT(gaps[2], 0.0);  // J_T < J_∞: the discretisation error (< 1e-7) is below the gap
+  EXPECT_GT(gaps[2], 0.0);  // J_T < J_∞: the discretization error (< 1e-7) is below the gap
   EXPECT_LT(gaps[2], 1e-4);
   EXPECT_GT(u_gaps[0], u_gaps[2]);
   EXPECT_LT(u_gaps[2], h * h);

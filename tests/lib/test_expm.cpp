@@ -14,6 +14,7 @@
 #include "ctl/errors.hpp"
 #include "ctl/expm.hpp"
 
+#include "expect_error.hpp"
 #include "test_paths.hpp"
 #include "test_values.hpp"
 
@@ -75,12 +76,7 @@ TEST(Expm, RejectsEmptyNonSquareAndNonFinite) {
   EXPECT_THROW(ctl::expm(A), ctl::ValueError);
   A(1, 2) = std::numeric_limits<double>::infinity();
   EXPECT_THROW(ctl::expm(A), ctl::ValueError);
-  try {
-    ctl::expm(MatrixXd::Zero(2, 3));
-    FAIL() << "no exception";
-  } catch (const ctl::DimensionError& e) {
-    EXPECT_EQ(std::string(e.what()), "expm: A must be square (got 2x3)");
-  }
+  EXPECT_THROW_MESSAGE(ctl::expm(MatrixXd::Zero(2, 3)), ctl::DimensionError, "^expm: A must be square (got 2x3)$");
 }
 
 TEST(ExpmTaylor, RejectsBadArguments) {

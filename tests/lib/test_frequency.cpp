@@ -10,8 +10,8 @@
 
 #include <ctl/ctl.hpp>
 
+#include "expect_error.hpp"
 #include "test_paths.hpp"
-#include "test_values.hpp"
 
 namespace {
 
@@ -19,7 +19,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = 180.0 / kPi;
 const double kInf = std::numeric_limits<double>::infinity();
 
-using ctl_test::vec;
+using ctl::vec;
 
 ctl::TransferFunction G(std::initializer_list<double> num, std::initializer_list<double> den, double Ts = 0.0) {
   return ctl::tf(vec(num), vec(den), Ts);
@@ -201,12 +201,7 @@ TEST(Frequency, ErrorPaths) {
   EXPECT_THROW(ctl::margin(zero_den), ctl::ValueError);
   // Improper loops have no margins (|L| → ∞).
   EXPECT_THROW(ctl::allmargin(G({1, 0}, {1})), ctl::ValueError);
-  try {
-    ctl::margin(G({1, 0, 0}, {1, 1}));
-    FAIL() << "no exception";
-  } catch (const ctl::ValueError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("margin: L must be proper", 0), 0u) << e.what();
-  }
+  EXPECT_THROW_MESSAGE(ctl::margin(G({1, 0, 0}, {1, 1})), ctl::ValueError, "^margin: L must be proper");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -83,7 +83,7 @@ TEST(KalmanSimulation, EmpiricalCovarianceMatchesRiccatiWithinDerivedTolerance) 
     const MatrixXd S = plant.C * P * plant.C.transpose() + R;
     EXPECT_NEAR(run.measurement_error_covariance(0, 0), S(0, 0), 0.05 * S(0, 0)) << seed;
   }
-  // The derived tolerance is not loose: the standardised deviations have an RMS near 1.
+  // The derived tolerance is not loose: the standardized deviations have an RMS near 1.
   const double rms = std::sqrt(sum_z2 / count);
   EXPECT_GT(rms, 0.2);
   EXPECT_LT(rms, 2.5);

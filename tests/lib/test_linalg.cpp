@@ -37,7 +37,7 @@ MatrixXd with_singular_values(Eigen::Index rows, Eigen::Index cols, const Vector
 
 TEST(Linalg, SingularValuesOfAConstructedMatrix) {
   std::mt19937 gen(7);
-  const VectorXd s = ctl_test::vec({10.0, 3.0, 1.0, 1e-3});
+  const VectorXd s = ctl::vec({10.0, 3.0, 1.0, 1e-3});
   for (const auto& shape : std::vector<std::pair<int, int>>{{4, 4}, {6, 4}, {4, 7}}) {
     const MatrixXd M = with_singular_values(shape.first, shape.second, s, gen);
     const VectorXd got = ctl::singular_values(M);
@@ -64,7 +64,7 @@ TEST(Linalg, SingularValuesOfSmallClosedForms) {
 
 TEST(Linalg, RankNullSpaceAndOrthOfARankDeficientMatrix) {
   std::mt19937 gen(3);
-  const MatrixXd M = with_singular_values(5, 6, ctl_test::vec({4.0, 2.0, 1.0, 0.0, 0.0}), gen);
+  const MatrixXd M = with_singular_values(5, 6, ctl::vec({4.0, 2.0, 1.0, 0.0, 0.0}), gen);
   EXPECT_EQ(ctl::rank(M), 3);
   EXPECT_EQ(ctl::rank(M, 1.5), 2);  // an explicit tolerance counts σ > tol
   const MatrixXd N = ctl::null_space(M);
@@ -84,7 +84,7 @@ TEST(Linalg, RankNullSpaceAndOrthOfARankDeficientMatrix) {
 
 TEST(Linalg, CondIsTheRatioOfTheExtremeSingularValues) {
   std::mt19937 gen(5);
-  const MatrixXd M = with_singular_values(4, 4, ctl_test::vec({1e3, 5.0, 2.0, 0.5}), gen);
+  const MatrixXd M = with_singular_values(4, 4, ctl::vec({1e3, 5.0, 2.0, 0.5}), gen);
   EXPECT_NEAR(ctl::cond(M), 2e3, 2e3 * 1e-12);
   EXPECT_EQ(ctl::cond(MatrixXd::Zero(2, 2)), std::numeric_limits<double>::infinity());
   EXPECT_NEAR(ctl::cond(MatrixXd::Identity(3, 3)), 1.0, 1e-15);
@@ -93,7 +93,7 @@ TEST(Linalg, CondIsTheRatioOfTheExtremeSingularValues) {
 TEST(Linalg, RankOfAGradedMatrixUsesTheRelativeDefault) {
   // σ = 1, 1e-8, 1e-17: the last is below max(m, n)·eps·σ₁, the second is not.
   std::mt19937 gen(9);
-  const MatrixXd M = with_singular_values(3, 3, ctl_test::vec({1.0, 1e-8, 1e-17}), gen);
+  const MatrixXd M = with_singular_values(3, 3, ctl::vec({1.0, 1e-8, 1e-17}), gen);
   EXPECT_EQ(ctl::rank(M), 2);
   EXPECT_NEAR(ctl::default_tolerance(M), 3 * kEps, 3 * kEps * 1e-12);
 }

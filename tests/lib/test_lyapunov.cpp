@@ -11,20 +11,12 @@
 #include "ctl/riccati.hpp"
 #include "ctl/state_space.hpp"
 
+#include "expect_error.hpp"
+
 namespace {
 
 using Eigen::MatrixXd;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-template <typename E, typename F>
-std::string lyap_message_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  return "";
-}
 
 MatrixXd lyap_random(int r, int c, std::mt19937& gen) {
   std::normal_distribution<double> nd;
@@ -132,33 +124,21 @@ TEST(Lyapunov, ErrorPaths) {
   const MatrixXd I2 = MatrixXd::Identity(2, 2);
   MatrixXd A(2, 2);
   A << 1, 0, 0, -1;  // λ₁ + λ₂ = 0: AX + XA' + Q = 0 is singular
-  EXPECT_NE(lyap_message_of<ctl::StructureError>([&] { ctl::lyap(A, I2); }).find("lyap: A has eigenvalues"),
-            std::string::npos);
-  EXPECT_NE(lyap_message_of<ctl::StructureError>([&] { ctl::sylvester(I2, -I2, I2); })
-                .find("sylvester: A and -B have a common eigenvalue"),
-            std::string::npos);
-  EXPECT_NE(lyap_message_of<ctl::DimensionError>([&] { ctl::lyap(I2, MatrixXd::Identity(3, 3)); }).find("lyap: Q"),
-            std::string::npos);
-  EXPECT_NE(lyap_message_of<ctl::DimensionError>([&] { ctl::sylvester(I2, I2, MatrixXd::Ones(3, 2)); })
-                .find("sylvester: C must be 2x2"),
-            std::string::npos);
-  EXPECT_NE(lyap_message_of<ctl::DimensionError>([&] { ctl::lyap(MatrixXd::Ones(2, 3), I2); })
-                .find("lyap: A must be square"),
-            std::string::npos);
+  EXPECT_THROW_MESSAGE(ctl::lyap(A, I2), ctl::StructureError, "lyap: A has eigenvalues");
+  EXPECT_THROW_MESSAGE(ctl::sylvester(I2, -I2, I2), ctl::StructureError,
+                       "sylvester: A and -B have a common eigenvalue");
+  EXPECT_THROW_MESSAGE(ctl::lyap(I2, MatrixXd::Identity(3, 3)), ctl::DimensionError, "lyap: Q");
+  EXPECT_THROW_MESSAGE(ctl::sylvester(I2, I2, MatrixXd::Ones(3, 2)), ctl::DimensionError, "sylvester: C must be 2x2");
+  EXPECT_THROW_MESSAGE(ctl::lyap(MatrixXd::Ones(2, 3), I2), ctl::DimensionError, "lyap: A must be square");
   MatrixXd An = I2;
   An(1, 0) = std::nan("");
-  EXPECT_NE(lyap_message_of<ctl::ValueError>([&] { ctl::lyap(An, I2); }).find("lyap: A must be finite"),
-            std::string::npos);
-  EXPECT_NE(lyap_message_of<ctl::ValueError>([&] { ctl::sylvester(I2, I2, An); }).find("sylvester: C must be finite"),
-            std::string::npos);
-  EXPECT_NE(lyap_message_of<ctl::StructureError>([&] { ctl::dlyap(I2, I2); }).find("dlyap: A has eigenvalues"),
-            std::string::npos);
-  EXPECT_NE(lyap_message_of<ctl::StructureError>([&] { ctl::gram(A, MatrixXd::Ones(2, 1), ctl::GramType::Controllability); })
-                .find("gram: A must be stable"),
-            std::string::npos);
+  EXPECT_THROW_MESSAGE(ctl::lyap(An, I2), ctl::ValueError, "lyap: A must be finite");
+  EXPECT_THROW_MESSAGE(ctl::sylvester(I2, I2, An), ctl::ValueError, "sylvester: C must be finite");
+  EXPECT_THROW_MESSAGE(ctl::dlyap(I2, I2), ctl::StructureError, "dlyap: A has eigenvalues");
+  EXPECT_THROW_MESSAGE(ctl::gram(A, MatrixXd::Ones(2, 1), ctl::GramType::Controllability), ctl::StructureError,
+                       "gram: A must be stable");
   const ctl::StateSpace sys{-I2, MatrixXd::Ones(2, 1), MatrixXd::Ones(1, 2), MatrixXd::Zero(1, 1)};
-  EXPECT_NE(lyap_message_of<ctl::ValueError>([&] { ctl::gram(sys, 'x'); }).find("gram: type must be"),
-            std::string::npos);
+  EXPECT_THROW_MESSAGE(ctl::gram(sys, 'x'), ctl::ValueError, "gram: type must be");
 }
 
 }  // namespace

@@ -8,13 +8,13 @@
 #include <random>
 
 #include "ctl/errors.hpp"
+#include "ctl/linalg.hpp"
 #include "ctl/mechanics.hpp"
 #include "ctl/ode.hpp"
 #include "cart_pole.hpp"
 #include "cart_pole_newton.hpp"
+#include "expect_error.hpp"
 #include "two_link_arm.hpp"
-
-#include "test_values.hpp"
 
 namespace {
 
@@ -25,9 +25,9 @@ using Eigen::VectorXd;
 
 constexpr double g0 = 9.81;
 
-using ctl_test::vec;
+using ctl::vec;
 
-// u acts as the generalised force on coordinate 0.
+// u acts as the generalized force on coordinate 0.
 auto force_on_first = [](const auto& q, const auto&, const auto& u) {
   auto f = ctl::zero_like(q);
   f[0] = u[0];
@@ -192,19 +192,11 @@ TEST(Mechanics, BadInputGetsClearErrors) {
   EXPECT_THROW(osc.accelerations(vec({NAN}), vec({0}), vec({0})), ctl::ValueError);
   EXPECT_THROW(ctl::lagrangian_system(0, 0, L), ctl::ValueError);
   EXPECT_THROW(ctl::lagrangian_system(ctl::kMaxDof + 1, 0, L), ctl::ValueError);
-  try {
-    osc.linearize(vec({1.0, 0.0}), vec({0.0}));  // the spring pulls: not an equilibrium
-    FAIL() << "expected ValueError";
-  } catch (const ctl::ValueError& e) {
-    EXPECT_NE(std::string(e.what()).find("linearize: (x0, u0)"), std::string::npos) << e.what();
-  }
+  // The spring pulls: not an equilibrium.
+  EXPECT_THROW_MESSAGE(osc.linearize(vec({1.0, 0.0}), vec({0.0})), ctl::ValueError, "linearize: (x0, u0)");
   auto negative = ctl::lagrangian_system(1, 0, [](const auto&, const auto& qd) { return -0.5 * qd[0] * qd[0]; });
-  try {
-    negative.accelerations(vec({0}), vec({0}), VectorXd(0));
-    FAIL() << "expected ValueError";
-  } catch (const ctl::ValueError& e) {
-    EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos) << e.what();
-  }
+  EXPECT_THROW_MESSAGE(negative.accelerations(vec({0}), vec({0}), VectorXd(0)), ctl::ValueError,
+                       "not positive definite");
   auto wrong_forces = ctl::lagrangian_system(1, 1, L, [](const auto& q, const auto&, const auto&) {
     return ctl::MechVector<typename std::decay_t<decltype(q)>::Scalar>::Zero(3);
   });
@@ -215,7 +207,7 @@ TEST(Mechanics, BadInputGetsClearErrors) {
 
 namespace {
 
-// The templated state derivative (for optimisers) agrees with derivative() and differentiates
+// The templated state derivative (for optimizers) agrees with derivative() and differentiates
 // to jacobians().
 TEST(Mechanics, StateDerivativeForDualNumbers) {
   const auto model = cart_pole::model();

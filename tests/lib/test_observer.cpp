@@ -14,6 +14,7 @@
 #include "ctl/expm.hpp"
 #include "ctl/observer.hpp"
 #include "ctl/placement.hpp"
+#include "expect_error.hpp"
 #include "pole_checks.hpp"
 #include "ctl/polynomial.hpp"
 #include "ctl/response.hpp"
@@ -229,63 +230,30 @@ TEST(Observer, Errors) {
   A2.diagonal() << -1, -2, -3;
   c2 << 1, 1, 0;
   const VectorXcd p3 = VectorXcd::Constant(3, -1.0);
-  try {
-    ctl::observer_gain(A2, c2, p3);
-    FAIL() << "expected StructureError";
-  } catch (const ctl::StructureError& e) {
-    EXPECT_NE(std::string(e.what()).find("observer_gain: (C, A) is not observable (rank 2 < 3)"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_THROW_MESSAGE(ctl::observer_gain(A2, c2, p3), ctl::StructureError,
+                       "observer_gain: (C, A) is not observable (rank 2 < 3)");
   EXPECT_THROW(ctl::observer_gain_acker(A2, c2, p3), ctl::StructureError);
   MatrixXd C2 = MatrixXd::Identity(2, 4);
-  try {
-    ctl::observer_gain_acker(A, C2, VectorXcd::Constant(4, -1.0));
-    FAIL() << "expected DimensionError";
-  } catch (const ctl::DimensionError& e) {
-    EXPECT_NE(std::string(e.what()).find("c must have 1 row"), std::string::npos) << e.what();
-  }
+  EXPECT_THROW_MESSAGE(ctl::observer_gain_acker(A, C2, VectorXcd::Constant(4, -1.0)), ctl::DimensionError,
+                       "c must have 1 row");
   EXPECT_THROW(ctl::observer_gain(A, MatrixXd::Ones(1, 3), VectorXcd::Constant(4, -1.0)), ctl::DimensionError);
-  try {
-    ctl::minimal_observer(A, b, MatrixXd::Identity(4, 4), VectorXcd(0));
-    FAIL() << "expected DimensionError";
-  } catch (const ctl::DimensionError& e) {
-    EXPECT_NE(std::string(e.what()).find("C must have fewer rows than states"), std::string::npos) << e.what();
-  }
-  try {
-    ctl::minimal_observer(A, b, lecture_c(), VectorXcd::Constant(4, -1.0));
-    FAIL() << "expected DimensionError";
-  } catch (const ctl::DimensionError& e) {
-    EXPECT_NE(std::string(e.what()).find("poles must have n - p = 3 entries"), std::string::npos) << e.what();
-  }
+  EXPECT_THROW_MESSAGE(ctl::minimal_observer(A, b, MatrixXd::Identity(4, 4), VectorXcd(0)), ctl::DimensionError,
+                       "C must have fewer rows than states");
+  EXPECT_THROW_MESSAGE(ctl::minimal_observer(A, b, lecture_c(), VectorXcd::Constant(4, -1.0)), ctl::DimensionError,
+                       "poles must have n - p = 3 entries");
   MatrixXd Cdep(2, 4);
   Cdep << 1, 0, 0, 0, 2, 0, 0, 0;
-  try {
-    ctl::minimal_observer(A, b, Cdep, VectorXcd::Constant(2, -1.0));
-    FAIL() << "expected ValueError";
-  } catch (const ctl::ValueError& e) {
-    EXPECT_NE(std::string(e.what()).find("C must have full row rank"), std::string::npos) << e.what();
-  }
+  EXPECT_THROW_MESSAGE(ctl::minimal_observer(A, b, Cdep, VectorXcd::Constant(2, -1.0)), ctl::ValueError,
+                       "C must have full row rank");
   const MatrixXd Tun = (VectorXd(3) << -2, 1, -4).finished().asDiagonal();
-  try {
-    ctl::minimal_observer(A, b, lecture_c(), Tun, MatrixXd::Ones(3, 1));
-    FAIL() << "expected ValueError";
-  } catch (const ctl::ValueError& e) {
-    EXPECT_NE(std::string(e.what()).find("T must be stable"), std::string::npos) << e.what();
-  }
+  EXPECT_THROW_MESSAGE(ctl::minimal_observer(A, b, lecture_c(), Tun, MatrixXd::Ones(3, 1)), ctl::ValueError,
+                       "T must be stable");
   // G = 0 gives V = 0: [C; V] singular.
-  try {
-    ctl::minimal_observer(A, b, lecture_c(), -MatrixXd::Identity(3, 3) * 5.0, MatrixXd::Zero(3, 1));
-    FAIL() << "expected StructureError";
-  } catch (const ctl::StructureError& e) {
-    EXPECT_NE(std::string(e.what()).find("[C; V] is singular"), std::string::npos) << e.what();
-  }
+  EXPECT_THROW_MESSAGE(ctl::minimal_observer(A, b, lecture_c(), -MatrixXd::Identity(3, 3) * 5.0, MatrixXd::Zero(3, 1)),
+                       ctl::StructureError, "[C; V] is singular");
   const ctl::StateSpace plant = ctl::ss(A, b, lecture_c(), MatrixXd::Zero(1, 1));
-  try {
-    ctl::full_order_observer(plant, MatrixXd::Ones(3, 1));
-    FAIL() << "expected DimensionError";
-  } catch (const ctl::DimensionError& e) {
-    EXPECT_NE(std::string(e.what()).find("full_order_observer: L must be 4x1"), std::string::npos) << e.what();
-  }
+  EXPECT_THROW_MESSAGE(ctl::full_order_observer(plant, MatrixXd::Ones(3, 1)), ctl::DimensionError,
+                       "full_order_observer: L must be 4x1");
   EXPECT_THROW(ctl::observer_regulator(plant, MatrixXd::Ones(1, 3), MatrixXd::Ones(4, 1)), ctl::DimensionError);
   // T sharing the eigenvalue -2 with A: the Sylvester equation (9-8) is singular.
   const MatrixXd Tshared = (VectorXd(3) << -2, -3, -4).finished().asDiagonal();

@@ -5,11 +5,11 @@
 #include <limits>
 #include <string>
 
-#include "test_values.hpp"
+#include "expect_error.hpp"
 
 namespace {
 
-using ctl_test::vec;
+using ctl::vec;
 
 Eigen::VectorXd decay(double, const Eigen::VectorXd& x) { return -x; }
 
@@ -60,6 +60,38 @@ TEST(Ode, Rk4IsFourthOrder) {
       EXPECT_NEAR(previous / e, 16.0, 1.5) << steps;
     }
     previous = e;
+  }
+}
+
+TEST(Ode, Rk4StepOnLinearDecayIsTheTaylorPolynomial) {
+  // x' = λx: one step is x·(1 + z + z²/2 + z³/6 + z⁴/24), z = λh. With h = 3/8 and λ = -1, 2 every
+  // operation is exact in binary floating point, so the two agree to the last bit.
+  const double h = 0.375;
+  const Eigen::VectorXd lambda = vec({-1.0, 2.0});
+  const ctl::OdeRhs f = [&](double, const Eigen::VectorXd& x) { return Eigen::VectorXd(lambda.cwiseProduct(x)); };
+  const Eigen::VectorXd x = vec({1.0, -2.0});
+  const Eigen::VectorXd x1 = ctl::rk4_step(f, 1.5, x, h);
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    const double z = lambda(i) * h;
+    EXPECT_EQ(x1(i), x(i) * (1 + z + z * z / 2 + z * z * z / 6 + z * z * z * z / 24)) << i;
+  }
+}
+
+TEST(Ode, Rk4StepIsSimpsonsRuleInTime) {
+  // x' = 3t²: the stages reduce to Simpson's rule, exact for cubics, x(t + h) = x(t) + (t + h)³ - t³.
+  const ctl::OdeRhs f = [](double t, const Eigen::VectorXd&) { return vec({3 * t * t}); };
+  const double t = 0.5, h = 0.375;
+  EXPECT_EQ(ctl::rk4_step(f, t, vec({1.0}), h)(0), 1.0 + (t + h) * (t + h) * (t + h) - t * t * t);
+}
+
+TEST(Ode, Rk4IsRepeatedRk4Steps) {
+  const int steps = 10;
+  const double t0 = 1.0, t1 = 4.0, h = (t1 - t0) / steps;
+  const ctl::Trajectory tr = ctl::rk4(van_der_pol, vec({2, 0}), t0, t1, steps);
+  Eigen::VectorXd x = vec({2, 0});
+  for (int k = 0; k < steps; ++k) {
+    x = ctl::rk4_step(van_der_pol, t0 + k * h, x, h);
+    EXPECT_EQ(x, tr.x.row(k + 1).transpose().eval()) << k;
   }
 }
 
@@ -228,14 +260,23 @@ TEST(Ode, CloseLoopFeedsTheInputLaw) {
   EXPECT_THROW(ctl::close_loop(f, ctl::InputLaw()), ctl::ValueError);
 }
 
-template <class E, class F>
-void expect_error(F&& f, const std::string& fragment) {
-  try {
-    f();
-    FAIL() << "no exception, expected: " << fragment;
-  } catch (const E& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
+TEST(Ode, Rk4StepChecksItsArguments) {
+  const auto wrong_size = [](double, const Eigen::VectorXd&) { return Eigen::VectorXd::Zero(3).eval(); };
+  const auto nan_rhs = [](double, const Eigen::VectorXd& x) {
+    return Eigen::VectorXd::Constant(x.size(), std::numeric_limits<double>::quiet_NaN()).eval();
+  };
+  const Eigen::VectorXd x = vec({1, 2});
+  const double nan = std::nan("");
+  for (const double h : {0.0, -0.1, nan, std::numeric_limits<double>::infinity()})
+    EXPECT_THROW_MESSAGE(ctl::rk4_step(decay, 0.0, x, h), ctl::ValueError, "rk4_step: h must be finite and > 0");
+  EXPECT_THROW_MESSAGE(ctl::rk4_step(decay, nan, x, 0.1), ctl::ValueError, "rk4_step: t must be finite");
+  EXPECT_THROW_MESSAGE(ctl::rk4_step(decay, 0.0, Eigen::VectorXd(), 0.1), ctl::DimensionError, "rk4_step: x");
+  EXPECT_THROW_MESSAGE(ctl::rk4_step(decay, 0.0, vec({1, nan}), 0.1), ctl::ValueError, "rk4_step: x");
+  EXPECT_THROW_MESSAGE(ctl::rk4_step(ctl::OdeRhs(), 0.0, x, 0.1), ctl::ValueError, "rk4_step: f must be callable");
+  EXPECT_THROW_MESSAGE(ctl::rk4_step(wrong_size, 0.0, x, 0.1), ctl::ValueError,
+                       "rk4_step: f(t, x) must return a vector of size 2");
+  EXPECT_THROW_MESSAGE(ctl::rk4_step(nan_rhs, 0.0, x, 0.1), ctl::ValueError,
+                       "rk4_step: f(t, x) must return finite values");
 }
 
 TEST(Ode, ErrorsNameTheFunction) {
@@ -244,38 +285,38 @@ TEST(Ode, ErrorsNameTheFunction) {
     return t > 1.0 ? Eigen::VectorXd::Constant(x.size(), std::numeric_limits<double>::quiet_NaN()).eval() : -x;
   };
   const Eigen::VectorXd x0 = vec({1, 2});
-  expect_error<ctl::ValueError>([&] { ctl::rk4(wrong_size, x0, 0, 1, 10); }, "rk4: f(t, x) must return a vector of size 2");
-  expect_error<ctl::ValueError>([&] { ctl::dopri45(wrong_size, x0, 0, 1); }, "dopri45: f(t, x) must return a vector of size 2");
-  expect_error<ctl::ValueError>([&] { ctl::rk4(nan_at_1, x0, 0, 2, 10); }, "rk4: f(t, x) must return finite values");
-  expect_error<ctl::ValueError>([&] { ctl::dopri45(nan_at_1, x0, 0, 2); }, "dopri45: f(t, x) must return finite values");
-  expect_error<ctl::ValueError>([&] { ctl::rk4(decay, x0, 0, 1, 0); }, "rk4: steps");
-  expect_error<ctl::ValueError>([&] { ctl::rk4(decay, x0, 1, 1, 10); }, "rk4: t1");
-  expect_error<ctl::ValueError>([&] { ctl::dopri45(decay, x0, 2, 1); }, "dopri45: t1");
-  expect_error<ctl::ValueError>([&] { ctl::dopri45(decay, x0, 0, std::nan("")); }, "dopri45: t1");
-  expect_error<ctl::ValueError>([&] { ctl::rk4(decay, vec({1, std::nan("")}), 0, 1, 10); }, "rk4: x0");
-  expect_error<ctl::DimensionError>([&] { ctl::dopri45(decay, Eigen::VectorXd(), 0, 1); }, "dopri45: x0");
-  expect_error<ctl::ValueError>([&] { ctl::rk4(ctl::OdeRhs(), x0, 0, 1, 10); }, "rk4: f");
+  EXPECT_THROW_MESSAGE(ctl::rk4(wrong_size, x0, 0, 1, 10), ctl::ValueError,
+                       "rk4: f(t, x) must return a vector of size 2");
+  EXPECT_THROW_MESSAGE(ctl::dopri45(wrong_size, x0, 0, 1), ctl::ValueError,
+                       "dopri45: f(t, x) must return a vector of size 2");
+  EXPECT_THROW_MESSAGE(ctl::rk4(nan_at_1, x0, 0, 2, 10), ctl::ValueError, "rk4: f(t, x) must return finite values");
+  EXPECT_THROW_MESSAGE(ctl::dopri45(nan_at_1, x0, 0, 2), ctl::ValueError, "dopri45: f(t, x) must return finite values");
+  EXPECT_THROW_MESSAGE(ctl::rk4(decay, x0, 0, 1, 0), ctl::ValueError, "rk4: steps");
+  EXPECT_THROW_MESSAGE(ctl::rk4(decay, x0, 1, 1, 10), ctl::ValueError, "rk4: t1");
+  EXPECT_THROW_MESSAGE(ctl::dopri45(decay, x0, 2, 1), ctl::ValueError, "dopri45: t1");
+  EXPECT_THROW_MESSAGE(ctl::dopri45(decay, x0, 0, std::nan("")), ctl::ValueError, "dopri45: t1");
+  EXPECT_THROW_MESSAGE(ctl::rk4(decay, vec({1, std::nan("")}), 0, 1, 10), ctl::ValueError, "rk4: x0");
+  EXPECT_THROW_MESSAGE(ctl::dopri45(decay, Eigen::VectorXd(), 0, 1), ctl::DimensionError, "dopri45: x0");
+  EXPECT_THROW_MESSAGE(ctl::rk4(ctl::OdeRhs(), x0, 0, 1, 10), ctl::ValueError, "rk4: f");
   ctl::OdeOptions opt;
   opt.rtol = -1;
-  expect_error<ctl::ValueError>([&] { ctl::dopri45(decay, x0, 0, 1, opt); }, "dopri45: options.rtol");
+  EXPECT_THROW_MESSAGE(ctl::dopri45(decay, x0, 0, 1, opt), ctl::ValueError, "dopri45: options.rtol");
   opt = {};
   opt.t_out = vec({0.5, 0.2});
-  expect_error<ctl::ValueError>([&] { ctl::dopri45(decay, x0, 0, 1, opt); }, "dopri45: options.t_out");
+  EXPECT_THROW_MESSAGE(ctl::dopri45(decay, x0, 0, 1, opt), ctl::ValueError, "dopri45: options.t_out");
   opt.t_out = vec({0.5, 1.5});
-  expect_error<ctl::ValueError>([&] { ctl::dopri45(decay, x0, 0, 1, opt); }, "dopri45: options.t_out");
+  EXPECT_THROW_MESSAGE(ctl::dopri45(decay, x0, 0, 1, opt), ctl::ValueError, "dopri45: options.t_out");
   opt = {};
   opt.max_steps = 5;
-  expect_error<ctl::ConvergenceError>([&] { ctl::dopri45(van_der_pol, x0, 0, 20, opt); }, "dopri45: options.max_steps");
+  EXPECT_THROW_MESSAGE(ctl::dopri45(van_der_pol, x0, 0, 20, opt), ctl::ConvergenceError, "dopri45: options.max_steps");
   opt = {};
   opt.max_steps = 0;
-  expect_error<ctl::ValueError>([&] { ctl::dopri45(decay, x0, 0, 1, opt); }, "dopri45: options.max_steps");
+  EXPECT_THROW_MESSAGE(ctl::dopri45(decay, x0, 0, 1, opt), ctl::ValueError, "dopri45: options.max_steps");
   // Finite-time blow-up x' = x², x(0) = 1 at t = 1: the step size collapses.
-  expect_error<ctl::ConvergenceError>(
-      [&] {
-        ctl::dopri45([](double, const Eigen::VectorXd& x) { return Eigen::VectorXd(x.array().square()); }, vec({1}), 0,
-                     2);
-      },
-      "dopri45: step size underflow at t = 1");
+  EXPECT_THROW_MESSAGE(
+      ctl::dopri45([](double, const Eigen::VectorXd& x) { return Eigen::VectorXd(x.array().square()); }, vec({1}), 0,
+                   2),
+      ctl::ConvergenceError, "dopri45: step size underflow at t = 1");
 }
 
 }  // namespace

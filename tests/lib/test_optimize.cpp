@@ -10,16 +10,17 @@
 #include <string>
 
 #include "ctl/errors.hpp"
+#include "ctl/linalg.hpp"
 #include "ctl/optimize.hpp"
 
-#include "test_values.hpp"
+#include "expect_error.hpp"
 
 namespace {
 
 using Eigen::VectorXd;
 const double inf = std::numeric_limits<double>::infinity();
 
-using ctl_test::vec;
+using ctl::vec;
 
 auto rosenbrock = [](const auto& x) {
   const auto a = 1.0 - x[0], b = x[1] - x[0] * x[0];
@@ -174,7 +175,7 @@ TEST(Optimize, PrintLevelZeroPrintsNothing) {
 }
 
 TEST(Optimize, InfeasibleProblemIsAStatus) {
-  // x² + 1 <= 0 has no solution: Ipopt converges to the minimiser of the violation.
+  // x² + 1 <= 0 has no solution: Ipopt converges to the minimizer of the violation.
   auto f = [](const auto& x) { return x[0] * x[0] + x[1] * x[1]; };
   auto g = [](const auto& x) {
     using S = std::decay_t<decltype(x[0])>;
@@ -259,12 +260,7 @@ TEST(Optimize, IllFormedProblemsThrow) {
     ctl::Nlp p = good;
     p.x_lower[2] = 3;
     p.x_upper[2] = 1;
-    try {
-      ctl::solve_nlp(p);
-      ADD_FAILURE() << "no exception";
-    } catch (const ctl::ValueError& e) {
-      EXPECT_EQ(std::string(e.what()), "solve_nlp: x_lower(2) = 3 > x_upper(2) = 1");
-    }
+    EXPECT_THROW_MESSAGE(ctl::solve_nlp(p), ctl::ValueError, "^solve_nlp: x_lower(2) = 3 > x_upper(2) = 1$");
   }
   {
     ctl::Nlp p = good;

@@ -1,4 +1,4 @@
-// Unit tests of acker / place / place_report (8-1)-(8-11): the lecture's example in both sign
+// Unit tests of acker / place / place_checked (8-1)-(8-11): the lecture's example in both sign
 // conventions, closed forms (integrator chains), hard cases (near-uncontrollable, badly scaled),
 // every case of the benchmark collection copied into tests/data/place_cases.json, error paths.
 #include <gtest/gtest.h>
@@ -15,6 +15,7 @@
 #include "ctl/analysis.hpp"
 #include "ctl/errors.hpp"
 #include "ctl/placement.hpp"
+#include "expect_error.hpp"
 #include "pole_checks.hpp"
 #include "ctl/polynomial.hpp"
 
@@ -84,7 +85,7 @@ TEST(Placement, LectureExampleBothSigns) {
   EXPECT_NEAR(cl(1), 2.0, 1e-7);
   EXPECT_NEAR(cl(2), 1.0, 1e-7);
   EXPECT_LT(charpoly_distance(A - b * Kp, p), 1e-14);
-  const ctl::PlaceResult r = ctl::place_report(A, b, p);
+  const ctl::PlaceResult r = ctl::place_checked(A, b, p);
   EXPECT_LT(r.charpoly_error, 1e-14);
   // A double pole of a single-input loop is a Jordan block: eigenvalues scatter ~ sqrt(eps).
   EXPECT_LT(r.pole_error, 1e-7);
@@ -113,7 +114,7 @@ TEST(Placement, IntegratorChains) {
     VectorXcd p(n);
     for (int i = 0; i < n; ++i) p(i) = -(i + 1.0);
     const MatrixXd K_exact = chain_gain_exact(n);
-    const ctl::PlaceResult r = ctl::place_report(A, b, p);
+    const ctl::PlaceResult r = ctl::place_checked(A, b, p);
     const MatrixXd Ka = ctl::acker(A, b, p);
     std::printf("chain n=%2d  place: K rel err %.2e  charpoly err %.2e  (%s)   acker: K rel err %.2e\n", n,
                 rel_err(r.K, K_exact), r.charpoly_error, r.method.c_str(), rel_err(Ka, K_exact));
@@ -145,13 +146,7 @@ TEST(Placement, NearlyUncontrollable) {
   }
   MatrixXd b0(2, 1);
   b0 << 1, 0;
-  try {
-    ctl::place(A, b0, p);
-    FAIL() << "expected StructureError";
-  } catch (const ctl::StructureError& e) {
-    EXPECT_NE(std::string(e.what()).find("place: (A, B) is not controllable (rank 1 < 2)"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_THROW_MESSAGE(ctl::place(A, b0, p), ctl::StructureError, "place: (A, B) is not controllable (rank 1 < 2)");
 }
 
 // Scaling the states x̃ = D⁻¹x by D = diag(1e-3, 1, 1e3): the unique single-input gain becomes
@@ -171,7 +166,7 @@ TEST(Placement, BadlyScaled) {
   EXPECT_LT(std::abs(K(0, 0) - 1.0) + std::abs(K(0, 1)) + std::abs(K(0, 2) - 3.0), 1e-13);
   const MatrixXd Ks = ctl::place(As, bs, p);
   EXPECT_LT(rel_err(Ks * d.cwiseInverse().asDiagonal(), K_exact), 1e-13);
-  EXPECT_LT(ctl::place_report(As, bs, p).charpoly_error, 1e-13);
+  EXPECT_LT(ctl::place_checked(As, bs, p).charpoly_error, 1e-13);
 
   MatrixXd Am(4, 4), Bm(4, 2);
   Am << 1.38, -0.2077, 6.715, -5.676, -0.5814, -4.29, 0, 0.675, 1.067, 4.273, -6.654, 5.893, 0.048, 4.273, 1.343,
@@ -181,7 +176,7 @@ TEST(Placement, BadlyScaled) {
   const MatrixXd Ams = dm.cwiseInverse().asDiagonal() * Am * dm.asDiagonal();
   const MatrixXd Bms = dm.cwiseInverse().asDiagonal() * Bm;
   const VectorXcd pm = real_poles({-0.2, -0.5, -5.0566, -8.6659});
-  const ctl::PlaceResult r = ctl::place_report(Ams, Bms, pm);
+  const ctl::PlaceResult r = ctl::place_checked(Ams, Bms, pm);
   EXPECT_LT(r.charpoly_error, 1e-10);
 }
 
@@ -190,33 +185,26 @@ TEST(Placement, Errors) {
   A << 0, 1, 1, 2;
   b << 0, 1;
   const VectorXcd p = real_poles({-1.0, -2.0});
-  auto expect_message = [](auto&& f, const std::string& what) {
-    try {
-      f();
-      ADD_FAILURE() << "no exception, expected: " << what;
-    } catch (const ctl::Error& e) {
-      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-    }
-  };
-  expect_message([&] { ctl::acker(A, MatrixXd::Identity(2, 2), p); }, "acker: b must have 1 column");
+  EXPECT_THROW_MESSAGE(ctl::acker(A, MatrixXd::Identity(2, 2), p), ctl::Error, "acker: b must have 1 column");
   EXPECT_THROW(ctl::acker(A, MatrixXd::Identity(2, 2), p), ctl::DimensionError);
   MatrixXd Au(2, 2), bu(2, 1);
   Au << 1, 0, 0, 2;
   bu << 1, 0;
-  expect_message([&] { ctl::acker(Au, bu, p); }, "acker: (A, b) is not controllable (rank 1 < 2)");
+  EXPECT_THROW_MESSAGE(ctl::acker(Au, bu, p), ctl::Error, "acker: (A, b) is not controllable (rank 1 < 2)");
   EXPECT_THROW(ctl::acker(Au, bu, p), ctl::StructureError);
   VectorXcd bad(2);
   bad << cd(-1, 1), cd(-1, 2);
-  expect_message([&] { ctl::acker(A, b, bad); }, "acker: poles must be closed under complex conjugation");
+  EXPECT_THROW_MESSAGE(ctl::acker(A, b, bad), ctl::Error, "acker: poles must be closed under complex conjugation");
   EXPECT_THROW(ctl::place(A, b, bad), ctl::ValueError);
-  expect_message([&] { ctl::place(A, b, real_poles({-1.0})); }, "place: poles must have 2 entries (got 1)");
+  EXPECT_THROW_MESSAGE(ctl::place(A, b, real_poles({-1.0})), ctl::Error, "place: poles must have 2 entries (got 1)");
   MatrixXd An = A;
   An(0, 1) = std::nan("");
-  expect_message([&] { ctl::place(An, b, p); }, "place: A must be finite");
+  EXPECT_THROW_MESSAGE(ctl::place(An, b, p), ctl::Error, "place: A must be finite");
   EXPECT_THROW(ctl::place(An, b, p), ctl::ValueError);
-  expect_message([&] { ctl::place(A, MatrixXd::Ones(3, 1), p); }, "place: B must have 2 rows");
-  expect_message([&] { ctl::place_report(Au, bu, p); }, "place_report: (A, B) is not controllable");
-  expect_message([&] { ctl::placement_errors(A, b, MatrixXd::Ones(2, 2), p); }, "placement_errors: K must be 1x2");
+  EXPECT_THROW_MESSAGE(ctl::place(A, MatrixXd::Ones(3, 1), p), ctl::Error, "place: B must have 2 rows");
+  EXPECT_THROW_MESSAGE(ctl::place_checked(Au, bu, p), ctl::Error, "place_checked: (A, B) is not controllable");
+  EXPECT_THROW_MESSAGE(ctl::placement_errors(A, b, MatrixXd::Ones(2, 2), p), ctl::Error,
+                       "placement_errors: K must be 1x2");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -250,7 +238,7 @@ TEST(Placement, BenchmarkCollection) {
     const Eigen::Index n = A.rows();
     VectorXcd p(n);
     for (Eigen::Index i = 0; i < n; ++i) p(i) = cd(c["poles"][static_cast<size_t>(i)][0], c["poles"][static_cast<size_t>(i)][1]);
-    const ctl::PlaceResult r = ctl::place_report(A, B, p);
+    const ctl::PlaceResult r = ctl::place_checked(A, B, p);
     const double scipy_err = scipy_value(c, "poles_maxrel_err_mp_eig");
     const double scipy_cond = scipy_value(c, "closed_loop_eigvec_cond");
     // Bound 1 (any case): Bauer-Fike for a backward-stable gain and eigensolver, both exact for
@@ -274,7 +262,7 @@ TEST(Placement, BenchmarkCollection) {
                 r.eigvec_cond, scipy_cond, k_err, r.method.c_str());
     EXPECT_LE(r.pole_error, allowed) << name;
     if (scipy_err < 0.0 || r.pole_error <= scipy_err) ++better_or_equal;
-    // place() agrees with place_report, or says that the poles could not be placed.
+    // place() agrees with place_checked, or says that the poles could not be placed.
     if (r.charpoly_error <= 1e-6) {
       EXPECT_EQ((ctl::place(A, B, p) - r.K).norm(), 0.0) << name;
     } else {

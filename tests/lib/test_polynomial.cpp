@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "test_values.hpp"
+#include "expect_error.hpp"
 
 namespace {
 
@@ -17,7 +17,7 @@ using cd = std::complex<double>;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
-using ctl_test::vec;
+using ctl::vec;
 
 // Sorted by real part then imaginary part, for comparing root sets.
 std::vector<cd> sorted(const Eigen::VectorXcd& r) {
@@ -27,19 +27,6 @@ std::vector<cd> sorted(const Eigen::VectorXcd& r) {
     return a.imag() < b.imag();
   });
   return v;
-}
-
-// Asserts that f() throws E and that its message contains `needle`.
-template <class E, class F>
-void expect_error(F f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected one mentioning '" << needle << "'";
-  } catch (const E& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-  }
 }
 
 int rhp_count(const Eigen::VectorXcd& r) {
@@ -83,10 +70,10 @@ TEST(Polynomial, RootsDropLeadingZerosAndKeepRootsAtOrigin) {
 }
 
 TEST(Polynomial, RootsErrors) {
-  expect_error<ctl::DimensionError>([] { ctl::roots(Eigen::VectorXd()); }, "roots: p must not be empty");
-  expect_error<ctl::ValueError>([] { ctl::roots(vec({1, kNaN})); }, "roots: p must be finite");
-  expect_error<ctl::ValueError>([] { ctl::roots(vec({1, kInf, 2})); }, "roots: p must be finite");
-  expect_error<ctl::ValueError>([] { ctl::roots(vec({0, 0, 0})); }, "roots: p must not be the zero polynomial");
+  EXPECT_THROW_MESSAGE(ctl::roots(Eigen::VectorXd()), ctl::DimensionError, "roots: p must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::roots(vec({1, kNaN})), ctl::ValueError, "roots: p must be finite");
+  EXPECT_THROW_MESSAGE(ctl::roots(vec({1, kInf, 2})), ctl::ValueError, "roots: p must be finite");
+  EXPECT_THROW_MESSAGE(ctl::roots(vec({0, 0, 0})), ctl::ValueError, "roots: p must not be the zero polynomial");
 }
 
 TEST(Polynomial, PolyIsTheInverseOfRoots) {
@@ -107,10 +94,10 @@ TEST(Polynomial, PolyIsTheInverseOfRoots) {
 TEST(Polynomial, PolyErrors) {
   Eigen::VectorXcd r(2);
   r << cd(1, 1), cd(2, -1);  // not a conjugate pair
-  expect_error<ctl::ValueError>([&] { ctl::poly(r); }, "poly: r must contain complex roots in conjugate pairs");
+  EXPECT_THROW_MESSAGE(ctl::poly(r), ctl::ValueError, "poly: r must contain complex roots in conjugate pairs");
   Eigen::VectorXcd bad(1);
   bad << cd(kNaN, 0);
-  expect_error<ctl::ValueError>([&] { ctl::poly(bad); }, "poly: r must be finite");
+  EXPECT_THROW_MESSAGE(ctl::poly(bad), ctl::ValueError, "poly: r must be finite");
 }
 
 TEST(Polynomial, CharpolyOfLectureMatrix) {
@@ -130,10 +117,10 @@ TEST(Polynomial, CharpolyOfLectureMatrix) {
   B << 0, 1, -2, -3;
   const Eigen::VectorXd q = ctl::charpoly(B);
   EXPECT_LT((q - vec({1, 3, 2})).cwiseAbs().maxCoeff(), 1e-14);
-  expect_error<ctl::DimensionError>([] { ctl::charpoly(Eigen::MatrixXd(2, 3)); }, "charpoly: A must be square");
+  EXPECT_THROW_MESSAGE(ctl::charpoly(Eigen::MatrixXd(2, 3)), ctl::DimensionError, "charpoly: A must be square");
   Eigen::MatrixXd N = Eigen::MatrixXd::Identity(2, 2);
   N(0, 1) = kNaN;
-  expect_error<ctl::ValueError>([&] { ctl::charpoly(N); }, "charpoly: A must be finite");
+  EXPECT_THROW_MESSAGE(ctl::charpoly(N), ctl::ValueError, "charpoly: A must be finite");
 }
 
 // ------------------------------------------------------------------------------------------
@@ -156,8 +143,8 @@ TEST(Polynomial, ConvMultiplies) {
   ASSERT_EQ(ab.size(), 6);
   for (double s : {-1.3, 0.0, 0.7, 2.5})
     EXPECT_NEAR(ctl::polyval(ab, s), ctl::polyval(a, s) * ctl::polyval(b, s), 1e-12 * (1 + std::abs(ctl::polyval(ab, s))));
-  expect_error<ctl::DimensionError>([] { ctl::conv(Eigen::VectorXd(), vec({1})); }, "conv: a must not be empty");
-  expect_error<ctl::ValueError>([] { ctl::conv(vec({1}), vec({kNaN})); }, "conv: b must be finite");
+  EXPECT_THROW_MESSAGE(ctl::conv(Eigen::VectorXd(), vec({1})), ctl::DimensionError, "conv: a must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::conv(vec({1}), vec({kNaN})), ctl::ValueError, "conv: b must be finite");
 }
 
 TEST(Polynomial, DeconvDividesWithRemainder) {
@@ -177,9 +164,10 @@ TEST(Polynomial, DeconvDividesWithRemainder) {
   EXPECT_EQ(f.remainder, vec({1, 2}));
   // Leading zeros of the divisor are ignored.
   EXPECT_EQ(ctl::deconv(vec({1, 0, -1}), vec({0, 1, 1})).quotient, vec({1, -1}));
-  expect_error<ctl::ValueError>([] { ctl::deconv(vec({1, 2}), vec({0, 0})); }, "deconv: b must not be the zero polynomial");
-  expect_error<ctl::DimensionError>([] { ctl::deconv(Eigen::VectorXd(), vec({1})); }, "deconv: a must not be empty");
-  expect_error<ctl::ValueError>([] { ctl::deconv(vec({1, 2}), vec({kInf})); }, "deconv: b must be finite");
+  EXPECT_THROW_MESSAGE(ctl::deconv(vec({1, 2}), vec({0, 0})), ctl::ValueError,
+                       "deconv: b must not be the zero polynomial");
+  EXPECT_THROW_MESSAGE(ctl::deconv(Eigen::VectorXd(), vec({1})), ctl::DimensionError, "deconv: a must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::deconv(vec({1, 2}), vec({kInf})), ctl::ValueError, "deconv: b must be finite");
 }
 
 TEST(Polynomial, PolyderAndPolyadd) {
@@ -187,10 +175,10 @@ TEST(Polynomial, PolyderAndPolyadd) {
   EXPECT_EQ(ctl::polyder(vec({0, 0, 4, 1})), vec({4}));  // leading zeros dropped first
   EXPECT_EQ(ctl::polyder(vec({5})), vec({0}));
   EXPECT_EQ(ctl::polyder(vec({0, 0})), vec({0}));
-  expect_error<ctl::DimensionError>([] { ctl::polyder(Eigen::VectorXd()); }, "polyder: p must not be empty");
-  expect_error<ctl::ValueError>([] { ctl::polyder(vec({kNaN, 1})); }, "polyder: p must be finite");
+  EXPECT_THROW_MESSAGE(ctl::polyder(Eigen::VectorXd()), ctl::DimensionError, "polyder: p must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::polyder(vec({kNaN, 1})), ctl::ValueError, "polyder: p must be finite");
   EXPECT_EQ(ctl::polyadd(vec({1, 2, 3}), vec({4, 5})), vec({1, 6, 8}));
-  expect_error<ctl::DimensionError>([] { ctl::polyadd(vec({1}), Eigen::VectorXd()); }, "polyadd: b must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::polyadd(vec({1}), Eigen::VectorXd()), ctl::DimensionError, "polyadd: b must not be empty");
 }
 
 TEST(Polynomial, TrimAndDegree) {
@@ -338,9 +326,9 @@ TEST(Routh, StableAndTrivialCases) {
 }
 
 TEST(Routh, Errors) {
-  expect_error<ctl::DimensionError>([] { ctl::routh(Eigen::VectorXd()); }, "routh: p must not be empty");
-  expect_error<ctl::ValueError>([] { ctl::routh(vec({1, kNaN, 1})); }, "routh: p must be finite");
-  expect_error<ctl::ValueError>([] { ctl::routh(vec({0, 0, 0})); }, "routh: p must not be the zero polynomial");
+  EXPECT_THROW_MESSAGE(ctl::routh(Eigen::VectorXd()), ctl::DimensionError, "routh: p must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::routh(vec({1, kNaN, 1})), ctl::ValueError, "routh: p must be finite");
+  EXPECT_THROW_MESSAGE(ctl::routh(vec({0, 0, 0})), ctl::ValueError, "routh: p must not be the zero polynomial");
 }
 
 }  // namespace

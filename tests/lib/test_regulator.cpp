@@ -16,6 +16,7 @@
 #include "ctl/riccati.hpp"
 #include "ctl/state_space.hpp"
 
+#include "expect_error.hpp"
 #include "test_values.hpp"
 
 namespace {
@@ -26,16 +27,6 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 using ctl_test::m1;
 using ctl_test::randn;
-
-template <typename E, typename F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // ---------------------------------------------------------------- closed forms --------------------
 
@@ -208,7 +199,7 @@ TEST(Lqe, DualOfTheRegulator) {
   const ctl::LqrResult d = ctl::lqr(A.transpose(), C.transpose(), G * Qn * G.transpose(), Rn);
   // Two routes to the same P with rounding at the residual level: they may differ by about
   // twice the condition number times eps (here cond ≈ 870).
-  const double cond = ctl::care_report(A.transpose(), C.transpose(), G * Qn * G.transpose(), Rn).condition;
+  const double cond = ctl::care_checked(A.transpose(), C.transpose(), G * Qn * G.transpose(), Rn).condition;
   ASSERT_LT(cond, 1e4);
   EXPECT_LT((f.L - d.K.transpose()).norm() / f.L.norm(), 4 * cond * kEps);
   EXPECT_LT((f.P - d.S).norm() / f.P.norm(), 4 * cond * kEps);
@@ -249,14 +240,11 @@ TEST(Dlqe, ScalarClosedFormAndCovariances) {
 
 // ---------------------------------------------------------------- errors --------------------------
 
-TEST(RegulatorErrors, NotStabilisable) {
+TEST(RegulatorErrors, NotStabilizable) {
   MatrixXd A(2, 2), B(2, 1);
   A << 1, 0, 0, -1;  // the unstable mode 1 is not reached by B
   B << 0, 1;
-  const std::string msg = message_of<ctl::StructureError>(
-      [&] { ctl::lqr(A, B, MatrixXd::Identity(2, 2), m1(1)); });
-  EXPECT_NE(msg.find("lqr"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("not stabilisable"), std::string::npos) << msg;
+  EXPECT_THROW_MESSAGE(ctl::lqr(A, B, MatrixXd::Identity(2, 2), m1(1)), ctl::StructureError, "lqr", "not stabilizable");
   EXPECT_THROW(ctl::dlqr(2 * A, B, MatrixXd::Identity(2, 2), m1(1)), ctl::StructureError);
 }
 
@@ -264,12 +252,10 @@ TEST(RegulatorErrors, NotDetectableNamesTheFilterPair) {
   MatrixXd A(2, 2), C(1, 2);
   A << 1, 0, 0, -1;
   C << 0, 1;  // the unstable mode is unobservable
-  const std::string msg = message_of<ctl::StructureError>(
-      [&] { ctl::lqe(A, MatrixXd::Identity(2, 2), C, MatrixXd::Identity(2, 2), m1(1)); });
-  EXPECT_NE(msg.find("lqe: (C, A) is not detectable"), std::string::npos) << msg;
-  const std::string dmsg = message_of<ctl::StructureError>(
-      [&] { ctl::dlqe(2 * A, MatrixXd::Identity(2, 2), C, MatrixXd::Identity(2, 2), m1(1)); });
-  EXPECT_NE(dmsg.find("dlqe: (C, A) is not detectable"), std::string::npos) << dmsg;
+  EXPECT_THROW_MESSAGE(ctl::lqe(A, MatrixXd::Identity(2, 2), C, MatrixXd::Identity(2, 2), m1(1)), ctl::StructureError,
+                       "lqe: (C, A) is not detectable");
+  EXPECT_THROW_MESSAGE(ctl::dlqe(2 * A, MatrixXd::Identity(2, 2), C, MatrixXd::Identity(2, 2), m1(1)),
+                       ctl::StructureError, "dlqe: (C, A) is not detectable");
 }
 
 TEST(RegulatorErrors, Weights) {
@@ -277,9 +263,8 @@ TEST(RegulatorErrors, Weights) {
   A << 0, 1, 0, 0;
   B << 0, 1;
   const MatrixXd I2 = MatrixXd::Identity(2, 2);
-  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::lqr(A, B, I2, m1(-1)); }).find("lqr: R must be"), std::string::npos);
-  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::lqr(A, B, -I2, m1(1)); }).find("lqr: Q must be symmetric positive semidefinite"),
-            std::string::npos);
+  EXPECT_THROW_MESSAGE(ctl::lqr(A, B, I2, m1(-1)), ctl::ValueError, "lqr: R must be");
+  EXPECT_THROW_MESSAGE(ctl::lqr(A, B, -I2, m1(1)), ctl::ValueError, "lqr: Q must be symmetric positive semidefinite");
   MatrixXd Qns = I2;
   Qns(0, 1) = 1;
   EXPECT_THROW(ctl::lqr(A, B, Qns, m1(1)), ctl::ValueError);

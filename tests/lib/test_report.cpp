@@ -1,51 +1,52 @@
 #include <gtest/gtest.h>
 
 #include <ctl/ctl.hpp>
+#include <program/program.hpp>
 #include <nlohmann/json.hpp>
 
 namespace {
 
 TEST(Report, FormatsNumbersAsStudentsWriteThem) {
-  EXPECT_EQ(ctl::format_number(3.0), "3");
-  EXPECT_EQ(ctl::format_number(-0.0), "0");
-  EXPECT_EQ(ctl::format_number(0.5), "0.5");
-  EXPECT_EQ(ctl::format_number(1.0 / 3.0), "0.333333");
-  EXPECT_EQ(ctl::format_number(std::numeric_limits<double>::infinity()), "Inf");
-  EXPECT_EQ(ctl::format_number(std::nan("")), "NaN");
-  EXPECT_EQ(ctl::format_complex({-0.5, 0.8660254037844386}, 4), "-0.5 + 0.866j");
-  EXPECT_EQ(ctl::format_complex({-1.0, -2.0}), "-1 - 2j");
-  EXPECT_EQ(ctl::format_complex({2.0, 1e-17}), "2");
-  EXPECT_EQ(ctl::format_complex({0.0, -3.0}), "-3j");
+  EXPECT_EQ(program::format_number(3.0), "3");
+  EXPECT_EQ(program::format_number(-0.0), "0");
+  EXPECT_EQ(program::format_number(0.5), "0.5");
+  EXPECT_EQ(program::format_number(1.0 / 3.0), "0.333333");
+  EXPECT_EQ(program::format_number(std::numeric_limits<double>::infinity()), "Inf");
+  EXPECT_EQ(program::format_number(std::nan("")), "NaN");
+  EXPECT_EQ(program::format_complex({-0.5, 0.8660254037844386}, 4), "-0.5 + 0.866j");
+  EXPECT_EQ(program::format_complex({-1.0, -2.0}), "-1 - 2j");
+  EXPECT_EQ(program::format_complex({2.0, 1e-17}), "2");
+  EXPECT_EQ(program::format_complex({0.0, -3.0}), "-3j");
 }
 
 TEST(Report, FormatsPolynomials) {
   Eigen::VectorXd p(4);
   p << 1, 1, -1, 2;
-  EXPECT_EQ(ctl::format_polynomial(p), "s^3 + s^2 - s + 2");
+  EXPECT_EQ(program::format_polynomial(p), "s^3 + s^2 - s + 2");
   Eigen::VectorXd q(3);
   q << 0, -2.5, 0;
-  EXPECT_EQ(ctl::format_polynomial(q, "z"), "-2.5 z");
-  EXPECT_EQ(ctl::format_polynomial(Eigen::VectorXd::Zero(1)), "0");
+  EXPECT_EQ(program::format_polynomial(q, "z"), "-2.5 z");
+  EXPECT_EQ(program::format_polynomial(Eigen::VectorXd::Zero(1)), "0");
 }
 
 TEST(Report, AlignsMatrixColumns) {
   Eigen::MatrixXd M(2, 2);
   M << 0, 1, -10, -0.5;
-  EXPECT_EQ(ctl::format_matrix(M, ""), "[    0     1 ]\n[  -10  -0.5 ]");
+  EXPECT_EQ(program::format_matrix(M, ""), "[    0     1 ]\n[  -10  -0.5 ]");
 }
 
 TEST(Report, FigureJsonRoundTrips) {
-  ctl::Axes ax;
+  program::Axes ax;
   ax.xlabel = "t [s]";
   Eigen::VectorXd x(3), y(3);
   x << 0, 1, 2;
   y << 0, std::numeric_limits<double>::quiet_NaN(), 4;
   ax.add("y", x, y);
-  ctl::Figure fig{"f", "title", {ax}};
+  program::Figure fig{"f", "title", {ax}};
   const nlohmann::json j = nlohmann::json::parse(fig.to_json());
   EXPECT_EQ(j["axes"][0]["xlabel"], "t [s]");
   EXPECT_EQ(j["axes"][0]["series"][0]["y"][2], 4.0);
-  EXPECT_TRUE(j["axes"][0]["series"][0]["y"][1].is_null());
+  EXPECT_EQ(j["axes"][0]["series"][0]["y"][1], "nan");  // json_codec.hpp: NaN as "nan"
   EXPECT_THROW(ax.add("bad", x, Eigen::VectorXd(2)), ctl::DimensionError);
 }
 
@@ -53,9 +54,9 @@ TEST(Report, FigureJsonRoundTrips) {
 // come out as U+FFFD instead of stopping the writer with nlohmann's type_error 316 (found by
 // designing the fuzz target fuzz_figure_file).
 TEST(Report, FigureJsonReplacesBytesThatAreNotUtf8) {
-  ctl::Axes ax;
+  program::Axes ax;
   ax.title = "\xe3\x81";  // the first two of the three bytes of あ
-  ctl::Figure fig{"f", "\xff title", {ax}};
+  program::Figure fig{"f", "\xff title", {ax}};
   std::string text;
   ASSERT_NO_THROW(text = fig.to_json());
   const nlohmann::json j = nlohmann::json::parse(text);
@@ -67,16 +68,16 @@ TEST(Report, FigureJsonReplacesBytesThatAreNotUtf8) {
 
 // A key starting with '/' is a JSON pointer: nested run objects and tables of objects.
 TEST(Report, JsonPointerKeysBuildNestedObjectsAndArrays) {
-  ctl::ProgramInfo info;
+  program::ProgramInfo info;
   info.name = "test";
-  ctl::Options options;
+  program::Options options;
   options.json = true;
   testing::internal::CaptureStdout();
   {
-    ctl::Report report(info, options);
-    report.value("", 0.25, "m", "/exp1/overshoot");
-    report.value("", 3.0, "", "/table/1/Kp");
-    report.value("", 1.5, "", "plain");
+    program::Report report(info, options);
+    report.json("/exp1/overshoot", 0.25);
+    report.json("/table/1/Kp", 3.0);
+    report.json("plain", 1.5);
     report.finish();
   }
   const nlohmann::json j = nlohmann::json::parse(testing::internal::GetCapturedStdout());

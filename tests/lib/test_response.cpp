@@ -4,15 +4,16 @@
 #include <cmath>
 #include <ctl/ctl.hpp>
 #include <functional>
+#include <limits>
 #include <string>
 
-#include "test_values.hpp"
+#include "expect_error.hpp"
 
 namespace {
 
 const double kPi = std::acos(-1.0);
 
-using ctl_test::vec;
+using ctl::vec;
 
 Eigen::MatrixXd mat(Eigen::Index r, Eigen::Index c, std::initializer_list<double> v) {
   Eigen::MatrixXd M(r, c);
@@ -485,12 +486,7 @@ TEST(Response, StepinfoErrors) {
   EXPECT_THROW(ctl::stepinfo(t, t, std::nan("")), ctl::ValueError);
   EXPECT_THROW(ctl::stepinfo(Eigen::VectorXd::Ones(9), t, 1.0), ctl::DimensionError);
   EXPECT_THROW(ctl::stepinfo(t, vec({0, 1, 1, 2, 3, 4, 5, 6, 7, 8}), 1.0), ctl::ValueError);
-  try {
-    ctl::stepinfo(ctl::tf(vec({1}), vec({1, 0, 1})));
-    FAIL() << "undamped G accepted";
-  } catch (const ctl::StructureError& e) {
-    EXPECT_NE(std::string(e.what()).find("stepinfo"), std::string::npos) << e.what();
-  }
+  EXPECT_THROW_MESSAGE(ctl::stepinfo(ctl::tf(vec({1}), vec({1, 0, 1}))), ctl::StructureError, "stepinfo");
   EXPECT_THROW(ctl::stepinfo(ctl::tf(vec({1}), vec({1, -1}))), ctl::StructureError);
   // Not settled inside the data: NaN (MATLAB's convention).
   const Eigen::VectorXd y = sample(t, [](double s) { return 1 - std::exp(-s); });
@@ -500,43 +496,57 @@ TEST(Response, StepinfoErrors) {
 // ----------------------------------------------------------------------------------------------
 // Argument checks
 
-template <class E, class F>
-void expect_error(F&& f, const std::string& fragment) {
-  try {
-    f();
-    FAIL() << "no exception, expected: " << fragment;
-  } catch (const E& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+TEST(Response, TimeGridIsZeroToTEndInStepsOfDt) {
+  const Eigen::VectorXd quarters = ctl::time_grid(1.0, 0.25), one_step = ctl::time_grid(2.0, 2.0);
+  ASSERT_EQ(quarters.size(), 5);
+  EXPECT_EQ(quarters, vec({0, 0.25, 0.5, 0.75, 1}));
+  ASSERT_EQ(one_step.size(), 2);
+  EXPECT_EQ(one_step, vec({0, 2}));
+  const Eigen::VectorXd t = ctl::time_grid(20.0, 0.005);  // 0.005 is not a binary fraction
+  ASSERT_EQ(t.size(), 4001);
+  EXPECT_EQ(t(0), 0.0);
+  EXPECT_EQ(t(4000), 20.0);
+  for (Eigen::Index k = 0; k < t.size(); ++k) EXPECT_NEAR(t(k), 0.005 * static_cast<double>(k), 1e-13) << k;
+  EXPECT_EQ(ctl::time_grid(1.0, 1e-6).size(), 1000001);  // the most steps allowed
+}
+
+TEST(Response, TimeGridChecksItsArguments) {
+  const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
+  for (const double bad : {0.0, -1.0, nan, inf}) {
+    EXPECT_THROW_MESSAGE(ctl::time_grid(bad, 0.1), ctl::ValueError, "time_grid: t_end must be finite and > 0");
+    EXPECT_THROW_MESSAGE(ctl::time_grid(1.0, bad), ctl::ValueError, "time_grid: dt must be finite and > 0");
   }
+  EXPECT_THROW_MESSAGE(ctl::time_grid(1.0, 0.3), ctl::ValueError, "time_grid: t_end must be a multiple of dt");
+  EXPECT_THROW_MESSAGE(ctl::time_grid(1.0, 1e-7), ctl::ValueError, "time_grid: dt must give at most 1e6 steps");
 }
 
 TEST(Response, ArgumentErrorsNameTheFunction) {
   const ctl::StateSpace sys = second_order(1, 1);
   const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(11, 0, 1);
   const Eigen::MatrixXd u = Eigen::MatrixXd::Ones(11, 1);
-  expect_error<ctl::DimensionError>([&] { ctl::lsim(sys, Eigen::MatrixXd::Ones(10, 1), t); }, "lsim: u");
-  expect_error<ctl::DimensionError>([&] { ctl::lsim(sys, Eigen::MatrixXd::Ones(11, 2), t); }, "lsim: u");
-  expect_error<ctl::DimensionError>([&] { ctl::lsim(sys, u, t, vec({1, 2, 3})); }, "lsim: x0");
+  EXPECT_THROW_MESSAGE(ctl::lsim(sys, Eigen::MatrixXd::Ones(10, 1), t), ctl::DimensionError, "lsim: u");
+  EXPECT_THROW_MESSAGE(ctl::lsim(sys, Eigen::MatrixXd::Ones(11, 2), t), ctl::DimensionError, "lsim: u");
+  EXPECT_THROW_MESSAGE(ctl::lsim(sys, u, t, vec({1, 2, 3})), ctl::DimensionError, "lsim: x0");
   Eigen::VectorXd bad = t;
   bad(5) += 0.01;
-  expect_error<ctl::ValueError>([&] { ctl::lsim(sys, u, bad); }, "lsim: t must be uniformly spaced");
-  expect_error<ctl::ValueError>([&] { ctl::lsim(sys, u, Eigen::VectorXd(-t)); }, "lsim: t must be increasing");
-  expect_error<ctl::DimensionError>([&] { ctl::lsim(sys, Eigen::MatrixXd::Ones(1, 1), vec({0})); }, "lsim: t");
+  EXPECT_THROW_MESSAGE(ctl::lsim(sys, u, bad), ctl::ValueError, "lsim: t must be uniformly spaced");
+  EXPECT_THROW_MESSAGE(ctl::lsim(sys, u, Eigen::VectorXd(-t)), ctl::ValueError, "lsim: t must be increasing");
+  EXPECT_THROW_MESSAGE(ctl::lsim(sys, Eigen::MatrixXd::Ones(1, 1), vec({0})), ctl::DimensionError, "lsim: t");
   Eigen::MatrixXd unan = u;
   unan(3, 0) = std::nan("");
-  expect_error<ctl::ValueError>([&] { ctl::lsim(sys, unan, t); }, "lsim: u");
-  expect_error<ctl::ValueError>([&] { ctl::c2d(sys, 0.0); }, "c2d: Ts");
-  expect_error<ctl::ValueError>([&] { ctl::c2d(sys, -1.0); }, "c2d: Ts");
+  EXPECT_THROW_MESSAGE(ctl::lsim(sys, unan, t), ctl::ValueError, "lsim: u");
+  EXPECT_THROW_MESSAGE(ctl::c2d(sys, 0.0), ctl::ValueError, "c2d: Ts");
+  EXPECT_THROW_MESSAGE(ctl::c2d(sys, -1.0), ctl::ValueError, "c2d: Ts");
   const ctl::StateSpace d = ctl::c2d(sys, 0.1);
-  expect_error<ctl::ValueError>([&] { ctl::c2d(d, 0.1); }, "c2d: sys must be continuous");
-  expect_error<ctl::ValueError>([&] { ctl::step(d); }, "step: sys must be continuous");
-  expect_error<ctl::DimensionError>([&] { ctl::step(sys, t, 1); }, "step: input");
-  expect_error<ctl::DimensionError>([&] { ctl::impulse(sys, t, -1); }, "impulse: input");
-  expect_error<ctl::DimensionError>([&] { ctl::initial(sys, vec({1})); }, "initial: x0");
+  EXPECT_THROW_MESSAGE(ctl::c2d(d, 0.1), ctl::ValueError, "c2d: sys must be continuous");
+  EXPECT_THROW_MESSAGE(ctl::step(d), ctl::ValueError, "step: sys must be continuous");
+  EXPECT_THROW_MESSAGE(ctl::step(sys, t, 1), ctl::DimensionError, "step: input");
+  EXPECT_THROW_MESSAGE(ctl::impulse(sys, t, -1), ctl::DimensionError, "impulse: input");
+  EXPECT_THROW_MESSAGE(ctl::initial(sys, vec({1})), ctl::DimensionError, "initial: x0");
   ctl::StateSpace broken = sys;
   broken.B = Eigen::MatrixXd::Ones(3, 1);
-  expect_error<ctl::DimensionError>([&] { ctl::default_time_vector(broken); }, "default_time_vector: sys.B");
-  // Improper G is rejected by the realisation.
+  EXPECT_THROW_MESSAGE(ctl::default_time_vector(broken), ctl::DimensionError, "default_time_vector: sys.B");
+  // Improper G is rejected by the realization.
   EXPECT_THROW(ctl::step(ctl::tf(vec({1, 0}), vec({1}))), ctl::ValueError);
 }
 

@@ -14,6 +14,7 @@
 #include "ctl/errors.hpp"
 #include "ctl/riccati.hpp"
 
+#include "expect_error.hpp"
 #include "test_paths.hpp"
 #include "test_values.hpp"
 
@@ -32,21 +33,10 @@ MatrixXd riccati_matrix(const nlohmann::json& rows) {
 using ctl_test::m1;
 using ctl_test::rel_err;
 
-// Message of the ctl::Error thrown by f, or "" when nothing is thrown.
-template <typename E, typename F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  return "";
-}
-
 // ---------------------------------------------------------------- closed forms ----------------
 
 TEST(RiccatiCare, ScalarClosedForm) {
-  // a x + x a - x² b²/r + q = 0, stabilising root x = (a r + sqrt(a²r² + b²qr))/b², evaluated
+  // a x + x a - x² b²/r + q = 0, stabilizing root x = (a r + sqrt(a²r² + b²qr))/b², evaluated
   // as q r / (sqrt(a²r² + b²qr) - a r) when a < 0 to avoid cancellation in the reference itself.
   for (double a : {-3.0, -0.5, 0.0, 0.7, 4.0})
     for (double b : {0.3, 1.0, 2.5})
@@ -64,7 +54,7 @@ TEST(RiccatiCare, DoubleIntegrator) {
   MatrixXd A(2, 2), B(2, 1);
   A << 0, 1, 0, 0;
   B << 0, 1;
-  const ctl::CareResult r = ctl::care_report(A, B, MatrixXd::Identity(2, 2), m1(1));
+  const ctl::CareResult r = ctl::care_checked(A, B, MatrixXd::Identity(2, 2), m1(1));
   MatrixXd Xe(2, 2);
   Xe << std::sqrt(3.0), 1, 1, std::sqrt(3.0);
   EXPECT_LT(rel_err(r.X, Xe), 16 * kEps);
@@ -99,7 +89,7 @@ TEST(RiccatiCare, LectureExample8_12) {
   // and J = P x(0)² (8-19) equals ∫ (q + r k²) x(0)² e^{2(1-k)t} dt = (q + r k²) x(0)² / (2(k - 1)).
   for (double q : {0.01, 1.0, 100.0})
     for (double r : {0.1, 1.0, 10.0}) {
-      const ctl::CareResult res = ctl::care_report(m1(1), m1(1), m1(q), m1(r));
+      const ctl::CareResult res = ctl::care_checked(m1(1), m1(1), m1(q), m1(r));
       const double P = r * (1 + std::sqrt(1 + q / r));
       EXPECT_NEAR(res.X(0, 0), P, 4 * kEps * P);
       EXPECT_NEAR(res.K(0, 0), P / r, 8 * kEps * P / r);
@@ -121,7 +111,7 @@ TEST(RiccatiCare, CrossTermMatchesReducedEquation) {
     for (Eigen::Index i = 0; i < M->size(); ++i) M->data()[i] = nd(gen);
   const MatrixXd R = MatrixXd::Identity(m, m) * 2.0;
   const MatrixXd Q = C * C.transpose() + N * R.inverse() * N.transpose();  // makes [Q N; N' R] ⪰ 0
-  const ctl::CareResult r = ctl::care_report(A, B, Q, R, N);
+  const ctl::CareResult r = ctl::care_checked(A, B, Q, R, N);
   const MatrixXd Res = A.transpose() * r.X + r.X * A -
                        (r.X * B + N) * R.inverse() * (B.transpose() * r.X + N.transpose()) + Q;
   EXPECT_LT(Res.norm() / r.X.norm(), 1e-13);
@@ -139,7 +129,7 @@ TEST(RiccatiCare, IllConditionedRUsesThePencil) {
   A << -0.1, 0, 0, -0.02;
   R << 1 + e, 1, 1, 1;
   const MatrixXd Q = MatrixXd::Identity(2, 2);
-  const ctl::CareResult r = ctl::care_report(A, B, Q, R);
+  const ctl::CareResult r = ctl::care_checked(A, B, Q, R);
   EXPECT_EQ(r.method, "extended-pencil-qz");
   EXPECT_LT(ctl::care_residual(A, B, Q, R, r.X), 1e-12);
   EXPECT_LT(r.poles.real().maxCoeff(), 0.0);
@@ -157,7 +147,7 @@ TEST(RiccatiCare, RandomSystemsResidual) {
     for (auto* M : {&A, &B, &C})
       for (Eigen::Index i = 0; i < M->size(); ++i) M->data()[i] = nd(gen);
     const MatrixXd Q = C.transpose() * C;
-    const ctl::CareResult r = ctl::care_report(A, B, Q, MatrixXd::Identity(m, m));
+    const ctl::CareResult r = ctl::care_checked(A, B, Q, MatrixXd::Identity(m, m));
     worst = std::max(worst, r.residual);
     EXPECT_LT(r.residual, 1e-14) << "n = " << n;
     EXPECT_LT(r.poles.real().maxCoeff(), 0.0) << "n = " << n;
@@ -187,14 +177,14 @@ TEST(RiccatiCare, CarexBenchmark) {
     const double scipy_err = scipy_ok ? c.at("scipy_error").get<double>() : std::nan("");
     const double scipy_res = scipy_ok ? c.at("scipy_residual").get<double>() : std::nan("");
     try {
-      const ctl::CareResult r = ctl::care_report(A, B, Q, R);
+      const ctl::CareResult r = ctl::care_checked(A, B, Q, R);
       const double err = rel_err(r.X, Xref);
       std::printf("%-22s %4d %10.2e %10.2e %10.2e %10.2e %10.2e  %s\n", name.c_str(), static_cast<int>(A.rows()),
                   err, scipy_err, r.residual, scipy_res, r.condition, r.method.c_str());
       EXPECT_NE(expect, "no_solution") << name << ": expected a StructureError";
-      // "either": no stabilising solution exists for the data as stored (Hamiltonian eigenvalues
+      // "either": no stabilizing solution exists for the data as stored (Hamiltonian eigenvalues
       // on the imaginary axis up to rounding), and a solver must fail or warn. Spectrally these
-      // cases cannot be told apart from solvable neighbours (carex_2.5 with eps = 0 scatters its
+      // cases cannot be told apart from solvable neighbors (carex_2.5 with eps = 0 scatters its
       // double eigenvalues ±i by √eps, exactly as eps = 1e-8 places them), so care() solves and
       // the report warns: its condition estimate says at most about 8 digits are left.
       if (expect == "either") {
@@ -231,7 +221,7 @@ TEST(RiccatiDare, DarexBenchmark) {
     const double scipy_err = c.at("scipy_error").get<double>();
     const double scipy_res = c.at("scipy_residual").get<double>();
     ctl::DareResult r;
-    ASSERT_NO_THROW(r = ctl::dare_report(A, B, Q, R)) << name;
+    ASSERT_NO_THROW(r = ctl::dare_checked(A, B, Q, R)) << name;
     const double err = rel_err(r.X, Xref);
     std::printf("%-28s %4d %10.2e %10.2e %10.2e %10.2e\n", name.c_str(), static_cast<int>(A.rows()), err, scipy_err,
                 r.residual, scipy_res);
@@ -265,7 +255,7 @@ TEST(RiccatiDare, CrossTermAndGain) {
     for (Eigen::Index i = 0; i < M->size(); ++i) M->data()[i] = 0.7 * nd(gen);
   const MatrixXd R = MatrixXd::Identity(m, m);
   const MatrixXd Q = C * C.transpose() + N * N.transpose();
-  const ctl::DareResult r = ctl::dare_report(A, B, Q, R, N);
+  const ctl::DareResult r = ctl::dare_checked(A, B, Q, R, N);
   const MatrixXd S = R + B.transpose() * r.X * B;
   const MatrixXd F = B.transpose() * r.X * A + N.transpose();
   const MatrixXd Res = A.transpose() * r.X * A - r.X - F.transpose() * S.inverse() * F + Q;
@@ -281,47 +271,32 @@ TEST(RiccatiCare, ErrorPaths) {
   A << 0, 1, 0, 0;
   B << 0, 1;
   const MatrixXd I2 = MatrixXd::Identity(2, 2);
-  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::care(A, B, I2, m1(-1)); })
-                .find("care: R must be symmetric positive definite"),
-            std::string::npos);
-  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::care(A, B, I2, m1(0)); }).find("R must be symmetric positive"),
-            std::string::npos);
+  EXPECT_THROW_MESSAGE(ctl::care(A, B, I2, m1(-1)), ctl::ValueError, "care: R must be symmetric positive definite");
+  EXPECT_THROW_MESSAGE(ctl::care(A, B, I2, m1(0)), ctl::ValueError, "R must be symmetric positive");
   MatrixXd Rind(2, 2);
   Rind << 1, 2, 2, 1;  // symmetric, indefinite
-  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::care(A, I2, I2, Rind); }).find("R must be symmetric positive"),
-            std::string::npos);
+  EXPECT_THROW_MESSAGE(ctl::care(A, I2, I2, Rind), ctl::ValueError, "R must be symmetric positive");
   MatrixXd Qns(2, 2);
   Qns << 1, 0.5, 0, 1;
-  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::care(A, B, Qns, m1(1)); }).find("care: Q must be symmetric"),
-            std::string::npos);
+  EXPECT_THROW_MESSAGE(ctl::care(A, B, Qns, m1(1)), ctl::ValueError, "care: Q must be symmetric");
   // Unstable uncontrollable mode: A = diag(1, -1), B = [0; 1].
   MatrixXd Au(2, 2), Bu(2, 1);
   Au << 1, 0, 0, -1;
   Bu << 0, 1;
-  EXPECT_NE(message_of<ctl::StructureError>([&] { ctl::care(Au, Bu, I2, m1(1)); }).find("not stabilisable"),
-            std::string::npos);
+  EXPECT_THROW_MESSAGE(ctl::care(Au, Bu, I2, m1(1)), ctl::StructureError, "not stabilizable");
   // Stabilisable but undetectable on the axis: A = 0, Q = 0 -> Hamiltonian eigenvalues 0.
-  EXPECT_NE(message_of<ctl::StructureError>([&] { ctl::care(m1(0), m1(1), m1(0), m1(1)); })
-                .find("care: no stabilising solution (Hamiltonian has eigenvalues on the imaginary axis"),
-            std::string::npos);
-  EXPECT_NE(message_of<ctl::DimensionError>([&] { ctl::care(A, MatrixXd::Ones(3, 1), I2, m1(1)); }).find("care: B"),
-            std::string::npos);
-  EXPECT_NE(message_of<ctl::DimensionError>([&] { ctl::care(A, B, MatrixXd::Identity(3, 3), m1(1)); })
-                .find("care: Q must be 2x2"),
-            std::string::npos);
-  EXPECT_NE(message_of<ctl::DimensionError>([&] { ctl::care(A, B, I2, I2); }).find("care: R must be 1x1"),
-            std::string::npos);
+  EXPECT_THROW_MESSAGE(ctl::care(m1(0), m1(1), m1(0), m1(1)), ctl::StructureError,
+                       "care: no stabilizing solution (Hamiltonian has eigenvalues on the imaginary axis");
+  EXPECT_THROW_MESSAGE(ctl::care(A, MatrixXd::Ones(3, 1), I2, m1(1)), ctl::DimensionError, "care: B");
+  EXPECT_THROW_MESSAGE(ctl::care(A, B, MatrixXd::Identity(3, 3), m1(1)), ctl::DimensionError, "care: Q must be 2x2");
+  EXPECT_THROW_MESSAGE(ctl::care(A, B, I2, I2), ctl::DimensionError, "care: R must be 1x1");
   MatrixXd An = A;
   An(0, 0) = std::nan("");
-  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::care(An, B, I2, m1(1)); }).find("care: A must be finite"),
-            std::string::npos);
+  EXPECT_THROW_MESSAGE(ctl::care(An, B, I2, m1(1)), ctl::ValueError, "care: A must be finite");
   // Cross term making [Q N; N' R] indefinite.
-  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::care(A, B, I2, m1(1), MatrixXd::Constant(2, 1, 3.0)); })
-                .find("[Q N; N' R] must be positive semidefinite"),
-            std::string::npos);
-  EXPECT_NE(message_of<ctl::DimensionError>([&] { ctl::care(A, B, I2, m1(1), MatrixXd::Ones(2, 2)); })
-                .find("care: N must be 2x1"),
-            std::string::npos);
+  EXPECT_THROW_MESSAGE(ctl::care(A, B, I2, m1(1), MatrixXd::Constant(2, 1, 3.0)), ctl::ValueError,
+                       "[Q N; N' R] must be positive semidefinite");
+  EXPECT_THROW_MESSAGE(ctl::care(A, B, I2, m1(1), MatrixXd::Ones(2, 2)), ctl::DimensionError, "care: N must be 2x1");
 }
 
 TEST(RiccatiDare, ErrorPaths) {
@@ -329,13 +304,11 @@ TEST(RiccatiDare, ErrorPaths) {
   MatrixXd Au(2, 2), Bu(2, 1);
   Au << 2, 0, 0, 0.5;
   Bu << 0, 1;
-  EXPECT_NE(message_of<ctl::StructureError>([&] { ctl::dare(Au, Bu, I2, m1(1)); }).find("dare: (A, B) is not stabilisable"),
-            std::string::npos);
-  EXPECT_NE(message_of<ctl::ValueError>([&] { ctl::dare(Au, Bu, I2, m1(-1)); }).find("dare: R must be symmetric positive semidefinite"),
-            std::string::npos);
+  EXPECT_THROW_MESSAGE(ctl::dare(Au, Bu, I2, m1(1)), ctl::StructureError, "dare: (A, B) is not stabilizable");
+  EXPECT_THROW_MESSAGE(ctl::dare(Au, Bu, I2, m1(-1)), ctl::ValueError,
+                       "dare: R must be symmetric positive semidefinite");
   // A on the unit circle with Q = 0: pencil eigenvalues on the circle.
-  EXPECT_NE(message_of<ctl::StructureError>([&] { ctl::dare(m1(1), m1(1), m1(0), m1(1)); }).find("unit circle"),
-            std::string::npos);
+  EXPECT_THROW_MESSAGE(ctl::dare(m1(1), m1(1), m1(0), m1(1)), ctl::StructureError, "unit circle");
 }
 
 }  // namespace

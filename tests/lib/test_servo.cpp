@@ -19,6 +19,7 @@
 #include "ctl/servo.hpp"
 #include "ctl/state_space.hpp"
 #include "ctl/transfer_function.hpp"
+#include "expect_error.hpp"
 #include "pole_checks.hpp"
 
 namespace {
@@ -30,14 +31,9 @@ using cd = std::complex<double>;
 
 const double kInf = std::numeric_limits<double>::infinity();
 
-VectorXd v(std::initializer_list<double> xs) {
-  VectorXd out(static_cast<Eigen::Index>(xs.size()));
-  Eigen::Index i = 0;
-  for (double x : xs) out(i++) = x;
-  return out;
-}
+using ctl::vec;
 
-ctl::TransferFunction tf(std::initializer_list<double> n, std::initializer_list<double> d) { return ctl::tf(v(n), v(d)); }
+ctl::TransferFunction tf(std::initializer_list<double> n, std::initializer_list<double> d) { return ctl::tf(vec(n), vec(d)); }
 
 // x' = Ax + bu, y = cx for c0/(s² + a1 s + a0) in the controllable canonical form (7-7).
 ctl::StateSpace second_order(double c0, double a1, double a0) {
@@ -54,13 +50,13 @@ ctl::StateSpace second_order(double c0, double a1, double a0) {
 // error constants are read off by hand: type 0 K/(s + 1) (K_p = K), type 1 1/(s(s + 2)) (K_v = 1/2),
 // type 2 (3s + 1)/(s²(s + 3)) (K_a = 1/3), type 3 (6s² + 4s + 1)/(s³(s + 4)).
 TEST(ServoTable101, TypesAndErrorConstants) {
-  const VectorXd one = v({1});
-  const VectorXd step = v({1, 0}), ramp = v({1, 0, 0}), parabola = v({1, 0, 0, 0});
+  const VectorXd one = vec({1});
+  const VectorXd step = vec({1, 0}), ramp = vec({1, 0, 0}), parabola = vec({1, 0, 0, 0});
   for (double K : {0.5, 1.0, 4.0, 9.0}) {
     const ctl::TransferFunction L0 = tf({K}, {1, 1});
     EXPECT_EQ(ctl::system_type(L0), 0);
     EXPECT_NEAR(ctl::steady_state_error(L0, one, step), 1.0 / (1.0 + K), 1e-15);
-    EXPECT_NEAR(ctl::steady_state_error(L0, v({3}), step), 3.0 / (1.0 + K), 1e-15);  // (10-3) with r_d = 3
+    EXPECT_NEAR(ctl::steady_state_error(L0, vec({3}), step), 3.0 / (1.0 + K), 1e-15);  // (10-3) with r_d = 3
     EXPECT_EQ(ctl::steady_state_error(L0, one, ramp), kInf);
     EXPECT_EQ(ctl::steady_state_error(L0, one, parabola), kInf);
   }
@@ -68,7 +64,7 @@ TEST(ServoTable101, TypesAndErrorConstants) {
   EXPECT_EQ(ctl::system_type(L1), 1);
   EXPECT_EQ(ctl::steady_state_error(L1, one, step), 0.0);  // (10-4)
   EXPECT_NEAR(ctl::steady_state_error(L1, one, ramp), 2.0, 1e-15);
-  EXPECT_NEAR(ctl::steady_state_error(L1, v({2}), ramp), 4.0, 1e-15);  // y_d = 2t
+  EXPECT_NEAR(ctl::steady_state_error(L1, vec({2}), ramp), 4.0, 1e-15);  // y_d = 2t
   EXPECT_EQ(ctl::steady_state_error(L1, one, parabola), kInf);
 
   const ctl::TransferFunction L2 = tf({3, 1}, {1, 3, 0, 0});
@@ -86,7 +82,7 @@ TEST(ServoTable101, KvOfAType1LoopWithGain) {
   // K/(s(s + 1)): ramp error 1/K_v = 1/K for every K > 0 (closed loop s² + s + K stable).
   for (double K : {0.25, 1.0, 7.0}) {
     const ctl::TransferFunction L = tf({K}, {1, 1, 0});
-    EXPECT_NEAR(ctl::steady_state_error(L, v({1}), v({1, 0, 0})), 1.0 / K, 1e-15 / K);
+    EXPECT_NEAR(ctl::steady_state_error(L, vec({1}), vec({1, 0, 0})), 1.0 / K, 1e-15 / K);
   }
 }
 
@@ -96,57 +92,52 @@ TEST(ServoTable101, TypeCountsNetIntegratorsWithTolerance) {
   EXPECT_EQ(ctl::system_type(tf({0}, {1, 1})), 0);              // the zero loop
   EXPECT_EQ(ctl::system_type(tf({1}, {1, 3, 1e-17})), 1);       // rounding-level constant term
   EXPECT_EQ(ctl::system_type(tf({1}, {1, 3, 1e-6})), 0);        // a slow pole, not an integrator
-  // A loop from a state-space model: 1/(s(s + 2)) realised and converted back.
+  // A loop from a state-space model: 1/(s(s + 2)) realized and converted back.
   EXPECT_EQ(ctl::system_type(ctl::ss2tf(ctl::tf2ss(tf({1}, {1, 2, 0})))), 1);
 }
 
 TEST(ServoTable101, UnstableClosedLoopThrows) {
   // 1/(s - 2): 1 + L = 0 at s = 1; K/(s(s + 1)) with K < 0.
   for (const ctl::TransferFunction& L : {tf({1}, {1, -2}), tf({-1}, {1, 1, 0}), tf({1}, {1, 0, 0})}) {
-    try {
-      ctl::steady_state_error(L, v({1}), v({1, 0}));
-      ADD_FAILURE() << "no throw";
-    } catch (const ctl::StructureError& e) {
-      EXPECT_NE(std::string(e.what()).find("final value theorem"), std::string::npos) << e.what();
-    }
+    EXPECT_THROW_MESSAGE(ctl::steady_state_error(L, vec({1}), vec({1, 0})), ctl::StructureError, "final value theorem");
   }
 }
 
 TEST(ServoTable101, InternalModelOfASinusoidInTheLoop) {
   // d_L = (s² + 1)(s + 3), n_L = (s + 1)³ - d_L = 2s - 2: sin t is followed with zero error (10-7).
   const ctl::TransferFunction L = tf({2, -2}, {1, 3, 1, 3});
-  EXPECT_EQ(ctl::steady_state_error(L, v({1}), v({1, 0, 1})), 0.0);
+  EXPECT_EQ(ctl::steady_state_error(L, vec({1}), vec({1, 0, 1})), 0.0);
   // A type-1 loop has no model of sin t: the error oscillates forever.
-  EXPECT_THROW(ctl::steady_state_error(tf({1}, {1, 2, 0}), v({1}), v({1, 0, 1})), ctl::StructureError);
+  EXPECT_THROW(ctl::steady_state_error(tf({1}, {1, 2, 0}), vec({1}), vec({1, 0, 1})), ctl::StructureError);
   // A growing reference e^t that the loop does not contain: the error diverges.
-  EXPECT_EQ(ctl::steady_state_error(tf({1}, {1, 2, 0}), v({1}), v({1, -1})), kInf);
+  EXPECT_EQ(ctl::steady_state_error(tf({1}, {1, 2, 0}), vec({1}), vec({1, -1})), kInf);
   // R = 1/(s² + 1)² = ((sin t - t cos t)/2): one copy of s² + 1 in the loop leaves a bounded
   // oscillation (no final value); a loop without the mode lets the error grow like t cos t.
-  EXPECT_THROW(ctl::steady_state_error(L, v({1}), v({1, 0, 2, 0, 1})), ctl::StructureError);
-  EXPECT_EQ(ctl::steady_state_error(tf({1}, {1, 2, 0}), v({1}), v({1, 0, 2, 0, 1})), kInf);
+  EXPECT_THROW(ctl::steady_state_error(L, vec({1}), vec({1, 0, 2, 0, 1})), ctl::StructureError);
+  EXPECT_EQ(ctl::steady_state_error(tf({1}, {1, 2, 0}), vec({1}), vec({1, 0, 2, 0, 1})), kInf);
   // A decaying reference e^{-2t}: the final value 0 whatever the loop.
-  EXPECT_EQ(ctl::steady_state_error(tf({1}, {1, 1}), v({1}), v({1, 2})), 0.0);
+  EXPECT_EQ(ctl::steady_state_error(tf({1}, {1, 1}), vec({1}), vec({1, 2})), 0.0);
 }
 
 TEST(ServoTable101, ArgumentErrors) {
   const ctl::TransferFunction L = tf({1}, {1, 1});
-  EXPECT_THROW(ctl::steady_state_error(L, v({1, 0, 0}), v({1, 0})), ctl::ValueError);  // improper R
-  EXPECT_THROW(ctl::steady_state_error(L, v({1}), VectorXd()), ctl::DimensionError);
-  EXPECT_THROW(ctl::steady_state_error(L, v({NAN}), v({1, 0})), ctl::ValueError);
-  EXPECT_THROW(ctl::steady_state_error(L, v({1}), v({0, 0})), ctl::ValueError);
+  EXPECT_THROW(ctl::steady_state_error(L, vec({1, 0, 0}), vec({1, 0})), ctl::ValueError);  // improper R
+  EXPECT_THROW(ctl::steady_state_error(L, vec({1}), VectorXd()), ctl::DimensionError);
+  EXPECT_THROW(ctl::steady_state_error(L, vec({NAN}), vec({1, 0})), ctl::ValueError);
+  EXPECT_THROW(ctl::steady_state_error(L, vec({1}), vec({0, 0})), ctl::ValueError);
   ctl::TransferFunction bad = L;
-  bad.den = v({1, NAN});
+  bad.den = vec({1, NAN});
   EXPECT_THROW(ctl::system_type(bad), ctl::ValueError);
-  EXPECT_THROW(ctl::system_type(ctl::tf(v({1}), v({1, -1}), 0.1)), ctl::ValueError);
+  EXPECT_THROW(ctl::system_type(ctl::tf(vec({1}), vec({1, -1}), 0.1)), ctl::ValueError);
   // Ill-posed loop: L = -(s + 2)/(s + 1) has 1 + L(∞) = 0.
-  EXPECT_THROW(ctl::steady_state_error(tf({-1, -2}, {1, 1}), v({1}), v({1, 0})), ctl::ValueError);
+  EXPECT_THROW(ctl::steady_state_error(tf({-1, -2}, {1, 1}), vec({1}), vec({1, 0})), ctl::ValueError);
 }
 
 // --- 10-2: the augmented plant ------------------------------------------------------------------
 
 TEST(ServoAugment, HandWrittenMatricesIntegratorAndSinusoid) {
   const ctl::StateSpace P = second_order(2, 1, 1);  // 2/(s² + s + 1)
-  const ctl::ServoPlant a = ctl::servo_augment(P, v({1, 0}));
+  const ctl::ServoPlant a = ctl::servo_augment(P, vec({1, 0}));
   MatrixXd Aa(3, 3), Ba(3, 1), Br(3, 1), Ca(1, 3);
   Aa << 0, 1, 0, -1, -1, 0, -2, 0, 0;
   Ba << 0, 1, 0;
@@ -161,9 +152,9 @@ TEST(ServoAugment, HandWrittenMatricesIntegratorAndSinusoid) {
   EXPECT_EQ(a.model_degree, 1);
   EXPECT_EQ(a.model_order, 1);
 
-  // r(s) = 2s² + 2 is normalised to s² + 1: A_r = [0 1; -1 0], b_r = (0 1)ᵀ.
-  const ctl::ServoPlant b = ctl::servo_augment(P, v({2, 0, 2}));
-  EXPECT_EQ(b.reference_poly, v({1, 0, 1}));
+  // r(s) = 2s² + 2 is normalized to s² + 1: A_r = [0 1; -1 0], b_r = (0 1)ᵀ.
+  const ctl::ServoPlant b = ctl::servo_augment(P, vec({2, 0, 2}));
+  EXPECT_EQ(b.reference_poly, vec({1, 0, 1}));
   MatrixXd Ab(4, 4), Bb(4, 1), Brb(4, 1);
   Ab << 0, 1, 0, 0, -1, -1, 0, 0, 0, 0, 0, 1, -2, 0, -1, 0;
   Bb << 0, 1, 0, 0;
@@ -185,7 +176,7 @@ TEST(ServoAugment, MultiOutputWithFeedthrough) {
   B << 1, 0, 0, 1, 1, 1;
   C << 1, 0, 0, 0, 1, 1;
   D << 0.5, 0, 0, -0.25;
-  const ctl::ServoPlant a = ctl::servo_augment(ctl::ss(A, B, C, D), v({1, 0}));
+  const ctl::ServoPlant a = ctl::servo_augment(ctl::ss(A, B, C, D), vec({1, 0}));
   MatrixXd Aa = MatrixXd::Zero(5, 5), Ba(5, 2), Br = MatrixXd::Zero(5, 2);
   Aa.topLeftCorner(3, 3) = A;
   Aa.bottomLeftCorner(2, 3) = -C;
@@ -197,7 +188,7 @@ TEST(ServoAugment, MultiOutputWithFeedthrough) {
   EXPECT_EQ(a.D_a, D);
   EXPECT_EQ(a.model_order, 2);
   // With r(s) = s², each output gets [0 1; 0 0] driven into its second state.
-  const ctl::ServoPlant b = ctl::servo_augment(ctl::ss(A, B, C, D), v({1, 0, 0}));
+  const ctl::ServoPlant b = ctl::servo_augment(ctl::ss(A, B, C, D), vec({1, 0, 0}));
   EXPECT_EQ(b.model_order, 4);
   MatrixXd Mb = MatrixXd::Zero(4, 2);
   Mb(1, 0) = 1;
@@ -216,68 +207,58 @@ TEST(ServoAugment, Errors) {
   // The plant zero at s = 0 with an integrator model (the condition of 10-2).
   ctl::StateSpace Pz = P;
   Pz.C << 0, 1;  // s/(s² + s + 1)
-  try {
-    ctl::servo_augment(Pz, v({1, 0}));
-    ADD_FAILURE() << "no throw";
-  } catch (const ctl::StructureError& e) {
-    EXPECT_NE(std::string(e.what()).find("s = 0"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(ctl::servo_place(Pz, v({1, 0}), v({-1, -2, -3}).cast<cd>()), ctl::StructureError);
+  EXPECT_THROW_MESSAGE(ctl::servo_augment(Pz, vec({1, 0})), ctl::StructureError, "s = 0");
+  EXPECT_THROW(ctl::servo_place(Pz, vec({1, 0}), vec({-1, -2, -3}).cast<cd>()), ctl::StructureError);
   // (s² + 1)/((s + 1)(s + 2)(s + 3)) cannot follow sin t: the zeros ±j are roots of r(s).
   {
     const ctl::StateSpace Pj = ctl::tf2ss(tf({1, 0, 1}, {1, 6, 11, 6}));
-    try {
-      ctl::servo_augment(Pj, v({1, 0, 1}));
-      ADD_FAILURE() << "no throw";
-    } catch (const ctl::StructureError& e) {
-      EXPECT_NE(std::string(e.what()).find("1j"), std::string::npos) << e.what();
-    }
-    EXPECT_NO_THROW(ctl::servo_augment(Pj, v({1, 0})));  // a step is fine
+    EXPECT_THROW_MESSAGE(ctl::servo_augment(Pj, vec({1, 0, 1})), ctl::StructureError, "1i");
+    EXPECT_NO_THROW(ctl::servo_augment(Pj, vec({1, 0})));  // a step is fine
   }
   // Fewer inputs than outputs.
   {
     ctl::StateSpace P2 = P;
     P2.C = MatrixXd::Identity(2, 2);
     P2.D = MatrixXd::Zero(2, 1);
-    EXPECT_THROW(ctl::servo_augment(P2, v({1, 0})), ctl::StructureError);
+    EXPECT_THROW(ctl::servo_augment(P2, vec({1, 0})), ctl::StructureError);
   }
-  // An unstable mode no input reaches: not stabilisable.
+  // An unstable mode no input reaches: not stabilizable.
   {
     MatrixXd A(3, 3), B(3, 1), C(1, 3);
     A << 0, 1, 0, -1, -1, 0, 0, 0, 1;
     B << 0, 1, 0;
     C << 2, 0, 1;
-    EXPECT_THROW(ctl::servo_augment(ctl::ss(A, B, C, MatrixXd::Zero(1, 1)), v({1, 0})), ctl::StructureError);
-    // The same with a stable uncontrollable mode: stabilisable, so LQR works, but place cannot move it.
+    EXPECT_THROW(ctl::servo_augment(ctl::ss(A, B, C, MatrixXd::Zero(1, 1)), vec({1, 0})), ctl::StructureError);
+    // The same with a stable uncontrollable mode: stabilizable, so LQR works, but place cannot move it.
     A(2, 2) = -4;
     const ctl::StateSpace Ps = ctl::ss(A, B, C, MatrixXd::Zero(1, 1));
-    EXPECT_NO_THROW(ctl::servo_augment(Ps, v({1, 0})));
-    EXPECT_THROW(ctl::servo_place(Ps, v({1, 0}), v({-1, -2, -3, -4}).cast<cd>()), ctl::StructureError);
-    const ctl::ServoDesign d = ctl::servo_lqr(Ps, v({1, 0}), MatrixXd::Identity(4, 4), MatrixXd::Identity(1, 1));
+    EXPECT_NO_THROW(ctl::servo_augment(Ps, vec({1, 0})));
+    EXPECT_THROW(ctl::servo_place(Ps, vec({1, 0}), vec({-1, -2, -3, -4}).cast<cd>()), ctl::StructureError);
+    const ctl::ServoDesign d = ctl::servo_lqr(Ps, vec({1, 0}), MatrixXd::Identity(4, 4), MatrixXd::Identity(1, 1));
     EXPECT_TRUE(ctl::is_stable(d.closed_loop));
   }
   // Sizes and values.
   ctl::StateSpace bad = P;
   bad.B = MatrixXd::Zero(3, 1);
-  EXPECT_THROW(ctl::servo_augment(bad, v({1, 0})), ctl::DimensionError);
+  EXPECT_THROW(ctl::servo_augment(bad, vec({1, 0})), ctl::DimensionError);
   bad = P;
   bad.A(0, 0) = NAN;
-  EXPECT_THROW(ctl::servo_augment(bad, v({1, 0})), ctl::ValueError);
+  EXPECT_THROW(ctl::servo_augment(bad, vec({1, 0})), ctl::ValueError);
   bad = P;
   bad.D = MatrixXd::Zero(2, 1);
-  EXPECT_THROW(ctl::servo_augment(bad, v({1, 0})), ctl::DimensionError);
-  EXPECT_THROW(ctl::servo_augment(P, v({0, 1, 0})), ctl::ValueError);  // leading zero
-  EXPECT_THROW(ctl::servo_augment(P, v({2})), ctl::ValueError);        // no mode
-  EXPECT_THROW(ctl::servo_augment(P, v({1, NAN})), ctl::ValueError);
+  EXPECT_THROW(ctl::servo_augment(bad, vec({1, 0})), ctl::DimensionError);
+  EXPECT_THROW(ctl::servo_augment(P, vec({0, 1, 0})), ctl::ValueError);  // leading zero
+  EXPECT_THROW(ctl::servo_augment(P, vec({2})), ctl::ValueError);        // no mode
+  EXPECT_THROW(ctl::servo_augment(P, vec({1, NAN})), ctl::ValueError);
   EXPECT_THROW(ctl::servo_augment(P, VectorXd()), ctl::DimensionError);
   bad = P;
   bad.Ts = 0.1;
-  EXPECT_THROW(ctl::servo_augment(bad, v({1, 0})), ctl::ValueError);
-  EXPECT_THROW(ctl::servo_place(P, v({1, 0}), v({-1, -2}).cast<cd>()), ctl::DimensionError);
-  EXPECT_THROW(ctl::servo_place(P, v({1, 0}), v({-1, -2, NAN}).cast<cd>()), ctl::ValueError);
-  EXPECT_THROW(ctl::servo_lqr(P, v({1, 0}), MatrixXd::Identity(2, 2), MatrixXd::Identity(1, 1)), ctl::DimensionError);
-  EXPECT_THROW(ctl::servo_lqr(P, v({1, 0}), MatrixXd::Identity(3, 3), MatrixXd::Identity(2, 2)), ctl::DimensionError);
-  EXPECT_THROW(ctl::servo_lqr(P, v({1, 0}), MatrixXd::Identity(3, 3), -MatrixXd::Identity(1, 1)), ctl::Error);
+  EXPECT_THROW(ctl::servo_augment(bad, vec({1, 0})), ctl::ValueError);
+  EXPECT_THROW(ctl::servo_place(P, vec({1, 0}), vec({-1, -2}).cast<cd>()), ctl::DimensionError);
+  EXPECT_THROW(ctl::servo_place(P, vec({1, 0}), vec({-1, -2, NAN}).cast<cd>()), ctl::ValueError);
+  EXPECT_THROW(ctl::servo_lqr(P, vec({1, 0}), MatrixXd::Identity(2, 2), MatrixXd::Identity(1, 1)), ctl::DimensionError);
+  EXPECT_THROW(ctl::servo_lqr(P, vec({1, 0}), MatrixXd::Identity(3, 3), MatrixXd::Identity(2, 2)), ctl::DimensionError);
+  EXPECT_THROW(ctl::servo_lqr(P, vec({1, 0}), MatrixXd::Identity(3, 3), -MatrixXd::Identity(1, 1)), ctl::Error);
 }
 
 // --- servo_place and the steady-state error in simulation (演習10) ---------------------------
@@ -294,9 +275,9 @@ double ramp2(double t) { return 2.0 * t; }
 double sine(double t) { return std::sin(t); }
 
 const std::vector<Reference>& references() {
-  static const std::vector<Reference> refs{{"step y_d = 3", v({1, 0}), step3, 0.0},
-                                           {"ramp y_d = 2t", v({1, 0, 0}), ramp2, 0.0},
-                                           {"sinusoid y_d = sin t", v({1, 0, 1}), sine, 1.0}};
+  static const std::vector<Reference> refs{{"step y_d = 3", vec({1, 0}), step3, 0.0},
+                                           {"ramp y_d = 2t", vec({1, 0, 0}), ramp2, 0.0},
+                                           {"sinusoid y_d = sin t", vec({1, 0, 1}), sine, 1.0}};
   return refs;
 }
 
@@ -371,14 +352,14 @@ TEST(ServoPlace, IntegratorAloneLeavesTheRampErrorOfTable101) {
   // loop L = P'(s)·(-K_ξ/s) with the inner loop P' = C(sI - A + BK_x)⁻¹B.
   for (double a1 : {1.0, -1.0}) {
     const ctl::StateSpace P = second_order(2, a1, 1);
-    const ctl::ServoDesign d = ctl::servo_place(P, v({1, 0}), chosen_poles(3));
+    const ctl::ServoDesign d = ctl::servo_place(P, vec({1, 0}), chosen_poles(3));
     const MatrixXd Ai = P.A - P.B * d.Kx;
     const double P0 = (P.C * (-Ai).partialPivLu().solve(P.B))(0, 0);  // P'(0)
     const double Kv = -d.Kxi(0, 0) * P0;
     const ctl::TransferFunction inner = ctl::ss2tf(ctl::ss(Ai, P.B, P.C, P.D));
-    const ctl::TransferFunction L = ctl::series(ctl::tf(v({-d.Kxi(0, 0)}), v({1, 0})), inner);
+    const ctl::TransferFunction L = ctl::series(ctl::tf(vec({-d.Kxi(0, 0)}), vec({1, 0})), inner);
     EXPECT_EQ(ctl::system_type(L), 1);
-    const double predicted = ctl::steady_state_error(L, v({2}), v({1, 0, 0}));
+    const double predicted = ctl::steady_state_error(L, vec({2}), vec({1, 0, 0}));
     EXPECT_NEAR(predicted, 2.0 / Kv, 1e-12 * std::abs(2.0 / Kv));
     EXPECT_GT(std::abs(predicted), 0.1);
     // Simulation: the error settles to the constant (FOH is exact for the ramp).

@@ -3,9 +3,11 @@
 #include <Eigen/Dense>
 #include <ctl/ctl.hpp>
 
+#include "expect_error.hpp"
+
 namespace {
 
-// (3-17): the realisation of c/(s² + as + b) chosen in the lecture.
+// (3-17): the realization of c/(s² + as + b) chosen in the lecture.
 ctl::StateSpace lecture_3_17(double a, double b, double c) {
   Eigen::MatrixXd A(2, 2), B(2, 1), C(1, 2);
   A << 0, 1, -b, -a;
@@ -31,12 +33,7 @@ TEST(StateSpace, RejectsBadSizesAndValues) {
   EXPECT_THROW(ctl::ss(Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 1), Eigen::MatrixXd(1, 0), D), ctl::DimensionError);
   Eigen::MatrixXd Bn(2, 1);
   Bn << 1, std::numeric_limits<double>::quiet_NaN();
-  try {
-    ctl::ss(A, Bn, C, D);
-    FAIL() << "NaN accepted";
-  } catch (const ctl::ValueError& e) {
-    EXPECT_NE(std::string(e.what()).find("ss: B"), std::string::npos) << e.what();
-  }
+  EXPECT_THROW_MESSAGE(ctl::ss(A, Bn, C, D), ctl::ValueError, "ss: B");
   EXPECT_THROW(ctl::ss(A, Eigen::MatrixXd::Ones(2, 1), C, D, -1.0), ctl::ValueError);
 }
 

@@ -7,29 +7,17 @@
 #include <limits>
 #include <string>
 
-#include "test_values.hpp"
+#include "expect_error.hpp"
 
 namespace {
 
 using cd = std::complex<double>;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-using ctl_test::vec;
+using ctl::vec;
 
 ctl::TransferFunction tf(std::initializer_list<double> num, std::initializer_list<double> den) {
   return ctl::tf(vec(num), vec(den));
-}
-
-template <class E, class F>
-void expect_error(F f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected one mentioning '" << needle << "'";
-  } catch (const E& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-  }
 }
 
 void expect_coeffs(const Eigen::VectorXd& got, const Eigen::VectorXd& want, double tol) {
@@ -50,7 +38,7 @@ const cd kPoints[] = {cd(0.3, 0.7), cd(-1.7, 2.1), cd(2.5, -0.4), cd(0.0, 3.0)};
 // ------------------------------------------------------------------------------------------
 // tf, evaluation, properness
 
-TEST(TransferFunction, TfNormalises) {
+TEST(TransferFunction, TfNormalizes) {
   // (2s + 4)/(2s² + 6s + 4) with a leading zero in num: monic den, no leading zeros.
   const ctl::TransferFunction G = tf({0, 2, 4}, {2, 6, 4});
   EXPECT_EQ(G.num, vec({1, 2}));
@@ -71,12 +59,12 @@ TEST(TransferFunction, TfNormalises) {
 }
 
 TEST(TransferFunction, TfErrors) {
-  expect_error<ctl::DimensionError>([] { ctl::tf(Eigen::VectorXd(), vec({1})); }, "tf: num must not be empty");
-  expect_error<ctl::DimensionError>([] { ctl::tf(vec({1}), Eigen::VectorXd()); }, "tf: den must not be empty");
-  expect_error<ctl::ValueError>([] { ctl::tf(vec({kNaN}), vec({1})); }, "tf: num must be finite");
-  expect_error<ctl::ValueError>([] { ctl::tf(vec({1}), vec({1, INFINITY})); }, "tf: den must be finite");
-  expect_error<ctl::ValueError>([] { ctl::tf(vec({1}), vec({0, 0})); }, "tf: den must not be the zero polynomial");
-  expect_error<ctl::ValueError>([] { ctl::tf(vec({1}), vec({1, 1}), -0.1); }, "tf: Ts must be 0");
+  EXPECT_THROW_MESSAGE(ctl::tf(Eigen::VectorXd(), vec({1})), ctl::DimensionError, "tf: num must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::tf(vec({1}), Eigen::VectorXd()), ctl::DimensionError, "tf: den must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::tf(vec({kNaN}), vec({1})), ctl::ValueError, "tf: num must be finite");
+  EXPECT_THROW_MESSAGE(ctl::tf(vec({1}), vec({1, INFINITY})), ctl::ValueError, "tf: den must be finite");
+  EXPECT_THROW_MESSAGE(ctl::tf(vec({1}), vec({0, 0})), ctl::ValueError, "tf: den must not be the zero polynomial");
+  EXPECT_THROW_MESSAGE(ctl::tf(vec({1}), vec({1, 1}), -0.1), ctl::ValueError, "tf: Ts must be 0");
 }
 
 TEST(TransferFunction, MassSpringDamper_3_8) {
@@ -106,12 +94,12 @@ TEST(TransferFunction, SeriesAndParallel) {
     EXPECT_NEAR(std::abs(S(s) - G1(s) * G2(s)), 0.0, 1e-14);
     EXPECT_NEAR(std::abs(P(s) - (1.0 / (s + 1.0) + 1.0 / (s + 2.0))), 0.0, 1e-14);
   }
-  expect_error<ctl::ValueError>([&] { ctl::series(G1, ctl::tf(vec({1}), vec({1, 1}), 0.1)); },
-                                "series: the two systems must have the same sample time");
-  expect_error<ctl::DimensionError>([&] { ctl::parallel(ctl::TransferFunction{}, G1); },
-                                    "parallel: G1.num must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::series(G1, ctl::tf(vec({1}), vec({1, 1}), 0.1)), ctl::ValueError,
+                       "series: the two systems must have the same sample time");
+  EXPECT_THROW_MESSAGE(ctl::parallel(ctl::TransferFunction{}, G1), ctl::DimensionError,
+                       "parallel: G1.num must not be empty");
   ctl::TransferFunction bad{vec({1}), vec({0}), 0.0};
-  expect_error<ctl::ValueError>([&] { ctl::series(G1, bad); }, "series: G2.den must not be the zero polynomial");
+  EXPECT_THROW_MESSAGE(ctl::series(G1, bad), ctl::ValueError, "series: G2.den must not be the zero polynomial");
 }
 
 TEST(TransferFunction, FeedbackClosedLoop_3_11) {
@@ -125,14 +113,15 @@ TEST(TransferFunction, FeedbackClosedLoop_3_11) {
   // nG·dH / (dG·dH + nG·nH) = (s² + 8s + 12)/(s³ + 9s² + 27s + 38)
   EXPECT_EQ(Tn.num, vec({1, 8, 12}));
   EXPECT_EQ(Tn.den, vec({1, 9, 27, 38}));
-  expect_error<ctl::ValueError>([&] { ctl::feedback(G, H, 0); }, "feedback: sign must be -1");
+  EXPECT_THROW_MESSAGE(ctl::feedback(G, H, 0), ctl::ValueError, "feedback: sign must be -1");
   // Algebraic loop: 1 + H(∞)G(∞) = 1 + (-1)(1) = 0.
-  expect_error<ctl::ValueError>([] { ctl::feedback(tf({1, 1}, {1, 2}), tf({-1}, {1})); }, "feedback: the loop (G, H) is algebraic");
-  expect_error<ctl::ValueError>([] { ctl::feedback(tf({1}, {1}), tf({1}, {1}), +1); }, "feedback: the loop");
-  expect_error<ctl::ValueError>([&] { ctl::feedback(G, ctl::tf(vec({1}), vec({1}), 0.5)); },
-                                "feedback: the two systems must have the same sample time");
-  expect_error<ctl::ValueError>([&] { ctl::feedback(G, ctl::TransferFunction{vec({kNaN}), vec({1}), 0.0}); },
-                                "feedback: H.num must be finite");
+  EXPECT_THROW_MESSAGE(ctl::feedback(tf({1, 1}, {1, 2}), tf({-1}, {1})), ctl::ValueError,
+                       "feedback: the loop (G, H) is algebraic");
+  EXPECT_THROW_MESSAGE(ctl::feedback(tf({1}, {1}), tf({1}, {1}), +1), ctl::ValueError, "feedback: the loop");
+  EXPECT_THROW_MESSAGE(ctl::feedback(G, ctl::tf(vec({1}), vec({1}), 0.5)), ctl::ValueError,
+                       "feedback: the two systems must have the same sample time");
+  EXPECT_THROW_MESSAGE(ctl::feedback(G, ctl::TransferFunction{vec({kNaN}), vec({1}), 0.0}), ctl::ValueError,
+                       "feedback: H.num must be finite");
 }
 
 TEST(TransferFunction, Example6_1_StabilisingGain) {
@@ -244,9 +233,9 @@ TEST(TransferFunction, MinrealCancelsCommonRoots) {
   const ctl::TransferFunction zero = ctl::minreal(tf({0}, {1, 3, 2}));
   expect_coeffs(zero.num, vec({0}), 0.0);
   expect_coeffs(zero.den, vec({1}), 0.0);
-  expect_error<ctl::ValueError>([&] { ctl::minreal(d, -1.0); }, "minreal: tol must be finite and >= 0");
-  expect_error<ctl::DimensionError>([] { ctl::minreal(ctl::TransferFunction{Eigen::VectorXd(), vec({1}), 0}); },
-                                    "minreal: G.num must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::minreal(d, -1.0), ctl::ValueError, "minreal: tol must be finite and >= 0");
+  EXPECT_THROW_MESSAGE(ctl::minreal(ctl::TransferFunction{Eigen::VectorXd(), vec({1}), 0}), ctl::DimensionError,
+                       "minreal: G.num must not be empty");
 }
 
 TEST(TransferFunction, Dcgain) {
@@ -255,8 +244,8 @@ TEST(TransferFunction, Dcgain) {
   EXPECT_DOUBLE_EQ(ctl::dcgain(tf({1, 0}, {1, 1, 0})), 1.0);  // s/(s(s+1))
   EXPECT_DOUBLE_EQ(ctl::dcgain(ctl::tf(vec({1}), vec({1, -0.5}), 0.1)), 2.0);  // G(z = 1)
   EXPECT_DOUBLE_EQ(ctl::dcgain(ctl::tf(vec({1, -1}), vec({1, -1.5, 0.5}), 0.1)), 2.0);  // (z-1)/((z-1)(z-0.5))
-  expect_error<ctl::ValueError>([] { ctl::dcgain(ctl::TransferFunction{vec({1}), vec({0, 0}), 0}); },
-                                "dcgain: G.den must not be the zero polynomial");
+  EXPECT_THROW_MESSAGE(ctl::dcgain(ctl::TransferFunction{vec({1}), vec({0, 0}), 0}), ctl::ValueError,
+                       "dcgain: G.den must not be the zero polynomial");
 }
 
 // ------------------------------------------------------------------------------------------
@@ -288,7 +277,7 @@ TEST(Residue, SimplePolesAndDirectTerm) {
   const ctl::Residue d = ctl::residue(vec({1, 3, 1}), vec({1, 1}));
   expect_coeffs(d.direct, vec({1, 2}), 1e-15);
   EXPECT_NEAR(std::abs(residue_at(d, -1, 1) + 1.0), 0, 1e-15);
-  // Unnormalised den: 2/(2s + 4) = 1/(s + 2).
+  // Unnormalized den: 2/(2s + 4) = 1/(s + 2).
   EXPECT_NEAR(std::abs(residue_at(ctl::residue(vec({2}), vec({2, 4})), -2, 1) - 1.0), 0, 1e-15);
 }
 
@@ -332,9 +321,11 @@ TEST(Residue, RepeatedPoles) {
 }
 
 TEST(Residue, Errors) {
-  expect_error<ctl::DimensionError>([] { ctl::residue(Eigen::VectorXd(), vec({1})); }, "residue: num must not be empty");
-  expect_error<ctl::ValueError>([] { ctl::residue(vec({1}), vec({0})); }, "residue: den must not be the zero polynomial");
-  expect_error<ctl::ValueError>([] { ctl::residue(vec({1}), vec({1, kNaN})); }, "residue: den must be finite");
+  EXPECT_THROW_MESSAGE(ctl::residue(Eigen::VectorXd(), vec({1})), ctl::DimensionError,
+                       "residue: num must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::residue(vec({1}), vec({0})), ctl::ValueError,
+                       "residue: den must not be the zero polynomial");
+  EXPECT_THROW_MESSAGE(ctl::residue(vec({1}), vec({1, kNaN})), ctl::ValueError, "residue: den must be finite");
 }
 
 TEST(InverseLaplace, Exercise3_2) {
@@ -360,19 +351,23 @@ TEST(InverseLaplace, Exercise3_2) {
   EXPECT_LT((inv({1}, {1, 3, 3, 1}) - (t.array().square() * e / 2).matrix()).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((inv({1, 2}, {1, 2, 1, 0}) - (2 - 2 * e - t.array() * e).matrix()).cwiseAbs().maxCoeff(), 1e-12);
   // 1 (the first item of 演習3-2) is the Dirac impulse δ(t): not a function, rejected.
-  expect_error<ctl::ValueError>([&] { inv({1}, {1}); }, "impulse_from_residues: r.direct must be empty or zero");
+  EXPECT_THROW_MESSAGE(inv({1}, {1}), ctl::ValueError, "impulse_from_residues: r.direct must be empty or zero");
 }
 
 TEST(InverseLaplace, Errors) {
   ctl::Residue r = ctl::residue(vec({1}), vec({1, 1}));
-  expect_error<ctl::ValueError>([&] { ctl::impulse_from_residues(r, vec({-1.0, 0.0})); }, "impulse_from_residues: t must be >= 0");
-  expect_error<ctl::ValueError>([&] { ctl::impulse_from_residues(r, vec({kNaN})); }, "impulse_from_residues: t must be finite");
+  EXPECT_THROW_MESSAGE(ctl::impulse_from_residues(r, vec({-1.0, 0.0})), ctl::ValueError,
+                       "impulse_from_residues: t must be >= 0");
+  EXPECT_THROW_MESSAGE(ctl::impulse_from_residues(r, vec({kNaN})), ctl::ValueError,
+                       "impulse_from_residues: t must be finite");
   ctl::Residue bad = r;
   bad.powers.push_back(1);
-  expect_error<ctl::DimensionError>([&] { ctl::impulse_from_residues(bad, vec({0.0})); }, "impulse_from_residues: r.residues, r.poles and r.powers");
+  EXPECT_THROW_MESSAGE(ctl::impulse_from_residues(bad, vec({0.0})), ctl::DimensionError,
+                       "impulse_from_residues: r.residues, r.poles and r.powers");
   bad = r;
   bad.powers[0] = 0;
-  expect_error<ctl::ValueError>([&] { ctl::impulse_from_residues(bad, vec({0.0})); }, "impulse_from_residues: r.powers must be >= 1");
+  EXPECT_THROW_MESSAGE(ctl::impulse_from_residues(bad, vec({0.0})), ctl::ValueError,
+                       "impulse_from_residues: r.powers must be >= 1");
 }
 
 // ------------------------------------------------------------------------------------------
@@ -380,7 +375,7 @@ TEST(InverseLaplace, Errors) {
 
 TEST(Realisation, Tf2ssCanonicalFormOf_3_12) {
   // (3-12) c/(s² + as + b): A = [0 1; -b -a], B = [0; 1], C = [c 0] (the lecture's (3-17) puts c
-  // into B instead; both realise the same G).
+  // into B instead; both realize the same G).
   const double a = 3, b = 2, c = 5;
   const ctl::StateSpace sys = ctl::tf2ss(tf({c}, {1, a, b}));
   Eigen::MatrixXd A(2, 2), B(2, 1), C(1, 2);
@@ -432,9 +427,9 @@ TEST(Realisation, Tf2ssBiproperAndStatic) {
   EXPECT_EQ(g.states(), 0);
   EXPECT_EQ(g.D(0, 0), 2.5);
   EXPECT_EQ(ctl::tf2ss(ctl::tf(vec({1}), vec({1, 0.5}), 0.2)).Ts, 0.2);
-  expect_error<ctl::ValueError>([] { ctl::tf2ss(tf({1, 0, 0}, {1, 1})); }, "tf2ss: G must be proper");
-  expect_error<ctl::ValueError>([] { ctl::tf2ss(ctl::TransferFunction{vec({1}), vec({0}), 0}); },
-                                "tf2ss: G.den must not be the zero polynomial");
+  EXPECT_THROW_MESSAGE(ctl::tf2ss(tf({1, 0, 0}, {1, 1})), ctl::ValueError, "tf2ss: G must be proper");
+  EXPECT_THROW_MESSAGE(ctl::tf2ss(ctl::TransferFunction{vec({1}), vec({0}), 0}), ctl::ValueError,
+                       "tf2ss: G.den must not be the zero polynomial");
 }
 
 TEST(Realisation, Exercise3_4_Ss2tfOfLecture_3_17) {
@@ -467,17 +462,17 @@ TEST(Realisation, Ss2tfMimoPicksOneChannel) {
   // B = 0: G = D exactly (num = d·det(sI - A)).
   const ctl::TransferFunction Z = ctl::ss2tf(ctl::ss(A, Eigen::MatrixXd::Zero(3, 1), C.topRows(1), Eigen::MatrixXd::Zero(1, 1)));
   EXPECT_EQ(Z.num, vec({0}));
-  expect_error<ctl::DimensionError>([&] { ctl::ss2tf(sys, 2, 0); }, "ss2tf: input must be in [0, 2) (got 2)");
-  expect_error<ctl::DimensionError>([&] { ctl::ss2tf(sys, 0, -1); }, "ss2tf: output must be in [0, 2) (got -1)");
+  EXPECT_THROW_MESSAGE(ctl::ss2tf(sys, 2, 0), ctl::DimensionError, "ss2tf: input must be in [0, 2) (got 2)");
+  EXPECT_THROW_MESSAGE(ctl::ss2tf(sys, 0, -1), ctl::DimensionError, "ss2tf: output must be in [0, 2) (got -1)");
   ctl::StateSpace bad = sys;
   bad.B = Eigen::MatrixXd::Ones(2, 2);
-  expect_error<ctl::DimensionError>([&] { ctl::ss2tf(bad); }, "ss2tf: sys.B must have 3 rows");
+  EXPECT_THROW_MESSAGE(ctl::ss2tf(bad), ctl::DimensionError, "ss2tf: sys.B must have 3 rows");
   bad = sys;
   bad.A(0, 0) = kNaN;
-  expect_error<ctl::ValueError>([&] { ctl::ss2tf(bad); }, "ss2tf: sys.A must be finite");
+  EXPECT_THROW_MESSAGE(ctl::ss2tf(bad), ctl::ValueError, "ss2tf: sys.A must be finite");
   bad = sys;
   bad.A = Eigen::MatrixXd(0, 0);
-  expect_error<ctl::DimensionError>([&] { ctl::ss2tf(bad); }, "ss2tf: sys.A must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::ss2tf(bad), ctl::DimensionError, "ss2tf: sys.A must not be empty");
 }
 
 TEST(Realisation, Ss2tfBadlyScaledInput) {

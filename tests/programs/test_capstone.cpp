@@ -1,5 +1,5 @@
 // The capstone (inverted pendulum) runs as a student runs it and its --json is consistent with
-// independent computations: the upright linearisation from the parameters by hand, the printed
+// independent computations: the upright linearization from the parameters by hand, the printed
 // poles as eigenvalues of A - BK and A - LC (Eigen), the LQR gain as the Riccati solution's
 // (S from the Hamiltonian's stable invariant subspace, computed here), and the simulations'
 // outcomes (recovered, bounded force, recovery limits ordered as saturation implies).

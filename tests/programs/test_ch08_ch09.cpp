@@ -402,7 +402,7 @@ TEST_F(Chapter8, FiniteHorizonLqAsNlpApproachesTheLqr) {
   }
   EXPECT_GT(gap.front(), 1e-3);      // T = 2 is visibly short of the infinite horizon
   EXPECT_LT(gap.back(), 1e-4);       // T = 10: the LQR's cost
-  EXPECT_GT(gap.back(), -1e-6);      // and not below it (J_T <= x0'Sx0 up to the discretisation)
+  EXPECT_GT(gap.back(), -1e-6);      // and not below it (J_T <= x0'Sx0 up to the discretization)
   EXPECT_NEAR(u0.back(), -(K * x0)(0), 1e-3);
 }
 

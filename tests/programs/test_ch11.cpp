@@ -1,4 +1,4 @@
-// The chapter 11 program (簡単な非線形制御): the exact linearisation (11-5) converges to the nπ of
+// The chapter 11 program (簡単な非線形制御): the exact linearization (11-5) converges to the nπ of
 // the branch it starts in, the linear law (11-7) works only for |x(0)| < π/2, and the Lyapunov
 // functions (11-11), (11-14) decrease along the computed motion with V̇ as in (11-12), (11-15).
 // Expected outcomes are derived here from the closed forms (sin x(t) = sin x(0) e^{(1-k)t}, the

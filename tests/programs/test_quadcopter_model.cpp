@@ -1,6 +1,6 @@
 // The quadcopter's model pieces (chapters/quadcopter): the attitude conversions (8)-(11) round trip
 // over random attitudes with every DCM → quaternion branch forced, the quaternion rates (7) agree
-// with Ė = -[ω×]E, the mixer and its inverse, the closed-form linearisation against the numerical
+// with Ė = -[ω×]E, the mixer and its inverse, the closed-form linearization against the numerical
 // Jacobian, the hover equilibrium, and the free rigid body's energy and angular momentum.
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "attitude.hpp"
 #include "design.hpp"
-#include "linearisation.hpp"
+#include "linearization.hpp"
 #include "model.hpp"
 #include "parameters.hpp"
 #include "simulation.hpp"

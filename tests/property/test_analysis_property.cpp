@@ -51,7 +51,7 @@ TEST(AnalysisProperty, RandomPairsAreControllableAndObservable) {
 
 TEST(AnalysisProperty, PlantedUncontrollableModeIsFoundAndClassified) {
   // A = T·[A_c A_12; 0 A_u]·T⁻¹, B = T·[B_c; 0]: the controllable subspace has dimension n_c and
-  // the uncontrollable modes are eig(A_u): stabilisable exactly when they are stable.
+  // the uncontrollable modes are eig(A_u): stabilizable exactly when they are stable.
   // (A_c, B_c) is drawn already in staircase form with well-conditioned steps (B_c = β₁e₁ (+β₂e₂),
   // A_c upper Hessenberg with subdiagonal ±[0.5, 1.5], other entries 0.3·N(0,1)) and the planted
   // mode has |λ| <= 1.4: the decision is then unambiguous in double precision. A fully random
@@ -60,7 +60,7 @@ TEST(AnalysisProperty, PlantedUncontrollableModeIsFoundAndClassified) {
   std::mt19937 gen(7106);
   std::uniform_int_distribution<int> ncd(1, 6), md(1, 2), kind(0, 3), coin(0, 1);
   std::uniform_real_distribution<double> mag(0.1, 1.0), step(0.5, 1.5);
-  int stabilisable = 0, not_stabilisable = 0;
+  int stabilizable = 0, not_stabilizable = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const int nc = ncd(gen), m = md(gen);
     const int k = kind(gen);
@@ -98,12 +98,13 @@ TEST(AnalysisProperty, PlantedUncontrollableModeIsFoundAndClassified) {
     // Discrete classification of the same mode: |σ ± iω| against 1.
     const double radius = Au.rows() == 1 ? std::abs(sigma) : std::hypot(sigma, Au(0, 1));
     if (std::abs(radius - 1.0) > 1e-6) {
-      EXPECT_EQ(ctl::is_stabilizable(A, B, true), radius < 1.0) << "trial " << trial;
+      const ctl::StateSpace sampled = ctl::ss(A, B, Eigen::MatrixXd::Zero(1, A.rows()), Eigen::MatrixXd::Zero(1, B.cols()), 0.1);
+      EXPECT_EQ(ctl::is_stabilizable(sampled), radius < 1.0) << "trial " << trial;
     }
-    (stable ? stabilisable : not_stabilisable)++;
+    (stable ? stabilizable : not_stabilizable)++;
   }
-  EXPECT_GT(stabilisable, 100);
-  EXPECT_GT(not_stabilisable, 100);
+  EXPECT_GT(stabilizable, 100);
+  EXPECT_GT(not_stabilizable, 100);
 }
 
 TEST(AnalysisProperty, ControllabilityDoesNotDependOnStateUnits) {

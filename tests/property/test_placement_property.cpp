@@ -71,7 +71,7 @@ TEST(PlacementProperty, MultiInputRandom) {
     const Eigen::Index n = 3 + trial % 10, m = 2 + trial % 3;
     const MatrixXd A = randn(rng, n, n) / std::sqrt(static_cast<double>(n)), B = randn(rng, n, m);
     const VectorXcd p = random_poles(rng, n, 1 + trial % 2);
-    const ctl::PlaceResult r = ctl::place_report(A, B, p);
+    const ctl::PlaceResult r = ctl::place_checked(A, B, p);
     worst = std::max(worst, r.charpoly_error);
     const double tol = tolerance(n, r.eigvec_cond, A.norm() + B.norm() * r.K.norm());
     EXPECT_LT(r.charpoly_error, tol) << "trial " << trial << " n " << n << " m " << m;
@@ -88,7 +88,7 @@ TEST(PlacementProperty, SingleInputAgreesWithAckerWhenSmall) {
     const Eigen::Index n = 2 + trial % 5;
     const MatrixXd A = randn(rng, n, n), b = randn(rng, n, 1);
     const VectorXcd p = random_poles(rng, n, 1 + trial % 3);
-    const ctl::PlaceResult r = ctl::place_report(A, b, p);
+    const ctl::PlaceResult r = ctl::place_checked(A, b, p);
     const MatrixXd Ka = ctl::acker(A, b, p);
     const double tol = tolerance(n, r.eigvec_cond, A.norm() + b.norm() * r.K.norm());
     EXPECT_LT(r.charpoly_error, tol) << trial;

@@ -50,7 +50,7 @@ TEST(ResponseProperty, StepAndImpulseMatchExpmClosedForms) {
 }
 
 TEST(ResponseProperty, C2dSemigroup) {
-  // Exact discretisation over 2T is two steps over T: Φ(2T) = Φ(T)², Γ(2T) = Φ(T)Γ(T) + Γ(T).
+  // Exact discretization over 2T is two steps over T: Φ(2T) = Φ(T)², Γ(2T) = Φ(T)Γ(T) + Γ(T).
   std::mt19937 gen(77);
   std::uniform_int_distribution<int> nd(1, 8), md(1, 3);
   std::uniform_real_distribution<double> Td(0.01, 1.0);

@@ -27,7 +27,7 @@ TEST(RiccatiProperty, CareSolutionIsStabilisingSymmetricAndPositive) {
     const MatrixXd A = prop_randn(n, n, gen), B = prop_randn(n, m, gen), C = prop_randn(n, n, gen);
     const MatrixXd Q = C * C.transpose() + 0.1 * MatrixXd::Identity(n, n);
     const MatrixXd R = MatrixXd::Identity(m, m) * (0.5 + trial % 4);
-    const ctl::CareResult r = ctl::care_report(A, B, Q, R);
+    const ctl::CareResult r = ctl::care_checked(A, B, Q, R);
     EXPECT_LT(r.residual, 1e-14) << trial;
     EXPECT_EQ((r.X - r.X.transpose()).norm(), 0.0) << trial;
     EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatrixXd>(r.X).eigenvalues()(0), 0.0) << trial;
@@ -59,7 +59,7 @@ TEST(RiccatiProperty, DareIsStabilisingAndSatisfiesEquation) {
     const MatrixXd A = prop_randn(n, n, gen) / std::sqrt(static_cast<double>(n)) * 1.3;
     const MatrixXd B = prop_randn(n, m, gen), C = prop_randn(n, n, gen);
     const MatrixXd Q = C * C.transpose(), R = MatrixXd::Identity(m, m);
-    const ctl::DareResult r = ctl::dare_report(A, B, Q, R);
+    const ctl::DareResult r = ctl::dare_checked(A, B, Q, R);
     EXPECT_LT(r.residual, 1e-14) << trial;
     EXPECT_LT(r.poles.cwiseAbs().maxCoeff(), 1.0) << trial;
     EXPECT_GE(Eigen::SelfAdjointEigenSolver<MatrixXd>(r.X).eigenvalues()(0), -1e-12 * r.X.norm()) << trial;

@@ -11,7 +11,7 @@ namespace {
 using cd = std::complex<double>;
 
 // ss2tf(tf2ss(g)) = g for seeded random proper g of order 1-8 (strictly proper and biproper),
-// coefficients compared after normalisation, relative to the coefficient scale.
+// coefficients compared after normalization, relative to the coefficient scale.
 TEST(TransferFunctionProperty, Ss2tfInvertsTf2ss) {
   std::mt19937 rng(7771);
   std::normal_distribution<double> coef(0.0, 1.0);

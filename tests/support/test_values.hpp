@@ -1,19 +1,11 @@
 #pragma once
 /// \file test_values.hpp
-/// Small constructors and measures that many test files use: one definition for all.
+/// Small constructors and measures that many test files use: one definition for all (vectors
+/// from lists are ctl::vec).
 #include <Eigen/Dense>
-#include <initializer_list>
 #include <random>
 
 namespace ctl_test {
-
-/// The vector of the listed values: vec({1, 2, 3}).
-inline Eigen::VectorXd vec(std::initializer_list<double> values) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (const double x : values) v(i++) = x;
-  return v;
-}
 
 /// The 1 x 1 matrix [x].
 inline Eigen::MatrixXd m1(double x) { return Eigen::MatrixXd::Constant(1, 1, x); }

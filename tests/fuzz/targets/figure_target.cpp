@@ -1,11 +1,13 @@
-// Fuzz target: the figure-file writer (ctl::Figure::to_json, what Figure::write puts in the file)
+// Fuzz target: the figure-file writer (program::Figure::to_json, what Figure::write puts in the file)
 // fed arbitrary figures: any number of axes and series, labels that are not UTF-8, series of any
 // length with NaN, infinities, subnormal and huge values, series whose x and y differ in length.
 // Properties: Axes::add rejects different lengths with ctl::DimensionError and nothing else;
 // to_json never throws and is JSON; reading it back gives every axis, series and label count,
-// every finite number exactly (17 significant digits) and null for every non-finite one.
+// every finite number exactly (17 significant digits) and each non-finite one as the string
+// json_codec.hpp gives it ("nan", "inf", "-inf").
 #include <ctl/errors.hpp>
-#include <ctl/figure.hpp>
+#include <program/figure.hpp>
+#include <program/json_codec.hpp>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -28,7 +30,7 @@ void check_numbers(const nlohmann::json& got, const std::vector<double>& want, c
     if (std::isfinite(want[k]))
       check(got[k].is_number() && got[k].get<double>() == want[k], what + ": a finite number reads back exactly");
     else
-      check(got[k].is_null(), what + ": a non-finite number is written as null");
+      check(got[k] == program::to_json(want[k]), what + ": a non-finite number is written as json_codec.hpp writes it");
   }
 }
 
@@ -36,12 +38,12 @@ void check_numbers(const nlohmann::json& got, const std::vector<double>& want, c
 
 void figure_file(const std::uint8_t* data, std::size_t size) {
   Bytes in(data, size);
-  ctl::Figure fig;
+  program::Figure fig;
   fig.name = "fuzz";
   fig.title = in.text(40);
   const std::size_t n_axes = in.count(3);
   for (std::size_t a = 0; a < n_axes; ++a) {
-    ctl::Axes ax;
+    program::Axes ax;
     ax.title = in.text(20);
     ax.xlabel = in.text(20);
     ax.ylabel = in.text(20);
@@ -74,7 +76,7 @@ void figure_file(const std::uint8_t* data, std::size_t size) {
   check(j.at("axes").size() == fig.axes.size(), "one entry per axes");
   for (std::size_t a = 0; a < fig.axes.size(); ++a) {
     const nlohmann::json& ja = j["axes"][a];
-    const ctl::Axes& ax = fig.axes[a];
+    const program::Axes& ax = fig.axes[a];
     check(ja.at("series").size() == ax.series.size(), "one entry per series");
     check(ja.at("hlines").size() == ax.hlines.size() && ja.at("vlines").size() == ax.vlines.size() &&
               ja.at("annotations").size() == ax.annotations.size(),

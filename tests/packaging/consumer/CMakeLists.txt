@@ -1,6 +1,20 @@
+# An outside project that uses the installed ctl (tests/packaging/check_find_package.cmake).
+#   -DCONSUMER_OPTIMIZE=OFF  find_package(ctl) only: ctl::ctl, which needs neither Ipopt nor
+#                            nlohmann-json (the check configures this with Ipopt hidden)
+#   -DCONSUMER_OPTIMIZE=ON   find_package(ctl COMPONENTS optimize): ctl::optimize as well
 cmake_minimum_required(VERSION 3.16)
 project(ctl_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
-find_package(ctl REQUIRED)
-add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE ctl::ctl)
+option(CONSUMER_OPTIMIZE "Use ctl::optimize too" OFF)
+if(CONSUMER_OPTIMIZE)
+  find_package(ctl REQUIRED COMPONENTS optimize)
+  add_executable(consumer optimize_main.cpp)
+  target_link_libraries(consumer PRIVATE ctl::optimize)
+else()
+  find_package(ctl REQUIRED)
+  if(TARGET ctl::optimize)
+    message(FATAL_ERROR "consumer: ctl::optimize is defined although Ipopt was not to be found")
+  endif()
+  add_executable(consumer main.cpp)
+  target_link_libraries(consumer PRIVATE ctl::ctl)
+endif()

@@ -1,0 +1,23 @@
+#pragma once
+/// \file ctl.hpp
+/// Umbrella header of the Control Workbench library: `#include <ctl/ctl.hpp>` and use `ctl::`.
+#include "ctl/errors.hpp"
+#include "ctl/linalg.hpp"
+#include "ctl/polynomial.hpp"
+#include "ctl/expm.hpp"
+#include "ctl/state_space.hpp"
+#include "ctl/transfer_function.hpp"
+#include "ctl/analysis.hpp"
+#include "ctl/response.hpp"
+#include "ctl/ode.hpp"
+#include "ctl/autodiff.hpp"
+#include "ctl/mechanics.hpp"
+#include "ctl/lyapunov_function.hpp"
+#include "ctl/frequency.hpp"
+#include "ctl/lyapunov.hpp"
+#include "ctl/riccati.hpp"
+#include "ctl/placement.hpp"
+#include "ctl/observer.hpp"
+#include "ctl/regulator.hpp"
+#include "ctl/kalman.hpp"
+#include "ctl/servo.hpp"
