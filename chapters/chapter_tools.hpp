@@ -73,51 +73,12 @@ inline double sig(double x, int digits = 2) {
   return std::round(x * p) / p;
 }
 
-// One root of multiplicity k, as computed: the eigenvalue solver scatters a k-fold root into k
-// values about eps^(1/k)·scale apart (a Jordan block of size k); their mean is accurate to
-// rounding level (the centroid of a cluster is well conditioned). `spread` is the largest
-// distance of a computed member from the mean.
-struct RootCluster {
-  std::complex<double> value;
-  int multiplicity = 1;
-  double spread = 0.0;
-};
+using ctl::RootCluster;
 
-// Groups computed roots that lie within tol·max(1, |r|) of each other (transitively). The default
-// tol = 1e-4 separates the distinct roots of the lecture's examples and catches double and triple
-// roots (scatter eps^(1/2) ≈ 1.5e-8, eps^(1/3) ≈ 6e-6 times the scale). The mean of each cluster is rounded to the digits its multiplicity leaves (16/k significant
-// digits), so a double root -1 prints as -1, not as -0.99999999 ± 1e-8j.
+// ctl::cluster_roots with each mean rounded to the digits its multiplicity leaves (16/k
+// significant digits, at least 6), so a double root -1 prints as -1, not as -0.99999999 ± 1e-8j.
 inline std::vector<RootCluster> cluster_roots(const Eigen::VectorXcd& r, double tol = 1e-4) {
-  const Eigen::Index n = r.size();
-  std::vector<int> group(static_cast<std::size_t>(n), -1);
-  int groups = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (group[static_cast<std::size_t>(i)] >= 0) continue;
-    group[static_cast<std::size_t>(i)] = groups;
-    std::vector<Eigen::Index> stack{i};
-    while (!stack.empty()) {
-      const Eigen::Index a = stack.back();
-      stack.pop_back();
-      for (Eigen::Index b = 0; b < n; ++b)
-        if (group[static_cast<std::size_t>(b)] < 0 && std::abs(r(a) - r(b)) <= tol * std::max(1.0, std::abs(r(a)))) {
-          group[static_cast<std::size_t>(b)] = groups;
-          stack.push_back(b);
-        }
-    }
-    ++groups;
-  }
-  std::vector<RootCluster> out(static_cast<std::size_t>(groups));
-  for (auto& c : out) c.multiplicity = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    RootCluster& c = out[static_cast<std::size_t>(group[static_cast<std::size_t>(i)])];
-    c.value += r(i);
-    ++c.multiplicity;
-  }
-  for (auto& c : out) c.value /= static_cast<double>(c.multiplicity);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    RootCluster& c = out[static_cast<std::size_t>(group[static_cast<std::size_t>(i)])];
-    c.spread = std::max(c.spread, std::abs(r(i) - c.value));
-  }
+  std::vector<RootCluster> out = ctl::cluster_roots(r, tol);
   for (auto& c : out) {
     const int digits = std::max(6, 16 / c.multiplicity);
     const double scale = std::max(1.0, std::abs(c.value));
@@ -128,9 +89,6 @@ inline std::vector<RootCluster> cluster_roots(const Eigen::VectorXcd& r, double 
     };
     c.value = {round_to(c.value.real()), round_to(c.value.imag())};
   }
-  std::sort(out.begin(), out.end(), [](const RootCluster& a, const RootCluster& b) {
-    return a.value.real() != b.value.real() ? a.value.real() < b.value.real() : a.value.imag() < b.value.imag();
-  });
   return out;
 }
 

@@ -331,4 +331,23 @@ TEST(Routh, Errors) {
   EXPECT_THROW_MESSAGE(ctl::routh(vec({0, 0, 0})), ctl::ValueError, "routh: p must not be the zero polynomial");
 }
 
+// The computed roots of (s + 1)³(s² + 4): the triple root scatters by about eps^(1/3), the
+// clusters give it back as one root of multiplicity 3 to rounding level of its mean.
+TEST(Polynomial, ClusterRootsGivesRepeatedRootsBack) {
+  const Eigen::VectorXd p = ctl::conv(ctl::poly(Eigen::VectorXcd::Constant(3, -1.0)), vec({1, 0, 4}));
+  const Eigen::VectorXcd r = ctl::roots(p);
+  const std::vector<ctl::RootCluster> c = ctl::cluster_roots(r);
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0].multiplicity, 3);
+  EXPECT_LT(std::abs(c[0].value - std::complex<double>(-1, 0)), 1e-12);  // the mean, not eps^(1/3)
+  EXPECT_GT(c[0].spread, 1e-9);                                          // the members do scatter
+  EXPECT_EQ(c[1].multiplicity, 1);                                       // sorted: -2j before +2j
+  EXPECT_LT(std::abs(c[1].value - std::complex<double>(0, -2)), 1e-12);
+  EXPECT_LT(std::abs(c[2].value - std::complex<double>(0, 2)), 1e-12);
+  // A tolerance finer than the scatter keeps the members apart; an empty list has no clusters.
+  EXPECT_EQ(ctl::cluster_roots(r, 1e-12).size(), 5u);
+  EXPECT_TRUE(ctl::cluster_roots(Eigen::VectorXcd()).empty());
+  EXPECT_THROW_MESSAGE(ctl::cluster_roots(r, 0.0), ctl::ValueError, "cluster_roots: tol");
+}
+
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "checks.hpp"
 #include "ctl/errors.hpp"
+#include "number_text.hpp"
 
 namespace ctl {
 
@@ -209,6 +210,46 @@ RouthTable routh(const Eigen::VectorXd& p_in) {
   if (aux_row >= 0) T.imaginary_axis_roots = aux_degree - 2 * below;
   T.stable = T.sign_changes == 0 && !T.zero_row && !T.epsilon_used;
   return T;
+}
+
+std::vector<RootCluster> cluster_roots(const Eigen::VectorXcd& r, double tol) {
+  check::finite_complex("cluster_roots", "r", r);
+  if (!(std::isfinite(tol) && tol > 0.0))
+    throw ValueError("cluster_roots: tol must be finite and > 0 (got " + detail::num(tol) + ")");
+  const Eigen::Index n = r.size();
+  std::vector<int> group(static_cast<std::size_t>(n), -1);
+  int groups = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (group[static_cast<std::size_t>(i)] >= 0) continue;
+    group[static_cast<std::size_t>(i)] = groups;
+    std::vector<Eigen::Index> stack{i};
+    while (!stack.empty()) {
+      const Eigen::Index a = stack.back();
+      stack.pop_back();
+      for (Eigen::Index b = 0; b < n; ++b)
+        if (group[static_cast<std::size_t>(b)] < 0 && std::abs(r(a) - r(b)) <= tol * std::max(1.0, std::abs(r(a)))) {
+          group[static_cast<std::size_t>(b)] = groups;
+          stack.push_back(b);
+        }
+    }
+    ++groups;
+  }
+  std::vector<RootCluster> out(static_cast<std::size_t>(groups));
+  for (auto& c : out) c.multiplicity = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    RootCluster& c = out[static_cast<std::size_t>(group[static_cast<std::size_t>(i)])];
+    c.value += r(i);
+    ++c.multiplicity;
+  }
+  for (auto& c : out) c.value /= static_cast<double>(c.multiplicity);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    RootCluster& c = out[static_cast<std::size_t>(group[static_cast<std::size_t>(i)])];
+    c.spread = std::max(c.spread, std::abs(r(i) - c.value));
+  }
+  std::sort(out.begin(), out.end(), [](const RootCluster& a, const RootCluster& b) {
+    return a.value.real() != b.value.real() ? a.value.real() < b.value.real() : a.value.imag() < b.value.imag();
+  });
+  return out;
 }
 
 }  // namespace ctl

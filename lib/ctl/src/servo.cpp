@@ -70,40 +70,8 @@ Eigen::VectorXd drop_s(const Eigen::VectorXd& p, int k) { return p.head(p.size()
 
 bool unstable(cd p) { return p.real() >= -kStableTol * std::max(1.0, std::abs(p)); }
 
-// Distinct roots with multiplicities: single-linkage clusters within kClusterTol·max(1, |p|),
-// each replaced by its mean.
-struct Cluster {
-  cd value;
-  int multiplicity = 0;
-};
-std::vector<Cluster> cluster(const Eigen::VectorXcd& r) {
-  const Eigen::Index n = r.size();
-  std::vector<int> group(static_cast<std::size_t>(n), -1);
-  std::vector<Cluster> out;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (group[static_cast<std::size_t>(i)] >= 0) continue;
-    const int g = static_cast<int>(out.size());
-    out.push_back({});
-    std::vector<Eigen::Index> stack{i};
-    group[static_cast<std::size_t>(i)] = g;
-    while (!stack.empty()) {
-      const Eigen::Index a = stack.back();
-      stack.pop_back();
-      for (Eigen::Index b = 0; b < n; ++b)
-        if (group[static_cast<std::size_t>(b)] < 0 && std::abs(r(a) - r(b)) <= kClusterTol * std::max(1.0, std::abs(r(a)))) {
-          group[static_cast<std::size_t>(b)] = g;
-          stack.push_back(b);
-        }
-    }
-  }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    Cluster& c = out[static_cast<std::size_t>(group[static_cast<std::size_t>(i)])];
-    c.value += r(i);
-    ++c.multiplicity;
-  }
-  for (Cluster& c : out) c.value /= static_cast<double>(c.multiplicity);
-  return out;
-}
+// Distinct roots with multiplicities (clusters within kClusterTol·max(1, |p|), each its mean).
+std::vector<RootCluster> cluster(const Eigen::VectorXcd& r) { return cluster_roots(r, kClusterTol); }
 
 // Multiplicity (capped at `cap`) of p as a root of f: successive derivatives vanishing at p.
 int multiplicity_at(Eigen::VectorXd f, cd p, int cap) {
@@ -179,7 +147,7 @@ double steady_state_error(const TransferFunction& loop_in, const Eigen::VectorXd
   bool oscillates = false;
   cd oscillating_mode;
   if (rd.size() > 1)
-    for (const Cluster& c : cluster(roots(rd))) {
+    for (const RootCluster& c : cluster(roots(rd))) {
       if (!unstable(c.value)) continue;
       const int cancelled = multiplicity_at(dn, c.value, c.multiplicity) + multiplicity_at(rn, c.value, c.multiplicity);
       const int left = c.multiplicity - cancelled;
@@ -235,7 +203,7 @@ ServoPlant servo_augment(const StateSpace& plant, const Eigen::VectorXd& referen
                          " outputs: p independent references need at least p inputs");
 
   // Zero condition of 10-2: no root λ of r(s) is a zero of the plant (rank [A - λI, B; C, D] = n + p).
-  for (const Cluster& c : cluster(roots(r))) {
+  for (const RootCluster& c : cluster(roots(r))) {
     Eigen::MatrixXcd M(n + p, n + m);
     M.topLeftCorner(n, n) = plant.A.cast<cd>() - c.value * Eigen::MatrixXcd::Identity(n, n);
     M.topRightCorner(n, m) = plant.B.cast<cd>();

@@ -75,6 +75,22 @@ struct RouthTable {
   bool stable = false;          ///< all roots in the open left half plane (no sign change, no special case)
 };
 
+/// One root of multiplicity k, as computed: an eigenvalue solver scatters a k-fold root into k
+/// values about eps^(1/k)·scale apart (a Jordan block of size k); their mean is accurate to
+/// rounding level (the centroid of a cluster is well conditioned).
+struct RootCluster {
+  std::complex<double> value;  ///< the mean of the cluster's members
+  int multiplicity = 1;        ///< how many computed roots it holds
+  double spread = 0.0;         ///< the largest distance of a member from the mean
+};
+
+/// Groups computed roots r (e.g. of roots() or pole()) that lie within tol·max(1, |rᵢ|) of each
+/// other, transitively (single linkage), each group as its mean, sorted by real then imaginary
+/// part. The default tol = 1e-4 separates the distinct roots of the lecture's examples and
+/// catches double and triple roots (scatter eps^(1/2) ≈ 1.5e-8, eps^(1/3) ≈ 6e-6 times the
+/// scale). Throws ValueError for NaN/Inf in r or a tol that is not finite and > 0.
+std::vector<RootCluster> cluster_roots(const Eigen::VectorXcd& r, double tol = 1e-4);
+
 /// Routh-Hurwitz table of p (descending coefficients, p0 != 0 after trimming), with the
 /// special cases above. A degree-0 p gives a one-row table and stable = true (no roots).
 /// Throws DimensionError for an empty p, ValueError for NaN/Inf or a zero polynomial.

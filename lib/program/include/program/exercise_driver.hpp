@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "program/figure.hpp"
 #include "program/json_codec.hpp"
 #include "program/report.hpp"
 
