@@ -113,6 +113,10 @@ endif()
 if(CTL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # The autograder ctl_grading (grading/), built on the test support of tests/ (its child runner
+  # and GoogleTest), then its tests (tests/grading/).
+  add_subdirectory(grading)
+  add_subdirectory(tests/grading)
 endif()
 if(CTL_FUZZ)
   add_subdirectory(tests/fuzz)

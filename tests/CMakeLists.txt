@@ -25,6 +25,7 @@ if(CTL_SANITIZE)
 else()
   set(CTL_TEST_TIMEOUT 300)
 endif()
+set(CTL_TEST_TIMEOUT ${CTL_TEST_TIMEOUT} PARENT_SCOPE)  # for tests/grading/ (added after grading/)
 
 # ctl_register_suites(<target> <label>): CTest runs each GoogleTest suite of the executable as one
 # test, each value-parameterised test as one (cmake/ctl_test_suites.cmake, when ctest starts).
@@ -77,20 +78,12 @@ if(CTL_BUILD_PROGRAMS)
   endif()
 endif()
 
-# What the grader reads from a graded program (no GoogleTest: the fuzz target links it too).
-add_library(ctl_grader_output STATIC grading/grader_output.cpp)
-target_include_directories(ctl_grader_output PUBLIC grading)
-target_link_libraries(ctl_grader_output PUBLIC ctl_program PRIVATE ctl_warnings)
-
-# The autograder of the exercises (tests/grading/CMakeLists.txt says what CTest runs).
-add_subdirectory(grading)
-
 # The fuzz targets' corpus and reproducers replayed (the fuzzing itself: ./workbench fuzz, tests/fuzz).
 if(CTL_BUILD_PROGRAMS AND TARGET ex01_solution)
   ctl_add_suite(ctl_fuzz_replay fuzz fuzz/replay)
   target_sources(ctl_fuzz_replay PRIVATE fuzz/targets/grader_output_target.cpp fuzz/targets/figure_target.cpp)
   target_include_directories(ctl_fuzz_replay PRIVATE fuzz/targets)
-  target_link_libraries(ctl_fuzz_replay PRIVATE ctl_grader_output)
+  target_link_libraries(ctl_fuzz_replay PRIVATE ctl_grader_output)  # grading/CMakeLists.txt
   get_property(programs GLOBAL PROPERTY CTL_PROGRAMS)
   add_dependencies(ctl_fuzz_replay ${programs})
 endif()

@@ -6,8 +6,8 @@
 # The normal build replays the corpus and every reproducer in tests/fuzz/regressions/<target>/
 # as the CTest tests of label fuzz (tests/fuzz/replay).
 add_library(ctl_fuzz_targets STATIC targets/grader_output_target.cpp targets/figure_target.cpp
-            ${PROJECT_SOURCE_DIR}/tests/grading/grader_output.cpp)
-target_include_directories(ctl_fuzz_targets PUBLIC targets ${PROJECT_SOURCE_DIR}/tests/grading)
+            ${PROJECT_SOURCE_DIR}/grading/grader_output.cpp)
+target_include_directories(ctl_fuzz_targets PUBLIC targets ${PROJECT_SOURCE_DIR}/grading)
 target_link_libraries(ctl_fuzz_targets PUBLIC ctl ctl_program PRIVATE ctl_warnings)
 
 foreach(target fuzz_grader_output fuzz_figure_file)

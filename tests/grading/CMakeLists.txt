@@ -1,13 +1,10 @@
-# The autograder (ctl_grading) and its CTest registration:
+# The tests of the autograder ctl_grading (built in grading/, grading/CMakeLists.txt):
 #   label grading           every graded item against exNN_solution: all must pass (one test per item)
 #   label grading-skeleton  the untouched skeletons exNN: every item open, 0 points, grader unharmed
 #   label grading-broken    deliberately broken programs: 0 on the broken item, full marks elsewhere
-# The grader computes its references with ctl; it never links the solutions.
-add_executable(ctl_grading grader.cpp grading_tests.cpp)
-target_link_libraries(ctl_grading PRIVATE ctl_test_support ctl_grader_output ctl_warnings)
-if(CTL_USE_PCH)
-  target_precompile_headers(ctl_grading REUSE_FROM ctl_test_support)
-endif()
+# check_results.cmake checks each run's results.json; broken/ holds the broken programs. Added from
+# the top-level CMakeLists.txt after grading/, which defines ctl_grading.
+include(GoogleTest)
 
 if(NOT CTL_BUILD_PROGRAMS)
   return()

@@ -1,4 +1,4 @@
-// Fuzz target: the grader reading a graded program's stdout (tests/grading/grader_output.hpp).
+// Fuzz target: the grader reading a graded program's stdout (grading/grader_output.hpp).
 // A hostile program controls every byte. Properties: reading never throws; the status is one of
 // the four; an answered item is an object whose values the answer readers either read or reject
 // with std::runtime_error (never another exception); what the grader writes into results.json
