@@ -1,10 +1,11 @@
 # The autograder ctl_grading: the framework (grader.hpp, grader.cpp: running a graded program as an
-# untrusted child, scoring, the score table, results.json), what it reads from a graded program
-# (grader_output.hpp) and the graded tests of the exercises (grading_tests.cpp). The grader
-# computes its references with ctl; it never links the solutions. What CTest runs with it (the
-# solutions, the skeletons, the broken programs): tests/grading/CMakeLists.txt. It is a GoogleTest
-# program that runs the programs with the test support's child runner
-# (tests/support/run_program.hpp), so it is built with the tests (the top-level CMakeLists.txt).
+# untrusted child on each variant's data, the comparisons; grader_main.cpp: the command line, the
+# score table, results.json), what it reads from a graded program (grader_output.hpp) and the
+# graders of the exercises, one file each (exNN.cpp, sharing shared.hpp). The grader computes its
+# references with ctl; it never links the solutions. What CTest runs with it (the solutions, the
+# skeletons, the broken programs): tests/grading/CMakeLists.txt. It is a GoogleTest program that
+# runs the programs with the test support's child runner (tests/support/run_program.hpp), so it is
+# built with the tests (the top-level CMakeLists.txt).
 find_package(GTest REQUIRED)
 
 # What the grader reads from a graded program (no GoogleTest: the fuzz build compiles it too).
@@ -12,7 +13,11 @@ add_library(ctl_grader_output STATIC grader_output.cpp)
 target_include_directories(ctl_grader_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ctl_grader_output PUBLIC ctl_program PRIVATE ctl_warnings)
 
-add_executable(ctl_grading grader.cpp grading_tests.cpp)
+# The exercises' graders, in the order their tests run and the score table and results.json list
+# them (the order of the one file they were written in first).
+set(graded ex01 ex02 ex08 ex09 ex10 ex07 ex05 ex04 ex06 ex03)
+list(TRANSFORM graded APPEND .cpp)
+add_executable(ctl_grading grader.cpp grader_main.cpp shared.cpp ${graded})
 target_link_libraries(ctl_grading PRIVATE ctl_test_support ctl_grader_output GTest::gtest ctl_warnings)
 if(CTL_USE_PCH)
   target_precompile_headers(ctl_grading REUSE_FROM ctl_test_support)

@@ -1,76 +1,39 @@
-// The autograder's framework and main(): which program is graded, running it, the score table,
-// Gradescope's results.json and the --expect checks that CI uses (see grader.hpp).
-//
-//   ctl_grading [--program=PATH | --program=exNN=PATH]... [--program-dir=DIR [--suffix=S]]
-//               [--exercises=ex01,ex08] [--results=FILE] [--expect=PATTERN=STATUS,...]
-//               [--timeout=SECONDS] [--seed=N] [--quiet] [--brief] [gtest flags]
-// --quiet: no GoogleTest progress, only the score table; --brief: the table without the first
-// failure message under each failed item. The full hints and messages are in results.json.
-//
-// The program of exercise exNN: --program=exNN=PATH, or --program=PATH whose file name starts
-// with exNN, or DIR/exNN<S> (--program-dir, --suffix; env CTL_GRADE_PROGRAM_DIR,
-// CTL_GRADE_SUFFIX), or env CTL_GRADE_PROGRAM. Only the tests of exercises with a program run
-// (unless --gtest_filter says otherwise).
-// Exit code: with --expect, 0 when every test ended as expected; with --results, 0 when the
-// grading ran to the end (whatever the scores); otherwise GoogleTest's (0: all passed).
+// The autograder's framework (grader.hpp): declaring a test's points, running the program under
+// test on one variant's data, the variant loop, the random data and the comparisons.
 #include "grader.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <iostream>
-#include <map>
 #include <sstream>
 
-#include <ctl/ctl.hpp>
-
+#include "grader_state.hpp"
 #include "run_program.hpp"
 
 namespace grade {
 
-namespace {
-
-struct Config {
-  std::map<std::string, std::string> programs;  // exercise -> path
-  std::string program_dir, suffix, single_program;
-  std::vector<std::string> exercises;
-  std::string results_file;
-  std::string expect;
-  double timeout = 0.0;  // 0: each test's own limit
-  unsigned long long seed = 20240501ULL;
-  bool quiet = false;
-  bool brief_table = false;  // --brief: the table without the messages
-  std::filesystem::path temp_dir;
-};
 Config g_config;
-
-struct Record {
-  std::string name, status, hint, messages;
-  double points = 0.0, score = 0.0;
-  bool declared = false;
-  double seconds = 0.0;
-};
-std::vector<Record> g_records;
 Record g_current;
 Limits g_limits;
+
+namespace {
+
 int g_file_counter = 0;
 
-bool executable(const std::string& path) { return !path.empty() && access(path.c_str(), X_OK) == 0; }
-
-std::string exercise_of_path(const std::string& path) {
-  const std::string base = std::filesystem::path(path).filename().string();
-  if (base.size() >= 4 && base[0] == 'e' && base[1] == 'x' && std::isdigit(static_cast<unsigned char>(base[2])) &&
-      std::isdigit(static_cast<unsigned char>(base[3])))
-    return base.substr(0, 4);
-  return "";
+std::string current_suite() {
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return info ? info->test_suite_name() : "";
 }
+
+}  // namespace
+
+bool executable(const std::string& path) { return !path.empty() && access(path.c_str(), X_OK) == 0; }
 
 std::string program_for(const std::string& exercise) {
   if (auto it = g_config.programs.find(exercise); it != g_config.programs.end()) return it->second;
@@ -78,180 +41,11 @@ std::string program_for(const std::string& exercise) {
   return g_config.single_program;
 }
 
-std::string current_suite() {
-  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return info ? info->test_suite_name() : "";
-}
-
-// The score table and results.json -------------------------------------------------------------
-
-class Collector : public ::testing::EmptyTestEventListener {
-  void OnTestStart(const ::testing::TestInfo& info) override {
-    g_current = Record{};
-    g_current.name = std::string(info.test_suite_name()) + "." + info.name();
-    g_limits = Limits{};
-  }
-  void OnTestPartResult(const ::testing::TestPartResult& r) override {
-    if (!r.failed() || g_current.messages.size() >= 4000) return;
-    std::string m = r.message();
-    if (m.rfind("Failed\n", 0) == 0) m = m.substr(7);  // ADD_FAILURE's prefix
-    // SCOPED_TRACE lines ("Google Test trace:\n<file>:<line>: <text>") read as "<text>" for a student
-    if (const auto at = m.find("\nGoogle Test trace:\n"); at != std::string::npos) {
-      std::string traces, line;
-      std::stringstream in(m.substr(at + 20));
-      while (std::getline(in, line)) {
-        const auto colon = line.find(": ");
-        traces += "\n" + (colon == std::string::npos ? line : line.substr(colon + 2));
-      }
-      m = m.substr(0, at) + traces;
-    }
-    g_current.messages += clip(m, 1500) + "\n";
-  }
-  void OnTestEnd(const ::testing::TestInfo& info) override {
-    const bool passed = info.result()->Passed() && !info.result()->Skipped();
-    g_current.seconds = static_cast<double>(info.result()->elapsed_time()) / 1000.0;
-    if (passed && g_current.declared) {
-      g_current.status = "passed";
-      g_current.score = g_current.points;
-    } else {
-      if (passed) g_current.messages += "the test did not declare its points (GRADE)\n";
-      if (g_current.status.empty() || g_current.status == "passed") g_current.status = "wrong";
-      g_current.score = 0.0;
-    }
-    g_records.push_back(g_current);
-  }
-};
-
-std::string pad(const std::string& s, std::size_t w) {
-  // display width: count UTF-8 lead bytes, East Asian characters as 2
-  std::size_t width = 0;
-  for (std::size_t i = 0; i < s.size();) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    const std::size_t len = c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
-    width += len == 3 ? 2 : 1;
-    i += len;
-  }
-  return width >= w ? s : s + std::string(w - width, ' ');
-}
-
-// The hint cut to about `w` display columns (the full hint is in results.json).
-std::string clip_width(const std::string& s, std::size_t w) {
-  std::size_t width = 0, i = 0;
-  while (i < s.size()) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    const std::size_t len = c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
-    if (width + (len == 3 ? 2 : 1) > w) return s.substr(0, i) + "…";
-    width += len == 3 ? 2 : 1;
-    i += len;
-  }
-  return s;
-}
-
-// Points as JSON: whole numbers as integers (3, not 3.0).
-json points_json(double x) {
-  if (x == std::round(x) && std::abs(x) < 1e15) return static_cast<long long>(x);
-  return x;
-}
-
 std::string points_text(double x) {
   std::ostringstream o;
   o << x;
   return o.str();
 }
-
-void print_table() {
-  if (g_records.empty()) return;
-  std::size_t w = 4;
-  for (const Record& r : g_records) w = std::max(w, r.name.size());
-  double total = 0.0, max_total = 0.0;
-  std::cout << "\n" << pad("item", w) << "  points  status          hint\n"
-            << std::string(w, '-') << "  ------  --------------  ----\n";
-  for (const Record& r : g_records) {
-    total += r.score;
-    max_total += r.points;
-    const std::string pts = points_text(r.score) + "/" + points_text(r.points);
-    std::cout << pad(r.name, w) << "  " << pad(pts, 6) << "  " << pad(r.status, 14) << "  "
-              << (r.status == "passed" ? "" : clip_width(r.hint, 70)) << "\n";
-    // a failed item: its first message (what was expected, what came back) under the row
-    if (r.status != "passed" && r.status != "open" && !r.messages.empty() && !g_config.brief_table)
-      std::cout << "    " << clip_width(r.messages.substr(0, r.messages.find('\n')), 150) << "\n";
-  }
-  std::cout << std::string(w, '-') << "\n"
-            << pad("total", w) << "  " << points_text(total) << "/" << points_text(max_total) << "\n";
-}
-
-json results_json() {
-  json tests = json::array();
-  double total = 0.0;
-  for (const Record& r : g_records) {
-    total += r.score;
-    std::string output = "status: " + r.status + "\n";
-    if (r.status != "passed") {
-      if (!r.messages.empty()) output += r.messages;
-      output += "Hint: " + r.hint + "\n";
-    }
-    tests.push_back({{"name", r.name},
-                     {"score", points_json(r.score)},
-                     {"max_score", points_json(r.points)},
-                     {"status", r.status == "passed" ? "passed" : "failed"},
-                     {"output", output}});
-  }
-  return {{"score", points_json(total)},
-          {"output", "graded with seed " + std::to_string(g_config.seed)},
-          {"visibility", "visible"},
-          {"tests", tests}};
-}
-
-// --expect=PATTERN=STATUS,...: '*' matches any run of characters; the first pattern that
-// matches a test's name gives its expected status.
-bool glob(const std::string& pattern, const std::string& s) {
-  if (pattern.empty()) return s.empty();
-  if (pattern[0] == '*') {
-    for (std::size_t i = 0; i <= s.size(); ++i)
-      if (glob(pattern.substr(1), s.substr(i))) return true;
-    return false;
-  }
-  return !s.empty() && pattern[0] == s[0] && glob(pattern.substr(1), s.substr(1));
-}
-
-bool check_expectations() {
-  std::vector<std::pair<std::string, std::string>> rules;
-  std::stringstream in(g_config.expect);
-  for (std::string rule; std::getline(in, rule, ',');) {
-    const auto eq = rule.rfind('=');
-    if (eq == std::string::npos) {
-      std::cerr << "ctl_grading: --expect rule '" << rule << "' is not PATTERN=STATUS\n";
-      return false;
-    }
-    rules.push_back({rule.substr(0, eq), rule.substr(eq + 1)});
-  }
-  bool ok = !g_records.empty();
-  if (!ok) std::cerr << "ctl_grading: --expect: no graded test ran\n";
-  for (const Record& r : g_records) {
-    std::string want;
-    for (const auto& [pattern, status] : rules)
-      if (glob(pattern, r.name)) {
-        want = status;
-        break;
-      }
-    const bool score_ok = r.status == "passed" ? r.score == r.points && r.points > 0 : r.score == 0.0;
-    if (want.empty() || want != r.status || !score_ok) {
-      std::cerr << "ctl_grading: --expect: " << r.name << " ended " << r.status << " with " << r.score << "/" << r.points
-                << " points, expected " << (want.empty() ? "(no rule)" : want) << "\n";
-      ok = false;
-    }
-  }
-  if (ok) std::cerr << "ctl_grading: --expect: all " << g_records.size() << " graded tests ended as expected\n";
-  return ok;
-}
-
-std::string flag_value(const std::string& arg, const std::string& name) {
-  return arg.rfind(name + "=", 0) == 0 ? arg.substr(name.size() + 1) : std::string();
-}
-
-}  // namespace
-
-// The framework's functions ------------------------------------------------------------------
 
 void declare(double points, const std::string& hint, const Limits& limits) {
   g_current.points = points;
@@ -388,109 +182,24 @@ bool same_roots(const std::string& what, const Eigen::VectorXcd& got, const Eige
   return close(what + " (through the coefficients of the polynomial of the roots)", p.real(), want / want(0), rtol, rtol);
 }
 
-}  // namespace grade
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  using grade::g_config;
-  if (const char* e = std::getenv("CTL_GRADE_PROGRAM")) g_config.single_program = e;
-  if (const char* e = std::getenv("CTL_GRADE_PROGRAM_DIR")) g_config.program_dir = e;
-  if (const char* e = std::getenv("CTL_GRADE_SUFFIX")) g_config.suffix = e;
-  if (const char* e = std::getenv("CTL_GRADE_SEED")) g_config.seed = std::strtoull(e, nullptr, 10);
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    std::string v;
-    if (!(v = grade::flag_value(a, "--program")).empty()) {
-      const auto eq = v.find('=');
-      if (eq != std::string::npos && eq == 4)
-        g_config.programs[v.substr(0, 4)] = v.substr(5);
-      else if (const std::string ex = grade::exercise_of_path(v); !ex.empty())
-        g_config.programs[ex] = v;
-      else
-        g_config.single_program = v;
-    } else if (!(v = grade::flag_value(a, "--program-dir")).empty()) {
-      g_config.program_dir = v;
-    } else if (a.rfind("--suffix=", 0) == 0) {
-      g_config.suffix = a.substr(9);
-    } else if (!(v = grade::flag_value(a, "--exercises")).empty()) {
-      std::stringstream in(v);
-      for (std::string ex; std::getline(in, ex, ',');)
-        if (!ex.empty()) g_config.exercises.push_back(ex);
-    } else if (!(v = grade::flag_value(a, "--results")).empty()) {
-      g_config.results_file = v;
-    } else if (!(v = grade::flag_value(a, "--expect")).empty()) {
-      g_config.expect = v;
-    } else if (!(v = grade::flag_value(a, "--timeout")).empty()) {
-      g_config.timeout = std::atof(v.c_str());
-    } else if (!(v = grade::flag_value(a, "--seed")).empty()) {
-      g_config.seed = std::strtoull(v.c_str(), nullptr, 10);
-    } else if (a == "--brief") {
-      g_config.brief_table = true;
-    } else if (a == "--quiet") {
-      g_config.quiet = true;
-    } else {
-      std::cerr << "ctl_grading: unknown option '" << a << "'\n";
-      return 2;
-    }
+void check_variants(const std::string& item, const json& lecture, const RandomData& random, const CheckAnswers& check) {
+  std::vector<Variant> variants{{"the lecture's data", lecture}};
+  std::mt19937_64 g = rng(current_suite() + ".item" + item);
+  for (int k = 1; k <= kRandomVariants; ++k) {
+    json d = lecture;
+    const json r = random(g);
+    for (auto it = r.begin(); it != r.end(); ++it) d[it.key()] = it.value();
+    variants.push_back({"random variant " + std::to_string(k), d});
   }
-
-  // Which exercises: as given, else those with a program (explicit, or found in the directory).
-  if (g_config.exercises.empty()) {
-    const ::testing::UnitTest& unit = *::testing::UnitTest::GetInstance();
-    for (int i = 0; i < unit.total_test_suite_count(); ++i) {
-      const std::string ex = unit.GetTestSuite(i)->name();
-      if (g_config.programs.count(ex) || grade::executable(g_config.program_dir.empty() ? "" : grade::program_for(ex)))
-        g_config.exercises.push_back(ex);
-    }
-    if (g_config.exercises.empty() && !g_config.single_program.empty()) {
-      if (const std::string ex = grade::exercise_of_path(g_config.single_program); !ex.empty()) g_config.exercises.push_back(ex);
-    }
+  for (const Variant& v : variants) {
+    SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    const std::optional<json> answers = run_item(item, v.data, v.label);
+    if (!answers || !check(v, *answers)) return;
   }
-  if (GTEST_FLAG_GET(filter) == "*" && !GTEST_FLAG_GET(list_tests)) {
-    std::string filter;
-    for (const std::string& ex : g_config.exercises) filter += (filter.empty() ? "" : ":") + ex + ".*";
-    GTEST_FLAG_SET(filter, filter.empty() ? "-*" : filter);
-  }
-
-  char pattern[] = "/tmp/ctl_grading_XXXXXX";
-  if (const char* dir = mkdtemp(pattern)) g_config.temp_dir = dir;
-  ::testing::TestEventListeners& listeners = ::testing::UnitTest::GetInstance()->listeners();
-  if (g_config.quiet) delete listeners.Release(listeners.default_result_printer());
-  listeners.Append(new grade::Collector);
-  if (!g_config.quiet && !GTEST_FLAG_GET(list_tests))
-    std::cout << "ctl_grading: seed " << g_config.seed << ", exercises:";
-  if (!g_config.quiet && !GTEST_FLAG_GET(list_tests)) {
-    for (const std::string& ex : g_config.exercises) std::cout << " " << ex << " (" << grade::program_for(ex) << ")";
-    std::cout << "\n";
-  }
-  const int gtest_result = RUN_ALL_TESTS();
-  std::error_code ec;
-  if (!g_config.temp_dir.empty()) std::filesystem::remove_all(g_config.temp_dir, ec);
-  if (GTEST_FLAG_GET(list_tests)) return gtest_result;
-
-  grade::print_table();
-  if (!g_config.results_file.empty()) {
-    // Written whole to a temporary file, then renamed over results.json: whatever a graded program
-    // wrote there before is replaced, and a reader never sees half a file.
-    const std::filesystem::path out(g_config.results_file);
-    if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path(), ec);
-    const std::filesystem::path partial = out.string() + ".partial";
-    {
-      std::ofstream f(partial, std::ios::trunc);
-      f << grade::json_text(grade::results_json(), 2) << "\n";
-      if (!f) {
-        std::cerr << "ctl_grading: cannot write " << partial.string() << "\n";
-        return 3;
-      }
-    }
-    std::filesystem::rename(partial, out, ec);
-    if (ec) {
-      std::cerr << "ctl_grading: cannot write " << g_config.results_file << ": " << ec.message() << "\n";
-      return 3;
-    }
-    std::cout << "results: " << g_config.results_file << "\n";
-  }
-  if (!g_config.expect.empty()) return grade::check_expectations() ? 0 : 1;
-  if (!g_config.results_file.empty()) return 0;
-  return gtest_result;
 }
+
+bool is_list(const json& list, std::size_t n, const std::string& message) {
+  return list.is_array() && list.size() == n ? true : wrong(message);
+}
+
+}  // namespace grade

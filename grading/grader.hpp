@@ -1,14 +1,17 @@
 #pragma once
-// The autograder's framework (grader.cpp): every graded test is a GoogleTest TEST named
-// exNN.itemK_what that declares its points and its hint for the student (GRADE), runs the
-// program under test as a child process for one item on data it generated (run_item), and
-// compares the answers with references it computes itself with ctl. Pass or fail is decided
-// only here: whatever the child does (crash, hang, garbage, huge output, a fake "PASSED", an
-// early exit) ends that item's run with 0 points for the item and nothing else.
+// The autograder's framework (grader.cpp; its command line, score table and results.json:
+// grader_main.cpp): every graded test is a GoogleTest TEST named exNN.itemK_what (grading/exNN.cpp)
+// that declares its points and its hint for the student (GRADE), runs the program under test as a
+// child process for one item on the lecture's data and on seeded random variants of it
+// (check_variants, through run_item), and compares the answers with references it computes
+// itself with ctl. Pass or fail is decided only here: whatever the child does (crash, hang,
+// garbage, huge output, a fake "PASSED", an early exit) ends that item's run with 0 points for the
+// item and nothing else.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <random>
 #include <string>
@@ -64,10 +67,26 @@ bool same_roots(const std::string& what, const Eigen::VectorXcd& got, const Eige
 // Adds a failure with the message and status "wrong"; returns false.
 bool wrong(const std::string& message);
 
-// Variants of an exercise's data: the lecture's, then `count` random ones (keys replaced).
+// One variant of an exercise's data: "the lecture's data" or "random variant K".
 struct Variant {
   std::string label;
   json data;
 };
+
+// How many random variants each graded test runs after the lecture's data.
+constexpr int kRandomVariants = 3;
+// One random variant's data: the keys it returns replace the lecture's.
+using RandomData = std::function<json(std::mt19937_64&)>;
+// The checks of one variant's answers against references computed from v.data: false (after a
+// failure was added, e.g. by close or wrong) ends the test.
+using CheckAnswers = std::function<bool(const Variant& v, const json& answers)>;
+
+// The variant loop of every graded test: the lecture's data, then kRandomVariants variants drawn
+// from rng("<exercise>.item<item>") by `random` (all drawn first); for each, runs the program on
+// it (run_item) and checks its answers; ends at the first variant whose run or check fails.
+void check_variants(const std::string& item, const json& lecture, const RandomData& random, const CheckAnswers& check);
+
+// A list answer: true when `list` is an array of n entries, otherwise wrong(message).
+bool is_list(const json& list, std::size_t n, const std::string& message);
 
 }  // namespace grade

@@ -480,7 +480,7 @@ TEST(AnalysisHard, RoundingLeftInAReducedPairIsNotRank) {
 }
 
 TEST(AnalysisHard, KalmanDecompositionOfExercise7Variants) {
-  // The grader's random 演習7 variants (tests/grading: A = T·J·T⁻¹ with modes λ₁ < 0, λ₂ > 0 and a
+  // The grader's random 演習7 variants (grading/ex07.cpp: A = T·J·T⁻¹ with modes λ₁ < 0, λ₂ > 0 and a
   // pair σ ± jω; b and c with some modes exactly hidden). The controllable part by one staircase,
   // then its observable part by the staircase of the dual (ch07's minimal_part): the order must
   // be the number of modes both reached and seen, and the ranks those of ctrb/obsv. With the old
