@@ -83,6 +83,7 @@ if(CTL_USE_PCH)
   target_precompile_headers(ctl_program_pch PUBLIC <Eigen/Dense> <nlohmann/json.hpp> <ctl/ctl.hpp> <program/program.hpp>
                             ${CTL_EIGEN_INSTANCES})
 endif()
+include(cmake/exercise_data.cmake)
 function(ctl_add_program name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ctl_program ctl_warnings)

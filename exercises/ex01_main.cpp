@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ex01.hpp"
+#include "ex01_data.hpp"
 #include <program/exercise_driver.hpp>
 
 using Eigen::VectorXd;
@@ -75,14 +76,7 @@ exercise::Exercise ex01_exercise() {
   ex.info.json_keys = {{"items.1", "power_exact (string), power, power_rounded, pi_over, i_squared, i_cubed, z_squared ([re, im])"},
                        {"items.2", "roots: one list of [re, im] per polynomial"},
                        {"items.3", "t, closed_form, rk4, max_error"}};
-  ex.input_schema =
-      "  base, exponent, digits   1-1: base^exponent exact, as a double, and to `digits` significant digits\n"
-      "  pi_divisor               1-1: Pi/pi_divisor\n"
-      "  z                        1-1: [re, im] of z for z^2\n"
-      "  polynomials              1-2: list of coefficient lists (descending powers)\n"
-      "  ode                      1-2: {a, u, x0, t_end, steps} for x' + a x = u, x(0) = x0\n";
-  ex.lecture_data = json::parse(R"({"base": 2, "exponent": 100, "digits": 2, "pi_divisor": 2, "z": [1, 1],
-    "polynomials": [[1, 1, 0, 1], [1, 0, 0, 1, 0, 1]], "ode": {"a": 1, "u": 1, "x0": 0, "t_end": 5, "steps": 50}})");
+  ex.data = ex01::data_json;  // exercises/data/ex01.json
   ex.items = {{"1", "演習1-1", {"Exact and approximate values", "厳密値と近似値"}, item1},
               {"2", "演習1-2", {"Roots of equations (Solve, NSolve)", "方程式を解く (Solve, NSolve)"}, item2},
               {"3", "演習1-2", {"x' + x = 1 in closed form and by RK4 (DSolve)", "微分方程式 (DSolve) と数値解"}, item3}};

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ex02.hpp"
+#include "ex02_data.hpp"
 #include <program/exercise_driver.hpp>
 
 using Eigen::VectorXd;
@@ -96,16 +97,7 @@ exercise::Exercise ex02_exercise() {
   ex.info.json_keys = {{"items.1, items.2", "theta_ddot: θ̈ at each state (Newton, Lagrange)"},
                        {"items.3", "t, t_squared, exp, log, inverse, sin, kinetic: the derivatives at each t"},
                        {"items.4", "t, dL_dxdot, dL_dydot, ddt_dL_dxdot, ddt_dL_dydot at each t"}};
-  ex.input_schema =
-      "  pendulum   {m, l, g} (θ from the downward vertical)\n"
-      "  states     list of [theta, theta_dot] at which θ̈ is reported (items 1, 2)\n"
-      "  times      times t > 0 (items 3, 4)\n"
-      "  mass       m of ½ m v(t)² and of L = ½ m (ẋ + ẏ)²\n"
-      "  v          v(t) as polynomial coefficients (item 3)\n"
-      "  x, y       x(t), y(t) as polynomial coefficients (item 4)\n";
-  ex.lecture_data = json::parse(R"({"pendulum": {"m": 1, "l": 1, "g": 9.81},
-    "states": [[0.1, 0], [1, 0.5], [3, -1]], "times": [0.5, 1, 2], "mass": 2,
-    "v": [1, 0, 0], "x": [1, 0, 0, 0], "y": [0, 0, 1, 0]})");
+  ex.data = ex02::data_json;  // exercises/data/ex02.json
   ex.items = {{"1", "演習2 1 ①", {"The pendulum by Newton's equation", "ニュートンの運動方程式"}, item1},
               {"2", "演習2 1 ②", {"The pendulum by Lagrange's equation", "ラグランジュの運動方程式"}, item2},
               {"3", "演習2 2-1", {"Derivatives", "微分"}, item3},

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ex03.hpp"
+#include "ex03_data.hpp"
 #include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
@@ -160,24 +161,7 @@ exercise::Exercise ex03_exercise() {
                        {"items.2", "t, transforms [{F, residues, poles, powers, direct, f}]"},
                        {"items.3", "systems [{G, A, B, C, D}]"},
                        {"items.4", "state_space {A, B, C, D} (3-17), G {num, den}"}};
-  ex.input_schema =
-      "  functions    3-1: list of {kind, constants}: step {k}, ramp {k}, sin {w}, cos {w}, exp {a} (e^{-at}),\n"
-      "               t_exp {a} (t e^{-at}), exp_sin {a, w} (e^{-at} sin wt)\n"
-      "  s_points     3-1: the real s of the numerical integrals (above every growth rate)\n"
-      "  transforms   3-2: list of proper F(s) {num, den}\n"
-      "  times        3-2: the times t >= 0 [s] of f(t)\n"
-      "  systems      3-3: list of proper G(s) {num, den}\n"
-      "  a, b, c      3-4: c/(s^2 + as + b) (3-12)\n";
-  ex.lecture_data = json::parse(R"({
-    "functions": [{"kind": "step", "k": 3}, {"kind": "step", "k": 2}, {"kind": "ramp", "k": 1}, {"kind": "ramp", "k": 3},
-                  {"kind": "sin", "w": 2}, {"kind": "cos", "w": 3}, {"kind": "exp", "a": -1}, {"kind": "exp", "a": 2},
-                  {"kind": "t_exp", "a": 2}, {"kind": "exp_sin", "a": 2, "w": 2}],
-    "s_points": [2, 3, 5],
-    "transforms": [{"num": [1], "den": [1]}, {"num": [1], "den": [1, 0]}, {"num": [2], "den": [1, 3]},
-                   {"num": [2], "den": [1, 0, 4]}, {"num": [1], "den": [1, 1, 1]}],
-    "times": [0, 0.5, 1, 2],
-    "systems": [{"num": [1], "den": [1, 1, 1, 2]}, {"num": [1, 1], "den": [1, 1, 1]}],
-    "a": 3, "b": 2, "c": 2})");
+  ex.data = ex03::data_json;  // exercises/data/ex03.json
   ex.items = {
       {"1", "演習3-1", {"Laplace transforms of the listed functions, checked by numerical integration", "ラプラス変換 (数値積分で確認)"}, item1},
       {"2", "演習3-2", {"Inverse transforms of 1, 1/s, K/(s + T), w/(s² + w²), 1/(s² + s + 1) by partial fractions", "逆ラプラス変換 (部分分数展開)"}, item2},

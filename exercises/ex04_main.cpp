@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ex04.hpp"
+#include "ex04_data.hpp"
 #include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
@@ -176,22 +177,7 @@ exercise::Exercise ex04_exercise() {
                        {"items.3", "identities [{t, inverse, exp_minus, derivative, A_exp, inverse_laplace}]"},
                        {"items.4", "G {num, den}, state_space {A, B, C, D}, t, y_ode, y_laplace, y_state"},
                        {"items.5", "t, cases [{a, b, poles, kind, y}] (kind: real | double | complex)"}};
-  ex.input_schema =
-      "  A                 4-1: the n x n matrix\n"
-      "  times             4-1 1), 3)-5): the times t [s] of e^{At}\n"
-      "  taylor_t          4-1 2): the time of the series comparison\n"
-      "  taylor_tolerance  4-1 2): the relative error to reach (0.05 = 5 %)\n"
-      "  taylor_max_order  4-1 2): the largest order n tried\n"
-      "  ode               4-2: [a2, a1, a0] of a2 y'' + a1 y' + a0 y = u\n"
-      "  u                 4-2: the constant input\n"
-      "  t_end, dt         4-2, 4-3: the time grid 0, dt, ..., t_end [s]\n"
-      "  sample_times      4-2, 4-3: the times [s] at which y is reported (grid points)\n"
-      "  cases             4-3: list of [a, b] of 1/(s^2 + as + b)\n";
-  ex.lecture_data = json::parse(R"({
-    "A": [[0, 1], [-1, -1]], "times": [0, 0.5, 1, 2],
-    "taylor_t": 0.1, "taylor_tolerance": 0.05, "taylor_max_order": 6,
-    "ode": [1, 1, 1], "u": 1, "t_end": 15, "dt": 0.01, "sample_times": [1, 2, 5, 10],
-    "cases": [[4, 1], [2, 1], [1, 1]]})");
+  ex.data = ex04::data_json;  // exercises/data/ex04.json
   ex.items = {
       {"1", "演習4-1 1)", {"e^{At} for A = [0 1; -1 -1], and at t = 0", "e^{At} の計算と t = 0 での値"}, item1},
       {"2", "演習4-1 2)", {"The Taylor series (4-3) against e^{At} at t = 0.1: the order for 5 %", "テイラー級数との比較 (誤差 5 % 以下となる n)"}, item2},

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ex05.hpp"
+#include "ex05_data.hpp"
 #include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
@@ -72,15 +73,7 @@ exercise::Exercise ex05_exercise() {
   ex.info.json_keys = {{"items.1", "systems [{den, poles, verdict}] (verdict: stable | marginal | unstable)"},
                        {"items.2", "equations [{p, right_half_plane, stable}]"},
                        {"items.3", "charpoly, poles"}};
-  ex.input_schema =
-      "  denominators     5-1: list of denominators of 1/den(s) (descending powers)\n"
-      "  characteristic   5-2: list of characteristic polynomials (no roots on the imaginary axis)\n"
-      "  A                5-3: the n x n matrix of x' = Ax\n";
-  ex.lecture_data = json::parse(R"({
-    "denominators": [[1, 2], [1, 0, 2], [1, 1, 2], [1, 1, 1, 2], [1, 1, 1, 1, 2], [1, 1, 1, 1, 1, 2],
-                     [1, 2], [1, 0], [1, -2], [1, 3, 2], [1, 2, 1], [1, 1, 1], [1, 0, 1], [1, -1, 1], [1, 1, -2]],
-    "characteristic": [[1, 1, 1, -1], [1, 1, 1, 1, 1, 1]],
-    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]]})");
+  ex.data = ex05::data_json;  // exercises/data/ex05.json
   ex.items = {
       {"1", "演習5-1", {"Poles of the transfer functions (1/(s + a), 1/(s² + as + b) for a few a, b)", "伝達関数の極"}, item1},
       {"2", "演習5-2", {"Stability of s³ + s² + s - 1 = 0 and s⁵ + ... + s + 1 = 0", "安定判別"}, item2},

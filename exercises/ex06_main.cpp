@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ex06.hpp"
+#include "ex06_data.hpp"
 #include <program/exercise_driver.hpp>
 
 using Eigen::VectorXcd;
@@ -211,25 +212,7 @@ exercise::Exercise ex06_exercise() {
       {"items.2", "t, loops [{gains, T, poles, stable, y, e, steady_state_error}]"},
       {"items.3", "T {num, den}, tuned {gains, poles}"},
       {"items.4", "w, systems [{num, den, mag_db, phase_deg, proper, margins {gm, gm_db, pm, wcg, wcp} when proper}]"}};
-  ex.input_schema =
-      "  plant          6-1 .. 6-3: G(s) {num, den} of (6-1)\n"
-      "  gains          6-1: the gains K of u = r - Ky\n"
-      "  t_end, dt      6-1, 6-2: the time grid 0, dt, ..., t_end [s]\n"
-      "  sample_times   6-1, 6-2: the times [s] at which y and e are reported (grid points)\n"
-      "  inner_gain     6-2, 6-3: the K of 図 6-2 (the plant is G/(1 + K G))\n"
-      "  pid_sets       6-2: list of [K_P, K_I, K_D]\n"
-      "  pid            6-3: [K_P, K_I, K_D] of the transfer function asked for\n"
-      "  settling_time  6-3: the 2 % settling time [s] the tuned loop must reach\n"
-      "  bode           6-4: list of L(s) {num, den}\n"
-      "  frequencies    6-4: the ω [rad/s] of the Bode data\n";
-  ex.lecture_data = json::parse(R"({
-    "plant": {"num": [1], "den": [1, -0.5]}, "gains": [0.25, 1, 1.5, 2, 3, 10],
-    "t_end": 10, "dt": 0.01, "sample_times": [0.5, 1, 2, 5, 10],
-    "inner_gain": 1.5, "pid_sets": [[1, 0, 0], [4, 0, 0], [0, 1, 0], [0, 0, 1], [2, 1, 0], [2, 1, 0.5], [10, 10, 0]],
-    "pid": [1, 1, 1], "settling_time": 1,
-    "bode": [{"num": [1], "den": [1, 0]}, {"num": [1, 0], "den": [1]}, {"num": [1], "den": [1, 1]}, {"num": [1, 1], "den": [1]},
-             {"num": [1], "den": [1, 1, 1]}, {"num": [1, 1], "den": [1, 1, 1]}, {"num": [1], "den": [1, 1, 1, 2]}],
-    "frequencies": [0.1, 1, 10]})");
+  ex.data = ex06::data_json;  // exercises/data/ex06.json
   ex.items = {
       {"1", "演習6-1", {"Example 6-1: step responses and steady-state errors for several K", "例 6-1: ゲイン K による応答と定常偏差"}, item1},
       {"2", "演習6-2", {"Example 6-3: P, I, D and their combinations", "例 6-3: PID ゲインを変えた応答"}, item2},

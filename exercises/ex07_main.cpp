@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ex07.hpp"
+#include "ex07_data.hpp"
 #include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
@@ -107,13 +108,7 @@ exercise::Exercise ex07_exercise() {
       {"items.2", "pairs [{c, rank, observable}] (c: index into cs)"},
       {"items.3", "pairs [{c, b, raw {num, den}, minimal {num, den}}] for every c of cs and b of bs"},
       {"items.4", "pairs [{c, b, from_A, from_tf}]: roots of |sI - A| and of the minimal denominator"}};
-  ex.input_schema =
-      "  A     the n x n matrix\n"
-      "  bs    list of input vectors b (n entries each)\n"
-      "  cs    list of output rows c (n entries each)\n";
-  ex.lecture_data = json::parse(R"({
-    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]],
-    "bs": [[1, 0, 0, 0], [0, 0, 1, 0]], "cs": [[0, 1, 0, 0], [1, 0, 0, 0]]})");
+  ex.data = ex07::data_json;  // exercises/data/ex07.json
   ex.items = {
       {"1", "演習7-1", {"Controllability of (A, b1), (A, b2)", "可制御性 (A, b1), (A, b2)"}, item1},
       {"2", "演習7-2", {"Observability of (c1, A), (c2, A)", "可観測性 (c1, A), (c2, A)"}, item2},

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ex08.hpp"
+#include "ex08_data.hpp"
 #include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
@@ -246,23 +247,7 @@ exercise::Exercise ex08_exercise() {
       {"items.4", "designs [{q, r, K, P}] (Q = qI, R = r)"},
       {"items.5", "designs [{q, r, poles}]"},
       {"items.6", "t, runs [{q, r, x, y, u, peak_y, peak_u}] from x0"}};
-  ex.input_schema =
-      "  A1, b1, c1       8-1: the 3-state system (n x n, n x 1, 1 x n)\n"
-      "  x0s1             8-1 i): list of initial states\n"
-      "  sine_amplitude, sine_omega   8-1 ii): u = amplitude sin(omega t)\n"
-      "  t_end1, dt1      8-1: time grid 0:dt1:t_end1\n"
-      "  A, b, c          8-2 .. 8-6: the 4-state system\n"
-      "  pole_sets        8-2, 8-3: list of pole lists (each n poles, a number or [re, im])\n"
-      "  x0               8-3, 8-6: the initial state\n"
-      "  weights          8-4 .. 8-6: list of [q, r]: Q = q I, R = r\n"
-      "  t_end, dt        8-3, 8-6: time grid 0:dt:t_end\n"
-      "  sample_times     times (grid points) at which x, y, u are reported\n";
-  ex.lecture_data = json::parse(R"({
-    "A1": [[0, 1, 0], [0, 0, 1], [-9, -9, -1]], "b1": [0, 0, 1], "c1": [9, 0, 1],
-    "x0s1": [[1, 0, 0], [0, 1, 0]], "sine_amplitude": 5, "sine_omega": 1, "t_end1": 20, "dt1": 0.001,
-    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]], "b": [0, 0, 1, 0], "c": [1, 0, 0, 0],
-    "pole_sets": [[-1, -1, -1, -1], [-3, -3, -3, -3]], "x0": [1, 0, 1, 0],
-    "weights": [[1, 1], [1, 1000], [1000, 1]], "t_end": 15, "dt": 0.005, "sample_times": [1, 2, 5, 10]})");
+  ex.data = ex08::data_json;  // exercises/data/ex08.json
   ex.items = {
       {"1", "演習8-1", {"Poles and responses (initial, step, sine)", "極と応答 (初期値応答, ステップ, 正弦波)"}, item1},
       {"2", "演習8-2", {"Pole placement by state feedback", "極配置を行う状態フィードバック則"}, item2},

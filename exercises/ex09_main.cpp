@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ex09.hpp"
+#include "ex09_data.hpp"
 #include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
@@ -142,17 +143,7 @@ exercise::Exercise ex09_exercise() {
       {"items.1", "gains [{poles, L}] (L for x̂' = Ax̂ + bu + L(y - cx̂), one per observer pole set)"},
       {"items.2", "t (= sample_times), runs [{poles, e, error_norm}]: e = x - x̂ and ‖e‖ at t"},
       {"items.3", "t, runs [{k_poles, l_poles, x ([x, x̂] at t), y, u, peak_y, peak_u}], every pairing"}};
-  ex.input_schema =
-      "  A, b, c              the system of 演習8-2 (n x n, n x 1, 1 x n)\n"
-      "  observer_pole_sets   9-1, 9-2: list of observer pole lists (each n poles, a number or [re, im])\n"
-      "  pole_sets            9-2: list of regulator pole lists (演習8-2's state feedback u = -Kx̂)\n"
-      "  x0, xhat0            the initial state and the observer's initial estimate\n"
-      "  t_end, dt            time grid 0:dt:t_end\n"
-      "  sample_times         times (grid points) at which e, x, y, u are reported\n";
-  ex.lecture_data = json::parse(R"({
-    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]], "b": [0, 0, 1, 0], "c": [1, 0, 0, 0],
-    "observer_pole_sets": [[-1, -1, -1, -1], [-3, -3, -3, -3]], "pole_sets": [[-1, -1, -1, -1], [-3, -3, -3, -3]],
-    "x0": [1, 0, 1, 0], "xhat0": [0, 0, 0, 0], "t_end": 30, "dt": 0.005, "sample_times": [1, 2, 5, 10]})");
+  ex.data = ex09::data_json;  // exercises/data/ex09.json
   ex.items = {
       {"1", "演習9-1", {"Observer gains for poles -1 and -3", "オブザーバの設計 (極 -1, -3)"}, item1},
       {"2", "演習9-1", {"Convergence of the estimation error", "推定誤差の収束"}, item2},

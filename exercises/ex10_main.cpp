@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ex10.hpp"
+#include "ex10_data.hpp"
 #include <program/exercise_driver.hpp>
 
 using Eigen::MatrixXd;
@@ -165,17 +166,7 @@ exercise::Exercise ex10_exercise() {
       {"items.1", "models [{reference, model}] (index into references; r(s) in descending powers)"},
       {"items.2", "designs [{plant, reference, K, poles}] (indices into plants and references; K for u = -Kz)"},
       {"items.3", "t (= sample_times), runs [{plant, reference, y, e, final_error, tail_error}]"}};
-  ex.input_schema =
-      "  plants          list of {num, den}: y = num(s)/den(s) u (realized by ctl::tf2ss)\n"
-      "  references      list of {kind: step | ramp | sine, amplitude, omega (sine)}: y_d = a, a t, a sin(omega t)\n"
-      "  poles           closed-loop poles of the augmented system; a design uses the first n + q\n"
-      "  t_end, dt       time grid 0:dt:t_end (from rest)\n"
-      "  t_tail          tail_error = max |e(t)| for t >= t_tail (a grid point)\n"
-      "  sample_times    times (grid points) at which y and e are reported\n";
-  ex.lecture_data = json::parse(R"({
-    "plants": [{"num": [2], "den": [1, 1, 1]}, {"num": [2], "den": [1, -1, 1]}],
-    "references": [{"kind": "step", "amplitude": 3}, {"kind": "ramp", "amplitude": 2}, {"kind": "sine", "amplitude": 1, "omega": 1}],
-    "poles": [-2, -3, -4, -5], "t_end": 20, "dt": 0.001, "t_tail": 15, "sample_times": [1, 2, 5, 10, 20]})");
+  ex.data = ex10::data_json;  // exercises/data/ex10.json
   ex.items = {
       {"1", "演習10-1, 10-2", {"Internal models of y_d = 3, 2t, sin t", "目標値 3, 2t, sin t の内部モデル"}, item1},
       {"2", "演習10-1, 10-2", {"Servo designs: gains and closed-loop poles", "サーボ系の設計 (ゲイン, 閉ループ極)"}, item2},

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "exercise_inputs.hpp"
 #include "json_values.hpp"
 #include "run_program.hpp"
 
@@ -64,7 +65,7 @@ TEST_P(Skeleton, OptionsOfTheDriver) {
   const std::string path = ctl_test::program_path(GetParam());
   const auto help = ctl_test::run_program(path, {"--help"});
   EXPECT_EQ(help.exit_code, 0);
-  for (const char* part : {"--item K", "--input FILE", "Items:", "Input (--input FILE.json", "The lecture's data:", "--json"})
+  for (const char* part : {"--item K", "--input FILE", "Items:", "Input (--input FILE.json", "The lecture's data (", "--json"})
     EXPECT_NE(help.out.find(part), std::string::npos) << part;
   const json one = ctl_test::run_json(GetParam(), {"--item", "2"});
   ASSERT_TRUE(one.contains("items"));
@@ -132,9 +133,10 @@ TEST(Ex08Solution, SameNumbersAsTheChapterProgram) {
 // An item whose data is wrong reports an error; the other items still answer.
 TEST(Ex08Solution, AnErrorStaysInItsItem) {
   if (!have("ex08_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "ctl_ex08_bad_weights.json";
-  std::ofstream(file) << R"({"weights": [[1, -1]]})";
-  const json j = ctl_test::run_json("ex08_solution", {"--input", file.string()});
+  json data = ctl_test::lecture_input("ex08");  // --input gives every key
+  data["weights"] = json::parse("[[1, -1]]");
+  const std::string file = ctl_test::temp_file("ex08_bad_weights.json", data.dump());
+  const json j = ctl_test::run_json("ex08_solution", {"--input", file});
   std::filesystem::remove(file);
   ASSERT_TRUE(j.contains("items"));
   for (const char* id : {"4", "5", "6"}) {

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <iterator>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -47,14 +49,16 @@ double as_number(const json& v, const std::string& what) {
 Eigen::VectorXd as_vector(const json& v, const std::string& what) { return read_input(v, what, program::vector_from_json); }
 Eigen::MatrixXd as_matrix(const json& v, const std::string& what) { return read_input(v, what, program::matrix_from_json); }
 
-// The exercise whose --help is being printed (help_epilogue runs from std::exit).
+// The exercise whose --help is being printed, and its data (help_epilogue runs from std::exit).
 const Exercise* g_help = nullptr;
+const DataDefinition* g_help_data = nullptr;
 
 void help_epilogue() {
-  if (!g_help) return;
+  if (!g_help || !g_help_data) return;
+  const std::string file = "exercises/data/" + g_help->info.name.substr(0, 4) + ".json";
   std::cout << "\nExercise options:\n"
             << "  --item K       run item K only (default: every item)\n"
-            << "  --input FILE   a JSON object whose keys replace the lecture's data (schema below)\n"
+            << "  --input FILE   a JSON object with every key of the data (below) instead of the lecture's\n"
             << "\nItems:\n";
   for (const Item& it : g_help->items) std::cout << "  " << it.id << "  " << it.section << "  " << it.title.en << "\n";
   std::cout << "\nOutput of --json:\n"
@@ -62,10 +66,13 @@ void help_epilogue() {
                "  {\"status\": \"answered\", \"title\": ..., <the item's answer keys>}\n"
                "  {\"status\": \"open\", \"title\": ..., \"hint\": ...}      (not written yet: ctl::NotImplemented)\n"
                "  {\"status\": \"error\", \"title\": ..., \"message\": ...}  (any other error of that item)\n"
-               "\nInput (--input FILE.json; matrices are lists of rows, vectors flat lists, complex numbers\n"
-               "a number or [re, im]; a key left out keeps the lecture's value):\n"
-            << g_help->input_schema << "\nThe lecture's data:\n"
-            << g_help->lecture_data.dump() << "\n";
+               "\nInput (--input FILE.json): one JSON object; --input must give every key below, each in\n"
+               "its shape (matrices lists of rows, vectors flat lists, complex numbers a number or [re, im],\n"
+               "every number finite). A key left out or not listed, a value of another shape or a number\n"
+               "that is not finite is an error (exit code 2). To change some values, copy the lecture's data\n"
+               "(below) into a file and edit it.\n\n"
+            << g_help_data->schema() << "\nThe lecture's data (" << file << ", built into the program):\n"
+            << g_help_data->lecture_data().dump() << "\n";
 }
 
 // A bad command line or --input file: run() prints the message and returns 2 (never exits, so
@@ -165,20 +172,28 @@ int run_exercise(int argc, char** argv, Exercise ex) {
       rest.push_back(argv[i]);
     }
   }
+  // The data's definition, needed by --help (which exits inside parse_options).
+  std::optional<DataDefinition> definition;
+  try {
+    definition.emplace(ex.data, "exercises/data/" + exercise_name + ".json (built into " + ex.info.name + ")");
+  } catch (const std::exception& e) {
+    std::cerr << ex.info.name << ": error: " << e.what() << "\n";
+    return 1;
+  }
+  g_help_data = &*definition;
   const program::Options options = program::parse_options(static_cast<int>(rest.size()), rest.data(), ex.info);
 
-  json data = ex.lecture_data;
+  json data = definition->lecture_data();
   if (!options.input_file.empty()) {
-    std::ifstream in(options.input_file);
-    if (!in) usage(ex.info.name, "cannot read --input " + options.input_file);
-    json given;
+    const std::string what = "--input " + options.input_file;
+    std::ifstream in(options.input_file, std::ios::binary);
+    if (!in) usage(ex.info.name, "cannot read " + what);
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     try {
-      in >> given;
-    } catch (const std::exception& e) {
-      usage(ex.info.name, "--input " + options.input_file + " is not JSON: " + e.what());
+      data = definition->read_input(text);
+    } catch (const ctl::Error& e) {
+      usage(ex.info.name, what + ": " + e.what());
     }
-    if (!given.is_object()) usage(ex.info.name, "--input " + options.input_file + " must hold one JSON object");
-    for (auto it = given.begin(); it != given.end(); ++it) data[it.key()] = it.value();
   }
 
   try {

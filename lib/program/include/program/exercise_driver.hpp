@@ -2,10 +2,12 @@
 // The command line, data and output shared by every exercise program (exNN and exNN_solution).
 //
 // An exercise is a list of items; each item reads its data from one JSON object (the lecture's
-// data, with the keys of --input FILE.json replacing the lecture's), calls the item function of
-// exercises/exNN.hpp (the student's skeleton or the reference solution, whichever was linked) and
-// writes its answers to the program's Report under items/<K>: as text for people, or as JSON for
-// the grader (program/report.hpp; values in the form of program/json_codec.hpp).
+// data of exercises/data/exNN.json, built into the program, or the --input FILE.json that gives
+// every key of it; program/exercise_data.hpp checks the file against that definition), calls the
+// item function of exercises/exNN.hpp (the student's skeleton or the reference solution,
+// whichever was linked) and writes its answers to the program's Report under items/<K>: as text
+// for people, or as JSON for the grader (program/report.hpp; values in the form of
+// program/json_codec.hpp).
 //
 //   exNN [--item K] [--input FILE.json] [--json] [--plot [DIR]] [--lang en|ja]
 //
@@ -16,14 +18,19 @@
 //   {"status": "open", "title": "...", "hint": "<the skeleton's hint>"}     (ctl::NotImplemented)
 //   {"status": "error", "title": "...", "message": "<what went wrong>"}     (any other error)
 // An item that is open or fails does not stop the others; the exit code is 0 whenever the
-// program ran to the end (2 for a bad command line or an unreadable --input file).
+// program ran to the end, 2 for a bad command line or an --input file that is unreadable, not
+// JSON, or not the data of exercises/data/exNN.json (a key unknown or missing, a value of
+// another shape or not finite: the message names the key and what was expected), and 1 when the
+// built-in data file itself is broken.
 #include <ctl/ctl.hpp>
 
 #include <complex>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "program/exercise_data.hpp"
 #include "program/figure.hpp"
 #include "program/json_codec.hpp"
 #include "program/report.hpp"
@@ -63,9 +70,11 @@ struct Item {
 };
 
 struct Exercise {
-  program::ProgramInfo info;      // name, title, sections; takes_input is set by run()
-  std::string input_schema;   // the --input keys, for --help
-  json lecture_data;          // the default data (every key of the schema)
+  program::ProgramInfo info;  // name, title, sections; takes_input is set by run()
+  // The text of exercises/data/exNN.json (program/exercise_data.hpp: the keys with their shapes,
+  // meanings and the lecture's values), built in by exercises/CMakeLists.txt as exNN::data_json
+  // of the generated exNN_data.hpp.
+  std::string_view data;
   std::vector<Item> items;
 };
 
