@@ -1,9 +1,12 @@
-// libFuzzer target: an exercise program's --input file (exercises/exercise_driver.cpp and the
+// libFuzzer target: an exercise program's --input file (lib/program/src/exercise_driver.cpp and the
 // reference solutions' items on whatever data it holds). The ten programs' main() are compiled in
 // as fuzz_main_exNN (tests/fuzz/CMakeLists.txt), and each input runs one of them as
 //   exNN_solution --json --input FILE
 // Properties (check_exercise_run in targets/exercise_case.hpp): exit code 0 with every item
-// answered or reporting its error in one JSON object, or 2 for a file that is not a JSON object.
+// answered or reporting its error in one JSON object, or 2 for a file that is not the data of
+// exercises/data/exNN.json (not JSON, not an object, a key unknown or missing, a value of another
+// shape or not finite). The seeds exNN_lecture are the lecture's data, exNN_wrong_type the same
+// with one value of another shape.
 // A crash, a sanitizer report, a hang or an exception that escapes is a finding.
 #include <unistd.h>
 

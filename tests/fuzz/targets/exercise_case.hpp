@@ -24,7 +24,8 @@ inline ExerciseCase exercise_case(const std::uint8_t* data, std::size_t size) {
 inline std::string exercise_name(int exercise) { return (exercise < 10 ? "ex0" : "ex") + std::to_string(exercise); }
 
 // The properties of one run `exNN_solution --json --input FILE` that returned rc with stdout out:
-// rc 0 (it ran: every item answered or reported its error) or 2 (the file is not a JSON object);
+// rc 0 (it ran: every item answered or reported its error) or 2 (the file is not the data of
+// exercises/data/exNN.json: not a JSON object, a key unknown or missing, a value of another shape);
 // with 0, stdout is one JSON object with an answered-or-error status for every item.
 inline void check_exercise_run(const std::string& program, int rc, const std::string& out, const std::string& err) {
   check(rc == 0 || rc == 2, program + " returned " + std::to_string(rc) + ": " + err);
