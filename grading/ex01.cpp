@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "exercise_inputs.hpp"
 #include "grader.hpp"
 #include "shared.hpp"
 
@@ -22,10 +23,7 @@ using grade::json;
 
 namespace {
 
-json ex01_lecture() {
-  return json::parse(R"({"base": 2, "exponent": 100, "digits": 2, "pi_divisor": 2, "z": [1, 1],
-    "polynomials": [[1, 1, 0, 1], [1, 0, 0, 1, 0, 1]], "ode": {"a": 1, "u": 1, "x0": 0, "t_end": 5, "steps": 50}})");
-}
+json ex01_lecture() { return ctl_test::lecture_input("ex01"); }
 
 json ex01_random(std::mt19937_64& g) {
   json polys = json::array();

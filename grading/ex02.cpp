@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "exercise_inputs.hpp"
 #include "grader.hpp"
 #include "shared.hpp"
 
@@ -22,11 +23,7 @@ using grade::json;
 
 namespace {
 
-json ex02_lecture() {
-  return json::parse(R"({"pendulum": {"m": 1, "l": 1, "g": 9.81},
-    "states": [[0.1, 0], [1, 0.5], [3, -1]], "times": [0.5, 1, 2], "mass": 2,
-    "v": [1, 0, 0], "x": [1, 0, 0, 0], "y": [0, 0, 1, 0]})");
-}
+json ex02_lecture() { return ctl_test::lecture_input("ex02"); }
 
 json ex02_random(std::mt19937_64& g) {
   json states = json::array();

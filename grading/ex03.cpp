@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "exercise_inputs.hpp"
 #include "grader.hpp"
 #include "shared.hpp"
 
@@ -24,18 +25,7 @@ using grade::json;
 
 namespace {
 
-json ex03_lecture() {
-  return json::parse(R"({
-    "functions": [{"kind": "step", "k": 3}, {"kind": "step", "k": 2}, {"kind": "ramp", "k": 1}, {"kind": "ramp", "k": 3},
-                  {"kind": "sin", "w": 2}, {"kind": "cos", "w": 3}, {"kind": "exp", "a": -1}, {"kind": "exp", "a": 2},
-                  {"kind": "t_exp", "a": 2}, {"kind": "exp_sin", "a": 2, "w": 2}],
-    "s_points": [2, 3, 5],
-    "transforms": [{"num": [1], "den": [1]}, {"num": [1], "den": [1, 0]}, {"num": [2], "den": [1, 3]},
-                   {"num": [2], "den": [1, 0, 4]}, {"num": [1], "den": [1, 1, 1]}],
-    "times": [0, 0.5, 1, 2],
-    "systems": [{"num": [1], "den": [1, 1, 1, 2]}, {"num": [1, 1], "den": [1, 1, 1]}],
-    "a": 3, "b": 2, "c": 2})");
-}
+json ex03_lecture() { return ctl_test::lecture_input("ex03"); }
 
 // Random variants: the same kinds with other constants (a of either sign), real s above every growth
 // rate; random proper F(s) of degree 1 to 3 (one biproper, one with a double pole); random G(s) of

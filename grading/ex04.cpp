@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "exercise_inputs.hpp"
 #include "grader.hpp"
 #include "shared.hpp"
 
@@ -24,13 +25,7 @@ using grade::json;
 
 namespace {
 
-json ex04_lecture() {
-  return json::parse(R"({
-    "A": [[0, 1], [-1, -1]], "times": [0, 0.5, 1, 2],
-    "taylor_t": 0.1, "taylor_tolerance": 0.05, "taylor_max_order": 6,
-    "ode": [1, 1, 1], "u": 1, "t_end": 15, "dt": 0.01, "sample_times": [1, 2, 5, 10],
-    "cases": [[4, 1], [2, 1], [1, 1]]})");
-}
+json ex04_lecture() { return ctl_test::lecture_input("ex04"); }
 
 // Random variants: a 2 x 2 or 3 x 3 A with well separated eigenvalues, other times, series time and
 // tolerance; a stable a2 y'' + a1 y' + a0 y = u; the three kinds of 1/(s² + as + b) in a random

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "exercise_inputs.hpp"
 #include "grader.hpp"
 #include "shared.hpp"
 
@@ -24,13 +25,7 @@ using grade::json;
 
 namespace {
 
-json ex05_lecture() {
-  return json::parse(R"({
-    "denominators": [[1, 2], [1, 0, 2], [1, 1, 2], [1, 1, 1, 2], [1, 1, 1, 1, 2], [1, 1, 1, 1, 1, 2],
-                     [1, 2], [1, 0], [1, -2], [1, 3, 2], [1, 2, 1], [1, 1, 1], [1, 0, 1], [1, -1, 1], [1, 1, -2]],
-    "characteristic": [[1, 1, 1, -1], [1, 1, 1, 1, 1, 1]],
-    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]]})");
-}
+json ex05_lecture() { return ctl_test::lecture_input("ex05"); }
 
 // A polynomial from factors: (s + a) with a random sign, (s² + 2ζω s + ω²) stable or not, and, when
 // `axis`, possibly s or s² + w² (simple roots on the imaginary axis).

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "exercise_inputs.hpp"
 #include "grader.hpp"
 #include "shared.hpp"
 
@@ -24,16 +25,7 @@ using grade::json;
 
 namespace {
 
-json ex06_lecture() {
-  return json::parse(R"({
-    "plant": {"num": [1], "den": [1, -0.5]}, "gains": [0.25, 1, 1.5, 2, 3, 10],
-    "t_end": 10, "dt": 0.01, "sample_times": [0.5, 1, 2, 5, 10],
-    "inner_gain": 1.5, "pid_sets": [[1, 0, 0], [4, 0, 0], [0, 1, 0], [0, 0, 1], [2, 1, 0], [2, 1, 0.5], [10, 10, 0]],
-    "pid": [1, 1, 1], "settling_time": 1,
-    "bode": [{"num": [1], "den": [1, 0]}, {"num": [1, 0], "den": [1]}, {"num": [1], "den": [1, 1]}, {"num": [1, 1], "den": [1]},
-             {"num": [1], "den": [1, 1, 1]}, {"num": [1, 1], "den": [1, 1, 1]}, {"num": [1], "den": [1, 1, 1, 2]}],
-    "frequencies": [0.1, 1, 10]})");
-}
+json ex06_lecture() { return ctl_test::lecture_input("ex06"); }
 
 // Random variants: G = g/(s - p) with the inner loop stable (K_inner > p); gains K on both sides of
 // p (no pole within 0.2 of the axis); PID sets with some gains 0; Bode data of random first, second

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "exercise_inputs.hpp"
 #include "grader.hpp"
 #include "shared.hpp"
 
@@ -24,11 +25,7 @@ using grade::json;
 
 namespace {
 
-json ex07_lecture() {
-  return json::parse(R"({
-    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]],
-    "bs": [[1, 0, 0, 0], [0, 0, 1, 0]], "cs": [[0, 1, 0, 0], [1, 0, 0, 0]]})");
-}
+json ex07_lecture() { return ctl_test::lecture_input("ex07"); }
 
 // Random variants: A = T J T⁻¹ with modes λ₁, λ₂ (real) and σ ± jω; b₁ reaches every mode, b₂
 // misses one (a real mode or the pair), c₁ sees every mode, c₂ misses another one — so the

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "exercise_inputs.hpp"
 #include "grader.hpp"
 #include "shared.hpp"
 
@@ -24,14 +25,7 @@ using grade::json;
 
 namespace {
 
-json ex08_lecture() {
-  return json::parse(R"({
-    "A1": [[0, 1, 0], [0, 0, 1], [-9, -9, -1]], "b1": [0, 0, 1], "c1": [9, 0, 1],
-    "x0s1": [[1, 0, 0], [0, 1, 0]], "sine_amplitude": 5, "sine_omega": 1, "t_end1": 20, "dt1": 0.001,
-    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]], "b": [0, 0, 1, 0], "c": [1, 0, 0, 0],
-    "pole_sets": [[-1, -1, -1, -1], [-3, -3, -3, -3]], "x0": [1, 0, 1, 0],
-    "weights": [[1, 1], [1, 1000], [1000, 1]], "t_end": 15, "dt": 0.005, "sample_times": [1, 2, 5, 10]})");
-}
+json ex08_lecture() { return ctl_test::lecture_input("ex08"); }
 
 struct Ex08Data {
   MatrixXd A, b, c;

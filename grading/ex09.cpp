@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "exercise_inputs.hpp"
 #include "grader.hpp"
 #include "shared.hpp"
 
@@ -23,12 +24,7 @@ using grade::json;
 
 namespace {
 
-json ex09_lecture() {
-  return json::parse(R"({
-    "A": [[0, 1, 3, -1], [0, -1, -2, 2], [-1, 0, -2, -1], [-1, 0, -3, 0]], "b": [0, 0, 1, 0], "c": [1, 0, 0, 0],
-    "observer_pole_sets": [[-1, -1, -1, -1], [-3, -3, -3, -3]], "pole_sets": [[-1, -1, -1, -1], [-3, -3, -3, -3]],
-    "x0": [1, 0, 1, 0], "xhat0": [0, 0, 0, 0], "t_end": 30, "dt": 0.005, "sample_times": [1, 2, 5, 10]})");
-}
+json ex09_lecture() { return ctl_test::lecture_input("ex09"); }
 
 struct Ex09Data {
   MatrixXd A, b, c;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "exercise_inputs.hpp"
 #include "grader.hpp"
 #include "shared.hpp"
 
@@ -23,12 +24,7 @@ using grade::json;
 
 namespace {
 
-json ex10_lecture() {
-  return json::parse(R"({
-    "plants": [{"num": [2], "den": [1, 1, 1]}, {"num": [2], "den": [1, -1, 1]}],
-    "references": [{"kind": "step", "amplitude": 3}, {"kind": "ramp", "amplitude": 2}, {"kind": "sine", "amplitude": 1, "omega": 1}],
-    "poles": [-2, -3, -4, -5], "t_end": 20, "dt": 0.001, "t_tail": 15, "sample_times": [1, 2, 5, 10, 20]})");
-}
+json ex10_lecture() { return ctl_test::lecture_input("ex10"); }
 
 // Random variants: a second-order plant without zeros (stable or not) and one with a stable real
 // zero, the three kinds of reference with random amplitudes and frequency, five distinct poles.
