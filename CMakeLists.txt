@@ -94,12 +94,13 @@ function(ctl_add_program name)
 endfunction()
 
 if(CTL_BUILD_PROGRAMS)
-  add_subdirectory(chapters)
-  # Exercises (student skeletons) and, when the folder is there, their reference solutions.
+  # Exercises (student skeletons) and, when the folder is there, their reference solutions; then
+  # the chapters, which walk through their 演習 with the solutions when those are built.
   add_subdirectory(exercises)
   if(EXISTS ${PROJECT_SOURCE_DIR}/solutions/CMakeLists.txt)
     add_subdirectory(solutions)
   endif()
+  add_subdirectory(chapters)
 endif()
 # The course tour (./workbench run): the programs of scripts/course_map.tsv, in its order.
 if(CTL_BUILD_PROGRAMS)

@@ -16,8 +16,7 @@ foreach(target fuzz_grader_output fuzz_figure_file)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# The exercise programs: the driver, and each exNN_main.cpp with its main() renamed fuzz_main_exNN
-# (a preprocessor definition; the program's source is untouched) linked with the solution, and
+# The exercise programs: each exercises/exNN_items.cpp with the solution solutions/exNN.cpp, and
 # its data (exercises/data/exNN.json) built in as in the normal build (cmake/exercise_data.cmake).
 set(exercises ${PROJECT_SOURCE_DIR}/exercises)
 add_executable(fuzz_exercise_input fuzz_exercise_input.cpp)
@@ -26,10 +25,8 @@ target_link_libraries(fuzz_exercise_input PRIVATE ctl_program ctl_warnings)
 target_link_options(fuzz_exercise_input PRIVATE -fsanitize=fuzzer)
 foreach(n 01 02 03 04 05 06 07 08 09 10)
   ctl_exercise_data(ex${n})
-  add_library(fuzz_ex${n} OBJECT ${exercises}/ex${n}_main.cpp ${PROJECT_SOURCE_DIR}/solutions/ex${n}.cpp)
+  add_library(fuzz_ex${n} OBJECT ${exercises}/ex${n}_items.cpp ${PROJECT_SOURCE_DIR}/solutions/ex${n}.cpp)
   target_include_directories(fuzz_ex${n} PRIVATE ${exercises} ${CTL_EXERCISE_DATA_DIR})
   target_link_libraries(fuzz_ex${n} PRIVATE ctl_program ctl_warnings)
-  set_source_files_properties(${exercises}/ex${n}_main.cpp
-                              PROPERTIES COMPILE_DEFINITIONS main=fuzz_main_ex${n})
   target_sources(fuzz_exercise_input PRIVATE $<TARGET_OBJECTS:fuzz_ex${n}>)
 endforeach()

@@ -1,6 +1,6 @@
 // libFuzzer target: an exercise program's --input file (lib/program/src/exercise_driver.cpp and the
-// reference solutions' items on whatever data it holds). The ten programs' main() are compiled in
-// as fuzz_main_exNN (tests/fuzz/CMakeLists.txt), and each input runs one of them as
+// reference solutions' items on whatever data it holds). The ten exercises' items and solutions are
+// linked in (tests/fuzz/CMakeLists.txt), and each input runs one of them as
 //   exNN_solution --json --input FILE
 // Properties (check_exercise_run in targets/exercise_case.hpp): exit code 0 with every item
 // answered or reporting its error in one JSON object, or 2 for a file that is not the data of
@@ -17,22 +17,13 @@
 #include <string>
 
 #include "exercise_case.hpp"
-
-int fuzz_main_ex01(int, char**);
-int fuzz_main_ex02(int, char**);
-int fuzz_main_ex03(int, char**);
-int fuzz_main_ex04(int, char**);
-int fuzz_main_ex05(int, char**);
-int fuzz_main_ex06(int, char**);
-int fuzz_main_ex07(int, char**);
-int fuzz_main_ex08(int, char**);
-int fuzz_main_ex09(int, char**);
-int fuzz_main_ex10(int, char**);
+#include "exercise_definitions.hpp"
 
 namespace {
 
-int (*const k_mains[10])(int, char**) = {fuzz_main_ex01, fuzz_main_ex02, fuzz_main_ex03, fuzz_main_ex04, fuzz_main_ex05,
-                                         fuzz_main_ex06, fuzz_main_ex07, fuzz_main_ex08, fuzz_main_ex09, fuzz_main_ex10};
+exercise::Exercise (*const k_definitions[10])() = {ex01::definition, ex02::definition, ex03::definition, ex04::definition,
+                                                   ex05::definition, ex06::definition, ex07::definition, ex08::definition,
+                                                   ex09::definition, ex10::definition};
 
 const std::string& input_path() {
   static const std::string path = "/tmp/ctl_fuzz_input_" + std::to_string(getpid()) + ".json";
@@ -54,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::ostringstream out, err;
   std::streambuf* cout_buf = std::cout.rdbuf(out.rdbuf());
   std::streambuf* cerr_buf = std::cerr.rdbuf(err.rdbuf());
-  const int rc = k_mains[c.exercise - 1](4, argv);
+  const int rc = exercise::run(4, argv, k_definitions[c.exercise - 1]());
   std::cout.rdbuf(cout_buf);
   std::cerr.rdbuf(cerr_buf);
 

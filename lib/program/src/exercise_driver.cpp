@@ -203,24 +203,7 @@ int run_exercise(int argc, char** argv, Exercise ex) {
     report.json("items", json::object());
     report.section("演習" + std::to_string(std::stoi(exercise_name.substr(2))) + "  (" + ex.info.name + ")", ex.info.title);
     if (!options.input_file.empty()) report.text({"data: " + options.input_file, "データ: " + options.input_file}, true);
-    for (const Item& it : ex.items) {
-      if (!only.empty() && it.id != only) continue;
-      const std::string at = "/items/" + it.id, title = it.section + " " + it.title.en;
-      report.section(it.section, it.title);
-      program::Report out = report.under(at);
-      out.json("title", title);
-      try {
-        it.run(data, out);
-        out.json("status", "answered");
-      } catch (const ctl::NotImplemented& e) {
-        // only the status, title and hint remain (answers written before the throw are dropped)
-        report.json(at, json{{"status", "open"}, {"title", title}, {"hint", e.what()}});
-        report.text({std::string("open: ") + e.what(), std::string("未解答 (open): ") + e.what()}, true);
-      } catch (const std::exception& e) {
-        report.json(at, json{{"status", "error"}, {"title", title}, {"message", e.what()}});
-        report.text({std::string("error: ") + e.what(), std::string("エラー: ") + e.what()}, true);
-      }
-    }
+    run_items(ex, data, report, only.empty() ? std::vector<std::string>{} : std::vector<std::string>{only});
     return report.finish();
   } catch (const std::exception& e) {
     std::cerr << ex.info.name << ": error: " << e.what() << "\n";
@@ -229,6 +212,31 @@ int run_exercise(int argc, char** argv, Exercise ex) {
 }
 
 }  // namespace
+
+void run_items(const Exercise& ex, const json& data, program::Report& report, const std::vector<std::string>& ids) {
+  for (const Item& it : ex.items) {
+    if (!ids.empty() && std::find(ids.begin(), ids.end(), it.id) == ids.end()) continue;
+    const std::string at = "/items/" + it.id, title = it.section + " " + it.title.en;
+    report.section(it.section, it.title);
+    program::Report out = report.under(at);
+    out.json("title", title);
+    try {
+      it.run(data, out);
+      out.json("status", "answered");
+    } catch (const ctl::NotImplemented& e) {
+      // only the status, title and hint remain (answers written before the throw are dropped)
+      report.json(at, json{{"status", "open"}, {"title", title}, {"hint", e.what()}});
+      report.text({std::string("open: ") + e.what(), std::string("未解答 (open): ") + e.what()}, true);
+    } catch (const std::exception& e) {
+      report.json(at, json{{"status", "error"}, {"title", title}, {"message", e.what()}});
+      report.text({std::string("error: ") + e.what(), std::string("エラー: ") + e.what()}, true);
+    }
+  }
+}
+
+json lecture_data(const Exercise& ex) {
+  return DataDefinition(ex.data, "exercises/data/" + ex.info.name.substr(0, 4) + ".json").lecture_data();
+}
 
 int run(int argc, char** argv, Exercise ex) {
   try {

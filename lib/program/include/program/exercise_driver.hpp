@@ -81,4 +81,10 @@ struct Exercise {
 // The main() of an exercise program.
 int run(int argc, char** argv, Exercise exercise);
 
+// The lecture's data of the exercise (its data file).
+json lecture_data(const Exercise& exercise);
+// Runs the items `ids` (every item when empty) on `data`: a heading per item, its answers under
+// items/<K> of `report`, an open or failing item written as its status (the form above).
+void run_items(const Exercise& exercise, const json& data, program::Report& report, const std::vector<std::string>& ids);
+
 }  // namespace exercise

@@ -1,5 +1,6 @@
-// The program of 演習1 (ex01 with the skeleton exercises/ex01.cpp, ex01_solution with
-// solutions/ex01.cpp): reads the data, calls the item functions of ex01.hpp, prints the answers.
+// The items of 演習1, ex01::definition(): each reads its data, calls its function of ex01.hpp (the
+// skeleton exercises/ex01.cpp or the solution solutions/ex01.cpp, whichever is linked) and writes
+// the answers. The programs ex01 and ex01_solution run them; so does chapter 1 with solutions/ built.
 #include <ctl/ctl.hpp>
 
 #include <algorithm>
@@ -8,7 +9,7 @@
 
 #include "ex01.hpp"
 #include "ex01_data.hpp"
-#include <program/exercise_driver.hpp>
+#include "exercise_definitions.hpp"
 
 using Eigen::VectorXd;
 using program::Report;
@@ -68,7 +69,9 @@ void item3(const json& d, program::Report& out) {
   out.figure(program::Figure{"ex1-2_dsolve", "x' + a x = u", {ax}});
 }
 
-exercise::Exercise ex01_exercise() {
+}  // namespace
+
+exercise::Exercise ex01::definition() {
   exercise::Exercise ex;
   ex.info.name = "ex01";
   ex.info.title = {"Exact and approximate values, equations (Mathematica in C++)", "数式処理ソフトを使ってみよう"};
@@ -82,7 +85,3 @@ exercise::Exercise ex01_exercise() {
               {"3", "演習1-2", {"x' + x = 1 in closed form and by RK4 (DSolve)", "微分方程式 (DSolve) と数値解"}, item3}};
   return ex;
 }
-
-}  // namespace
-
-int main(int argc, char** argv) { return exercise::run(argc, argv, ex01_exercise()); }

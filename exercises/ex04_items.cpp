@@ -1,5 +1,6 @@
-// The program of 演習4 (ex04 with the skeleton exercises/ex04.cpp, ex04_solution with
-// solutions/ex04.cpp): reads the data, calls the item functions of ex04.hpp, prints the answers.
+// The items of 演習4, ex04::definition(): each reads its data, calls its function of ex04.hpp (the
+// skeleton exercises/ex04.cpp or the solution solutions/ex04.cpp, whichever is linked) and writes
+// the answers. The programs ex04 and ex04_solution run them; so does chapter 4 with solutions/ built.
 #include <ctl/ctl.hpp>
 
 #include <string>
@@ -7,7 +8,7 @@
 
 #include "ex04.hpp"
 #include "ex04_data.hpp"
-#include <program/exercise_driver.hpp>
+#include "exercise_definitions.hpp"
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -167,7 +168,9 @@ void item5(const json& d, program::Report& out) {
   out.figure(program::Figure{"ex4-3_step", "4-3", {ax}});
 }
 
-exercise::Exercise ex04_exercise() {
+}  // namespace
+
+exercise::Exercise ex04::definition() {
   exercise::Exercise ex;
   ex.info.name = "ex04";
   ex.info.title = {"Time responses", "システムの時間応答をみる"};
@@ -186,7 +189,3 @@ exercise::Exercise ex04_exercise() {
       {"5", "演習4-3, 4-4", {"Poles and step responses of 1/(s² + as + b)", "極とステップ応答"}, item5}};
   return ex;
 }
-
-}  // namespace
-
-int main(int argc, char** argv) { return exercise::run(argc, argv, ex04_exercise()); }

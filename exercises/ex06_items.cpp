@@ -1,5 +1,6 @@
-// The program of 演習6 (ex06 with the skeleton exercises/ex06.cpp, ex06_solution with
-// solutions/ex06.cpp): reads the data, calls the item functions of ex06.hpp, prints the answers.
+// The items of 演習6, ex06::definition(): each reads its data, calls its function of ex06.hpp (the
+// skeleton exercises/ex06.cpp or the solution solutions/ex06.cpp, whichever is linked) and writes
+// the answers. The programs ex06 and ex06_solution run them; so does chapter 6 with solutions/ built.
 #include <ctl/ctl.hpp>
 
 #include <cmath>
@@ -8,7 +9,7 @@
 
 #include "ex06.hpp"
 #include "ex06_data.hpp"
-#include <program/exercise_driver.hpp>
+#include "exercise_definitions.hpp"
 
 using Eigen::VectorXcd;
 using Eigen::VectorXd;
@@ -202,7 +203,9 @@ void item4(const json& d, program::Report& out) {
   out.figure(program::Figure{"ex6-4_bode", "6-4", {mag, phase}});
 }
 
-exercise::Exercise ex06_exercise() {
+}  // namespace
+
+exercise::Exercise ex06::definition() {
   exercise::Exercise ex;
   ex.info.name = "ex06";
   ex.info.title = {"Classical control", "古典制御"};
@@ -220,7 +223,3 @@ exercise::Exercise ex06_exercise() {
       {"4", "演習6-4", {"Bode data and margins of the listed transfer functions", "ボード線図と余裕"}, item4}};
   return ex;
 }
-
-}  // namespace
-
-int main(int argc, char** argv) { return exercise::run(argc, argv, ex06_exercise()); }

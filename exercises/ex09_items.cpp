@@ -1,5 +1,6 @@
-// The program of 演習9 (ex09 with the skeleton exercises/ex09.cpp, ex09_solution with
-// solutions/ex09.cpp): reads the data, calls the item functions of ex09.hpp, prints the answers.
+// The items of 演習9, ex09::definition(): each reads its data, calls its function of ex09.hpp (the
+// skeleton exercises/ex09.cpp or the solution solutions/ex09.cpp, whichever is linked) and writes
+// the answers. The programs ex09 and ex09_solution run them; so does chapter 9 with solutions/ built.
 #include <ctl/ctl.hpp>
 
 #include <string>
@@ -7,7 +8,7 @@
 
 #include "ex09.hpp"
 #include "ex09_data.hpp"
-#include <program/exercise_driver.hpp>
+#include "exercise_definitions.hpp"
 
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
@@ -134,7 +135,9 @@ void item3(const json& d, program::Report& out) {
   out.table({out.tr({"regulator poles", "レギュレータの極"}), out.tr({"observer poles", "オブザーバの極"}), "max |y|", "max |u|"}, rows);
 }
 
-exercise::Exercise ex09_exercise() {
+}  // namespace
+
+exercise::Exercise ex09::definition() {
   exercise::Exercise ex;
   ex.info.name = "ex09";
   ex.info.title = {"Observers", "オブザーバ"};
@@ -150,7 +153,3 @@ exercise::Exercise ex09_exercise() {
       {"3", "演習9-2", {"Regulators with the observers (9-15)", "オブザーバを用いたレギュレータの応答"}, item3}};
   return ex;
 }
-
-}  // namespace
-
-int main(int argc, char** argv) { return exercise::run(argc, argv, ex09_exercise()); }

@@ -1,5 +1,6 @@
-// The program of 演習3 (ex03 with the skeleton exercises/ex03.cpp, ex03_solution with
-// solutions/ex03.cpp): reads the data, calls the item functions of ex03.hpp, prints the answers.
+// The items of 演習3, ex03::definition(): each reads its data, calls its function of ex03.hpp (the
+// skeleton exercises/ex03.cpp or the solution solutions/ex03.cpp, whichever is linked) and writes
+// the answers. The programs ex03 and ex03_solution run them; so does chapter 3 with solutions/ built.
 #include <ctl/ctl.hpp>
 
 #include <string>
@@ -7,7 +8,7 @@
 
 #include "ex03.hpp"
 #include "ex03_data.hpp"
-#include <program/exercise_driver.hpp>
+#include "exercise_definitions.hpp"
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -152,7 +153,9 @@ void item4(const json& d, program::Report& out) {
              fmt(c) + "/(" + program::format_polynomial((VectorXd(3) << 1, a, b).finished()) + ")");
 }
 
-exercise::Exercise ex03_exercise() {
+}  // namespace
+
+exercise::Exercise ex03::definition() {
   exercise::Exercise ex;
   ex.info.name = "ex03";
   ex.info.title = {"Laplace and inverse Laplace transforms", "ラプラス変換，逆ラプラス変換をおこなう"};
@@ -169,7 +172,3 @@ exercise::Exercise ex03_exercise() {
       {"4", "演習3-4", {"C(sI - A)⁻¹B of (3-17) gives back (3-12)", "(3-17) から (3-12) を求める"}, item4}};
   return ex;
 }
-
-}  // namespace
-
-int main(int argc, char** argv) { return exercise::run(argc, argv, ex03_exercise()); }

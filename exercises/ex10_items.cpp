@@ -1,5 +1,6 @@
-// The program of 演習10 (ex10 with the skeleton exercises/ex10.cpp, ex10_solution with
-// solutions/ex10.cpp): reads the data, calls the item functions of ex10.hpp, prints the answers.
+// The items of 演習10, ex10::definition(): each reads its data, calls its function of ex10.hpp (the
+// skeleton exercises/ex10.cpp or the solution solutions/ex10.cpp, whichever is linked) and writes
+// the answers. The programs ex10 and ex10_solution run them; so does chapter 10 with solutions/ built.
 #include <ctl/ctl.hpp>
 
 #include <cmath>
@@ -8,7 +9,7 @@
 
 #include "ex10.hpp"
 #include "ex10_data.hpp"
-#include <program/exercise_driver.hpp>
+#include "exercise_definitions.hpp"
 
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
@@ -157,7 +158,9 @@ void item3(const json& d, program::Report& out) {
             rows);
 }
 
-exercise::Exercise ex10_exercise() {
+}  // namespace
+
+exercise::Exercise ex10::definition() {
   exercise::Exercise ex;
   ex.info.name = "ex10";
   ex.info.title = {"Servo systems", "サーボ系"};
@@ -173,7 +176,3 @@ exercise::Exercise ex10_exercise() {
       {"3", "演習10-1, 10-2", {"Tracking of y_d = 3, 2t, sin t", "目標値 3, 2t, sin t への追従"}, item3}};
   return ex;
 }
-
-}  // namespace
-
-int main(int argc, char** argv) { return exercise::run(argc, argv, ex10_exercise()); }

@@ -1,5 +1,6 @@
-// The program of 演習8 (ex08 with the skeleton exercises/ex08.cpp, ex08_solution with
-// solutions/ex08.cpp): reads the data, calls the item functions of ex08.hpp, prints the answers.
+// The items of 演習8, ex08::definition(): each reads its data, calls its function of ex08.hpp (the
+// skeleton exercises/ex08.cpp or the solution solutions/ex08.cpp, whichever is linked) and writes
+// the answers. The programs ex08 and ex08_solution run them; so does chapter 8 with solutions/ built.
 #include <ctl/ctl.hpp>
 
 #include <algorithm>
@@ -9,7 +10,7 @@
 
 #include "ex08.hpp"
 #include "ex08_data.hpp"
-#include <program/exercise_driver.hpp>
+#include "exercise_definitions.hpp"
 
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
@@ -235,7 +236,9 @@ void item6(const json& d, program::Report& out) {
   out.figure(program::Figure{"ex8-6_lqr_initial", "8-6 LQR initial responses", {ys, us}});
 }
 
-exercise::Exercise ex08_exercise() {
+}  // namespace
+
+exercise::Exercise ex08::definition() {
   exercise::Exercise ex;
   ex.info.name = "ex08";
   ex.info.title = {"Poles and responses / regulators", "極と応答／レギュレータ"};
@@ -257,7 +260,3 @@ exercise::Exercise ex08_exercise() {
       {"6", "演習8-6", {"Initial responses of the optimal regulators", "最適レギュレータの初期値応答"}, item6}};
   return ex;
 }
-
-}  // namespace
-
-int main(int argc, char** argv) { return exercise::run(argc, argv, ex08_exercise()); }

@@ -1,5 +1,6 @@
-// The program of 演習2 (ex02 with the skeleton exercises/ex02.cpp, ex02_solution with
-// solutions/ex02.cpp): reads the data, calls the item functions of ex02.hpp, prints the answers.
+// The items of 演習2, ex02::definition(): each reads its data, calls its function of ex02.hpp (the
+// skeleton exercises/ex02.cpp or the solution solutions/ex02.cpp, whichever is linked) and writes
+// the answers. The programs ex02 and ex02_solution run them; so does chapter 2 with solutions/ built.
 #include <ctl/ctl.hpp>
 
 #include <string>
@@ -7,7 +8,7 @@
 
 #include "ex02.hpp"
 #include "ex02_data.hpp"
-#include <program/exercise_driver.hpp>
+#include "exercise_definitions.hpp"
 
 using Eigen::VectorXd;
 using program::Report;
@@ -89,7 +90,9 @@ void item4(const json& d, program::Report& out) {
   out.conclusion({"∂L/∂ẋ = ∂L/∂ẏ = m(ẋ + ẏ), and d/dt of both is m(ẍ + ÿ)", "∂L/∂ẋ = ∂L/∂ẏ = m(ẋ + ẏ)、その時間微分は m(ẍ + ÿ)"});
 }
 
-exercise::Exercise ex02_exercise() {
+}  // namespace
+
+exercise::Exercise ex02::definition() {
   exercise::Exercise ex;
   ex.info.name = "ex02";
   ex.info.title = {"Equations of motion", "運動方程式をたてる"};
@@ -104,7 +107,3 @@ exercise::Exercise ex02_exercise() {
               {"4", "演習2 2-2", {"Partial derivatives of L = ½m(ẋ + ẏ)² and their time derivatives", "L の偏微分とその時間微分"}, item4}};
   return ex;
 }
-
-}  // namespace
-
-int main(int argc, char** argv) { return exercise::run(argc, argv, ex02_exercise()); }

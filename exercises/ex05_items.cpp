@@ -1,5 +1,6 @@
-// The program of 演習5 (ex05 with the skeleton exercises/ex05.cpp, ex05_solution with
-// solutions/ex05.cpp): reads the data, calls the item functions of ex05.hpp, prints the answers.
+// The items of 演習5, ex05::definition(): each reads its data, calls its function of ex05.hpp (the
+// skeleton exercises/ex05.cpp or the solution solutions/ex05.cpp, whichever is linked) and writes
+// the answers. The programs ex05 and ex05_solution run them; so does chapter 5 with solutions/ built.
 #include <ctl/ctl.hpp>
 
 #include <string>
@@ -7,7 +8,7 @@
 
 #include "ex05.hpp"
 #include "ex05_data.hpp"
-#include <program/exercise_driver.hpp>
+#include "exercise_definitions.hpp"
 
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
@@ -65,7 +66,9 @@ void item3(const json& d, program::Report& out) {
   out.complex_vector("poles", {"poles", "極"}, a.poles);
 }
 
-exercise::Exercise ex05_exercise() {
+}  // namespace
+
+exercise::Exercise ex05::definition() {
   exercise::Exercise ex;
   ex.info.name = "ex05";
   ex.info.title = {"Poles and stability", "システムの極と時間応答をみる"};
@@ -80,7 +83,3 @@ exercise::Exercise ex05_exercise() {
       {"3", "演習5-3", {"Poles of x' = Ax from |sI - A| = 0", "|sI - A| = 0 を解いて極を求める"}, item3}};
   return ex;
 }
-
-}  // namespace
-
-int main(int argc, char** argv) { return exercise::run(argc, argv, ex05_exercise()); }

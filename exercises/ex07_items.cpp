@@ -1,5 +1,6 @@
-// The program of 演習7 (ex07 with the skeleton exercises/ex07.cpp, ex07_solution with
-// solutions/ex07.cpp): reads the data, calls the item functions of ex07.hpp, prints the answers.
+// The items of 演習7, ex07::definition(): each reads its data, calls its function of ex07.hpp (the
+// skeleton exercises/ex07.cpp or the solution solutions/ex07.cpp, whichever is linked) and writes
+// the answers. The programs ex07 and ex07_solution run them; so does chapter 7 with solutions/ built.
 #include <ctl/ctl.hpp>
 
 #include <string>
@@ -7,7 +8,7 @@
 
 #include "ex07.hpp"
 #include "ex07_data.hpp"
-#include <program/exercise_driver.hpp>
+#include "exercise_definitions.hpp"
 
 using Eigen::MatrixXd;
 using Eigen::VectorXcd;
@@ -98,7 +99,9 @@ void item4(const json& d, program::Report& out) {
   out.json("pairs", pairs);
 }
 
-exercise::Exercise ex07_exercise() {
+}  // namespace
+
+exercise::Exercise ex07::definition() {
   exercise::Exercise ex;
   ex.info.name = "ex07";
   ex.info.title = {"Controllability and observability", "可制御性・可観測性"};
@@ -116,7 +119,3 @@ exercise::Exercise ex07_exercise() {
       {"4", "演習7-4", {"The poles from |sI - A| and from the transfer functions", "|sI - A| と伝達関数の分母からの極"}, item4}};
   return ex;
 }
-
-}  // namespace
-
-int main(int argc, char** argv) { return exercise::run(argc, argv, ex07_exercise()); }
