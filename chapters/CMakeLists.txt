@@ -58,6 +58,7 @@ foreach(source ${CHAPTER_SOURCES})
       target_link_libraries(${name}_without_solutions PRIVATE ${name}_code chapter_exercise ctl_program ctl_warnings)
       set_target_properties(${name}_without_solutions PROPERTIES OUTPUT_NAME ${name}
                             RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/without_solutions)
+      set_property(GLOBAL APPEND PROPERTY CTL_CHAPTERS_WITHOUT_SOLUTIONS ${name}_without_solutions)
     endif()
   endif()
 endforeach()

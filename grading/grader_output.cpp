@@ -24,6 +24,11 @@ ItemOutput read_item_output(const std::string& out, const std::string& item) {
   } catch (const std::exception&) {
     return invalid("stdout is not one JSON object (print debugging output to std::cerr): " + clip(out, 200));
   }
+  try {
+    program::restore_non_finite(j);  // null + "<key>_status" back to NaN / ±Inf (json_codec.hpp)
+  } catch (const ctl::Error& e) {
+    return invalid(std::string("the JSON's non-finite values: ") + e.what());
+  }
   if (!j.is_object() || !j.contains("items") || !j["items"].is_object() || !j["items"].contains(item) ||
       !j["items"][item].is_object())
     return invalid("the JSON has no object items." + item + ": " + clip(out, 200));

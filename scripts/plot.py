@@ -51,7 +51,7 @@ _use_cjk_font()
 
 
 def values(v):
-    return [float(x) if isinstance(x, str) else x for x in v]  # "nan", "inf", "-inf" (json_codec.hpp)
+    return [float("nan") if x is None else x for x in v]  # a non-finite value is null (json_codec.hpp): a gap
 
 
 def render(path: pathlib.Path) -> pathlib.Path:

@@ -4,6 +4,7 @@ include(GoogleTest)
 # Helpers shared by the test suites: running a program as a child process, reading its JSON.
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 # The checkout's and the programs' folders, in one generated file (test_paths.hpp says why).
+get_property(CTL_PROGRAM_LIST GLOBAL PROPERTY CTL_PROGRAMS)
 configure_file(support/test_paths.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp @ONLY)
 add_library(ctl_test_support STATIC ${SUPPORT_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp)
 # Tests also read the models the programs share (chapters/*.hpp), e.g. the capstone's cart-pole.
@@ -63,7 +64,8 @@ if(CTL_BUILD_PROGRAMS)
   ctl_add_suite(ctl_program_tests program programs)
   if(TARGET ctl_program_tests)
     get_property(programs GLOBAL PROPERTY CTL_PROGRAMS)
-    add_dependencies(ctl_program_tests ${programs})
+    get_property(without_solutions GLOBAL PROPERTY CTL_CHAPTERS_WITHOUT_SOLUTIONS)
+    add_dependencies(ctl_program_tests ${programs} ${without_solutions})
     # The case studies' models and controllers are tested as libraries too.
     target_link_libraries(ctl_program_tests PRIVATE wheeled_robot quadcopter_model)
   endif()

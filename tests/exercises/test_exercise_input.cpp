@@ -66,10 +66,11 @@ class ExerciseInput : public ::testing::TestWithParam<std::string> {
 
 TEST_P(ExerciseInput, TheDataFileIsWhatTheProgramUses) {
   const std::string program = program_of(exercise());
-  const json built_in = ctl_test::run_json(program);
+  const ctl_test::ProgramResult built_in_run = ctl_test::run_program(ctl_test::program_path(program), {"--json"});
   const ctl_test::ProgramResult given = run_on(program, lecture().dump());
   ASSERT_EQ(given.exit_code, 0) << given.err;
-  EXPECT_EQ(json::parse(given.out), built_in) << program << " --input (the data file's values) differs from its built-in data";
+  EXPECT_EQ(given.out, built_in_run.out) << program << " --input (the data file's values) differs from its built-in data";
+  const json built_in = ctl_test::run_json(program);
   if (program == exercise()) return;  // a skeleton: every item open
   for (const auto& [id, item] : built_in["items"].items()) EXPECT_EQ(item["status"], "answered") << id << ": " << item.dump();
 }

@@ -392,7 +392,7 @@ TEST(Ex06Solution, SameNumbersAsTheChapterProgram) {
         EXPECT_NEAR(ctl_test::cvec(L["poles"]).at(0).real(), ch_poles[k], 1e-12) << ch_K[k];
       }
   EXPECT_FALSE(loops1[0]["stable"].get<bool>());
-  EXPECT_EQ(loops1[0]["steady_state_error"], "nan");
+  EXPECT_TRUE(std::isnan(loops1[0]["steady_state_error"].get<double>()));  // unstable: no steady state
   const std::vector<double> e62 = vec(ch["ex6_2_error_formula"]);
   for (std::size_t k = 0; k < e62.size(); ++k) EXPECT_NEAR(loops1[k + 1]["steady_state_error"].get<double>(), e62[k], 1e-12) << k;
   const json& loops2 = ex["2"]["loops"];

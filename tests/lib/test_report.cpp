@@ -46,7 +46,7 @@ TEST(Report, FigureJsonRoundTrips) {
   const nlohmann::json j = nlohmann::json::parse(fig.to_json());
   EXPECT_EQ(j["axes"][0]["xlabel"], "t [s]");
   EXPECT_EQ(j["axes"][0]["series"][0]["y"][2], 4.0);
-  EXPECT_EQ(j["axes"][0]["series"][0]["y"][1], "nan");  // json_codec.hpp: NaN as "nan"
+  EXPECT_TRUE(j["axes"][0]["series"][0]["y"][1].is_null());  // json_codec.hpp: NaN as null, a gap
   EXPECT_THROW(ax.add("bad", x, Eigen::VectorXd(2)), ctl::DimensionError);
 }
 

@@ -179,13 +179,9 @@ bool has_section_call(const std::string& text, const std::string& section) {
   return false;
 }
 
-// A number somewhere in the value ("inf"/"-inf"/"nan" count: that is how the programs print them).
+// A number somewhere in the value (non-finite ones too, as run_json restores them).
 bool carries_number(const json& v) {
   if (v.is_number()) return true;
-  if (v.is_string()) {
-    const std::string s = v.get<std::string>();
-    return s == "inf" || s == "-inf" || s == "nan";
-  }
   if (v.is_array() || v.is_object()) {
     for (const auto& x : v)
       if (carries_number(x)) return true;

@@ -5,15 +5,7 @@
 
 namespace ctl_test {
 
-double num(const nlohmann::json& j) {
-  if (j.is_string()) {
-    const std::string s = j.get<std::string>();
-    if (s == "inf") return INFINITY;
-    if (s == "-inf") return -INFINITY;
-    return NAN;
-  }
-  return j.is_number() ? j.get<double>() : NAN;
-}
+double num(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; }
 
 std::vector<double> vec(const nlohmann::json& j) {
   std::vector<double> out;

@@ -1,6 +1,6 @@
 #pragma once
-// Reading the values a program prints under --json, shared by the program tests: numbers (with
-// "inf"/"-inf" strings for infinities), vectors, complex lists [[re, im], ...], matrices (lists of
+// Reading the values a program prints under --json (after run_json has put back its non-finite
+// numbers, program::restore_non_finite), shared by the program tests: numbers, vectors, complex lists [[re, im], ...], matrices (lists of
 // rows), and the complex evaluation of a coefficient list the tests check them with.
 #include <Eigen/Core>
 #include <complex>
@@ -9,7 +9,7 @@
 
 namespace ctl_test {
 
-// A JSON number; "inf" / "-inf" as ±∞; anything else (null, other strings) as NaN.
+// A JSON number (NaN and ±Inf as restored); anything else (null, strings) as NaN.
 double num(const nlohmann::json& j);
 std::vector<double> vec(const nlohmann::json& j);
 std::vector<std::complex<double>> cvec(const nlohmann::json& j);

@@ -1,5 +1,7 @@
 #include "run_program.hpp"
 
+#include <program/json_codec.hpp>
+
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
@@ -133,7 +135,9 @@ nlohmann::json run_json(const std::string& name, const std::vector<std::string>&
     return nlohmann::json::object();
   }
   try {
-    return nlohmann::json::parse(r.out);
+    nlohmann::json j = nlohmann::json::parse(r.out);
+    program::restore_non_finite(j);  // null + "<key>_status" back to NaN / ±Inf (json_codec.hpp)
+    return j;
   } catch (const std::exception& e) {
     ADD_FAILURE() << name << " --json printed something that is not JSON: " << e.what() << "\n" << r.out.substr(0, 500);
     return nlohmann::json::object();

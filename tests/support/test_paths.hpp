@@ -4,6 +4,7 @@
 // absolute paths live in that one small file instead of every test's command line, so that a
 // clone in another folder reuses the compiler cache for everything else.
 #include <string>
+#include <vector>
 
 namespace ctl_test {
 
@@ -11,5 +12,9 @@ namespace ctl_test {
 const std::string& source_dir();
 // The folder of the built programs (build/bin), without a trailing slash.
 const std::string& bin_dir();
+// The chapters 1-10 linked without the reference solutions (chapters/CMakeLists.txt), same names.
+const std::string& without_solutions_dir();
+// Every program of bin_dir() (chapters, case studies, exercises and solutions), as CMake lists them.
+const std::vector<std::string>& programs();
 
 }  // namespace ctl_test

@@ -21,14 +21,6 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kBoundary = 1e-10;  // stability boundary tolerance of is_stable (analysis.hpp)
 constexpr double kStaircaseRelTol = 200 * kEps;  // relative staircase rank threshold per state (analysis.hpp)
 
-// Sorted by real part, then imaginary part (the order documented for pole and zero).
-Eigen::VectorXcd sorted(Eigen::VectorXcd v) {
-  std::sort(v.data(), v.data() + v.size(), [](const std::complex<double>& a, const std::complex<double>& b) {
-    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
-  });
-  return v;
-}
-
 bool stable_point(std::complex<double> p, bool discrete) {
   if (discrete) return std::abs(p) < 1.0 - kBoundary;
   return p.real() < -kBoundary * std::max(1.0, std::abs(p));
@@ -245,14 +237,14 @@ Eigen::VectorXcd pole(const StateSpace& sys) {
   check::finite("pole", "sys.A", sys.A);
   Eigen::MatrixXd A = sys.A, B(A.rows(), 0), C(0, A.rows());
   balance(A, B, C);
-  return sorted(detail::eigenvalues("pole", A));
+  return sort_roots(detail::eigenvalues("pole", A));
 }
 
 Eigen::VectorXcd pole(const TransferFunction& G) {
   check::nonempty("pole", "G.den", G.den);
   check::finite("pole", "G.den", G.den);
   if (degree(G.den) < 0) throw ValueError("pole: G.den must not be the zero polynomial");
-  return sorted(roots(G.den));
+  return roots(G.den);
 }
 
 Eigen::VectorXcd zero(const StateSpace& sys) {
@@ -298,14 +290,14 @@ Eigen::VectorXcd zero(const StateSpace& sys) {
   Eigen::Index count = 0;
   for (Eigen::Index i = 0; i < nf; ++i)
     if (std::abs(ges.betas()(i)) > beta_tol) z(count++) = ges.alphas()(i) / ges.betas()(i);
-  return sorted(z.head(count));
+  return sort_roots(z.head(count));
 }
 
 Eigen::VectorXcd zero(const TransferFunction& G) {
   check::nonempty("zero", "G.num", G.num);
   check::finite("zero", "G.num", G.num);
   if (degree(G.num) <= 0) return Eigen::VectorXcd();  // constant (or zero) numerator: no finite zeros
-  return sorted(roots(G.num));
+  return roots(G.num);
 }
 
 bool is_stable(const StateSpace& sys) {

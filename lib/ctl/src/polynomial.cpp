@@ -54,6 +54,13 @@ Eigen::VectorXcd roots(const Eigen::VectorXd& p_in) {
     if (es.info() != Eigen::Success) throw ConvergenceError("roots: the companion eigenvalue iteration failed");
     r.head(n) = es.eigenvalues();
   }
+  return sort_roots(r);
+}
+
+Eigen::VectorXcd sort_roots(Eigen::VectorXcd r) {
+  std::sort(r.data(), r.data() + r.size(), [](const std::complex<double>& a, const std::complex<double>& b) {
+    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
+  });
   return r;
 }
 

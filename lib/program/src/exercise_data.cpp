@@ -98,7 +98,7 @@ void expect(bool ok, const Shape& s, const json& v, const std::string& path) {
 std::string at_index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 std::string at_key(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
-// The codec's text of a number that is not finite (program/json_codec.hpp): output only.
+// A non-finite number as a user may write it: an error that says so (JSON has no such numbers).
 bool nonfinite_text(const json& v) { return v.is_string() && (v == "nan" || v == "inf" || v == "-inf"); }
 
 void check_number(const json& v, const std::string& path) {

@@ -1,26 +1,91 @@
 #include "program/json_codec.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "ctl/errors.hpp"
 
 namespace program {
 
-json to_json(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  return x;
-}
+json to_json(double x) { return x; }
 json to_json(std::complex<double> z) { return json::array({to_json(z.real()), to_json(z.imag())}); }
-json to_json(const ctl::TransferFunction& G) { return {{"num", to_json(G.num)}, {"den", to_json(G.den)}}; }
+json to_json(const ctl::TransferFunction& G) {
+  // both polynomials of one length, with leading zeros (MATLAB's tfdata)
+  const Eigen::Index n = std::max(G.num.size(), G.den.size());
+  Eigen::VectorXd num = Eigen::VectorXd::Zero(n), den = Eigen::VectorXd::Zero(n);
+  num.tail(G.num.size()) = G.num;
+  den.tail(G.den.size()) = G.den;
+  return {{"num", to_json(num)}, {"den", to_json(den)}};
+}
 json to_json(const ctl::StateSpace& sys) {
   return {{"A", to_json(sys.A)}, {"B", to_json(sys.B)}, {"C", to_json(sys.C)}, {"D", to_json(sys.D)}};
 }
-json to_json(json j) {
-  if (j.is_number_float()) return to_json(j.get<double>());
-  if (j.is_structured())
-    for (auto& item : j) item = to_json(std::move(item));
-  return j;
+namespace {
+
+const char* kind_of(double x) { return std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf"; }
+
+void collect_non_finite(const json& v, const std::string& pointer, json& out) {
+  if (v.is_number_float()) {
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) out[pointer] = kind_of(x);
+  } else if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i) collect_non_finite(v[i], pointer + "/" + std::to_string(i), out);
+  } else if (v.is_object()) {
+    for (auto it = v.begin(); it != v.end(); ++it) collect_non_finite(it.value(), pointer + "/" + json_pointer_token(it.key()), out);
+  }
+}
+
+double non_finite_value(const json& kind, const std::string& what) {
+  if (kind == "nan") return std::nan("");
+  if (kind == "inf") return INFINITY;
+  if (kind == "-inf") return -INFINITY;
+  throw ctl::ValueError(what + " must be \"inf\", \"-inf\" or \"nan\" (got " + json_excerpt(kind) + ")");
+}
+
+}  // namespace
+
+std::string json_pointer_token(const std::string& key) {
+  std::string token;
+  for (const char c : key) token += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+  return token;
+}
+
+json non_finite_status(const json& value) {
+  json out = json::object();
+  collect_non_finite(value, "", out);
+  return out;
+}
+
+void restore_non_finite(json& document) {
+  if (document.is_array()) {
+    for (json& item : document) restore_non_finite(item);
+    return;
+  }
+  if (!document.is_object()) return;
+  std::vector<std::string> statuses;
+  for (auto it = document.begin(); it != document.end(); ++it) {
+    restore_non_finite(it.value());
+    const std::string& key = it.key();
+    if (key.size() > 7 && key.compare(key.size() - 7, 7, "_status") == 0 && it.value().is_object()) statuses.push_back(key);
+  }
+  for (const std::string& key : statuses) {
+    const std::string base = key.substr(0, key.size() - 7);
+    if (!document.contains(base)) throw ctl::ValueError("'" + key + "' has no value '" + base + "' beside it");
+    for (auto it = document[key].begin(); it != document[key].end(); ++it) {
+      const std::string what = "'" + key + "' entry '" + it.key() + "'";
+      json::json_pointer at;
+      try {
+        at = json::json_pointer(it.key());
+      } catch (const json::exception&) {
+        throw ctl::ValueError(what + " is not a JSON pointer");
+      }
+      if (!document[base].contains(at) || !document[base][at].is_null())
+        throw ctl::ValueError(what + " does not point at a null of '" + base + "'");
+      document[base][at] = non_finite_value(it.value(), what);
+    }
+    document.erase(key);
+  }
 }
 
 std::string json_excerpt(const json& j, std::size_t bytes) {
@@ -33,12 +98,6 @@ std::string json_excerpt(const json& j, std::size_t bytes) {
 
 double number_from_json(const json& j, const std::string& what) {
   if (j.is_number()) return j.get<double>();
-  if (j.is_string()) {
-    const std::string s = j.get<std::string>();
-    if (s == "nan") return std::nan("");
-    if (s == "inf") return INFINITY;
-    if (s == "-inf") return -INFINITY;
-  }
   throw ctl::ValueError(what + " must be a number (got " + json_excerpt(j) + ")");
 }
 

@@ -24,7 +24,8 @@ void print_help(const ProgramInfo& info) {
   if (!info.json_keys.empty()) {
     std::size_t w = 0;
     for (const auto& k : info.json_keys) w = std::max(w, k.key.size());
-    std::cout << "\nJSON keys (non-finite numbers are written as the strings \"inf\", \"-inf\", \"nan\"):\n";
+    std::cout << "\nJSON keys (values in the form of docs/JSON.md: matrices as lists of rows, complex numbers\n"
+                 "[re, im], polynomials full length, a non-finite number null with <key>_status beside it):\n";
     for (const auto& k : info.json_keys)
       std::cout << "  " << k.key << std::string(w - k.key.size() + 2, ' ') << k.meaning << "\n";
   }

@@ -43,15 +43,32 @@ bool Report::text_mode() const { return impl_->text_mode(); }
 // "/pi_table/0/Kp" arrays. Under a prefix every key is below it.
 void Report::put(const std::string& key, program::json v) {
   if (key.empty()) return;
-  std::string pointer = prefix_;
-  if (key.front() == '/') {
-    pointer += key;
-  } else {  // a plain key is one object key, whatever it contains (RFC 6901 escapes)
-    pointer += "/";
-    for (const char c : key) pointer += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
-  }
+  std::string pointer = prefix_ + (key.front() == '/' ? key : "/" + json_pointer_token(key));
+  // The status of the non-finite numbers goes beside the nearest object key: "/gm" has
+  // "/gm_status", the array element "/runs/0" has "/runs_status" with pointers "/0/...".
+  const program::json status = non_finite_status(v);
   try {
-    impl_->json[program::json::json_pointer(pointer)] = to_json(std::move(v));
+    program::json& doc = impl_->json;
+    program::json::json_pointer holder(pointer);
+    doc[holder] = std::move(v);
+    std::string inside;
+    while (!holder.empty() && doc[holder.parent_pointer()].is_array()) {
+      inside = "/" + holder.back() + inside;
+      holder = holder.parent_pointer();
+    }
+    if (holder.empty()) return;  // the whole document is never an array
+    const program::json::json_pointer at = holder.parent_pointer() / (holder.back() + "_status");
+    program::json kept = inside.empty() || !doc.contains(at) ? program::json::object() : doc[at];
+    for (auto it = kept.begin(); it != kept.end();) {  // what was under this pointer before is replaced
+      const bool within = it.key() == inside || it.key().rfind(inside + "/", 0) == 0;
+      it = within ? kept.erase(it) : std::next(it);
+    }
+    for (auto it = status.begin(); it != status.end(); ++it) kept[inside + it.key()] = it.value();
+    if (!kept.empty()) {
+      doc[at] = std::move(kept);
+    } else if (doc.contains(at)) {
+      doc[at.parent_pointer()].erase(at.back());
+    }
   } catch (const program::json::exception& e) {
     throw ctl::ValueError("Report: key '" + pointer + "' is not a JSON pointer the report can fill (" + e.what() + ")");
   }

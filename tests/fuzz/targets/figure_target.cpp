@@ -3,8 +3,8 @@
 // length with NaN, infinities, subnormal and huge values, series whose x and y differ in length.
 // Properties: Axes::add rejects different lengths with ctl::DimensionError and nothing else;
 // to_json never throws and is JSON; reading it back gives every axis, series and label count,
-// every finite number exactly (17 significant digits) and each non-finite one as the string
-// json_codec.hpp gives it ("nan", "inf", "-inf").
+// every finite number exactly (17 significant digits) and each non-finite one as null
+// (json_codec.hpp: a gap in the curve).
 #include <ctl/errors.hpp>
 #include <program/figure.hpp>
 #include <program/json_codec.hpp>
@@ -30,7 +30,7 @@ void check_numbers(const nlohmann::json& got, const std::vector<double>& want, c
     if (std::isfinite(want[k]))
       check(got[k].is_number() && got[k].get<double>() == want[k], what + ": a finite number reads back exactly");
     else
-      check(got[k] == program::to_json(want[k]), what + ": a non-finite number is written as json_codec.hpp writes it");
+      check(got[k].is_null(), what + ": a non-finite number is written as null (json_codec.hpp)");
   }
 }
 

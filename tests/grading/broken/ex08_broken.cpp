@@ -10,7 +10,8 @@
 //   hardcoded  the solution's answers for the lecture's data, whatever --input says
 //   alloc      allocates memory without bound
 //   flood      prints 100 MB at once, then exits 0
-//   nan        the solution's answers with every number NaN (written as "nan", as the programs do)
+//   nan        the solution's answers with every number NaN (written as null, without the status
+//              a program writes beside it)
 //   clobber    the solution's answers, after writing a file into its folder and over CTL_BROKEN_TARGET
 //              (the test passes the grader's results.json there)
 //   source     prints the solution's source (CTL_SOLUTION_SOURCE) instead of answers
@@ -20,6 +21,7 @@
 //              between characters) on stdout and stderr; results.json must still be valid JSON
 #include <unistd.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <memory>
@@ -125,7 +127,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (kind == "nan") {
-    print_rewritten(args, [](double) { return nlohmann::json("nan"); });
+    print_rewritten(args, [](double) { return nlohmann::json(std::nan("")); });
     return 0;
   }
   if (kind == "alloc") {

@@ -9,10 +9,14 @@
 namespace ctl {
 
 /// Roots of p (descending coefficients) as the eigenvalues of its companion matrix
-/// (Eigen::EigenSolver after balancing), MATLAB's `roots`. Leading zeros are dropped; trailing
-/// zeros give exact roots at 0. Throws DimensionError for an empty p, ValueError for NaN/Inf or
-/// an all-zero p.
+/// (Eigen::EigenSolver after balancing), MATLAB's `roots`, in the order of sort_roots. Leading
+/// zeros are dropped; trailing zeros give exact roots at 0. Throws DimensionError for an empty p,
+/// ValueError for NaN/Inf or an all-zero p.
 Eigen::VectorXcd roots(const Eigen::VectorXd& p);
+
+/// The order of every root set the library returns (roots, pole, zero, closed-loop poles of
+/// continuous-time designs): ascending real part, then ascending imaginary part.
+Eigen::VectorXcd sort_roots(Eigen::VectorXcd r);
 
 /// Monic polynomial with the given roots, MATLAB's `poly(r)`: ∏(s - rᵢ). Complex roots must come
 /// in conjugate pairs (checked to 1e-8 relative); the imaginary rounding residue is dropped.

@@ -8,7 +8,7 @@
 /// "xlog", "ylog", "equal", "series": [{"label", "x", "y", "style"}], "hlines": [{"y", "label"}],
 /// "vlines": [{"x", "label"}], "annotations": [{"x", "y", "text"}]}]} — axes are stacked
 /// vertically and share nothing; style is "line", "dashed", "markers", "x" or "step"; numbers
-/// in the form of json_codec.hpp (NaN as "nan": matplotlib leaves a gap).
+/// in the form of json_codec.hpp (a non-finite number as null: matplotlib leaves a gap).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
