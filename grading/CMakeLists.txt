@@ -13,9 +13,9 @@ add_library(ctl_grader_output STATIC grader_output.cpp)
 target_include_directories(ctl_grader_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ctl_grader_output PUBLIC ctl_program PRIVATE ctl_warnings)
 
-# The exercises' graders, in the order their tests run and the score table and results.json list
-# them (the order of the one file they were written in first).
-set(graded ex01 ex02 ex08 ex09 ex10 ex07 ex05 ex04 ex06 ex03)
+# The exercises' graders, one file each (the score table and results.json list them ex01 … ex10,
+# whatever order they are linked in: grader_main.cpp sorts them).
+set(graded ex01 ex02 ex03 ex04 ex05 ex06 ex07 ex08 ex09 ex10)
 list(TRANSFORM graded APPEND .cpp)
 add_executable(ctl_grading grader.cpp grader_main.cpp shared.cpp ${graded})
 target_link_libraries(ctl_grading PRIVATE ctl_test_support ctl_grader_output GTest::gtest ctl_warnings)

@@ -23,6 +23,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 #include "grader_state.hpp"
 
@@ -110,25 +111,53 @@ json points_json(double x) {
   return x;
 }
 
+// A graded test's place in the course: its exercise (the test suite, exNN) and its item number
+// (the K of exNN.itemK_what; 0 when the name has none).
+std::pair<std::string, int> course_place(const Record& r) {
+  const auto dot = r.name.find('.');
+  const std::string exercise = r.name.substr(0, dot);
+  const std::string rest = dot == std::string::npos ? "" : r.name.substr(dot + 1);
+  const int item = rest.rfind("item", 0) == 0 ? std::atoi(rest.c_str() + 4) : 0;
+  return {exercise, item};
+}
+
+// The records in the course's order, ex01 … ex10 and item 1, 2, … within each, whatever order
+// GoogleTest ran them in (the order the graders' files were linked in).
+void sort_in_course_order() {
+  std::stable_sort(g_records.begin(), g_records.end(),
+                   [](const Record& a, const Record& b) { return course_place(a) < course_place(b); });
+}
+
+// "scored/possible"
+std::string points_of(double score, double points) { return points_text(score) + "/" + points_text(points); }
+
+// The score table: the items of each exercise with its subtotal line, then the total.
 void print_table() {
   if (g_records.empty()) return;
   std::size_t w = 4;
   for (const Record& r : g_records) w = std::max(w, r.name.size());
-  double total = 0.0, max_total = 0.0;
+  double total = 0.0, max_total = 0.0, subtotal = 0.0, max_subtotal = 0.0;
   std::cout << "\n" << pad("item", w) << "  points  status          hint\n"
             << std::string(w, '-') << "  ------  --------------  ----\n";
-  for (const Record& r : g_records) {
+  for (std::size_t i = 0; i < g_records.size(); ++i) {
+    const Record& r = g_records[i];
     total += r.score;
     max_total += r.points;
-    const std::string pts = points_text(r.score) + "/" + points_text(r.points);
-    std::cout << pad(r.name, w) << "  " << pad(pts, 6) << "  " << pad(r.status, 14) << "  "
+    subtotal += r.score;
+    max_subtotal += r.points;
+    std::cout << pad(r.name, w) << "  " << pad(points_of(r.score, r.points), 6) << "  " << pad(r.status, 14) << "  "
               << (r.status == "passed" ? "" : clip_width(r.hint, 70)) << "\n";
     // a failed item: its first message (what was expected, what came back) under the row
     if (r.status != "passed" && r.status != "open" && !r.messages.empty() && !g_config.brief_table)
       std::cout << "    " << clip_width(r.messages.substr(0, r.messages.find('\n')), 150) << "\n";
+    const std::string exercise = course_place(r).first;
+    const bool last = i + 1 == g_records.size();
+    if (last || course_place(g_records[i + 1]).first != exercise) {
+      std::cout << pad(exercise + " subtotal", w) << "  " << points_of(subtotal, max_subtotal) << (last ? "\n" : "\n\n");
+      subtotal = max_subtotal = 0.0;
+    }
   }
-  std::cout << std::string(w, '-') << "\n"
-            << pad("total", w) << "  " << points_text(total) << "/" << points_text(max_total) << "\n";
+  std::cout << std::string(w, '-') << "\n" << pad("total", w) << "  " << points_of(total, max_total) << "\n";
 }
 
 json results_json() {
@@ -282,6 +311,7 @@ int main(int argc, char** argv) {
   if (!g_config.temp_dir.empty()) std::filesystem::remove_all(g_config.temp_dir, ec);
   if (GTEST_FLAG_GET(list_tests)) return gtest_result;
 
+  grade::sort_in_course_order();
   grade::print_table();
   if (!g_config.results_file.empty()) {
     // Written whole to a temporary file, then renamed over results.json: whatever a graded program

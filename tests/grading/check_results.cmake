@@ -4,6 +4,7 @@
 # EXPECT_SCORE=zero: every score is 0;
 # EXPECT_SCORE=partial: some but not all points, and score is the sum of the tests' scores (a graded
 # program that wrote over results.json must not have changed it).
+# Every run: the tests, named exNN.itemK_what, come in the course's order (ex01 … ex10, items 1, 2, …).
 file(READ "${RESULTS}" text)
 string(JSON type ERROR_VARIABLE err TYPE "${text}" score)
 if(err OR NOT type STREQUAL "NUMBER")
@@ -34,6 +35,17 @@ foreach(i RANGE ${last})
   string(JSON s GET "${text}" tests ${i} score)
   string(JSON m GET "${text}" tests ${i} max_score)
   string(JSON name GET "${text}" tests ${i} name)
+  if(NOT name MATCHES "^(ex[0-9][0-9])\\.item([0-9]+)_")
+    message(FATAL_ERROR "${RESULTS}: tests[${i}] is named '${name}', expected exNN.itemK_what")
+  endif()
+  set(exercise ${CMAKE_MATCH_1})
+  set(item ${CMAKE_MATCH_2})
+  if(i GREATER 0 AND (exercise STRLESS previous_exercise OR (exercise STREQUAL previous_exercise AND NOT item GREATER previous_item)))
+    message(FATAL_ERROR "${RESULTS}: ${name} comes after ${previous_name}: expected the course's order (ex01 … ex10, items 1, 2, …)")
+  endif()
+  set(previous_exercise ${exercise})
+  set(previous_item ${item})
+  set(previous_name ${name})
   if(EXPECT_SCORE STREQUAL "full" AND NOT s EQUAL m)
     message(FATAL_ERROR "${RESULTS}: ${name} scored ${s} of ${m}")
   endif()
