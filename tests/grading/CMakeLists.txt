@@ -2,8 +2,10 @@
 #   label grading           every graded item against exNN_solution: all must pass (one test per item)
 #   label grading-skeleton  the untouched skeletons exNN: every item open, 0 points, grader unharmed
 #   label grading-broken    deliberately broken programs: 0 on the broken item, full marks elsewhere
-# check_results.cmake checks each run's results.json; broken/ holds the broken programs. Added from
-# the top-level CMakeLists.txt after grading/, which defines ctl_grading.
+#   label grading-package   the Gradescope package, unpacked and run as Gradescope runs it (a fresh build)
+# check_results.cmake checks each run's results.json, check_gradescope_package.cmake the package;
+# broken/ holds the broken programs. Added from the top-level CMakeLists.txt after grading/, which
+# defines ctl_grading.
 include(GoogleTest)
 
 if(NOT CTL_BUILD_PROGRAMS)
@@ -95,4 +97,15 @@ if(TARGET ex08_solution)
     set_tests_properties(grading.broken.${kind}_results_json PROPERTIES LABELS grading-broken
                          FIXTURES_REQUIRED grading_broken_${kind})
   endforeach()
+endif()
+
+# The Gradescope package (./workbench grade --package): unpacked into an empty folder, set up and
+# run as Gradescope runs it, on the solutions (full marks) and the skeletons (0) of every exercise;
+# a fresh build of the library, the grader and the exercises in it (through ccache when installed),
+# on both cores. Not in a sanitizer build folder, which would build and check the same package again.
+if(NOT CTL_SANITIZE)
+  add_test(NAME grading.gradescope_package
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/gradescope-test
+                   "-DEXERCISES=${skeletons}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gradescope_package.cmake)
+  set_tests_properties(grading.gradescope_package PROPERTIES LABELS grading-package TIMEOUT 1800 PROCESSORS 2)
 endif()

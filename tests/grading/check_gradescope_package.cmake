@@ -1,0 +1,133 @@
+# The Gradescope package used as Gradescope uses it (cmake -P; tests/grading/CMakeLists.txt):
+#   1. ./workbench grade --package WORK_DIR writes WORK_DIR/autograder.zip: setup.sh and
+#      run_autograder at its root, every exercise's skeleton, no build folder, out/, .git or solutions/;
+#   2. unpacked into the empty WORK_DIR/autograder/source, setup.sh (executable) installs nothing
+#      (every package is there) and builds the library, the grader and the skeletons afresh;
+#   3. run_autograder, copied to WORK_DIR/autograder as Gradescope copies it, grades the solutions
+#      (solutions/exNN.cpp submitted as exNN.cpp, the first half at the top of the submission, the
+#      others in exercises/) with CTL_GRADE_SEED: full marks, every exercise with its subtotal line;
+#   4. then the skeletons: every item of every exercise open, 0 points.
+# SOURCE_DIR: the checkout; WORK_DIR: emptied first; EXERCISES: ex01;ex02;... (all are graded).
+cmake_minimum_required(VERSION 3.16)  # the policies of the project (IN_LIST)
+set(ag ${WORK_DIR}/autograder)
+set(zip ${WORK_DIR}/autograder.zip)
+set(seed 4242)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${ag}/source)
+string(TIMESTAMP start %s)
+
+# run(<log name> <command>...): runs the command, stops the test with its output when it fails;
+# its output is in ${out}.
+function(run name)
+  string(TIMESTAMP t0 %s)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE text ERROR_VARIABLE text)
+  file(WRITE ${WORK_DIR}/${name}.log "${text}")
+  string(TIMESTAMP t1 %s)
+  math(EXPR seconds "${t1} - ${t0}")
+  if(rc)
+    message(FATAL_ERROR "gradescope package: ${name} failed (${rc}) after ${seconds} s:\n${text}")
+  endif()
+  message(STATUS "gradescope package: ${name}: ${seconds} s (log: ${WORK_DIR}/${name}.log)")
+  set(out "${text}" PARENT_SCOPE)
+endfunction()
+
+# 1. The zip.
+run(package bash ${SOURCE_DIR}/workbench grade --package ${WORK_DIR})
+run(list ${CMAKE_COMMAND} -E tar tf ${zip})
+string(REGEX REPLACE "\n$" "" entries "${out}")
+string(REPLACE "\n" ";" entries "${entries}")
+foreach(want setup.sh run_autograder workbench)
+  if(NOT want IN_LIST entries)
+    message(FATAL_ERROR "gradescope package: ${zip} has no ${want} at its root")
+  endif()
+endforeach()
+foreach(ex ${EXERCISES})
+  if(NOT exercises/${ex}.cpp IN_LIST entries)
+    message(FATAL_ERROR "gradescope package: ${zip} has no exercises/${ex}.cpp (the skeleton)")
+  endif()
+endforeach()
+foreach(entry ${entries})
+  if(entry MATCHES "^(build[^/]*|out|\\.git|solutions)(/|$)")
+    message(FATAL_ERROR "gradescope package: ${zip} holds ${entry}: no build folder, out/, .git or solutions/ belongs in it")
+  endif()
+endforeach()
+
+# 2. Unpacked and set up.
+run(unpack ${CMAKE_COMMAND} -E chdir ${ag}/source ${CMAKE_COMMAND} -E tar xf ${zip})
+foreach(script setup.sh run_autograder)
+  execute_process(COMMAND test -x ${ag}/source/${script} RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "gradescope package: ${script} at the root of ${zip} is not executable")
+  endif()
+endforeach()
+run(setup ${CMAKE_COMMAND} -E env AUTOGRADER_ROOT=${ag} ${ag}/source/setup.sh)
+file(COPY ${ag}/source/run_autograder DESTINATION ${ag})
+
+# grade(<name> <full or zero>): runs run_autograder on the files in ${ag}/submission, checks
+# results.json and the score table; ${results} is the text of results.json.
+function(grade name expect)
+  file(REMOVE_RECURSE ${ag}/results)
+  run(${name} ${CMAKE_COMMAND} -E env AUTOGRADER_ROOT=${ag} CTL_GRADE_SEED=${seed} ${ag}/run_autograder)
+  set(table "${out}")
+  set(json ${ag}/results/results.json)
+  run(${name}_results_json ${CMAKE_COMMAND} -DRESULTS=${json} -DEXPECT_SCORE=${expect}
+      -P ${CMAKE_CURRENT_LIST_DIR}/check_results.cmake)
+  file(READ ${json} text)
+  string(JSON output GET "${text}" output)
+  if(NOT output STREQUAL "graded with seed ${seed}")
+    message(FATAL_ERROR "gradescope package: ${name}: results.json says '${output}', expected 'graded with seed ${seed}' (CTL_GRADE_SEED)")
+  endif()
+  # Each exercise's items and its subtotal line, in the course's order.
+  set(rest "${table}")
+  foreach(ex ${EXERCISES})
+    if(NOT text MATCHES "\"name\": \"${ex}\\.item")
+      message(FATAL_ERROR "gradescope package: ${name}: results.json has no item of ${ex}")
+    endif()
+    if(NOT rest MATCHES "\n${ex} subtotal +([0-9.]+)/([0-9.]+)\n(.*)$")
+      message(FATAL_ERROR "gradescope package: ${name}: no subtotal line of ${ex} after the previous exercise's in the score table:\n${table}")
+    endif()
+    set(rest "${CMAKE_MATCH_3}")
+    if((expect STREQUAL "full" AND NOT CMAKE_MATCH_1 EQUAL CMAKE_MATCH_2) OR (expect STREQUAL "zero" AND NOT CMAKE_MATCH_1 EQUAL 0))
+      message(FATAL_ERROR "gradescope package: ${name}: ${ex} scored ${CMAKE_MATCH_1}/${CMAKE_MATCH_2}, expected ${expect}")
+    endif()
+  endforeach()
+  set(results "${text}" PARENT_SCOPE)
+endfunction()
+
+# 3. The solutions.
+list(LENGTH EXERCISES n)
+math(EXPR half "${n} / 2")
+foreach(ex ${EXERCISES})
+  list(FIND EXERCISES ${ex} i)
+  if(i LESS half)
+    set(to ${ag}/submission)
+  else()
+    set(to ${ag}/submission/exercises)
+  endif()
+  configure_file(${SOURCE_DIR}/solutions/${ex}.cpp ${to}/${ex}.cpp COPYONLY)
+endforeach()
+grade(solutions full)
+string(JSON full_count LENGTH "${results}" tests)
+
+# 4. The skeletons, on the same unpacked package.
+file(REMOVE_RECURSE ${ag}/submission)
+foreach(ex ${EXERCISES})
+  configure_file(${SOURCE_DIR}/exercises/${ex}.cpp ${ag}/submission/${ex}.cpp COPYONLY)
+endforeach()
+grade(skeletons zero)
+string(JSON count LENGTH "${results}" tests)
+if(NOT count EQUAL full_count)
+  message(FATAL_ERROR "gradescope package: the skeletons' results.json has ${count} items, the solutions' ${full_count}")
+endif()
+math(EXPR last "${count} - 1")
+foreach(i RANGE ${last})
+  string(JSON output GET "${results}" tests ${i} output)
+  if(NOT output MATCHES "^status: open\n")
+    string(JSON name GET "${results}" tests ${i} name)
+    message(FATAL_ERROR "gradescope package: the skeleton's ${name} is not open:\n${output}")
+  endif()
+endforeach()
+
+string(TIMESTAMP end %s)
+math(EXPR seconds "${end} - ${start}")
+message(STATUS "gradescope package: solutions ${full_count} items full marks, skeletons all open, in ${seconds} s")
