@@ -24,7 +24,8 @@ TaylorAnswer item2_taylor(const MatrixXd& A, double t, int max_order, double tol
   (void)tolerance;
   throw ctl::NotImplemented(
       "演習4-1 2): the series (4-3) truncated after (At)^n/n! is ctl::expm_taylor(A * t, n); its relative error "
-      "(T_n - E).norm() / E.norm() (Frobenius) against E = ctl::expm(A * t), and the first n within the tolerance");
+      "(T_n - E).norm() / E.norm() (Frobenius) and its largest entry error (T_n - E).cwiseAbs().maxCoeff() against "
+      "E = ctl::expm(A * t), and the first n within the tolerance");
 }
 
 std::vector<Identities> item3_identities(const MatrixXd& A, const VectorXd& times) {
@@ -52,7 +53,8 @@ SecondOrder item5_second_order(double a, double b, const VectorXd& t) {
   (void)t;
   throw ctl::NotImplemented(
       "演習4-3, 4-4: the poles of 1/(s^2 + as + b) are ctl::roots({1, a, b}); the sign of a^2 - 4b decides the kind "
-      "(real, double, complex); the step response is ctl::step(ctl::tf(1, {1, a, b}), t).y (4-17), (4-18)");
+      "(real, double, complex); the step response is ctl::step(ctl::tf(1, {1, a, b}), t).y (4-17), (4-18), and "
+      "its rise, settling and peak times ctl::stepinfo(ctl::tf(1, {1, a, b}))");
 }
 
 }  // namespace ex04

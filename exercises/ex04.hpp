@@ -3,6 +3,7 @@
 // (exercises/ex04.cpp) and the reference solution (solutions/ex04.cpp). The program ex04 (or
 // ex04_solution) reads the data (the lecture's, or --input FILE.json), calls these functions and
 // prints their answers. Responses are given on a uniform time grid t (entry k at time t(k)).
+#include <ctl/response.hpp>
 #include <ctl/state_space.hpp>
 #include <ctl/transfer_function.hpp>
 
@@ -16,10 +17,11 @@ namespace ex04 {
 std::vector<Eigen::MatrixXd> item1_exponential(const Eigen::MatrixXd& A, const Eigen::VectorXd& times);
 
 // 4-1 2): the truncated series T_n = I + At/1! + ... + (At)ⁿ/n! (4-3) against e^{At} at time t.
-// errors(n) = ‖T_n - e^{At}‖_F / ‖e^{At}‖_F (relative, Frobenius norm) for n = 0 .. max_order;
-// order = the smallest n with errors(n) <= tolerance (-1 when none up to max_order).
+// errors(n) = ‖T_n - e^{At}‖_F / ‖e^{At}‖_F (relative, Frobenius norm) and entry_errors(n) =
+// max_ij |(T_n - e^{At})_ij| (absolute, the largest entry) for n = 0 .. max_order; order = the
+// smallest n with errors(n) <= tolerance (-1 when none up to max_order).
 struct TaylorAnswer {
-  Eigen::VectorXd errors;
+  Eigen::VectorXd errors, entry_errors;
   int order = -1;
 };
 TaylorAnswer item2_taylor(const Eigen::MatrixXd& A, double t, int max_order, double tolerance);
@@ -43,12 +45,15 @@ struct ThreeWays {
 };
 ThreeWays item4_three_ways(const Eigen::VectorXd& ode, double u, const Eigen::VectorXd& t);
 
-// 4-3, 4-4: 1/(s² + as + b): its two poles, their kind ("real": two distinct real poles,
-// "double": a double pole, a² = 4b; "complex": a conjugate pair) and the unit-step response y on t.
+// 4-3, 4-4: 1/(s² + as + b) (a, b > 0: stable): its two poles, their kind ("real": two distinct
+// real poles, "double": a double pole, a² = 4b; "complex": a conjugate pair), the unit-step
+// response y on t and its characteristics (MATLAB's stepinfo of the system, final value 1/b):
+// rise time (10 → 90 %), settling time (2 %), overshoot [%], peak and peak time.
 struct SecondOrder {
   Eigen::VectorXcd poles;
   std::string kind;
   Eigen::VectorXd step;
+  ctl::StepInfo info;
 };
 SecondOrder item5_second_order(double a, double b, const Eigen::VectorXd& t);
 

@@ -60,14 +60,19 @@ void item2(const json& d, program::Report& out) {
   const int max_order = exercise::integer(d, "taylor_max_order");
   if (max_order < 0) throw ctl::ValueError("input: taylor_max_order must be >= 0");
   const ex04::TaylorAnswer a = ex04::item2_taylor(A, t, max_order, tol);
-  if (a.errors.size() != max_order + 1) throw ctl::DimensionError("item 2: one error per order n = 0 .. taylor_max_order expected");
+  if (a.errors.size() != max_order + 1 || a.entry_errors.size() != max_order + 1)
+    throw ctl::DimensionError("item 2: one error and one entry error per order n = 0 .. taylor_max_order expected");
   std::vector<std::vector<std::string>> rows;
   for (Eigen::Index n = 0; n < a.errors.size(); ++n)
-    rows.push_back({std::to_string(n), program::format_number(100.0 * a.errors(n), 4) + " %"});
-  out.text({"t = " + fmt(t) + " s; error = ‖T_n - e^{At}‖_F / ‖e^{At}‖_F (Frobenius norm, relative):",
-            "t = " + fmt(t) + " s。誤差 = ‖T_n - e^{At}‖_F / ‖e^{At}‖_F (フロベニウスノルム、相対誤差):"});
-  out.table({"n", out.tr({"relative error", "相対誤差"})}, rows);
+    rows.push_back({std::to_string(n), program::format_number(100.0 * a.errors(n), 4) + " %",
+                    program::format_number(a.entry_errors(n), 4)});
+  out.text({"t = " + fmt(t) + " s; error = ‖T_n - e^{At}‖_F / ‖e^{At}‖_F (Frobenius norm, relative), entry error = "
+            "max |(T_n - e^{At})_ij| (absolute):",
+            "t = " + fmt(t) + " s。誤差 = ‖T_n - e^{At}‖_F / ‖e^{At}‖_F (フロベニウスノルム、相対誤差)、要素の誤差 = "
+            "max |(T_n - e^{At})_ij| (絶対誤差):"});
+  out.table({"n", out.tr({"relative error", "相対誤差"}), out.tr({"largest entry error", "要素の最大誤差"})}, rows);
   out.json("errors", a.errors);
+  out.json("entry_errors", a.entry_errors);
   out.json("norm", "frobenius");
   out.value("order",
             {"smallest n with error <= " + program::format_number(100.0 * tol, 3) + " %", "誤差が " + program::format_number(100.0 * tol, 3) + " % 以下となる最小の n"},
@@ -143,21 +148,33 @@ void item5(const json& d, program::Report& out) {
   const VectorXd t = ctl::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
   const VectorXd times = exercise::vector(d, "sample_times");
   json list = json::array();
-  std::vector<std::vector<std::string>> rows;
+  std::vector<std::vector<std::string>> rows, info_rows;
   program::Axes ax = program::time_axes(out.tr({"4-3: step responses of 1/(s² + as + b)", "4-3: 二次系のステップ応答"}), "y");
   for (const VectorXd& c : cases) {
-    if (c.size() != 2) throw ctl::ValueError("input: every case must be [a, b]");
+    if (c.size() != 2 || !(c(0) > 0) || !(c(1) > 0))
+      throw ctl::ValueError("input: every case must be [a, b] with a > 0 and b > 0 (a stable system: stepinfo needs its final value 1/b)");
     const ex04::SecondOrder a = ex04::item5_second_order(c(0), c(1), t);
     if (a.poles.size() != 2) throw ctl::DimensionError("item 5: 1/(s^2 + as + b) has two poles");
     if (a.kind != "real" && a.kind != "double" && a.kind != "complex")
       throw ctl::ValueError("item 5: the kind must be real, double or complex, not '" + a.kind + "'");
     check_length(a.step, t, "item 5: the step response");
     const VectorXd y = at_times(a.step, t, times);
-    list.push_back({{"a", c(0)}, {"b", c(1)}, {"poles", program::to_json(a.poles)}, {"kind", a.kind}, {"y", program::to_json(y)}});
+    const ctl::StepInfo& i = a.info;
+    list.push_back({{"a", c(0)},
+                    {"b", c(1)},
+                    {"poles", program::to_json(a.poles)},
+                    {"kind", a.kind},
+                    {"y", program::to_json(y)},
+                    {"step_info",
+                     {{"rise_time", i.rise_time}, {"settling_time", i.settling_time}, {"overshoot", i.overshoot}, {"peak", i.peak},
+                      {"peak_time", i.peak_time}}}});
     std::string ys;
     for (Eigen::Index k = 0; k < y.size(); ++k) ys += (k ? ", " : "") + program::format_number(y(k), 4);
     rows.push_back({fmt(c(0)) + ", " + fmt(c(1)), program::format_complex(a.poles(0), 4) + ", " + program::format_complex(a.poles(1), 4),
                     a.kind, ys});
+    info_rows.push_back({fmt(c(0)) + ", " + fmt(c(1)), program::format_number(i.rise_time, 4) + " s",
+                         program::format_number(i.settling_time, 4) + " s", program::format_number(i.overshoot, 4) + " %",
+                         program::format_number(i.peak, 4), program::format_number(i.peak_time, 4) + " s"});
     ax.plot("a = " + fmt(c(0)) + ", b = " + fmt(c(1)), t, a.step);
   }
   out.json("t", times);
@@ -165,6 +182,11 @@ void item5(const json& d, program::Report& out) {
   std::string ts;
   for (Eigen::Index k = 0; k < times.size(); ++k) ts += (k ? ", " : "") + fmt(times(k));
   out.table({"a, b", out.tr({"poles", "極"}), out.tr({"kind", "種類"}), "y(t), t = " + ts + " s"}, rows);
+  out.text({"stepinfo: rise time 10 → 90 %, settling time to 2 %, overshoot above the final value 1/b:",
+            "stepinfo: 立ち上がり時間 10 → 90 %、整定時間 2 %、最終値 1/b に対するオーバーシュート:"});
+  out.table({"a, b", out.tr({"rise", "立ち上がり"}), out.tr({"settling", "整定"}), out.tr({"overshoot", "オーバーシュート"}),
+             out.tr({"peak", "ピーク値"}), out.tr({"peak time", "ピーク時間"})},
+            info_rows);
   out.figure(program::Figure{"ex4-3_step", "4-3", {ax}});
 }
 
@@ -176,10 +198,11 @@ exercise::Exercise ex04::definition() {
   ex.info.title = {"Time responses", "システムの時間応答をみる"};
   ex.info.sections = "演習4-1 .. 4-4 (4-1 .. 4-3, (4-2)-(4-8), (4-17), (4-18))";
   ex.info.json_keys = {{"items.1", "exponentials [{t, expm}]"},
-                       {"items.2", "errors (n = 0..max, relative Frobenius), norm, order"},
+                       {"items.2", "errors (n = 0..max, relative Frobenius), entry_errors (largest absolute entry), norm, order"},
                        {"items.3", "identities [{t, inverse, exp_minus, derivative, A_exp, inverse_laplace}]"},
                        {"items.4", "G {num, den}, state_space {A, B, C, D}, t, y_ode, y_laplace, y_state"},
-                       {"items.5", "t, cases [{a, b, poles, kind, y}] (kind: real | double | complex)"}};
+                       {"items.5", "t, cases [{a, b, poles, kind, y, step_info {rise_time, settling_time, overshoot, peak, "
+                                   "peak_time}}] (kind: real | double | complex; s, s, %, value, s)"}};
   ex.data = ex04::data_json;  // exercises/data/ex04.json
   ex.items = {
       {"1", "演習4-1 1)", {"e^{At} for A = [0 1; -1 -1], and at t = 0", "e^{At} の計算と t = 0 での値"}, item1},

@@ -88,8 +88,8 @@ TEST(ex04, item1_exponential) {
 
 TEST(ex04, item2_taylor_series) {
   GRADE(2, "演習4-1 2): the relative error ‖T_n - e^{At}‖_F/‖e^{At}‖_F (Frobenius norm) of the series (4-3) cut after "
-           "(At)^n/n!, for n = 0 .. taylor_max_order, and the smallest n with error <= taylor_tolerance. Reread 4-1 (4-3); "
-           "ctl::expm_taylor(A * t, n) and ctl::expm.");
+           "(At)^n/n! and its largest absolute entry error, for n = 0 .. taylor_max_order, and the smallest n with error <= "
+           "taylor_tolerance. Reread 4-1 (4-3); ctl::expm_taylor(A * t, n) and ctl::expm.");
   grade::check_variants("2", ex04_lecture(), ex04_random, [](const grade::Variant& v, const json& a) {
     const MatrixXd At = grade::matrix(v.data["A"], "A") * v.data["taylor_t"].get<double>();
     const int max_order = v.data["taylor_max_order"].get<int>();
@@ -97,7 +97,7 @@ TEST(ex04, item2_taylor_series) {
     const MatrixXd E = ctl::expm(At);
     // the partial sums, term by term
     MatrixXd term = MatrixXd::Identity(At.rows(), At.cols()), sum = term;
-    VectorXd errors(max_order + 1);
+    VectorXd errors(max_order + 1), entry_errors(max_order + 1);
     int order = -1;
     for (int n = 0; n <= max_order; ++n) {
       if (n > 0) {
@@ -105,10 +105,14 @@ TEST(ex04, item2_taylor_series) {
         sum += term;
       }
       errors(n) = (sum - E).norm() / E.norm();
+      entry_errors(n) = (sum - E).cwiseAbs().maxCoeff();
       if (order < 0 && errors(n) <= tol) order = n;
     }
     if (!grade::close(v.label + ": the relative errors for n = 0 .. " + std::to_string(max_order),
                       grade::vector(grade::get(a, "errors"), "errors"), errors, 1e-6, 1e-13))
+      return false;
+    if (!grade::close(v.label + ": the largest entry errors for n = 0 .. " + std::to_string(max_order),
+                      grade::vector(grade::get(a, "entry_errors"), "entry_errors"), entry_errors, 1e-6, 1e-13))
       return false;
     return grade::close(v.label + ": the smallest n with error <= " + std::to_string(tol), grade::number(grade::get(a, "order")), order,
                         0.0, 0.0);
@@ -156,7 +160,8 @@ TEST(ex04, item4_three_ways) {
 
 TEST(ex04, item5_second_order) {
   GRADE(2, "演習4-3, 4-4: for each [a, b], the poles of 1/(s^2 + as + b), their kind (real: a^2 > 4b, double: a^2 = 4b, "
-           "complex: a^2 < 4b) and the unit-step response at the sample times. Reread 4-3; ctl::roots, ctl::step.");
+           "complex: a^2 < 4b), the unit-step response at the sample times and its stepinfo (rise, settling, overshoot, "
+           "and the peak and peak time of a response that overshoots). Reread 4-3; ctl::roots, ctl::step, ctl::stepinfo.");
   grade::check_variants("5", ex04_lecture(), ex04_random, [](const grade::Variant& v, const json& a) {
     const json& cases = grade::get(a, "cases");
     if (!grade::is_list(cases, v.data["cases"].size(), v.label + ": expected one answer per case")) return false;
@@ -176,6 +181,14 @@ TEST(ex04, item5_second_order) {
       if (!grade::close(what + ": y at the sample times", grade::vector(grade::get(cases[k], "y"), "y"), ex04_step(den, 1.0, times),
                         1e-6, 1e-9))
         return false;
+      // the peak of a response that does not overshoot is its last simulated value: graded only with overshoot
+      const ctl::StepInfo want = ctl::stepinfo(ctl::tf(VectorXd::Ones(1), den));
+      std::vector<std::pair<const char*, double>> graded{
+          {"rise_time", want.rise_time}, {"settling_time", want.settling_time}, {"overshoot", want.overshoot}};
+      if (want.overshoot > 1e-6) graded.insert(graded.end(), {{"peak", want.peak}, {"peak_time", want.peak_time}});
+      const json& info = grade::get(cases[k], "step_info");
+      for (const auto& [key, x] : graded)
+        if (!grade::close(what + ": stepinfo " + key, grade::number(grade::get(info, key)), x, 1e-3, 1e-6)) return false;
     }
     return true;
   });

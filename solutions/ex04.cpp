@@ -21,9 +21,11 @@ std::vector<MatrixXd> item1_exponential(const MatrixXd& A, const VectorXd& times
 
 TaylorAnswer item2_taylor(const MatrixXd& A, double t, int max_order, double tolerance) {
   const MatrixXd E = ctl::expm(A * t);
-  TaylorAnswer a{VectorXd(max_order + 1), -1};
+  TaylorAnswer a{VectorXd(max_order + 1), VectorXd(max_order + 1), -1};
   for (int n = 0; n <= max_order; ++n) {
-    a.errors(n) = (ctl::expm_taylor(A * t, n) - E).norm() / E.norm();
+    const MatrixXd error = ctl::expm_taylor(A * t, n) - E;
+    a.errors(n) = error.norm() / E.norm();
+    a.entry_errors(n) = error.cwiseAbs().maxCoeff();
     if (a.order < 0 && a.errors(n) <= tolerance) a.order = n;
   }
   return a;
@@ -86,7 +88,8 @@ SecondOrder item5_second_order(double a, double b, const VectorXd& t) {
   const VectorXd den = (VectorXd(3) << 1, a, b).finished();
   const double disc = a * a - 4.0 * b;
   const std::string kind = std::abs(disc) <= 1e-9 * std::max(a * a, 4.0 * std::abs(b)) ? "double" : disc > 0 ? "real" : "complex";
-  return {ctl::roots(den), kind, ctl::step(ctl::tf(VectorXd::Ones(1), den), t).y.col(0)};
+  const ctl::TransferFunction G = ctl::tf(VectorXd::Ones(1), den);
+  return {ctl::roots(den), kind, ctl::step(G, t).y.col(0), ctl::stepinfo(G)};
 }
 
 }  // namespace ex04

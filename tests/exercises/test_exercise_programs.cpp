@@ -10,6 +10,7 @@
 #include <complex>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -38,6 +39,17 @@ std::complex<double> tf_at(const json& G, std::complex<double> s) {
     return v;
   };
   return pv(vec(G["num"])) / pv(vec(G["den"]));
+}
+
+// Every value of `want` within tol of one of `got` (as many values in each).
+bool near_set(const std::vector<std::complex<double>>& got, const std::vector<std::complex<double>>& want, double tol) {
+  if (got.size() != want.size()) return false;
+  for (const auto& z : want) {
+    double best = INFINITY;
+    for (const auto& g : got) best = std::min(best, std::abs(g - z));
+    if (best > tol) return false;
+  }
+  return true;
 }
 
 class Skeleton : public ::testing::TestWithParam<std::string> {};
@@ -295,15 +307,6 @@ TEST(Ex05Solution, SameNumbersAsTheChapterProgram) {
   for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
   const json& sys = ex["1"]["systems"];
   ASSERT_EQ(sys.size(), 15u);
-  auto near_set = [](const std::vector<std::complex<double>>& got, const std::vector<std::complex<double>>& want, double tol) {
-    if (got.size() != want.size()) return false;
-    for (const auto& z : want) {
-      double best = INFINITY;
-      for (const auto& g : got) best = std::min(best, std::abs(g - z));
-      if (best > tol) return false;
-    }
-    return true;
-  };
   for (int k = 0; k < 6; ++k) {
     const std::string key = "ex5_1_" + std::to_string(k + 1);
     EXPECT_TRUE(near_set(ctl_test::cvec(sys[k]["poles"]), ctl_test::cvec(ch[key + "_poles"]), 1e-9)) << key;
@@ -329,49 +332,124 @@ TEST(Ex05Solution, SameNumbersAsTheChapterProgram) {
   EXPECT_TRUE(near_set(ctl_test::cvec(ex["3"]["poles"]), {1.0, -1.0, -1.0, -2.0}, 1e-7));
 }
 
-// 演習4 on the lecture's data: the numbers of the chapter program ch04_time_response (held to the
-// lecture by its program test): e^{A·0} = I and e^{A·1}, the Taylor errors at t = 0.1 with the
-// smallest order n = 1 (Frobenius norm), the three ways of 演習4-2 at t = 1, 2, 5, 10 and the poles
-// of 演習4-3.
-TEST(Ex04Solution, SameNumbersAsTheChapterProgram) {
+// e^{At} of 演習4-1's A = [0 1; -1 -1] in closed form: the eigenvalues are -1/2 ± jω, ω = √3/2,
+// and by Cayley-Hamilton e^{At} = e^{-t/2} (cos ωt·I + (sin ωt/ω)(A + I/2)).
+MatrixXd ex04_exp_At(double t) {
+  const double w = std::sqrt(3.0) / 2.0;
+  MatrixXd A(2, 2);
+  A << 0, 1, -1, -1;
+  const MatrixXd I = MatrixXd::Identity(2, 2);
+  return std::exp(-t / 2) * (std::cos(w * t) * I + std::sin(w * t) / w * (A + 0.5 * I));
+}
+
+// Root of f on [a, b] by bisection (f(a), f(b) of opposite signs).
+double bisect(const std::function<double(double)>& f, double a, double b) {
+  for (int i = 0; i < 200; ++i) {
+    const double m = 0.5 * (a + b);
+    if ((f(a) < 0) == (f(m) < 0))
+      a = m;
+    else
+      b = m;
+  }
+  return 0.5 * (a + b);
+}
+
+// 演習4-1 on the lecture's data against the closed form of e^{At}: (4-4) at t = 0 exactly, every
+// time of the data (t = 0.1 of 2) included); the errors of the Taylor series (4-3) at t = 0.1 from
+// partial sums of the closed form, relative Frobenius and largest entry, with the smallest order
+// n = 1 within 5 %; the identities (4-5), (4-7), (4-6).
+TEST(Ex04Solution, Exercise41ClosedForms) {
   if (!have("ex04_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json ch = ctl_test::run_json("ch04_time_response");
   const json ex = ctl_test::run_json("ex04_solution")["items"];
   for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
   const json& E = ex["1"]["exponentials"];
-  ASSERT_EQ(E.size(), 4u);
-  EXPECT_EQ(E[0]["t"].get<double>(), 0.0);
-  EXPECT_EQ(E[2]["t"].get<double>(), 1.0);
-  EXPECT_LT(max_abs(mat(E[0]["expm"]) - mat(ch["ex4_1_expm_t0"])), 1e-15);
-  EXPECT_LT(max_abs(mat(E[2]["expm"]) - mat(ch["ex4_1_expm_t1"])), 1e-12);
-  const std::vector<double> err = vec(ex["2"]["errors"]), ch_err = vec(ch["ex4_1_taylor_errors"]);
-  ASSERT_EQ(err.size(), ch_err.size());
-  for (std::size_t n = 0; n < err.size(); ++n) EXPECT_NEAR(err[n], ch_err[n], 1e-12 + 1e-9 * ch_err[n]) << n;
-  EXPECT_EQ(ex["2"]["order"].get<int>(), ch["ex4_1_taylor_n"].get<int>());
+  ASSERT_EQ(E.size(), 5u);
+  EXPECT_EQ(mat(E[0]["expm"]), MatrixXd::Identity(2, 2));  // (4-4), exactly
+  EXPECT_EQ(E[1]["t"].get<double>(), 0.1);                  // the time of 2)
+  for (const json& e : E) EXPECT_LT(max_abs(mat(e["expm"]) - ex04_exp_At(e["t"].get<double>())), 1e-14) << e["t"];
+  MatrixXd A(2, 2);
+  A << 0, 1, -1, -1;
+  const MatrixXd At = 0.1 * A, Et = ex04_exp_At(0.1);
+  MatrixXd term = MatrixXd::Identity(2, 2), sum = term;
+  const std::vector<double> err = vec(ex["2"]["errors"]), entry = vec(ex["2"]["entry_errors"]);
+  ASSERT_EQ(err.size(), 7u);
+  ASSERT_EQ(entry.size(), 7u);
+  int order = -1;
+  for (int n = 0; n <= 6; ++n) {
+    if (n > 0) {
+      term = term * At / n;
+      sum += term;
+    }
+    const double e = (sum - Et).norm() / Et.norm(), e_entry = max_abs(sum - Et);
+    EXPECT_NEAR(err[static_cast<std::size_t>(n)], e, 1e-12 + 1e-9 * e) << n;
+    EXPECT_NEAR(entry[static_cast<std::size_t>(n)], e_entry, 1e-15 + 1e-9 * e_entry) << n;
+    if (order < 0 && e <= 0.05) order = n;
+  }
+  EXPECT_EQ(order, 1);  // ‖I + At - e^{At}‖ ≈ 0.6 %
+  EXPECT_EQ(ex["2"]["order"].get<int>(), order);
   EXPECT_EQ(ex["2"]["norm"], "frobenius");
   for (const json& id : ex["3"]["identities"]) {
-    EXPECT_LT(max_abs(mat(id["inverse"]) - mat(id["exp_minus"])), 1e-12);
-    EXPECT_LT(max_abs(mat(id["derivative"]) - mat(id["A_exp"])), 1e-9);
+    const double t = id["t"].get<double>();
+    EXPECT_LT(max_abs(mat(id["inverse"]) - ex04_exp_At(-t)), 1e-13) << t;    // (4-5)
+    EXPECT_LT(max_abs(mat(id["exp_minus"]) - ex04_exp_At(-t)), 1e-13) << t;
+    EXPECT_LT(max_abs(mat(id["derivative"]) - A * ex04_exp_At(t)), 1e-8) << t;  // (4-7), a central difference
+    EXPECT_LT(max_abs(mat(id["A_exp"]) - A * ex04_exp_At(t)), 1e-14) << t;
+    EXPECT_LT(max_abs(mat(id["inverse_laplace"]) - ex04_exp_At(t)), 1e-13) << t;  // (4-6)
   }
-  EXPECT_LT(max_abs(mat(ex["3"]["identities"][2]["inverse_laplace"]) - mat(ch["ex4_1_expm_t1"])), 1e-12);
-  EXPECT_EQ(vec(ex["4"]["t"]), vec(ch["ex4_2_t"]));
-  for (const auto& [mine, theirs] : {std::pair<const char*, const char*>{"y_ode", "ex4_2_ode"}, {"y_laplace", "ex4_2_laplace"},
-                                     {"y_state", "ex4_2_state_equation"}}) {
-    const std::vector<double> a = vec(ex["4"][mine]), b = vec(ch[theirs]);
-    ASSERT_EQ(a.size(), b.size()) << mine;
-    for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-12) << mine << " " << k;
+}
+
+// 演習4-2 and 4-3 on the lecture's data against closed forms: ÿ + ẏ + y = 1 from rest is
+// y = 1 - e^{-t/2}(cos(√3 t/2) + sin(√3 t/2)/√3) by each of the three ways; the poles, kinds, step
+// responses and stepinfo of 1/(s² + as + b) for (4, 1) (real), (2, 1) (double), (1, 1) (complex):
+// rise and settling times of the monotone responses by bisection, the overshoot e^{-π/√3} (ζ = 1/2)
+// at π/ω_d.
+TEST(Ex04Solution, Exercise42And43ClosedForms) {
+  if (!have("ex04_solution")) GTEST_SKIP() << "no solutions/ in this course";
+  const json ex = ctl_test::run_json("ex04_solution")["items"];
+  const double r3 = std::sqrt(3.0), pi = std::acos(-1.0);
+  for (std::complex<double> s : {std::complex<double>(0.3, 0.7), std::complex<double>(-1.7, 2.1)})
+    EXPECT_LT(std::abs(tf_at(ex["4"]["G"], s) - 1.0 / (s * s + s + 1.0)), 1e-12) << s;
+  const std::vector<double> t = vec(ex["4"]["t"]);
+  ASSERT_EQ(t, (std::vector<double>{1, 2, 5, 10}));
+  for (const char* key : {"y_ode", "y_laplace", "y_state"}) {
+    const std::vector<double> y = vec(ex["4"][key]);
+    ASSERT_EQ(y.size(), t.size()) << key;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      EXPECT_NEAR(y[k], 1.0 - std::exp(-t[k] / 2) * (std::cos(r3 / 2 * t[k]) + std::sin(r3 / 2 * t[k]) / r3), 1e-10)
+          << key << " at t = " << t[k];
   }
-  const auto poles = ctl_test::cvec(ch["ex4_3_poles"]);
+  const double p1 = -2 + r3, p2 = -2 - r3;
+  const std::vector<std::function<double(double)>> y{
+      [&](double s) { return 1.0 - (p2 * std::exp(p1 * s) - p1 * std::exp(p2 * s)) / (p2 - p1); },
+      [](double s) { return 1.0 - (1.0 + s) * std::exp(-s); },
+      [&](double s) { return 1.0 - std::exp(-s / 2) * (std::cos(r3 / 2 * s) + std::sin(r3 / 2 * s) / r3); }};
+  const std::vector<std::vector<std::complex<double>>> poles{
+      {p1, p2}, {-1.0, -1.0}, {std::complex<double>(-0.5, r3 / 2), std::complex<double>(-0.5, -r3 / 2)}};
+  const char* kinds[] = {"real", "double", "complex"};
   const json& cases = ex["5"]["cases"];
   ASSERT_EQ(cases.size(), 3u);
-  const char* kinds[] = {"real", "double", "complex"};
+  const std::vector<double> ts = vec(ex["5"]["t"]);
   for (std::size_t k = 0; k < 3; ++k) {
     EXPECT_EQ(cases[k]["kind"], kinds[k]) << k;
-    for (const auto& z : ctl_test::cvec(cases[k]["poles"])) {
-      const double best = std::min(std::abs(z - poles[2 * k]), std::abs(z - poles[2 * k + 1]));
-      EXPECT_LT(best, 1e-7) << k;  // the double pole -1 splits by about 1e-8
-    }
+    EXPECT_TRUE(near_set(ctl_test::cvec(cases[k]["poles"]), poles[k], 1e-7)) << k;  // the double pole splits by about 1e-8
+    const std::vector<double> yk = vec(cases[k]["y"]);
+    ASSERT_EQ(yk.size(), ts.size());
+    for (std::size_t i = 0; i < ts.size(); ++i) EXPECT_NEAR(yk[i], y[k](ts[i]), 1e-9) << k << " at t = " << ts[i];
   }
+  for (std::size_t k = 0; k < 2; ++k) {  // monotone responses: rise and settling by bisection, no overshoot
+    const json& info = cases[k]["step_info"];
+    const double t10 = bisect([&](double s) { return y[k](s) - 0.1; }, 0.0, 50.0);
+    const double t90 = bisect([&](double s) { return y[k](s) - 0.9; }, 0.0, 50.0);
+    const double t98 = bisect([&](double s) { return y[k](s) - 0.98; }, 0.0, 50.0);
+    EXPECT_NEAR(num(info["rise_time"]), t90 - t10, 2e-3 * (t90 - t10)) << k;
+    EXPECT_NEAR(num(info["settling_time"]), t98, 2e-3 * t98) << k;
+    EXPECT_NEAR(num(info["overshoot"]), 0.0, 1e-9) << k;
+  }
+  // ζ = 1/2: overshoot e^{-ζπ/√(1-ζ²)} = e^{-π/√3}, peak at π/ω_d with ω_d = √3/2
+  const json& info = cases[2]["step_info"];
+  EXPECT_NEAR(num(info["overshoot"]), 100.0 * std::exp(-pi / r3), 1e-3);
+  EXPECT_NEAR(num(info["peak_time"]), pi / (r3 / 2), 1e-3);
+  EXPECT_NEAR(num(info["peak"]), 1.0 + std::exp(-pi / r3), 1e-5);
 }
 
 // 演習6 on the lecture's data: the numbers of the chapter program ch06_output_feedback (held to the

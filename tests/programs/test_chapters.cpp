@@ -82,18 +82,6 @@ Eigen::MatrixXd krylov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b) {
   return K;
 }
 
-// Root of f on [a, b] by bisection (f(a), f(b) of opposite signs).
-double bisect(const std::function<double(double)>& f, double a, double b) {
-  for (int i = 0; i < 200; ++i) {
-    const double m = 0.5 * (a + b);
-    if ((f(a) < 0) == (f(m) < 0))
-      a = m;
-    else
-      b = m;
-  }
-  return 0.5 * (a + b);
-}
-
 // --- every program runs ---------------------------------------------------------------------------
 
 // Every program of the course map (scripts/course_map.tsv: name, section, title per line), so a
@@ -203,52 +191,23 @@ TEST(Chapter3, InverseLaplaceTransforms) {
 
 // --- chapter 4 ------------------------------------------------------------------------------------
 
-// e^{At} for A = [0 1; -1 -1] in closed form.
+// e^{At} for the example A = [0 1; -2 -3] (eigenvalues -1, -2) in closed form.
 Eigen::Matrix2d exp_At(double t) {
-  const double w = std::sqrt(3.0) / 2.0;
   Eigen::Matrix2d A;
-  A << 0, 1, -1, -1;
-  return std::exp(-t / 2) * (std::cos(w * t) * Eigen::Matrix2d::Identity() +
-                             std::sin(w * t) / w * (A + 0.5 * Eigen::Matrix2d::Identity()));
+  A << 0, 1, -2, -3;
+  return (2 * std::exp(-t) - std::exp(-2 * t)) * Eigen::Matrix2d::Identity() + (std::exp(-t) - std::exp(-2 * t)) * A;
 }
 
 TEST(Chapter4, MatrixExponentialProperties) {
   const json j = ctl_test::run_json("ch04_time_response");
-  EXPECT_EQ(mat(j["ex4_1_expm_t0"]), Eigen::MatrixXd::Identity(2, 2));  // (4-4), exactly
-  EXPECT_LT((mat(j["ex4_1_expm_t1"]) - exp_At(1.0)).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_EQ(mat(j["eq4_4_expm_t0"]), Eigen::MatrixXd::Identity(2, 2));  // (4-4), exactly
+  EXPECT_LT((mat(j["eq4_3_expm_t1"]) - exp_At(1.0)).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT(num(j["eq4_3_closed_form_error"]), 1e-14);
   EXPECT_LT(num(j["eq4_5_error"]), 1e-14);
   EXPECT_LT(num(j["eq4_7_error"]), 1e-8);  // a central difference with h = 1e-5
   EXPECT_LT(num(j["eq4_8_error"]), 1e-14);
   EXPECT_LT(num(j["eq4_6_error"]), 1e-13);
   EXPECT_LT((mat(j["eq4_6_laplace_t1"]) - exp_At(1.0)).cwiseAbs().maxCoeff(), 1e-13);
-}
-
-TEST(Chapter4, TaylorSeriesSmallestOrder) {
-  const json j = ctl_test::run_json("ch04_time_response");
-  // Partial sums of (4-3) at t = 0.1, against the closed form.
-  Eigen::Matrix2d A;
-  A << 0, 1, -1, -1;
-  const Eigen::Matrix2d At = 0.1 * A, E = exp_At(0.1);
-  Eigen::Matrix2d term = Eigen::Matrix2d::Identity(), sum = term;
-  int n_norm = -1, n_entry = -1;
-  const std::vector<double> got = vec(j["ex4_1_taylor_errors"]), got_entry = vec(j["ex4_1_taylor_entry_errors"]);
-  ASSERT_EQ(got.size(), 7u);
-  for (int n = 0; n <= 6; ++n) {
-    if (n > 0) {
-      term = term * At / n;
-      sum += term;
-    }
-    const double e = (sum - E).norm() / E.norm();
-    const double e_entry = ((sum - E).cwiseAbs().array() / E.cwiseAbs().array()).maxCoeff();
-    EXPECT_NEAR(got[static_cast<std::size_t>(n)], e, 1e-12 + 1e-9 * e);
-    EXPECT_NEAR(got_entry[static_cast<std::size_t>(n)], e_entry, 1e-12 + 1e-9 * e_entry);
-    if (n_norm < 0 && e < 0.05) n_norm = n;
-    if (n_entry < 0 && e_entry < 0.05) n_entry = n;
-  }
-  EXPECT_EQ(j["ex4_1_taylor_n"].get<int>(), n_norm);
-  EXPECT_EQ(j["ex4_1_taylor_n_entrywise"].get<int>(), n_entry);
-  EXPECT_EQ(n_norm, 1);   // ‖I + At - e^{At}‖ ≈ 0.6 %
-  EXPECT_EQ(n_entry, 2);  // entry (1,2): 0.1 against 0.0950, 5.3 % off at n = 1
 }
 
 TEST(Chapter4, FirstOrderStepAndModes) {
@@ -271,50 +230,6 @@ TEST(Chapter4, FirstOrderStepAndModes) {
     const cd want = std::abs(fp[k]) < 1e-12 ? 0.5 : std::abs(fp[k] + 1.0) < 1e-9 ? -1.0 : 0.5;
     EXPECT_NEAR(std::abs(fr[k] - want), 0.0, 1e-12) << "residue at " << fp[k];
   }
-}
-
-TEST(Chapter4, Exercise42ThreeWaysAgree) {
-  const json j = ctl_test::run_json("ch04_time_response");
-  expect_tf(j["ex4_2_G"], {1}, {1, 1, 1});
-  const std::vector<double> t = vec(j["ex4_2_t"]);
-  ASSERT_EQ(t, (std::vector<double>{1, 2, 5, 10}));
-  const double w = std::sqrt(3.0) / 2.0;
-  for (const char* key : {"ex4_2_ode", "ex4_2_laplace", "ex4_2_step", "ex4_2_state_equation"}) {
-    const std::vector<double> y = vec(j[key]);
-    for (std::size_t k = 0; k < t.size(); ++k)
-      EXPECT_NEAR(y[k], 1.0 - std::exp(-t[k] / 2) * (std::cos(w * t[k]) + std::sin(w * t[k]) / std::sqrt(3.0)), 1e-10)
-          << key << " at t = " << t[k];
-  }
-  EXPECT_LT(num(j["ex4_2_max_difference"]), 1e-10);
-}
-
-TEST(Chapter4, Exercise43SecondOrderStepInfo) {
-  const json j = ctl_test::run_json("ch04_time_response");
-  EXPECT_EQ(vec(j["ex4_3_discriminant"]), (std::vector<double>{12, 0, -3}));
-  const double r3 = std::sqrt(3.0);
-  expect_same_set(cvec(j["ex4_3_poles"]),
-                  {-2.0 + r3, -2.0 - r3, -1.0, -1.0, cd(-0.5, r3 / 2), cd(-0.5, -r3 / 2)}, 1e-12);
-  // Closed-form step responses: (4, 1) two real poles, (2, 1) the double pole, (1, 1) complex.
-  const double p1 = -2 + r3, p2 = -2 - r3;
-  const std::vector<std::function<double(double)>> y{
-      [&](double t) { return 1.0 - (p2 * std::exp(p1 * t) - p1 * std::exp(p2 * t)) / (p2 - p1); },
-      [](double t) { return 1.0 - (1.0 + t) * std::exp(-t); },
-      [&](double t) { return 1.0 - std::exp(-t / 2) * (std::cos(r3 / 2 * t) + std::sin(r3 / 2 * t) / r3); }};
-  const std::vector<double> rise = vec(j["ex4_3_rise_time"]), settle = vec(j["ex4_3_settling_time"]);
-  for (std::size_t k = 0; k < 2; ++k) {  // monotone responses: rise and settling by bisection
-    const double t10 = bisect([&](double t) { return y[k](t) - 0.1; }, 0.0, 50.0);
-    const double t90 = bisect([&](double t) { return y[k](t) - 0.9; }, 0.0, 50.0);
-    const double t98 = bisect([&](double t) { return y[k](t) - 0.98; }, 0.0, 50.0);
-    EXPECT_NEAR(rise[k], t90 - t10, 2e-3 * (t90 - t10)) << "case " << k;
-    EXPECT_NEAR(settle[k], t98, 2e-3 * t98) << "case " << k;
-  }
-  const std::vector<double> os = vec(j["ex4_3_overshoot"]);
-  EXPECT_NEAR(os[0], 0.0, 1e-9);
-  EXPECT_NEAR(os[1], 0.0, 1e-9);
-  // ζ = 1/2: overshoot e^{-ζπ/√(1-ζ²)} = e^{-π/√3}, peak at π/ω_d with ω_d = √3/2
-  EXPECT_NEAR(os[2], 100.0 * std::exp(-kPi / r3), 1e-3);
-  EXPECT_NEAR(vec(j["ex4_3_peak_time"])[2], kPi / (r3 / 2), 1e-3);
-  EXPECT_NEAR(vec(j["ex4_3_peak"])[2], 1.0 + std::exp(-kPi / r3), 1e-5);
 }
 
 // --- chapter 5 ------------------------------------------------------------------------------------
