@@ -22,8 +22,8 @@ PoleAnswer item1_poles(const VectorXd& den) {
 StabilityAnswer item2_stability(const VectorXd& p) {
   (void)p;
   throw ctl::NotImplemented(
-      "演習5-2: the Routh array (5-3): ctl::routh(p).sign_changes is the number of roots with Re > 0 and "
-      "ctl::routh(p).stable the verdict; check with the real parts of ctl::roots(p)");
+      "演習5-2: the roots ctl::roots(p) and the signs of their real parts; the Routh array (5-3) gives the count "
+      "without them: ctl::routh(p).sign_changes is the number of roots with Re > 0 and ctl::routh(p).stable the verdict");
 }
 
 MatrixPoles item3_matrix_poles(const MatrixXd& A) {

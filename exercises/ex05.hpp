@@ -18,10 +18,11 @@ struct PoleAnswer {
 };
 PoleAnswer item1_poles(const Eigen::VectorXd& den);
 
-// 5-2: a characteristic equation p(s) = 0 (no roots on the imaginary axis): the number of roots
-// with Re > 0 (the sign changes of the first column of the Routh array (5-3), or from the roots)
-// and whether the system is stable.
+// 5-2: a characteristic equation p(s) = 0 (no roots on the imaginary axis): its roots, the number
+// of roots with Re > 0 (the sign changes of the first column of the Routh array (5-3), or from the
+// roots) and whether the system is stable.
 struct StabilityAnswer {
+  Eigen::VectorXcd roots;
   int right_half_plane = 0;
   bool stable = false;
 };

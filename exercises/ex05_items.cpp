@@ -48,12 +48,18 @@ void item2(const json& d, program::Report& out) {
   std::vector<std::vector<std::string>> rows;
   for (const VectorXd& p : polynomials(d, "characteristic")) {
     const ex05::StabilityAnswer a = ex05::item2_stability(p);
-    list.push_back({{"p", program::to_json(p)}, {"right_half_plane", a.right_half_plane}, {"stable", a.stable}});
-    rows.push_back({program::format_polynomial(p) + " = 0", std::to_string(a.right_half_plane),
+    if (a.roots.size() != p.size() - 1) throw ctl::DimensionError("item 2: p(s) = 0 has deg p roots");
+    list.push_back({{"p", program::to_json(p)},
+                    {"roots", program::to_json(a.roots)},
+                    {"right_half_plane", a.right_half_plane},
+                    {"stable", a.stable}});
+    std::string rs;
+    for (Eigen::Index k = 0; k < a.roots.size(); ++k) rs += (k ? ", " : "") + program::format_complex(a.roots(k), 4);
+    rows.push_back({program::format_polynomial(p) + " = 0", rs, std::to_string(a.right_half_plane),
                     out.tr({a.stable ? "stable" : "unstable", a.stable ? "安定" : "不安定"})});
   }
   out.json("equations", list);
-  out.table({out.tr({"characteristic equation", "特性方程式"}), "Re > 0", out.tr({"verdict", "判定"})}, rows);
+  out.table({out.tr({"characteristic equation", "特性方程式"}), out.tr({"roots", "根"}), "Re > 0", out.tr({"verdict", "判定"})}, rows);
 }
 
 void item3(const json& d, program::Report& out) {
@@ -74,7 +80,7 @@ exercise::Exercise ex05::definition() {
   ex.info.title = {"Poles and stability", "システムの極と時間応答をみる"};
   ex.info.sections = "演習5-1 .. 5-3 (5-1, 5-3)";
   ex.info.json_keys = {{"items.1", "systems [{den, poles, verdict}] (verdict: stable | marginal | unstable)"},
-                       {"items.2", "equations [{p, right_half_plane, stable}]"},
+                       {"items.2", "equations [{p, roots, right_half_plane, stable}]"},
                        {"items.3", "charpoly, poles"}};
   ex.data = ex05::data_json;  // exercises/data/ex05.json
   ex.items = {

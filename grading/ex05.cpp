@@ -108,8 +108,8 @@ TEST(ex05, item1_poles) {
 }
 
 TEST(ex05, item2_stability) {
-  GRADE(2, "演習5-2: for each characteristic equation, the number of roots with Re > 0 and whether the system is stable. "
-           "Reread 5-2, 5-3 (the Routh criterion); ctl::routh(p).sign_changes, or the real parts of ctl::roots(p).");
+  GRADE(2, "演習5-2: for each characteristic equation, its roots, the number of roots with Re > 0 and whether the system "
+           "is stable. Reread 5-2, 5-3 (the Routh criterion); ctl::roots(p), ctl::routh(p).sign_changes.");
   grade::check_variants("2", ex05_lecture(), ex05_random, [](const grade::Variant& v, const json& a) {
     const json& eqs = grade::get(a, "equations");
     if (!grade::is_list(eqs, v.data["characteristic"].size(),
@@ -121,6 +121,7 @@ TEST(ex05, item2_stability) {
       int rhp = 0;
       for (Eigen::Index i = 0; i < z.size(); ++i) rhp += z(i).real() > 0 ? 1 : 0;
       const std::string what = v.label + ", " + program::format_polynomial(p) + " = 0";
+      if (!grade::same_roots(what + ": roots", grade::complex_vector(grade::get(eqs[k], "roots"), "roots"), p, 1e-8)) return false;
       if (!grade::close(what + ": roots with Re > 0", grade::number(grade::get(eqs[k], "right_half_plane")), rhp, 0.0, 0.0)) return false;
       const json& stable = grade::get(eqs[k], "stable");
       if (!stable.is_boolean() || stable.get<bool>() != (rhp == 0)) {

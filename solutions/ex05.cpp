@@ -32,7 +32,7 @@ PoleAnswer item1_poles(const VectorXd& den) {
 
 StabilityAnswer item2_stability(const VectorXd& p) {
   const ctl::RouthTable R = ctl::routh(p);
-  return {R.sign_changes, R.stable};
+  return {ctl::roots(p), R.sign_changes, R.stable};
 }
 
 MatrixPoles item3_matrix_poles(const MatrixXd& A) {

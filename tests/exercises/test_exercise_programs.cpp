@@ -297,39 +297,57 @@ TEST(Ex07Solution, SameNumbersAsTheChapterProgram) {
     }
 }
 
-// 演習5 on the lecture's data: the poles and verdicts of the chapter program ch05_stability (the
-// six transfer functions, 1/(s + a) for a = 2, 0, -2 and 1/(s² + as + b) for six (a, b)), its
-// Routh counts for 演習5-2 and |sI - A| with its roots (1, -1, -1, -2) for 演習5-3.
-TEST(Ex05Solution, SameNumbersAsTheChapterProgram) {
+// The computed roots of p with Re > 0 (beyond rounding).
+int right_half_plane(const std::vector<std::complex<double>>& z) {
+  int n = 0;
+  for (const auto& x : z) n += x.real() > 1e-9 * std::max(1.0, std::abs(x)) ? 1 : 0;
+  return n;
+}
+
+// 演習5 on the lecture's data: every pole is a root of its denominator and the verdicts are the
+// lecture's (only 1/(s + 2) and 1/(s² + s + 2) of the six are stable, 1/(s² + 2) is marginal, the
+// higher orders have two poles with Re > 0; 1/(s + a), a = 2, 0, -2 and 1/(s² + as + b), stable ⇔
+// a > 0 and b > 0); 演習5-2: s³ + s² + s - 1 (Routh's first column 1, 1, 2, -1: one root with
+// Re > 0) and s⁵ + s⁴ + s³ + s² + s + 1 = (s + 1)(s⁴ + s² + 1) (roots -1, ±1/2 ± j√3/2); 演習5-3:
+// |sI - A| against a determinant, = (s - 1)(s + 1)²(s + 2).
+TEST(Ex05Solution, ClosedFormsOfTheLecturesData) {
   if (!have("ex05_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json ch = ctl_test::run_json("ch05_stability");
   const json ex = ctl_test::run_json("ex05_solution")["items"];
   for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
   const json& sys = ex["1"]["systems"];
   ASSERT_EQ(sys.size(), 15u);
-  for (int k = 0; k < 6; ++k) {
-    const std::string key = "ex5_1_" + std::to_string(k + 1);
-    EXPECT_TRUE(near_set(ctl_test::cvec(sys[k]["poles"]), ctl_test::cvec(ch[key + "_poles"]), 1e-9)) << key;
-    EXPECT_EQ(sys[k]["verdict"], ch[key + "_verdict"]) << key;
+  const std::vector<std::string> verdicts{"stable",   "marginal", "stable",   "unstable", "unstable",
+                                          "unstable", "stable",   "marginal", "unstable",  // 1/(s + a), a = 2, 0, -2
+                                          "stable",   "stable",   "stable",   "marginal", "unstable", "unstable"};
+  const std::vector<int> rhp{0, 0, 0, 2, 2, 2};
+  for (std::size_t k = 0; k < sys.size(); ++k) {
+    const std::vector<double> den = vec(sys[k]["den"]);
+    const auto p = ctl_test::cvec(sys[k]["poles"]);
+    EXPECT_EQ(p.size(), den.size() - 1) << k;
+    for (const auto& z : p) EXPECT_LT(std::abs(ctl_test::polyval(den, z)), 1e-10) << k << " pole " << z;
+    EXPECT_EQ(sys[k]["verdict"], verdicts[k]) << k;
+    if (k < rhp.size()) {
+      EXPECT_EQ(right_half_plane(p), rhp[k]) << k;
+    }
   }
-  for (int k = 0; k < 3; ++k) EXPECT_EQ(sys[6 + k]["verdict"], ch["ex5_1_first_order_" + std::to_string(k + 1) + "_verdict"]) << k;
-  for (int k = 0; k < 6; ++k) EXPECT_EQ(sys[9 + k]["verdict"], ch["ex5_1_second_order_" + std::to_string(k + 1) + "_verdict"]) << k;
-  // the lecture: only 1/(s + 2) and 1/(s² + s + 2) of the six are stable, 1/(s² + 2) is marginal
-  EXPECT_EQ(sys[0]["verdict"], "stable");
-  EXPECT_EQ(sys[1]["verdict"], "marginal");
-  EXPECT_EQ(sys[2]["verdict"], "stable");
-  for (int k = 3; k < 6; ++k) EXPECT_EQ(sys[k]["verdict"], "unstable") << k;
-  for (int k = 0; k < 2; ++k) {
-    const std::string key = "ex5_2_" + std::to_string(k + 1);
-    EXPECT_EQ(ex["2"]["equations"][k]["right_half_plane"].get<int>(), ch[key + "_rhp_roots"].get<int>()) << key;
-    EXPECT_EQ(ex["2"]["equations"][k]["stable"].get<bool>(), ch[key + "_stable"].get<bool>()) << key;
+  const json& eqs = ex["2"]["equations"];
+  ASSERT_EQ(eqs.size(), 2u);
+  for (const auto& z : ctl_test::cvec(eqs[0]["roots"])) EXPECT_LT(std::abs(ctl_test::polyval({1, 1, 1, -1}, z)), 1e-12) << z;
+  EXPECT_EQ(right_half_plane(ctl_test::cvec(eqs[0]["roots"])), 1);
+  const double h = std::sqrt(3.0) / 2;
+  EXPECT_TRUE(near_set(ctl_test::cvec(eqs[1]["roots"]), {-1.0, {0.5, h}, {0.5, -h}, {-0.5, h}, {-0.5, -h}}, 1e-10));
+  const int want_rhp[] = {1, 2};
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(eqs[k]["right_half_plane"].get<int>(), want_rhp[k]) << k;
+    EXPECT_FALSE(eqs[k]["stable"].get<bool>()) << k;
   }
-  EXPECT_EQ(ex["2"]["equations"][0]["right_half_plane"].get<int>(), 1);
-  EXPECT_EQ(ex["2"]["equations"][1]["right_half_plane"].get<int>(), 2);
-  const std::vector<double> p = vec(ex["3"]["charpoly"]), chp = vec(ch["ex5_3_charpoly"]);
-  ASSERT_EQ(p.size(), chp.size());
-  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NEAR(p[i], chp[i], 1e-12);
-  EXPECT_TRUE(near_set(ctl_test::cvec(ex["3"]["poles"]), {1.0, -1.0, -1.0, -2.0}, 1e-7));
+  Eigen::Matrix4d A;
+  A << 0, 1, 3, -1, 0, -1, -2, 2, -1, 0, -2, -1, -1, 0, -3, 0;
+  const std::vector<double> p = vec(ex["3"]["charpoly"]);
+  ASSERT_EQ(p.size(), 5u);
+  for (double s : {-3.0, 0.5, 2.0, 7.0})
+    EXPECT_NEAR(ctl_test::polyval(p, s).real(), (s * Eigen::Matrix4d::Identity() - A).determinant(), 1e-9) << s;
+  EXPECT_TRUE(near_set(ctl_test::cvec(ex["3"]["poles"]), {1.0, -1.0, -1.0, -2.0}, 1e-7));  // the double root splits by about 1e-8
 }
 
 // e^{At} of 演習4-1's A = [0 1; -1 -1] in closed form: the eigenvalues are -1/2 ± jω, ω = √3/2,

@@ -249,61 +249,6 @@ TEST(Chapter5, FirstOrderAndEigenvalues) {
   EXPECT_EQ(vec(j["routh_unstable_first_column"]), (std::vector<double>{1, 1, -1, 2}));
 }
 
-TEST(Chapter5, Exercise51Verdicts) {
-  const json j = ctl_test::run_json("ch05_stability");
-  const std::vector<std::vector<double>> dens{{1, 2}, {1, 0, 2}, {1, 1, 2}, {1, 1, 1, 2}, {1, 1, 1, 1, 2}, {1, 1, 1, 1, 1, 2}};
-  // By Routh (by hand): s⁴+s³+s²+s+2 and s⁵+...+2 need ε in row 3 and have two sign changes.
-  const std::vector<std::string> verdicts{"stable", "marginal", "stable", "unstable", "unstable", "unstable"};
-  const std::vector<double> rhp{0, 0, 0, 2, 2, 2};
-  EXPECT_EQ(vec(j["ex5_1_rhp"]), rhp);
-  for (std::size_t k = 0; k < dens.size(); ++k) {
-    const std::string key = "ex5_1_" + std::to_string(k + 1);
-    EXPECT_EQ(j[key + "_verdict"].get<std::string>(), verdicts[k]) << key;
-    const auto p = cvec(j[key + "_poles"]);
-    EXPECT_EQ(p.size(), dens[k].size() - 1);
-    for (const auto& z : p) EXPECT_LT(std::abs(polyval(dens[k], z)), 1e-10) << key << " pole " << z;
-  }
-  const std::vector<std::string> first{"stable", "marginal", "unstable"};  // a = 2, 0, -2
-  for (std::size_t k = 0; k < first.size(); ++k)
-    EXPECT_EQ(j["ex5_1_first_order_" + std::to_string(k + 1) + "_verdict"].get<std::string>(), first[k]);
-  // (a, b) = (3,2), (2,1), (1,1), (0,1), (-1,1), (1,-2): stable ⇔ a > 0 and b > 0
-  const std::vector<std::string> second{"stable", "stable", "stable", "marginal", "unstable", "unstable"};
-  for (std::size_t k = 0; k < second.size(); ++k)
-    EXPECT_EQ(j["ex5_1_second_order_" + std::to_string(k + 1) + "_verdict"].get<std::string>(), second[k]);
-}
-
-TEST(Chapter5, Exercise52RouthAndRootsAgree) {
-  const json j = ctl_test::run_json("ch05_stability");
-  // s³ + s² + s - 1: first column 1, 1, 2, -1: one sign change.
-  EXPECT_EQ(j["ex5_2_1_sign_changes"].get<int>(), 1);
-  EXPECT_EQ(j["ex5_2_1_rhp_roots"].get<int>(), 1);
-  EXPECT_FALSE(j["ex5_2_1_stable"].get<bool>());
-  for (const auto& z : cvec(j["ex5_2_1_roots"])) EXPECT_LT(std::abs(polyval({1, 1, 1, -1}, z)), 1e-12);
-  // s⁵ + s⁴ + s³ + s² + s + 1 = (s + 1)(s⁴ + s² + 1): roots -1, ±1/2 ± j√3/2; zero row in s³.
-  EXPECT_EQ(j["ex5_2_2_sign_changes"].get<int>(), 2);
-  EXPECT_EQ(j["ex5_2_2_imaginary_axis_roots"].get<int>(), 0);
-  EXPECT_EQ(j["ex5_2_2_rhp_roots"].get<int>(), 2);
-  EXPECT_FALSE(j["ex5_2_2_stable"].get<bool>());
-  const double h = std::sqrt(3.0) / 2;
-  expect_same_set(cvec(j["ex5_2_2_roots"]), {-1.0, cd(0.5, h), cd(0.5, -h), cd(-0.5, h), cd(-0.5, -h)}, 1e-10);
-}
-
-TEST(Chapter5, Exercise53RepeatedPole) {
-  const json j = ctl_test::run_json("ch05_stability");
-  Eigen::Matrix4d A;
-  A << 0, 1, 3, -1, 0, -1, -2, 2, -1, 0, -2, -1, -1, 0, -3, 0;
-  // |sI - A| at a few points by a determinant, against the printed polynomial.
-  const std::vector<double> p = vec(j["ex5_3_charpoly"]);
-  ASSERT_EQ(p.size(), 5u);
-  for (double s : {-3.0, 0.5, 2.0, 7.0})
-    EXPECT_NEAR(polyval(p, s).real(), (s * Eigen::Matrix4d::Identity() - A).determinant(), 1e-9);
-  // = (s - 1)(s + 1)²(s + 2): the double root is printed as its mean, accurate to rounding.
-  expect_same_set(cvec(j["ex5_3_poles"]), {1.0, -1.0, -1.0, -2.0}, 1e-10);
-  EXPECT_EQ(vec(j["ex5_3_multiplicities"]), (std::vector<double>{1, 2, 1}));
-  EXPECT_EQ(j["ex5_3_rhp"].get<int>(), 1);
-  EXPECT_FALSE(j["ex5_3_stable"].get<bool>());
-}
-
 // --- chapter 6 ------------------------------------------------------------------------------------
 
 TEST(Chapter6, FeedbackAndSteadyStateErrors) {
