@@ -527,13 +527,21 @@ TEST(Ex06Solution, SameNumbersAsTheChapterProgram) {
   }
 }
 
-// 演習3 on the lecture's data: the numbers of the chapter program ch03_system_representation (held
-// to the lecture by its program test): f(t) of 1/s, K/(s + T), w/(s² + w²) (corrected, ERRATA) and
-// 1/(s² + s + 1) for K = 2, T = 3, w = 2 at t = 0, 0.5, 1, 2; the realizations of 演習3-3 and
-// (3-17) with C(sI - A)⁻¹B = 2/(s² + 3s + 2). 演習3-1: every numerical integral equals F(s).
-TEST(Ex03Solution, SameNumbersAsTheChapterProgram) {
+// c(sI - A)⁻¹b + d of a program's {A, B, C, D} at s, by a dense solve.
+std::complex<double> ss_at(const json& sys, std::complex<double> s) {
+  const MatrixXd A = mat(sys["A"]);
+  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(A.rows(), A.cols()) - A.cast<std::complex<double>>();
+  const Eigen::MatrixXcd x = M.partialPivLu().solve(mat(sys["B"]).cast<std::complex<double>>());
+  return (mat(sys["C"]).cast<std::complex<double>>() * x)(0, 0) + mat(sys["D"])(0, 0);
+}
+
+// 演習3 on the lecture's data against closed forms: 3-1 every numerical integral equals F(s); 3-2
+// f(t) of 1/s, K/(s + T), w/(s² + w²) (corrected, ERRATA) and 1/(s² + s + 1) for K = 2, T = 3,
+// w = 2 is 1, 2e^{-3t}, sin 2t and e^{-t/2} sin(√3 t/2)/(√3/2) (and F = 1 the impulse δ(t)); 3-3
+// each state equation realizes its G(s) with deg den states; 3-4 (3-17) for a = 3, b = 2, c = 2 and
+// C(sI - A)⁻¹B = 2/(s² + 3s + 2).
+TEST(Ex03Solution, ClosedFormsOfTheLecturesData) {
   if (!have("ex03_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json ch = ctl_test::run_json("ch03_system_representation");
   const json ex = ctl_test::run_json("ex03_solution")["items"];
   for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
   const std::vector<double> s = vec(ex["1"]["s"]);
@@ -546,20 +554,32 @@ TEST(Ex03Solution, SameNumbersAsTheChapterProgram) {
   ASSERT_EQ(inv.size(), 5u);
   EXPECT_EQ(vec(inv[0]["direct"]), std::vector<double>{1.0});  // F = 1: the impulse δ(t)
   EXPECT_TRUE(inv[0]["residues"].empty());
-  const char* keys[] = {"ex3_2_one_over_s", "ex3_2_K_over_s_plus_T", "ex3_2_w_over_s2_plus_w2", "ex3_2_one_over_s2_s_1"};
-  for (std::size_t k = 0; k < 4; ++k) {
-    const std::vector<double> got = vec(inv[k + 1]["f"]), want = vec(ch[keys[k]]);
-    ASSERT_EQ(got.size(), want.size()) << keys[k];
-    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], 1e-12) << keys[k] << " " << i;
+  const double w = std::sqrt(3.0) / 2.0;
+  const std::vector<std::function<double(double)>> f{[](double) { return 1.0; }, [](double t) { return 2.0 * std::exp(-3.0 * t); },
+                                                     [](double t) { return std::sin(2.0 * t); },
+                                                     [w](double t) { return std::exp(-t / 2) * std::sin(w * t) / w; }};
+  const std::vector<double> t{0.0, 0.5, 1.0, 2.0};
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    const std::vector<double> got = vec(inv[k + 1]["f"]);
+    ASSERT_EQ(got.size(), t.size()) << k;
+    for (std::size_t i = 0; i < t.size(); ++i) EXPECT_NEAR(got[i], f[k](t[i]), 1e-12) << k << " at t = " << t[i];
   }
-  for (std::size_t k = 0; k < 2; ++k) {
-    const json& mine = ex["3"]["systems"][k];
-    const json& theirs = ch["ex3_3_" + std::to_string(k + 1)];
-    for (const char* m : {"A", "B", "C", "D"}) EXPECT_LT(max_abs(mat(mine[m]) - mat(theirs[m])), 1e-15) << k << " " << m;
+  const std::vector<std::pair<std::vector<double>, std::vector<double>>> G{{{1}, {1, 1, 1, 2}}, {{1, 1}, {1, 1, 1}}};
+  ASSERT_EQ(ex["3"]["systems"].size(), G.size());
+  for (std::size_t k = 0; k < G.size(); ++k) {
+    const json& sys = ex["3"]["systems"][k];
+    EXPECT_EQ(static_cast<std::size_t>(mat(sys["A"]).rows()), G[k].second.size() - 1) << k;
+    for (std::complex<double> z : {std::complex<double>(0.3, 0.9), std::complex<double>(-1.4, 2.2)}) {
+      const std::complex<double> want = ctl_test::polyval(G[k].first, z) / ctl_test::polyval(G[k].second, z);
+      EXPECT_LT(std::abs(ss_at(sys, z) - want), 1e-12) << k << " at " << z;
+    }
   }
-  for (const char* m : {"A", "B", "C"}) EXPECT_LT(max_abs(mat(ex["4"]["state_space"][m]) - mat(ch["eq3_17"][m])), 1e-15) << m;
-  EXPECT_EQ(vec(ex["4"]["G"]["num"]), vec(ch["ex3_4_G"]["num"]));
-  EXPECT_EQ(vec(ex["4"]["G"]["den"]), vec(ch["ex3_4_G"]["den"]));
+  const json& back = ex["4"];
+  EXPECT_EQ(mat(back["state_space"]["A"]), (MatrixXd(2, 2) << 0, 1, -2, -3).finished());  // [0 1; -b -a]
+  EXPECT_EQ(mat(back["state_space"]["B"]), (MatrixXd(2, 1) << 0, 2).finished());         // (0, c)
+  EXPECT_EQ(mat(back["state_space"]["C"]), (MatrixXd(1, 2) << 1, 0).finished());
+  for (std::complex<double> z : {std::complex<double>(0.3, 0.9), std::complex<double>(-1.4, 2.2)})
+    EXPECT_LT(std::abs(tf_at(back["G"], z) - 2.0 / (z * z + 3.0 * z + 2.0)), 1e-12) << z;
 }
 
 }  // namespace

@@ -165,28 +165,19 @@ TEST(Chapter3, TransferFunctionsOfTheLecture) {
   // poles of s² + 0.5 s + 2: -1/4 ± j√(2 - 1/16)
   expect_same_set(cvec(j["eq3_8_poles"]), {cd(-0.25, std::sqrt(2 - 0.0625)), cd(-0.25, -std::sqrt(2 - 0.0625))}, 1e-12);
   expect_tf(j["eq3_11_T"], {1}, {1, 3});  // (1/(s+1)) / (1 + 2/(s+1))
-  expect_tf(j["ex3_4_G"], {2}, {1, 3, 2});  // (3-12) with a = 3, b = 2, c = 2
+  // (3-12) of (3-1) divided by m = 1: a = 0.5, b = 2, c = 1
+  expect_tf(j["eq3_12_G"], {1}, {1, 0.5, 2});
+  expect_tf(j["eq3_20_G"], {1}, {1, 0.5, 2});
   expect_tf(j["eq3_27_G_before"], {1}, {1, 3, 2});
   expect_tf(j["eq3_27_G_after"], {1}, {1, 3, 2});
-  const Eigen::MatrixXd A = mat(j["eq3_17"]["A"]);
-  EXPECT_EQ(A, (Eigen::MatrixXd(2, 2) << 0, 1, -2, -3).finished());
-  EXPECT_EQ(mat(j["eq3_17"]["B"]), (Eigen::MatrixXd(2, 1) << 0, 2).finished());  // c in B (3-17)
-  // controllable canonical form (7-7) of 2/(s²+3s+2): companion with last row (-2, -3), B = e2, c in C
-  EXPECT_EQ(mat(j["tf2ss"]["A"]), (Eigen::MatrixXd(2, 2) << 0, 1, -2, -3).finished());
-  EXPECT_EQ(mat(j["tf2ss"]["B"]), (Eigen::MatrixXd(2, 1) << 0, 1).finished());
-  EXPECT_EQ(mat(j["tf2ss"]["C"]), (Eigen::MatrixXd(1, 2) << 2, 0).finished());
-}
-
-TEST(Chapter3, InverseLaplaceTransforms) {
-  const json j = ctl_test::run_json("ch03_system_representation");
-  const std::vector<double> t{0.0, 0.5, 1.0, 2.0};
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    EXPECT_NEAR(vec(j["ex3_2_one_over_s"])[k], 1.0, 1e-12);
-    EXPECT_NEAR(vec(j["ex3_2_K_over_s_plus_T"])[k], 2.0 * std::exp(-3.0 * t[k]), 1e-12);
-    EXPECT_NEAR(vec(j["ex3_2_w_over_s2_plus_w2"])[k], std::sin(2.0 * t[k]), 1e-12);
-    const double w = std::sqrt(3.0) / 2.0;
-    EXPECT_NEAR(vec(j["ex3_2_one_over_s2_s_1"])[k], std::exp(-t[k] / 2) * std::sin(w * t[k]) / w, 1e-12);
-  }
+  const Eigen::MatrixXd A = (Eigen::MatrixXd(2, 2) << 0, 1, -2, -0.5).finished(), B = (Eigen::MatrixXd(2, 1) << 0, 1).finished();
+  EXPECT_EQ(mat(j["eq3_17"]["A"]), A);  // (3-17): [0 1; -b -a]
+  EXPECT_EQ(mat(j["eq3_17"]["B"]), B);  // (0, c)
+  EXPECT_EQ(mat(j["eq3_17"]["C"]), (Eigen::MatrixXd(1, 2) << 1, 0).finished());
+  // controllable canonical form (7-7): companion with last row (-b, -a), B = e2, c in C
+  EXPECT_EQ(mat(j["tf2ss"]["A"]), A);
+  EXPECT_EQ(mat(j["tf2ss"]["B"]), B);
+  EXPECT_EQ(mat(j["tf2ss"]["C"]), (Eigen::MatrixXd(1, 2) << 1, 0).finished());
 }
 
 // --- chapter 4 ------------------------------------------------------------------------------------
