@@ -1,7 +1,8 @@
 // Chapter 2 運動方程式 (equations of motion): Newton's law (2-1), Lagrange's equation (2-8) from
 // the principle of least action (2-2)-(2-7), the Lagrangian L = T - U (2-9)-(2-11), energy
 // conservation (2-12)-(2-17), Lagrange's equations with dissipation and forces (2-18), (2-19), and
-// the falling mass (2-20)-(2-26); the pendulum of 演習2 by Newton and by Lagrange.
+// the falling mass (2-20)-(2-26), with the energy (2-17) along its fall; 演習2 (ex02), the
+// pendulum by Newton and by Lagrange, at the end (chapter_exercise.hpp).
 // A readable script over the ctl library: a Lagrangian is written once and lagrangian_system
 // derives the equations of motion by automatic differentiation (mechanics.hpp).
 #include <ctl/ctl.hpp>
@@ -10,21 +11,17 @@
 #include <string>
 #include <vector>
 
+#include "chapter_exercise.hpp"
 #include "chapter_tools.hpp"
 
 using program::time_axes;
-using chapter::sig;
-using chapter::to_vector;
 using ctl::vec;
 using program::Report;
-using program::Text;
 using Eigen::VectorXd;
 
 namespace {
 
 constexpr double kG = 9.81;  // g [m/s²]
-
-std::string fmt(double x, int digits = 6) { return program::format_number(x, digits); }
 
 // F = (u): the input is the generalized force on the one coordinate.
 struct Force {
@@ -48,7 +45,7 @@ void newton_and_lagrange(Report& r) {
           "書くだけでよい。"});
 }
 
-// 2-5, (2-20)-(2-26): the falling mass.
+// 2-5, (2-20)-(2-26): the falling mass; (2-15)-(2-17) along its free fall.
 void falling_mass(Report& r) {
   r.section("2-5", {"Equation of motion of a mass (2-20)-(2-26)", "質点の運動方程式"});
   const double m = 2.0, F = 5.0, x = 3.0, xd = -1.5;
@@ -68,67 +65,34 @@ void falling_mass(Report& r) {
   r.json("eq2_20_m", m);
   r.json("eq2_20_F", F);
   r.conclusion({"(2-25) and (2-26) are the same equation", "(2-25) と (2-26) は同じ式である"});
-}
 
-// The pendulum of 演習2-1 (θ from the downward vertical), by Newton and by Lagrange, and the
-// energy conservation (2-15)-(2-17) along its motion.
-void pendulum(Report& r) {
-  r.section("演習2-1", {"The pendulum by Newton and by Lagrange", "振り子の運動方程式 (ニュートンとラグランジュ)"});
-  const double m = 0.5, l = 0.8;
-  r.text({"Mass m = 0.5 kg on a massless rod of length l = 0.8 m, angle θ from the downward vertical. Newton along the "
-          "tangent: m l θ̈ = -m g sin θ. Lagrange: T = ½ m l² θ̇², U = -m g l cos θ.",
-          "質量 m = 0.5 kg、長さ l = 0.8 m の (質量のない) 棒の振り子。θ は鉛直下向きから測る。ニュートン (接線方向): "
-          "m l θ̈ = -m g sin θ。ラグランジュ: T = ½ m l² θ̇²、U = -m g l cos θ。"},
-         true);
-  auto L = [m, l](const auto& q, const auto& qd) {
-    using std::cos;
-    return 0.5 * m * l * l * qd[0] * qd[0] + m * kG * l * cos(q[0]);
-  };
-  const auto pend = ctl::lagrangian_system(1, 0, L);
-  const std::vector<double> angles{-2.0, -0.5, 0.0, 0.5, 1.0, 2.5};
-  std::vector<double> lagrange, newton;
-  std::vector<std::vector<std::string>> rows;
-  for (double th : angles) {
-    lagrange.push_back(pend.accelerations(vec({th}), vec({0.3}), VectorXd(0))(0));
-    newton.push_back(-kG / l * std::sin(th));
-    rows.push_back({fmt(th, 3), fmt(newton.back()), fmt(lagrange.back()), fmt(sig(std::abs(newton.back() - lagrange.back())), 2)});
-  }
-  r.table({"θ [rad]", "θ̈ Newton", "θ̈ Lagrange", "|difference|"}, rows);
-  r.json("ex2_1_theta", to_vector(angles));
-  r.json("ex2_1_newton", to_vector(newton));
-  r.json("ex2_1_lagrange", to_vector(lagrange));
-  const ctl::Jacobians lin = pend.jacobians(vec({0.0, 0.0}), VectorXd(0));
-  const double omega = std::sqrt(-lin.A(1, 0));
-  r.value("ex2_1_omega", {"small swings: θ̈ = -(g/l)θ, natural frequency √(g/l)", "微小振動: θ̈ = -(g/l)θ、固有角振動数 √(g/l)"},
-          omega, "rad/s");
-  r.value("ex2_1_period", {"period 2π/ω", "周期 2π/ω"}, 2 * std::acos(-1.0) / omega, "s");
-  r.json("ex2_1_m", m);
-  r.json("ex2_1_l", l);
-
-  // (2-15)-(2-17): E = q̇ ∂L/∂q̇ - L = T + U stays constant along the motion.
+  // (2-15)-(2-17): without F the system is conservative; E = ẋ ∂L/∂ẋ - L = T + U along the motion.
+  r.section("2-3", {"Conservation of energy (2-14)-(2-17): the mass of 2-5 falling freely (F = 0)",
+                    "力学的エネルギー保存則 (2-5 の質点の自由落下、F = 0)"});
   ctl::OdeOptions opt;
   opt.rtol = 1e-11;
   opt.atol = 1e-12;
-  opt.t_out = VectorXd::LinSpaced(501, 0.0, 10.0);
-  const VectorXd x0 = vec({2.5, 0.0});
-  const ctl::Trajectory run = ctl::dopri45([&](double, const VectorXd& x) { return pend.derivative(x, VectorXd(0)); }, x0, 0.0, 10.0, opt);
+  opt.t_out = VectorXd::LinSpaced(61, 0.0, 0.6);  // it reaches x = 0 at t ≈ 0.64 s
+  const VectorXd x0 = vec({x, xd});
+  const ctl::Trajectory run =
+      ctl::dopri45([&](double, const VectorXd& s) { return body.derivative(s, vec({0.0})); }, x0, 0.0, 0.6, opt);
   VectorXd E(run.t.size());
-  for (Eigen::Index k = 0; k < run.t.size(); ++k) E[k] = pend.energy(run.x.row(k).head(1).transpose(), run.x.row(k).tail(1).transpose());
-  const double E0 = pend.energy(x0.head(1), x0.tail(1));
-  const double drift = (E.array() - E0).abs().maxCoeff() / std::abs(E0);
-  r.value("eq2_17_energy",
-          {"energy T + U at θ(0) = 2.5 rad, θ̇(0) = 0 (2-17)", "θ(0) = 2.5 rad、θ̇(0) = 0 でのエネルギー T + U (2-17)"}, E0,
-          "J");
+  for (Eigen::Index k = 0; k < run.t.size(); ++k) E[k] = body.energy(run.x.row(k).head(1).transpose(), run.x.row(k).tail(1).transpose());
+  const double E0 = body.energy(x0.head(1), x0.tail(1));
+  r.json("eq2_17_x0", x0);
+  r.value("eq2_17_energy", {"energy T + U at x(0) = 3 m, ẋ(0) = -1.5 m/s (2-17)", "x(0) = 3 m、ẋ(0) = -1.5 m/s でのエネルギー T + U (2-17)"},
+          E0, "J");
   r.value("eq2_17_energy_drift",
-          {"largest relative change of T + U over 10 s (dopri45, rtol 1e-11)", "10 s 間の T + U の最大相対変化 (dopri45、rtol 1e-11)"},
-          sig(drift));
-  program::Axes th = time_axes(r.tr({"θ(t) of the pendulum from 2.5 rad", "2.5 rad からの振り子の θ(t)"}), "θ [rad]");
-  th.plot("θ", run.t, run.x.col(0));
+          {"largest relative change of T + U over 0.6 s (dopri45, rtol 1e-11)", "0.6 s 間の T + U の最大相対変化 (dopri45、rtol 1e-11)"},
+          (E.array() - E0).abs().maxCoeff() / std::abs(E0));
+  program::Axes fall = time_axes(r.tr({"x(t) of the falling mass", "落下する質点の x(t)"}), "x [m]");
+  fall.plot("x", run.t, run.x.col(0));
   program::Axes en = time_axes(r.tr({"T + U (2-17)", "T + U (2-17)"}), "E [J]");
   en.plot("T + U", run.t, E);
-  r.figure(program::Figure{"ex2-1_pendulum", r.tr({"演習2-1 pendulum: motion and energy", "演習2-1 振り子: 運動とエネルギー"}), {th, en}});
-  r.conclusion({"Newton and Lagrange give the same θ̈; T + U is conserved to integration accuracy, as (2-17) says",
-                "ニュートンとラグランジュの θ̈ は一致し、T + U は (2-17) のとおり積分精度で保存される"});
+  r.figure(program::Figure{"eq2-17_falling_mass_energy",
+                           r.tr({"(2-17) the falling mass: motion and energy", "(2-17) 落下する質点: 運動とエネルギー"}), {fall, en}});
+  r.conclusion({"T + U is conserved to integration accuracy, as (2-17) says: U = m g x turns into T = ½ m ẋ²",
+                "T + U は (2-17) のとおり積分精度で保存される: U = m g x が T = ½ m ẋ² に変わる"});
 }
 
 // 2-4, (2-18), (2-19): dissipation and forces; the spring-mass-damper of (3-1).
@@ -159,19 +123,20 @@ int main(int argc, char** argv) {
   const program::ProgramInfo info{
       "ch02_equations_of_motion",
       {"Equations of motion", "運動方程式"},
-      "2-1 .. 2-5, (2-1)-(2-26), 演習2-1",
+      "2-1 .. 2-5, (2-1)-(2-26), 演習2 (ex02)",
       {{"eq2_20_m, eq2_20_F", "the falling mass: m [kg] and the force F [N] (at x = 3 m, xdot = -1.5 m/s)"},
        {"eq2_23_mass, eq2_24_bias", "d2L/dxdot2 and -dL/dx of (2-22)"},
        {"eq2_25_acceleration, eq2_26_acceleration", "xddot from Lagrange (2-25) and from Newton (2-26)"},
-       {"ex2_1_m, ex2_1_l, ex2_1_theta, ex2_1_newton, ex2_1_lagrange", "the pendulum: thetaddot at theta (thetadot = 0.3)"},
-       {"ex2_1_omega, ex2_1_period", "sqrt(g/l) from the linearization, and 2 pi / omega"},
-       {"eq2_17_energy, eq2_17_energy_drift", "T + U from theta(0) = 2.5 rad and its largest relative change over 10 s"},
-       {"eq2_18_m, eq2_18_c, eq2_18_k, eq2_18_A, eq2_18_B", "spring-mass-damper (3-1) from (2-18), (2-19)"}}};
+       {"eq2_17_x0, eq2_17_energy, eq2_17_energy_drift",
+        "the free fall (F = 0) from (x, xdot) = (3, -1.5): T + U and its largest relative change over 0.6 s"},
+       {"eq2_18_m, eq2_18_c, eq2_18_k, eq2_18_A, eq2_18_B", "spring-mass-damper (3-1) from (2-18), (2-19)"},
+       {"exercise", "演習2 with solutions/ built: program (ex02_solution) and items {1, 2} as ex02_solution --json "
+                    "writes them; otherwise program (ex02) and reference: absent"}}};
   return program::run_program(argc, argv, info, [](Report& r) {
     r.chapter("2", {"Equations of motion", "運動方程式"});
     newton_and_lagrange(r);
     dissipation(r);
     falling_mass(r);
-    pendulum(r);
+    chapter::exercise_items(r, {"1", "2"});
   });
 }

@@ -527,6 +527,52 @@ TEST(Ex06Solution, SameNumbersAsTheChapterProgram) {
   }
 }
 
+// 演習2 on the lecture's data against closed forms: the pendulum's θ̈ = -(g/l) sin θ by Newton and by
+// Lagrange at every state; the derivatives 2t, eᵗ, 1/t, -1/(t + 1)², cos t and m v v̇ of item 3,
+// and ∂L/∂ẋ = ∂L/∂ẏ = m(ẋ + ẏ), d/dt of both m(ẍ + ÿ) along the polynomial motions of item 4.
+TEST(Ex02Solution, ClosedFormsOfTheLecturesData) {
+  if (!have("ex02_solution")) GTEST_SKIP() << "no solutions/ in this course";
+  const json data = ctl_test::lecture_input("ex02");
+  const json ex = ctl_test::run_json("ex02_solution")["items"];
+  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
+  const double l = num(data["pendulum"]["l"]), g = num(data["pendulum"]["g"]);
+  const json& states = data["states"];
+  ASSERT_GE(states.size(), 3u);
+  for (const char* id : {"1", "2"}) {
+    const std::vector<double> acc = vec(ex[id]["theta_ddot"]);
+    ASSERT_EQ(acc.size(), states.size()) << id;
+    for (std::size_t k = 0; k < acc.size(); ++k) EXPECT_NEAR(acc[k], -g / l * std::sin(num(states[k][0])), 1e-12) << id << " " << k;
+  }
+  // p(t), p'(t), p''(t) of descending coefficients
+  auto poly = [](const json& c, double t, int derivative) {
+    const std::vector<double> p = vec(c);
+    double v = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const int power = static_cast<int>(p.size() - 1 - i);
+      if (power < derivative) continue;
+      double f = 1.0;
+      for (int d = 0; d < derivative; ++d) f *= power - d;
+      v += f * p[i] * std::pow(t, power - derivative);
+    }
+    return v;
+  };
+  const double m = num(data["mass"]);
+  const std::vector<double> t = vec(ex["3"]["t"]);
+  ASSERT_EQ(t, vec(data["times"]));
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const double s = t[k];
+    EXPECT_NEAR(vec(ex["3"]["t_squared"])[k], 2 * s, 1e-12);
+    EXPECT_NEAR(vec(ex["3"]["exp"])[k], std::exp(s), 1e-12);
+    EXPECT_NEAR(vec(ex["3"]["log"])[k], 1 / s, 1e-12);
+    EXPECT_NEAR(vec(ex["3"]["inverse"])[k], -1 / ((s + 1) * (s + 1)), 1e-12);
+    EXPECT_NEAR(vec(ex["3"]["sin"])[k], std::cos(s), 1e-12);
+    EXPECT_NEAR(vec(ex["3"]["kinetic"])[k], m * poly(data["v"], s, 0) * poly(data["v"], s, 1), 1e-10);
+    const double qdot = poly(data["x"], s, 1) + poly(data["y"], s, 1), qddot = poly(data["x"], s, 2) + poly(data["y"], s, 2);
+    for (const char* key : {"dL_dxdot", "dL_dydot"}) EXPECT_NEAR(vec(ex["4"][key])[k], m * qdot, 1e-10) << key;
+    for (const char* key : {"ddt_dL_dxdot", "ddt_dL_dydot"}) EXPECT_NEAR(vec(ex["4"][key])[k], m * qddot, 1e-10) << key;
+  }
+}
+
 // c(sI - A)⁻¹b + d of a program's {A, B, C, D} at s, by a dense solve.
 std::complex<double> ss_at(const json& sys, std::complex<double> s) {
   const MatrixXd A = mat(sys["A"]);

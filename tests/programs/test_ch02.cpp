@@ -1,6 +1,6 @@
 // The chapter 2 program (運動方程式): its Lagrange-derived equations agree with Newton's, written
-// here by hand: the falling mass (2-25) = (2-26), the pendulum θ̈ = -(g/l) sin θ with ω = √(g/l),
-// energy conservation (2-17), and the spring-mass-damper (3-1) from (2-18), (2-19).
+// here by hand: the falling mass (2-25) = (2-26), energy conservation (2-17) along its free fall,
+// and the spring-mass-damper (3-1) from (2-18), (2-19). (The pendulum of 演習2: tests/exercises.)
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -32,21 +32,12 @@ TEST(Chapter2, FallingMass_2_20_to_2_26) {
   EXPECT_NEAR(num(j["eq2_26_acceleration"]), F / m - g, 1e-12);
 }
 
-TEST(Chapter2, PendulumByNewtonAndLagrange) {
-  const auto& j = program();
-  const double l = num(j["ex2_1_l"]);
-  const std::vector<double> th = vec(j["ex2_1_theta"]), lag = vec(j["ex2_1_lagrange"]);
-  ASSERT_EQ(th.size(), lag.size());
-  ASSERT_GE(th.size(), 3u);
-  for (std::size_t i = 0; i < th.size(); ++i) EXPECT_NEAR(lag[i], -g / l * std::sin(th[i]), 1e-12) << th[i];
-  EXPECT_NEAR(num(j["ex2_1_omega"]), std::sqrt(g / l), 1e-12);
-  EXPECT_NEAR(num(j["ex2_1_period"]), 2 * std::acos(-1.0) * std::sqrt(l / g), 1e-12);
-}
-
 TEST(Chapter2, EnergyIsConserved_2_17) {
   const auto& j = program();
-  const double m = num(j["ex2_1_m"]), l = num(j["ex2_1_l"]);
-  EXPECT_NEAR(num(j["eq2_17_energy"]), -m * g * l * std::cos(2.5), 1e-12);  // T = 0 at rest
+  const double m = num(j["eq2_20_m"]);
+  const std::vector<double> x0 = vec(j["eq2_17_x0"]);
+  ASSERT_EQ(x0.size(), 2u);
+  EXPECT_NEAR(num(j["eq2_17_energy"]), 0.5 * m * x0[1] * x0[1] + m * g * x0[0], 1e-12);  // T + U at the start
   EXPECT_LT(num(j["eq2_17_energy_drift"]), 1e-8);
 }
 
