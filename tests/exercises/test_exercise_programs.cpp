@@ -527,6 +527,44 @@ TEST(Ex06Solution, SameNumbersAsTheChapterProgram) {
   }
 }
 
+// 演習1 on the lecture's data: 2¹⁰⁰ exactly and as a double, N[2¹⁰⁰, 2], π/2, the complex powers
+// (exact: every product involves only 0 and ±1); the roots of x³ + x² + 1 (its real root by
+// Cardano's formula, computed here, among them) and x⁵ + x² + 1 satisfy their polynomials; the
+// RK4 solution of x' + x = 1 against x = 1 - e^{-t}.
+TEST(Ex01Solution, ClosedFormsOfTheLecturesData) {
+  if (!have("ex01_solution")) GTEST_SKIP() << "no solutions/ in this course";
+  const json ex = ctl_test::run_json("ex01_solution")["items"];
+  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
+  using cd = std::complex<double>;
+  EXPECT_EQ(ex["1"]["power_exact"].get<std::string>(), "1267650600228229401496703205376");
+  EXPECT_EQ(num(ex["1"]["power"]), std::ldexp(1.0, 100));
+  EXPECT_EQ(num(ex["1"]["power_rounded"]), 1.3e30);
+  EXPECT_DOUBLE_EQ(num(ex["1"]["pi_over"]), std::acos(-1.0) / 2);
+  const std::vector<cd> z = ctl_test::cvec(json::array({ex["1"]["i_squared"], ex["1"]["i_cubed"], ex["1"]["z_squared"]}));
+  EXPECT_EQ(z, (std::vector<cd>{cd(-1, 0), cd(0, -1), cd(0, 2)}));
+  const json& roots = ex["2"]["roots"];
+  ASSERT_EQ(roots.size(), 2u);
+  const std::vector<double> cubic{1, 1, 0, 1}, quintic{1, 0, 0, 1, 0, 1};
+  const std::vector<cd> rc = ctl_test::cvec(roots[0]), rq = ctl_test::cvec(roots[1]);
+  ASSERT_EQ(rc.size(), 3u);
+  ASSERT_EQ(rq.size(), 5u);
+  for (const cd& r : rc) EXPECT_LT(std::abs(ctl_test::polyval(cubic, r)), 1e-13) << r;
+  for (const cd& r : rq) EXPECT_LT(std::abs(ctl_test::polyval(quintic, r)), 1e-13) << r;
+  // x = t - 1/3 gives t³ + pt + q = 0, p = -1/3, q = 29/27, and t = ∛(-q/2 + √D) + ∛(-q/2 - √D), D = (q/2)² + (p/3)³ > 0
+  const double p = -1.0 / 3.0, q = 29.0 / 27.0, D = q * q / 4 + p * p * p / 27;
+  const double cardano = std::cbrt(-q / 2 + std::sqrt(D)) + std::cbrt(-q / 2 - std::sqrt(D)) - 1.0 / 3.0;
+  double nearest = INFINITY;
+  for (const cd& r : rc) nearest = std::min(nearest, std::abs(r - cardano));
+  EXPECT_LT(nearest, 1e-13);
+  const std::vector<double> t = vec(ex["3"]["t"]), x = vec(ex["3"]["closed_form"]), rk4 = vec(ex["3"]["rk4"]);
+  ASSERT_EQ(x.size(), t.size());
+  ASSERT_EQ(rk4.size(), t.size());
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_NEAR(x[k], 1.0 - std::exp(-t[k]), 1e-15) << t[k];
+    EXPECT_NEAR(rk4[k], x[k], 1e-6) << t[k];  // RK4 with h = 0.1: error of order h⁴
+  }
+}
+
 // 演習2 on the lecture's data against closed forms: the pendulum's θ̈ = -(g/l) sin θ by Newton and by
 // Lagrange at every state; the derivatives 2t, eᵗ, 1/t, -1/(t + 1)², cos t and m v v̇ of item 3,
 // and ∂L/∂ẋ = ∂L/∂ẏ = m(ẋ + ẏ), d/dt of both m(ẍ + ÿ) along the polynomial motions of item 4.
