@@ -1,8 +1,9 @@
 // The exercise programs as a student runs them: the skeletons show every item open with its
 // hint, the driver's options (--item, --input, --json, --help) behave, one item's error does not
 // stop the others; and the reference solutions on the lecture's data reproduce the lecture's
-// numbers for 演習8 — the closed forms of 8-1 and the values the chapter program ch08_regulator
-// prints for 演習8-2 .. 8-6 (the program tests hold those to the lecture).
+// numbers: for 演習1 .. 5 against closed forms computed here, for 演習8 the closed forms of 8-1
+// and the values the chapter program ch08_regulator prints for 演習8-2 .. 8-6 (the program tests
+// hold those to the lecture).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
