@@ -30,6 +30,10 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kPencilConditionR = 1e4;
 // Below this reciprocal condition of X11 the CARE is solved again in the scaling of X itself.
 constexpr double kRetryRcond = 1e-8;
+// Newton-Kleinman steps at most: quadratic convergence takes a residual of 1e-2 to rounding level
+// in about four (CAREX 2.6 at eps = 1e7 starts there: the Schur solution of its badly scaled
+// Hamiltonian has a relative error of 1e-3).
+constexpr int kNewtonSteps = 6;
 
 double pow2_near(double x) { return std::ldexp(1.0, static_cast<int>(std::lround(std::log2(x)))); }
 
@@ -403,8 +407,8 @@ struct RefineInfo {
 };
 
 // Newton-Kleinman refinement of a solution in the scaled coordinates: Ac'Δ + ΔAc = -Res(Y),
-// Ac = A - GY (one Schur form and one dtrsyl per step), at most two steps, each kept only when
-// it lowers the residual.
+// Ac = A - GY (one Schur form and one dtrsyl per step), at most kNewtonSteps steps, each kept
+// only when it lowers the residual, continued while it converges (the residual drops by 4x).
 CareSolved refine(const char* fn, const CareSetup& c, const CareCore& core, RefineInfo& info) {
   const CareData& s = c.s;
   MatrixXd Y = core.Y;
@@ -417,7 +421,7 @@ CareSolved refine(const char* fn, const CareSetup& c, const CareCore& core, Refi
     // information: a Newton step would solve for noise amplified by ‖Ω⁻¹‖ (CAREX 2.4: the
     // residual still drops while X degrades).
     info.at_rounding_level = Res.norm() <= 4 * residual_noise(s.A, s.Bl, s.Q, Y);
-    const bool stop = info.at_rounding_level || !converging || step == 2;
+    const bool stop = info.at_rounding_level || !converging || step == kNewtonSteps;
     if (step > 0 && stop) break;
     // Here stop means step 0: no Newton step follows, so the eigenvalues suffice.
     const MatrixXd Ac = s.A - s.Bl * (s.Bl.transpose() * Y);

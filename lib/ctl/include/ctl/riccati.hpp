@@ -47,9 +47,10 @@ struct CareResult {
 /// LAPACK dgges (Arnold and Laub 1984), so that R is never inverted. When the upper block of the
 /// subspace basis is ill conditioned (rcond < 1e-8: X itself badly scaled, e.g. long chains of
 /// integrators) the equation is solved once more with the states scaled by diag(X)^(-1/2).
-/// Up to two Newton-Kleinman steps (Kleinman 1968: one Lyapunov solve with the closed loop
+/// Up to six Newton-Kleinman steps (Kleinman 1968: one Lyapunov solve with the closed loop
 /// each) refine X; a step is taken only while the residual exceeds 4x its componentwise rounding
-/// level and kept only when it lowers the residual. (A, B) stabilizable is checked by the PBH
+/// level, kept only when it lowers the residual, and followed by another only while the residual
+/// drops at least 4x (the Schur solution of CAREX 2.6 at eps = 1e7, error 1e-3, takes four). (A, B) stabilizable is checked by the PBH
 /// test (7-6) when the solution fails (a stabilizing solution implies stabilizability).
 ///
 /// Throws DimensionError (sizes), ValueError (NaN/Inf, Q not symmetric, R not symmetric
