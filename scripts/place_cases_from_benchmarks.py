@@ -8,7 +8,8 @@ so the tests never need this script. Standard library only.
 Kept per case: the inputs (A, B, poles), the exact single-input gain where known (Ackermann in
 100-digit arithmetic) with the pole error of that exact gain rounded to double (the floor no
 double-precision gain can beat), and SciPy 1.10.1's place_poles results (YT and KNV0: status,
-pole error evaluated by a multiprecision eigensolver, eigenvector condition, K error vs exact).
+pole error evaluated by a multiprecision eigensolver, eigenvector condition, K error vs exact, and
+the gain K itself, on which the tests check their own high-precision pole error against SciPy's).
 
 Usage: /usr/bin/python3 scripts/place_cases_from_benchmarks.py path/to/place.json
 """
@@ -26,7 +27,7 @@ def scipy_block(run):
     if run is None:
         return None
     out = {"status": run["status"]}
-    for key in ("poles_maxrel_err_mp_eig", "closed_loop_eigvec_cond", "K_rel_err_vs_exact"):
+    for key in ("poles_maxrel_err_mp_eig", "closed_loop_eigvec_cond", "K_rel_err_vs_exact", "K"):
         if key in run:
             out[key] = run[key]
     return out

@@ -1,14 +1,22 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Header-only Boost.Multiprecision for the quad-precision eigenvalues of the placement benchmark's
+# pole error: support/high_precision.cpp, a library of its own so that Boost's compile definitions
+# stay out of the precompiled headers of the other test sources.
+find_package(Boost 1.68 REQUIRED)
+add_library(ctl_test_high_precision STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/high_precision.cpp)
+target_link_libraries(ctl_test_high_precision PRIVATE Boost::headers Eigen3::Eigen ctl_warnings)
 
 # Helpers shared by the test suites: running a program as a child process, reading its JSON.
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+list(FILTER SUPPORT_SOURCES EXCLUDE REGEX "high_precision\\.cpp$")
 # The checkout's and the programs' folders, in one generated file (test_paths.hpp says why).
 configure_file(support/test_paths.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp @ONLY)
 add_library(ctl_test_support STATIC ${SUPPORT_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp)
 # Tests also read the models the programs share (chapters/*.hpp), e.g. the capstone's cart-pole.
 target_include_directories(ctl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/chapters)
 target_link_libraries(ctl_test_support PUBLIC ctl ctl_optimize ctl_program GTest::gtest ctl_warnings)
+target_link_libraries(ctl_test_support PUBLIC ctl_test_high_precision)
 # Test code (and the grader, which shares this precompiled header set) at -O1, after the build
 # type's -O3 on the command line: it compiles in about 60 % of the time, and what the tests
 # measure is the library's code, which stays at -O3 (docs/BUILD.md has the numbers). At -O1 gcc 12

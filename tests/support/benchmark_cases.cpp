@@ -1,0 +1,84 @@
+#include "benchmark_cases.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include "test_paths.hpp"
+
+namespace ctl_test {
+
+namespace {
+
+const nlohmann::json& data_file(const std::string& file) {
+  static std::map<std::string, nlohmann::json> cache;
+  auto it = cache.find(file);
+  if (it == cache.end()) {
+    std::ifstream in(source_dir() + "/tests/data/" + file);
+    if (!in) throw std::runtime_error("cannot read tests/data/" + file);
+    it = cache.emplace(file, nlohmann::json::parse(in)).first;
+  }
+  return it->second;
+}
+
+const nlohmann::json& null_json() {
+  static const nlohmann::json null;
+  return null;
+}
+
+}  // namespace
+
+const nlohmann::json& benchmark_cases(const std::string& family) {
+  return data_file(family + "_cases.json").at("cases");
+}
+
+const nlohmann::json& benchmark_case(const std::string& family, const std::string& name) {
+  for (const auto& c : benchmark_cases(family))
+    if (c.at("name") == name) return c;
+  ADD_FAILURE() << "no case " << name << " in tests/data/" << family << "_cases.json";
+  static const nlohmann::json empty = nlohmann::json::object();
+  return empty;
+}
+
+std::vector<std::string> benchmark_case_names(const std::string& family) {
+  std::vector<std::string> names;
+  for (const auto& c : benchmark_cases(family)) names.push_back(c.at("name").get<std::string>());
+  return names;
+}
+
+std::string gtest_case_name(const std::string& name) {
+  std::string out = name;
+  std::replace_if(
+      out.begin(), out.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
+  return out;
+}
+
+double octave_figure(const std::string& family, const std::string& name, const std::string& measure) {
+  for (const auto& f : data_file("octave_figures.json").at("figures"))
+    if (f.at("family") == family && f.at("case") == name && f.at("measure") == measure)
+      return f.at("value").get<double>();
+  return -1.0;
+}
+
+double peer_bar(double scipy, double octave, double fallback) {
+  double best = INFINITY;
+  for (double f : {scipy, octave})
+    if (f >= 0.0) best = std::min(best, f);
+  if (std::isinf(best)) return fallback;
+  return std::max(2.0 * best, 1e-14);
+}
+
+const nlohmann::json& known_limits() { return data_file("known_limits.json").at("limits"); }
+
+const nlohmann::json& known_limit(const std::string& family, const std::string& name) {
+  for (const auto& l : known_limits())
+    if (l.at("family") == family && l.at("case") == name) return l;
+  return null_json();
+}
+
+}  // namespace ctl_test
