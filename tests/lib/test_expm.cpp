@@ -5,17 +5,16 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "ctl/errors.hpp"
 #include "ctl/expm.hpp"
 
+#include "benchmark_cases.hpp"
 #include "expect_error.hpp"
-#include "test_paths.hpp"
+#include "json_values.hpp"
 #include "test_values.hpp"
 
 namespace {
@@ -280,43 +279,34 @@ TEST(Expm, StiffLowerTriangularDoesNotOverflow) {
 // SLICOT), copied with its high-precision references into tests/data/expm_cases.json by
 // scripts/expm_cases_from_benchmarks.py.
 
-namespace {
-MatrixXd matrix_from_json(const nlohmann::json& rows) {
-  const auto r = static_cast<Eigen::Index>(rows.size());
-  const auto c = static_cast<Eigen::Index>(rows.at(0).size());
-  MatrixXd M(r, c);
-  for (Eigen::Index i = 0; i < r; ++i)
-    for (Eigen::Index j = 0; j < c; ++j) M(i, j) = rows.at(static_cast<std::size_t>(i)).at(static_cast<std::size_t>(j)).get<double>();
-  return M;
-}
-}  // namespace
+// One test per case: ‖E - E_ref‖_F / ‖E_ref‖_F (the collection's rel_err) held to
+// max(2 × the better peer, 1e-14), or to the case's entry in tests/data/known_limits.json.
+class ExpmBenchmark : public ::testing::TestWithParam<std::string> {};
 
-TEST(Expm, BenchmarkCasesAtLeastAsAccurateAsSciPy) {
-  std::ifstream in(ctl_test::source_dir() + "/tests/data/expm_cases.json");
-  ASSERT_TRUE(in.good()) << "tests/data/expm_cases.json missing";
-  const nlohmann::json data = nlohmann::json::parse(in);
-  const auto& cases = data.at("cases");
-  ASSERT_EQ(cases.size(), 40u);
-  std::printf("%-42s %4s %10s %10s %10s %10s %10s\n", "case", "n", "cond", "ctl", "scipy", "eigen", "bound");
-  int count = 0;
-  for (const auto& c : cases) {
-    const std::string name = c.at("name").get<std::string>();
-    const MatrixXd A = matrix_from_json(c.at("A"));
-    const MatrixXd ref = matrix_from_json(c.at("E"));
-    const double cond = c.at("cond").get<double>();
-    const bool scipy_ok = !c.at("scipy_rel_err").is_null();
-    const double scipy_err = scipy_ok ? c.at("scipy_rel_err").get<double>() : std::nan("");
-    const MatrixXd E = ctl::expm(A);
-    const double err = rel_err(E, ref);
-    const MatrixXd E_eigen = A.exp();
-    const double eigen_err = rel_err(E_eigen, ref);
-    const double bound = std::max(scipy_ok ? 2 * scipy_err : 0.0, 50 * kEps * std::max(1.0, cond));
-    std::printf("%-42s %4d %10.2e %10.2e %10.2e %10.2e %10.2e\n", name.c_str(), static_cast<int>(A.rows()), cond, err,
-                scipy_err, eigen_err, bound);
-    ASSERT_TRUE(ref.allFinite()) << name;
-    EXPECT_TRUE(E.allFinite()) << name << ": non-finite result where the reference is finite";
-    EXPECT_LE(err, bound) << name;
-    ++count;
+TEST_P(ExpmBenchmark, AsAccurateAsTheBetterPeer) {
+  const std::string name = GetParam();
+  const nlohmann::json& c = ctl_test::benchmark_case("expm", name);
+  const MatrixXd A = ctl_test::mat(c.at("A"));
+  const MatrixXd ref = ctl_test::mat(c.at("E"));
+  ASSERT_TRUE(ref.allFinite()) << name;
+  const double scipy_err = c.at("scipy_rel_err").is_null() ? -1.0 : c.at("scipy_rel_err").get<double>();
+  const double octave_err = ctl_test::octave_figure("expm", name, "rel_err");
+  const nlohmann::json& limit = ctl_test::known_limit("expm", name);
+  const MatrixXd E = ctl::expm(A);
+  EXPECT_TRUE(E.allFinite()) << name << ": non-finite result where the reference is finite";
+  const double err = rel_err(E, ref);
+  // No peer figure (SciPy returns NaN on gh19584): the first-order bound 50 · cond · eps.
+  const double bar = ctl_test::peer_bar(scipy_err, octave_err, 50 * kEps * std::max(1.0, c.at("cond").get<double>()));
+  std::printf("%-42s %4d  error %9.2e (SciPy %9.2e, Octave %9.2e, bar %9.2e)  cond %9.2e\n", name.c_str(),
+              static_cast<int>(A.rows()), err, scipy_err, octave_err, bar, c.at("cond").get<double>());
+  if (!limit.is_null()) {
+    EXPECT_LE(err, 2.0 * limit["ours"].get<double>()) << name << ": above the documented limit";
+  } else {
+    EXPECT_LE(err, bar) << name;
   }
-  EXPECT_EQ(count, 40);
 }
+
+INSTANTIATE_TEST_SUITE_P(Collection, ExpmBenchmark, ::testing::ValuesIn(ctl_test::benchmark_case_names("expm")),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return ctl_test::gtest_case_name(info.param);
+                         });

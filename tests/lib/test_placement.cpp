@@ -7,15 +7,18 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "ctl/analysis.hpp"
 #include "ctl/errors.hpp"
 #include "ctl/placement.hpp"
+#include "benchmark_cases.hpp"
 #include "expect_error.hpp"
+#include "high_precision.hpp"
+#include "json_values.hpp"
 #include "pole_checks.hpp"
 #include "ctl/polynomial.hpp"
 
@@ -209,67 +212,103 @@ TEST(Placement, Errors) {
 
 // ---------------------------------------------------------------------------------------------
 // The benchmark collection (tests/data/place_cases.json, copied from the shared benchmark folder
-// by scripts/place_cases_from_benchmarks.py).
+// by scripts/place_cases_from_benchmarks.py), one test per case, measured as its conventions say:
+// the pole error of fl(A - BK) with its eigenvalues in 256-bit arithmetic (high_precision.hpp;
+// SciPy's figures are from mpmath on the same matrix), and for single input (K unique) the error of
+// K against the exact gain. Bar: max(2 × the better peer, 1e-14) (benchmark_cases.hpp), or the
+// case's entry in tests/data/known_limits.json.
 
-MatrixXd json_matrix(const nlohmann::json& j) {
-  MatrixXd M(static_cast<Eigen::Index>(j.size()), static_cast<Eigen::Index>(j[0].size()));
-  for (size_t i = 0; i < j.size(); ++i)
-    for (size_t k = 0; k < j[i].size(); ++k) M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = j[i][k];
-  return M;
+VectorXcd case_poles(const nlohmann::json& c) {
+  const std::vector<cd> pv = ctl_test::cvec(c["poles"]);
+  return Eigen::Map<const VectorXcd>(pv.data(), static_cast<Eigen::Index>(pv.size()));
 }
 
-double scipy_value(const nlohmann::json& c, const char* key) {
-  const nlohmann::json& s = c["scipy_yt"];
-  if (s.is_null() || s["status"] != "ok" || !s.contains(key)) return -1.0;
-  return s[key].get<double>();
-}
-
-TEST(Placement, BenchmarkCollection) {
-  std::ifstream in(ctl_test::source_dir() + "/tests/data/place_cases.json");
-  ASSERT_TRUE(in.good());
-  const nlohmann::json doc = nlohmann::json::parse(in);
-  ASSERT_EQ(doc["cases"].size(), 33u);
-  std::printf("%-42s %3s %2s %10s %10s %10s %10s %10s %10s %10s  %s\n", "case", "n", "m", "our err", "SciPy err",
-              "bound", "charpoly", "cond(X)", "SciPy cond", "K rel err", "method");
-  int better_or_equal = 0;
-  for (const nlohmann::json& c : doc["cases"]) {
-    const std::string name = c["name"];
-    const MatrixXd A = json_matrix(c["A"]), B = json_matrix(c["B"]);
-    const Eigen::Index n = A.rows();
-    VectorXcd p(n);
-    for (Eigen::Index i = 0; i < n; ++i) p(i) = cd(c["poles"][static_cast<size_t>(i)][0], c["poles"][static_cast<size_t>(i)][1]);
-    const ctl::PlaceResult r = ctl::place_checked(A, B, p);
-    const double scipy_err = scipy_value(c, "poles_maxrel_err_mp_eig");
-    const double scipy_cond = scipy_value(c, "closed_loop_eigvec_cond");
-    // Bound 1 (any case): Bauer-Fike for a backward-stable gain and eigensolver, both exact for
-    // data perturbed by O(n·eps·(‖A‖ + ‖B‖‖K‖)), amplified by the eigenvector condition.
-    double bound = 10.0 * n * kEps * r.eigvec_cond * (A.norm() + B.norm() * r.K.norm());
-    double k_err = -1.0;
-    if (c.contains("K_exact")) {
-      // Bound 2 (single input, K unique): what the same double-precision verification reports
-      // for the exact gain — the floor of the measurement itself, times 10.
-      const MatrixXd K_exact = json_matrix(c["K_exact"]);
-      const ctl::PlaceResult ex = ctl::placement_errors(A, B, K_exact, p);
-      bound = std::max(bound, 10.0 * ex.pole_error);
-      k_err = rel_err(r.K, K_exact);
-      const double scipy_k = scipy_value(c, "K_rel_err_vs_exact");
-      // A backward-stable method on these problems: K to a small multiple of n·eps.
-      EXPECT_LE(k_err, std::max(2.0 * scipy_k, 64.0 * n * kEps)) << name;
-    }
-    const double allowed = std::max(2.0 * scipy_err, bound);
-    std::printf("%-42s %3d %2d %10.2e %10.2e %10.2e %10.2e %10.2e %10.2e %10.2e  %s\n", name.c_str(),
-                static_cast<int>(n), static_cast<int>(B.cols()), r.pole_error, scipy_err, bound, r.charpoly_error,
-                r.eigvec_cond, scipy_cond, k_err, r.method.c_str());
-    EXPECT_LE(r.pole_error, allowed) << name;
-    if (scipy_err < 0.0 || r.pole_error <= scipy_err) ++better_or_equal;
-    // place() agrees with place_checked, or says that the poles could not be placed.
-    if (r.charpoly_error <= 1e-6) {
-      EXPECT_EQ((ctl::place(A, B, p) - r.K).norm(), 0.0) << name;
-    } else {
-      EXPECT_THROW(ctl::place(A, B, p), ctl::ConvergenceError) << name;
-    }
+// SciPy's best figure over its two methods (YT, KNV0); -1 when both failed. For the pole error,
+// the smaller of the stored figure and this measure on SciPy's gain (the stricter bar).
+double scipy_best(const nlohmann::json& c, const char* key) {
+  const MatrixXd A = ctl_test::mat(c["A"]), B = ctl_test::mat(c["B"]);
+  double best = -1.0;
+  for (const char* run : {"scipy_yt", "scipy_knv0"}) {
+    const nlohmann::json& s = c[run];
+    if (s.is_null() || s["status"] != "ok" || !s.contains(key)) continue;
+    double v = s[key].get<double>();
+    if (std::string(key) == "poles_maxrel_err_mp_eig")
+      v = std::min(v, ctl_test::pole_error_hp(A, B, ctl_test::mat(s["K"]), case_poles(c)));
+    if (best < 0.0 || v < best) best = v;
   }
-  std::printf("pole error no worse than SciPy's (or SciPy failed): %d of 33\n", better_or_equal);
+  return best;
 }
+
+class PlaceBenchmark : public ::testing::TestWithParam<std::string> {};
+
+// The measure itself, on SciPy's own gains and on the rounded exact gain: the collection's
+// multiprecision figures, or less where they were evaluated at lower precision (a 4-fold pole
+// of an exact gain resolves to only 3e-15 at 60 digits; on chain_n15 and vandermonde_n15/n20 the
+// stored figures for SciPy's gains are 10-20x above a 60-digit mpmath evaluation of the same
+// fl(A - BK), which this measure reproduces: 5.08 for vandermonde_n15 against 62.2 stored).
+TEST_P(PlaceBenchmark, PoleErrorMeasureAgreesWithTheCollection) {
+  const nlohmann::json& c = ctl_test::benchmark_case("place", GetParam());
+  const MatrixXd A = ctl_test::mat(c["A"]), B = ctl_test::mat(c["B"]);
+  const VectorXcd p = case_poles(c);
+  auto agrees = [](double ours, double theirs) { return ours <= 1.05 * theirs + 1e-15; };
+  for (const char* run : {"scipy_yt", "scipy_knv0"}) {
+    const nlohmann::json& s = c[run];
+    if (s.is_null() || s["status"] != "ok") continue;
+    const double theirs = s["poles_maxrel_err_mp_eig"].get<double>();
+    const double ours = ctl_test::pole_error_hp(A, B, ctl_test::mat(s["K"]), p);
+    EXPECT_TRUE(agrees(ours, theirs)) << run << ": " << ours << " vs SciPy's " << theirs;
+  }
+  if (c.contains("K_exact")) {
+    const double theirs = c["rounded_exact_K_pole_error"].get<double>();
+    const double ours = ctl_test::pole_error_hp(A, B, ctl_test::mat(c["K_exact"]), p);
+    EXPECT_TRUE(agrees(ours, theirs)) << "rounded exact K: " << ours << " vs " << theirs;
+  }
+}
+
+TEST_P(PlaceBenchmark, AsAccurateAsTheBetterPeer) {
+  const std::string name = GetParam();
+  const nlohmann::json& c = ctl_test::benchmark_case("place", name);
+  const MatrixXd A = ctl_test::mat(c["A"]), B = ctl_test::mat(c["B"]);
+  const VectorXcd p = case_poles(c);
+  const nlohmann::json& limit = ctl_test::known_limit("place", name);
+  const ctl::PlaceResult r = ctl::place_checked(A, B, p);
+  const double err = ctl_test::pole_error_hp(A, B, r.K, p);
+  const double scipy_err = scipy_best(c, "poles_maxrel_err_mp_eig");
+  const double octave_err = ctl_test::octave_figure("place", name, "pole_error");
+  // No peer placed the poles (both refuse repeated single-input poles): the floor is the pole
+  // error of the exact gain rounded to double, which no double-precision gain can beat.
+  const double floor = c.contains("K_exact") ? c["rounded_exact_K_pole_error"].get<double>() : -1.0;
+  const double bar = ctl_test::peer_bar(scipy_err, octave_err, std::max(2.0 * floor, 1e-14));
+  double k_err = -1.0, k_bar = -1.0;
+  if (c.contains("K_exact")) {
+    k_err = rel_err(r.K, ctl_test::mat(c["K_exact"]));
+    k_bar = ctl_test::peer_bar(scipy_best(c, "K_rel_err_vs_exact"), ctl_test::octave_figure("place", name, "K_rel_err"),
+                               1e-14);
+  }
+  std::printf(
+      "%-42s pole error %9.2e (SciPy %9.2e, Octave %9.2e, bar %9.2e)  K %9.2e (bar %9.2e)  cond(X) %9.2e  backward "
+      "%9.2e  %s\n",
+      name.c_str(), err, scipy_err, octave_err, bar, k_err, k_bar, r.eigvec_cond, r.backward_error, r.method.c_str());
+  if (!limit.is_null() && limit["measure"] == "pole_error") {
+    EXPECT_LE(err, 2.0 * limit["ours"].get<double>()) << name << ": above the documented limit";
+  } else {
+    EXPECT_LE(err, bar) << name;
+  }
+  if (k_err >= 0.0) {
+    EXPECT_LE(k_err, k_bar) << name;
+  }
+  // place() returns the same gain, or throws the documented error.
+  if (!limit.is_null() && limit["outcome"] == "throws") {
+    EXPECT_THROW_MESSAGE(ctl::place(A, B, p), ctl::ConvergenceError, limit["message"].get<std::vector<std::string>>())
+        << name;
+  } else {
+    EXPECT_EQ((ctl::place(A, B, p) - r.K).norm(), 0.0) << name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Collection, PlaceBenchmark, ::testing::ValuesIn(ctl_test::benchmark_case_names("place")),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return ctl_test::gtest_case_name(info.param);
+                         });
 
 }  // namespace

@@ -5,17 +5,17 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "ctl/errors.hpp"
 #include "ctl/riccati.hpp"
 
+#include "benchmark_cases.hpp"
 #include "expect_error.hpp"
-#include "test_paths.hpp"
 #include "test_values.hpp"
 
 namespace {
@@ -159,78 +159,93 @@ TEST(RiccatiCare, RandomSystemsResidual) {
 
 // ---------------------------------------------------------------- CAREX / DAREX ----------------
 
-TEST(RiccatiCare, CarexBenchmark) {
-  std::ifstream in(ctl_test::source_dir() + "/tests/data/care_cases.json");
-  ASSERT_TRUE(in.good());
-  const nlohmann::json data = nlohmann::json::parse(in);
-  std::printf("%-22s %4s %10s %10s %10s %10s %10s  %s\n", "case", "n", "our err", "scipy err", "residual",
-              "scipy res", "cond", "outcome");
-  int solved = 0, refused = 0;
-  for (const auto& c : data.at("cases")) {
-    const std::string name = c.at("name");
-    const MatrixXd A = riccati_matrix(c.at("A")), B = riccati_matrix(c.at("B"));
-    const MatrixXd Q = riccati_matrix(c.at("Q")), R = riccati_matrix(c.at("R"));
-    const MatrixXd Xref = riccati_matrix(c.at("X_ref"));
-    const std::string expect = c.at("expect");
-    const double cond = c.at("cond_est");
-    const bool scipy_ok = !c.at("scipy_error").is_null();
-    const double scipy_err = scipy_ok ? c.at("scipy_error").get<double>() : std::nan("");
-    const double scipy_res = scipy_ok ? c.at("scipy_residual").get<double>() : std::nan("");
-    try {
-      const ctl::CareResult r = ctl::care_checked(A, B, Q, R);
-      const double err = rel_err(r.X, Xref);
-      std::printf("%-22s %4d %10.2e %10.2e %10.2e %10.2e %10.2e  %s\n", name.c_str(), static_cast<int>(A.rows()),
-                  err, scipy_err, r.residual, scipy_res, r.condition, r.method.c_str());
-      EXPECT_NE(expect, "no_solution") << name << ": expected a StructureError";
-      // "either": no stabilizing solution exists for the data as stored (Hamiltonian eigenvalues
-      // on the imaginary axis up to rounding), and a solver must fail or warn. Spectrally these
-      // cases cannot be told apart from solvable neighbors (carex_2.5 with eps = 0 scatters its
-      // double eigenvalues ±i by √eps, exactly as eps = 1e-8 places them), so care() solves and
-      // the report warns: its condition estimate says at most about 8 digits are left.
-      if (expect == "either") {
-        EXPECT_GT(r.condition, 1e8) << name << ": the report must flag the ill-posed case";
-      }
-      // Forward error: no worse than twice SciPy's, or within a first-order bound from the
-      // reference condition estimate (cond · n · eps).
-      const double bound = std::max(scipy_ok ? 2 * scipy_err : 0.0, cond * static_cast<double>(A.rows()) * kEps);
-      EXPECT_LE(err, std::max(bound, 4 * kEps)) << name;
-      if (scipy_ok) {
-        EXPECT_LE(r.residual, std::max(10 * scipy_res, 1e-15)) << name;
-      }
-      ++solved;
-    } catch (const ctl::StructureError& e) {
-      std::printf("%-22s %4d %10s %10.2e %10s %10.2e %10.2e  StructureError: %s\n", name.c_str(),
-                  static_cast<int>(A.rows()), "-", scipy_err, "-", scipy_res, cond, e.what());
-      EXPECT_NE(expect, "solve") << name << ": " << e.what();
-      ++refused;
-    }
-  }
-  std::printf("[ riccati  ] CAREX: %d solved, %d refused (StructureError)\n", solved, refused);
+// One test per case of tests/data/care_cases.json and dare_cases.json (copied by
+// tests/data/extract_riccati_cases.py), in the collection's measures: the forward error
+// ‖X - X_ref‖_F/‖X_ref‖_F against the high-precision reference and the relative residual of the
+// conventions, each held to max(2 × the better peer, 1e-14) (benchmark_cases.hpp); with no
+// peer figure (SciPy failed) the forward error is held to the first-order bound cond · n · eps.
+// A case of tests/data/known_limits.json is held to its entry instead.
+
+// A case's data, its reference and SciPy's figures (-1 where SciPy failed).
+struct RiccatiCase {
+  MatrixXd A, B, Q, R, Xref;
+  double scipy_err, scipy_res;
+};
+
+RiccatiCase riccati_case(const nlohmann::json& c) {
+  const bool scipy_ok = !c.at("scipy_error").is_null();
+  return {riccati_matrix(c.at("A")),
+          riccati_matrix(c.at("B")),
+          riccati_matrix(c.at("Q")),
+          riccati_matrix(c.at("R")),
+          riccati_matrix(c.at("X_ref")),
+          scipy_ok ? c.at("scipy_error").get<double>() : -1.0,
+          scipy_ok ? c.at("scipy_residual").get<double>() : -1.0};
 }
 
-TEST(RiccatiDare, DarexBenchmark) {
-  std::ifstream in(ctl_test::source_dir() + "/tests/data/dare_cases.json");
-  ASSERT_TRUE(in.good());
-  const nlohmann::json data = nlohmann::json::parse(in);
-  std::printf("%-28s %4s %10s %10s %10s %10s\n", "case", "n", "our err", "scipy err", "residual", "scipy res");
-  for (const auto& c : data.at("cases")) {
-    const std::string name = c.at("name");
-    const MatrixXd A = riccati_matrix(c.at("A")), B = riccati_matrix(c.at("B"));
-    const MatrixXd Q = riccati_matrix(c.at("Q")), R = riccati_matrix(c.at("R"));
-    const MatrixXd Xref = riccati_matrix(c.at("X_ref"));
-    const double scipy_err = c.at("scipy_error").get<double>();
-    const double scipy_res = c.at("scipy_residual").get<double>();
-    ctl::DareResult r;
-    ASSERT_NO_THROW(r = ctl::dare_checked(A, B, Q, R)) << name;
-    const double err = rel_err(r.X, Xref);
-    std::printf("%-28s %4d %10.2e %10.2e %10.2e %10.2e\n", name.c_str(), static_cast<int>(A.rows()), err, scipy_err,
-                r.residual, scipy_res);
-    // DAREX carries no condition numbers; two cases (darex_2.1_r1, scipy_dare_11_lu_lin) land
-    // 2.7-4x above SciPy's forward error with residuals at rounding level, hence 5x.
-    EXPECT_LE(err, std::max(5 * scipy_err, 8 * kEps)) << name;
-    EXPECT_LT(r.poles.cwiseAbs().maxCoeff(), 1.0) << name;
+class CareBenchmark : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CareBenchmark, AsAccurateAsTheBetterPeer) {
+  const std::string name = GetParam();
+  const nlohmann::json& c = ctl_test::benchmark_case("care", name);
+  const RiccatiCase k = riccati_case(c);
+  const double cond = c.at("cond_est");
+  const double octave_err = ctl_test::octave_figure("care", name, "fwd_rel_err");
+  const nlohmann::json& limit = ctl_test::known_limit("care", name);
+  if (!limit.is_null() && limit["outcome"] == "throws") {
+    EXPECT_THROW_MESSAGE(ctl::care_checked(k.A, k.B, k.Q, k.R), ctl::StructureError,
+                         limit["message"].get<std::vector<std::string>>());
+    return;
+  }
+  const ctl::CareResult r = ctl::care_checked(k.A, k.B, k.Q, k.R);
+  const double err = rel_err(r.X, k.Xref);
+  const double bar =
+      ctl_test::peer_bar(k.scipy_err, octave_err, std::max(cond * static_cast<double>(k.A.rows()) * kEps, 1e-14));
+  std::printf(
+      "%-22s %4d  error %9.2e (SciPy %9.2e, Octave %9.2e, bar %9.2e)  residual %9.2e (SciPy %9.2e)  cond %9.2e  %s\n",
+      name.c_str(), static_cast<int>(k.A.rows()), err, k.scipy_err, octave_err, bar, r.residual, k.scipy_res,
+      r.condition, r.method.c_str());
+  if (!limit.is_null()) {
+    EXPECT_LE(err, 2.0 * limit["ours"].get<double>()) << name << ": above the documented limit";
+  } else {
+    EXPECT_LE(err, bar) << name;
+  }
+  EXPECT_LE(r.residual, ctl_test::peer_bar(k.scipy_res, -1.0, 1e-14)) << name;
+  // "either" (carex_2.5 at eps = 0 and 1e-12): the stored data's Hamiltonian has its eigenvalues
+  // on the axis up to rounding; solved, the report must flag it through the condition estimate.
+  if (c.at("expect") == "either") {
+    EXPECT_GT(r.condition, 1e8) << name;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Collection, CareBenchmark, ::testing::ValuesIn(ctl_test::benchmark_case_names("care")),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return ctl_test::gtest_case_name(info.param);
+                         });
+
+class DareBenchmark : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DareBenchmark, AsAccurateAsTheBetterPeer) {
+  const std::string name = GetParam();
+  const RiccatiCase k = riccati_case(ctl_test::benchmark_case("dare", name));
+  const nlohmann::json& limit = ctl_test::known_limit("dare", name);
+  const ctl::DareResult r = ctl::dare_checked(k.A, k.B, k.Q, k.R);
+  const double err = rel_err(r.X, k.Xref);
+  std::printf("%-28s %4d  error %9.2e (SciPy %9.2e)  residual %9.2e (SciPy %9.2e)\n", name.c_str(),
+              static_cast<int>(k.A.rows()), err, k.scipy_err, r.residual, k.scipy_res);
+  if (!limit.is_null()) {
+    EXPECT_LE(err, 2.0 * limit["ours"].get<double>()) << name << ": above the documented limit";
+  } else {
+    EXPECT_LE(err, ctl_test::peer_bar(k.scipy_err, -1.0, 1e-14)) << name;
+  }
+  EXPECT_LE(r.residual, ctl_test::peer_bar(k.scipy_res, -1.0, 1e-14)) << name;
+  EXPECT_LT(r.poles.cwiseAbs().maxCoeff(), 1.0) << name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Collection, DareBenchmark, ::testing::ValuesIn(ctl_test::benchmark_case_names("dare")),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return ctl_test::gtest_case_name(info.param);
+                         });
 
 // ---------------------------------------------------------------- DARE closed forms ----------
 

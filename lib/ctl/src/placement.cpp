@@ -14,6 +14,7 @@
 #include "ctl/errors.hpp"
 #include "ctl/polynomial.hpp"
 #include "lapack_svd.hpp"
+#include "number_text.hpp"
 
 namespace ctl {
 
@@ -28,7 +29,8 @@ using Eigen::VectorXd;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kConjTol = 1e-8;         // conjugate-pair matching, as poly() (polynomial.hpp)
-constexpr double kPlaceTolerance = 1e-6;  // charpoly_error above which place() throws
+constexpr double kPlaceTolerance = 1e-6;      // charpoly_error above which place() throws ...
+constexpr double kBackwardTolerance = 1e-12;  // ... unless backward_error is below this
 constexpr int kMaxSweeps = 50;            // KNV sweeps (each raises |det X|, stops at 1e-5 relative change)
 
 // Desired poles sorted into real poles and conjugate pairs (p, conj p) with Im p > 0, the
@@ -268,9 +270,49 @@ VectorXcd sorted_poles(VectorXcd v) {
   return v;
 }
 
+// Backward error of the desired poles as eigenvalues of F (placement.hpp, PlaceResult): for each
+// distinct pole λ, inverse iteration on F - λI (LU with partial pivoting; as in LAPACK's dlaein,
+// pivots below eps·‖F‖ raised to it and the first step U x = (1, ..., 1)ᵀ; at most 4 steps) gives x and
+// r = (F - λI)x; λ is an exact eigenvalue of F - r xᴴ/‖x‖², a perturbation of 2-norm ‖r‖/‖x‖.
+double pole_backward_error(const MatrixXd& F, const VectorXcd& poles) {
+  const Index n = F.rows();
+  const double normF = F.norm();
+  if (normF == 0.0) return 0.0;
+  double worst = 0.0;
+  for (Index i = 0; i < n; ++i) {
+    if (poles(i).imag() < 0.0 || (i > 0 && poles(i) == poles(i - 1))) continue;  // conjugate or repeat: same η
+    MatrixXcd M = F.cast<cd>();
+    M.diagonal().array() -= poles(i);
+    const Eigen::PartialPivLU<MatrixXcd> lu(M);
+    MatrixXcd LU = lu.matrixLU();
+    for (Index k = 0; k < n; ++k)
+      if (std::abs(LU(k, k)) < kEps * normF) LU(k, k) = kEps * normF;
+    VectorXcd x = VectorXcd::Ones(n);
+    double eta = std::numeric_limits<double>::infinity();
+    for (int step = 0; step < 4; ++step) {
+      VectorXcd y = x / x.norm();
+      if (step > 0) {
+        y = (lu.permutationP() * y).eval();
+        LU.triangularView<Eigen::UnitLower>().solveInPlace(y);
+      }
+      LU.triangularView<Eigen::Upper>().solveInPlace(y);
+      x = y;
+      const double e = (M * x).norm() / (x.norm() * normF);
+      if (!(e < 0.5 * eta)) {
+        eta = std::min(eta, e);
+        break;
+      }
+      eta = e;
+    }
+    worst = std::max(worst, eta);
+  }
+  return worst;
+}
+
 void verify(PlaceResult& res, const MatrixXd& A, const MatrixXd& B, const VectorXcd& poles) {
   const Index n = A.rows();
   MatrixXd F = A - B * res.K;
+  res.backward_error = pole_backward_error(F, poles);
   const VectorXd d = balance_matrix(F);
   Eigen::EigenSolver<MatrixXd> es(F, true);
   if (es.info() != Eigen::Success) throw ConvergenceError("place: the verification eigenvalue iteration failed");
@@ -572,9 +614,12 @@ PlaceResult place_checked(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, co
 
 Eigen::MatrixXd place(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::VectorXcd& poles) {
   PlaceResult res = place_impl("place", A, B, poles);
-  if (!(res.charpoly_error <= kPlaceTolerance))
+  if (!(res.charpoly_error <= kPlaceTolerance) && !(res.backward_error <= kBackwardTolerance))
     throw ConvergenceError("place: the poles are not placed to working accuracy (characteristic polynomial error " +
-                           std::to_string(res.charpoly_error) + " > 1e-6); the pair is too close to uncontrollable");
+                           detail::num(res.charpoly_error) + " > 1e-6 and backward error " +
+                           detail::num(res.backward_error) +
+                           " > 1e-12; eigenvector condition number of A - BK " + detail::num(res.eigvec_cond) +
+                           "); the pair is too close to uncontrollable");
   return res.K;
 }
 

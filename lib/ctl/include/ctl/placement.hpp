@@ -42,6 +42,7 @@ struct PlaceResult {
   double pole_error = 0.0;         ///< max relative error |p_got - p| / max(|p|, 1) after greedy nearest matching
   double charpoly_error = 0.0;     ///< max_k |ĉ_k - c_k| / c̄_k: ĉ = det(sI - (A - BK)), c = poly(poles), c̄ = poly(-max(|poles|, 1))
   double eigvec_cond = 0.0;        ///< 2-norm condition number of the unit-column eigenvector matrix of A - BK
+  double backward_error = 0.0;     ///< max over the desired poles λ of min ‖E‖₂/‖A - BK‖_F with λ ∈ eig(A - BK + E) (inverse iteration)
   int iterations = 0;              ///< sweeps of the eigenvector iteration (0 for single input)
   std::string method;              ///< "single-input Hessenberg deflation", "robust (KNV method 0)", ...
 };
@@ -73,11 +74,17 @@ struct PlaceResult {
 /// characteristic-polynomial error is returned: it is exact for chains of integrators, where the
 /// orthogonal method loses the small coefficients. Repeated poles (any multiplicity) are allowed.
 ///
+/// Verification: the gain is accepted when charpoly_error <= 1e-6 or, for poles too sensitive for
+/// a double-precision eigensolver to confirm (eigenvector condition up to 1e26 in the benchmark
+/// collection: Vandermonde pairs, Benner's jet engine), when backward_error <= 1e-12: each desired
+/// pole is then an exact eigenvalue of A - BK + E with ‖E‖₂ <= 1e-12·‖A - BK‖_F (inverse
+/// iteration; it does not check multiplicities, which the characteristic polynomial does).
+///
 /// Throws DimensionError (sizes), ValueError (NaN/Inf, poles not closed under conjugation),
 /// StructureError "place: (A, B) is not controllable (rank r < n)", and ConvergenceError when the
-/// verification fails: charpoly_error above 1e-6 (no double-precision answer places the poles;
-/// e.g. a nearly uncontrollable pair), the message gives the error found. Use place_checked to get
-/// the result without the check.
+/// verification fails both ways (no double-precision answer places the poles; e.g. a nearly
+/// uncontrollable pair), the message gives both errors and the eigenvector condition number of
+/// A - BK. Use place_checked to get the result without the check.
 Eigen::MatrixXd place(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::VectorXcd& poles);
 
 /// As place, but returns the gain with its verification (PlaceResult) and never throws
