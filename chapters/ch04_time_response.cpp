@@ -155,7 +155,7 @@ void first_order_step(Report& r) {
   r.table({"a", r.tr({"pole", "極"}), r.tr({"time constant 1/a", "時定数 1/a"}),
            r.tr({"2 % settling time", "2 % 整定時間"})},
           rows);
-  r.json("fig4_1_poles", poles);
+  r.json("fig4_1_pole", poles);
   r.json("fig4_1_settling_time", settling);
   r.value("fig4_1_max_error", {"max |step - (1 - e^{-at})|", "max |step - (1 - e^{-at})|"}, worst);
   const double one = 1.0;
@@ -229,7 +229,7 @@ int main(int argc, char** argv) {
        {"eq4_5_error, eq4_7_error, eq4_8_error", "max differences in (4-5), (4-7) (difference quotient), (4-8), t = 1"},
        {"eq4_6_laplace_t1", "L^-1((sI-A)^-1) at t = 1 by residue"},
        {"eq4_6_error", "max |L^-1((sI-A)^-1) - expm(At)| at t = 0.5, 1, 2"},
-       {"fig4_1_poles, fig4_1_settling_time", "poles and 2 % settling times of a/(s+a), a = 1, 5"},
+       {"fig4_1_pole, fig4_1_settling_time", "the pole -a and the 2 % settling time of a/(s+a), for a = 1, 5"},
        {"fig4_1_max_error", "max |step - (1 - e^{-at})|"},
        {"eq4_15_charpoly", "|sI - A| for A = [0 1; -2 -3]"},
        {"eq4_16_poles, eq4_16_residues", "poles and mode coefficients of the free response from x(0) = (1, 0)"},

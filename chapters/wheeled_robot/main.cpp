@@ -257,6 +257,8 @@ int main(int argc, char** argv) {
        {"pd_poles, pid_poles", "poles of (12-14) for kp = 30, kd = 45 (and ki = 10), v1 = 0.1"},
        {"pd_polynomial, pid_polynomial, pd_poles_kd0", "(12-14) characteristic polynomials; kd = 0 poles"},
        {"speed_loop_poles_ideal, speed_loop_poles_lag", "discrete poles of the program's speed loop"},
+       {"ideal_motor_speed_chatter", "the program on motors without lag: mean |v1 - vd| of the speed loop [m/s]"},
+       {"nonlinear_gains {k0, k1, k2}", "the gains of the nonlinear steering law"},
        {"linear_vs_nonlinear", "② on (12-12) and (12-3)-(12-5): max θ, overshoot"},
        {"lane_change", "status, kappa_bound, max_kappa, cost, cubic_cost"},
        {"odometry", "printed / slow / fast: mean_dt_ms, odometry_error, dropped_pulses, miscounted_pulses"},

@@ -203,7 +203,7 @@ TEST(Chapter4, MatrixExponentialProperties) {
 
 TEST(Chapter4, FirstOrderStepAndModes) {
   const json j = ctl_test::run_json("ch04_time_response");
-  EXPECT_EQ(vec(j["fig4_1_poles"]), (std::vector<double>{-1, -5}));
+  EXPECT_EQ(vec(j["fig4_1_pole"]), (std::vector<double>{-1, -5}));
   // 2 % settling of 1 - e^{-at}: t = ln(50)/a
   EXPECT_NEAR(vec(j["fig4_1_settling_time"])[0], std::log(50.0), 1e-3);
   EXPECT_NEAR(vec(j["fig4_1_settling_time"])[1], std::log(50.0) / 5, 1e-3);

@@ -7,7 +7,8 @@
 //     coefficient non-zero; a key named charpoly or *polynomial is a polynomial with a non-zero
 //     leading coefficient;
 //   - poles, zeros, roots and eigenvalues are lists of numbers or [re, im] in the stated order
-//     (ascending real part, then ascending imaginary part);
+//     (ascending real part, then ascending imaginary part), except the poles of a partial-fraction
+//     expansion {residues, poles, ...}, paired with their residues in MATLAB's residue order;
 //   - every key of a chapter's or case study's JSON is documented in its --help exactly once
 //     (a name, "a, b", a pattern with <...> or *, or a shorthand "_suffix" after a first name),
 //     and every answer key of an exercise item is named in the help line of its item.
@@ -129,7 +130,10 @@ void check_forms(const json& v, const std::string& at, const std::string& key, P
         p.add(at, "num and den both start with 0: one coefficient too many");
       }
     }
-    for (auto it = v.begin(); it != v.end(); ++it) check_forms(it.value(), at + "/" + token(it.key()), it.key(), p);
+    // A partial-fraction expansion {residues, poles, powers} keeps the pairs in MATLAB's residue order.
+    const bool expansion = v.contains("residues");
+    for (auto it = v.begin(); it != v.end(); ++it)
+      check_forms(it.value(), at + "/" + token(it.key()), expansion && it.key() == "poles" ? "expansion poles" : it.key(), p);
     return;
   }
   if (!v.is_array()) return;
