@@ -98,6 +98,12 @@ if(CTL_BUILD_PROGRAMS AND TARGET ex01_solution)
   add_dependencies(ctl_fuzz_replay ${programs})
 endif()
 
+# The front door: ./workbench list shows every program, each chapter N followed by its exercise exNN.
+add_test(NAME workbench.list
+         COMMAND bash -c "set -o pipefail; ${PROJECT_SOURCE_DIR}/workbench list | awk '{print $1}' | tr '\\n' ' ' |
+                          grep -q 'ch01_intro ex01 ch02_equations_of_motion ex02 .* ch10_servo ex10 ch11_nonlinear'")
+set_tests_properties(workbench.list PROPERTIES LABELS program)
+
 # Packaging: install into a scratch prefix and build an outside project with find_package(ctl).
 add_test(NAME packaging.find_package
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
