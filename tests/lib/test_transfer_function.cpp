@@ -16,9 +16,7 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 using ctl::vec;
 
-ctl::TransferFunction tf(std::initializer_list<double> num, std::initializer_list<double> den) {
-  return ctl::tf(vec(num), vec(den));
-}
+using ctl::tf;  // tf({1}, {1, 3, 2}) as in MATLAB (matlab_syntax.hpp)
 
 void expect_coeffs(const Eigen::VectorXd& got, const Eigen::VectorXd& want, double tol) {
   ASSERT_EQ(got.size(), want.size()) << "got " << got.transpose() << ", want " << want.transpose();

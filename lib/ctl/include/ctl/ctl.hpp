@@ -7,6 +7,7 @@
 #include "ctl/expm.hpp"
 #include "ctl/state_space.hpp"
 #include "ctl/transfer_function.hpp"
+#include "ctl/matlab_syntax.hpp"
 #include "ctl/analysis.hpp"
 #include "ctl/response.hpp"
 #include "ctl/ode.hpp"
