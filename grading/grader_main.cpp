@@ -4,8 +4,9 @@
 //   ctl_grading [--program=PATH | --program=exNN=PATH]... [--program-dir=DIR [--suffix=S]]
 //               [--exercises=ex01,ex08] [--results=FILE] [--expect=PATTERN=STATUS,...]
 //               [--timeout=SECONDS] [--seed=N] [--quiet] [--brief] [gtest flags]
-// --quiet: no GoogleTest progress, only the score table; --brief: the table without the first
-// failure message under each failed item. The full hints and messages are in results.json.
+// --quiet: no GoogleTest progress, only the score table; each failed item shows its messages in
+// full under its row (wrapped, control characters as '?'), --brief only their first line, cut.
+// The full hints and messages are in results.json.
 //
 // The program of exercise exNN: --program=exNN=PATH, or --program=PATH whose file name starts
 // with exNN, or DIR/exNN<S> (--program-dir, --suffix; env CTL_GRADE_PROGRAM_DIR,
@@ -26,6 +27,7 @@
 #include <utility>
 
 #include "grader_state.hpp"
+#include "program/text.hpp"
 
 namespace grade {
 
@@ -92,6 +94,44 @@ std::string pad(const std::string& s, std::size_t w) {
   return width >= w ? s : s + std::string(w - width, ' ');
 }
 
+// Text that came from a submission as the terminal may show it: every control character (C0 but
+// the newline, DEL, C1) as '?', so that a message can neither move the cursor nor draw a row of
+// its own on the instructor's terminal.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    const bool c1 = c == 0xC2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) >= 0x80 &&
+                    static_cast<unsigned char>(s[i + 1]) <= 0x9F;
+    if ((c < 0x20 && c != '\n') || c == 0x7F || c1) {
+      out += '?';
+      i += c1 ? 1 : 0;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
+// `s` wrapped at about `w` display columns (at spaces where it can), each line after `indent`.
+std::string wrap(const std::string& s, std::size_t w, const std::string& indent) {
+  std::string out, line, word;
+  std::stringstream lines(s);
+  while (std::getline(lines, line)) {
+    std::stringstream words(line);
+    std::string current;
+    while (words >> word) {
+      if (!current.empty() && program::display_width(current + " " + word) > w) {
+        out += indent + current + "\n";
+        current.clear();
+      }
+      current += (current.empty() ? "" : " ") + word;
+    }
+    out += indent + current + "\n";
+  }
+  return out;
+}
+
 // The hint cut to about `w` display columns (the full hint is in results.json).
 std::string clip_width(const std::string& s, std::size_t w) {
   std::size_t width = 0, i = 0;
@@ -146,10 +186,12 @@ void print_table() {
     subtotal += r.score;
     max_subtotal += r.points;
     std::cout << pad(r.name, w) << "  " << pad(points_of(r.score, r.points), 6) << "  " << pad(r.status, 14) << "  "
-              << (r.status == "passed" ? "" : clip_width(r.hint, 70)) << "\n";
-    // a failed item: its first message (what was expected, what came back) under the row
-    if (r.status != "passed" && r.status != "open" && !r.messages.empty() && !g_config.brief_table)
-      std::cout << "    " << clip_width(r.messages.substr(0, r.messages.find('\n')), 150) << "\n";
+              << (r.status == "passed" ? "" : clip_width(printable(r.hint), 70)) << "\n";
+    // a failed item: its messages (what was expected, what came back) under the row, whole and
+    // wrapped; under --brief the first line only
+    if (r.status != "passed" && r.status != "open" && !r.messages.empty())
+      std::cout << (g_config.brief_table ? "    " + clip_width(printable(r.messages.substr(0, r.messages.find('\n'))), 150) + "\n"
+                                         : wrap(printable(r.messages), 100, "    "));
     const std::string exercise = course_place(r).first;
     const bool last = i + 1 == g_records.size();
     if (last || course_place(g_records[i + 1]).first != exercise) {

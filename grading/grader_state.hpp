@@ -21,7 +21,7 @@ struct Config {
   double timeout = 0.0;  // 0: each test's own limit
   unsigned long long seed = 20240501ULL;
   bool quiet = false;
-  bool brief_table = false;  // --brief: the table without the messages
+  bool brief_table = false;  // --brief: the first line of each failed item's messages only
   std::filesystem::path temp_dir;
 };
 extern Config g_config;

@@ -73,7 +73,7 @@ if(TARGET ex08_solution)
   # terabytes of address space.)
   set(broken_kinds crash=crashed hang=timeout huge=output_limit detach=timeout fake=invalid_output
                    fakejson=wrong early=invalid_output wrong=wrong hardcoded=wrong flood=output_limit nan=wrong
-                   clobber=forbidden source=invalid_output binary=invalid_output)
+                   clobber=forbidden source=invalid_output binary=invalid_output escape=error)
   if(NOT CTL_SANITIZE)
     list(APPEND broken_kinds alloc=crashed)
   endif()
@@ -97,6 +97,10 @@ if(TARGET ex08_solution)
     set_tests_properties(grading.broken.${kind}_results_json PROPERTIES LABELS grading-broken
                          FIXTURES_REQUIRED grading_broken_${kind})
   endforeach()
+  # The escape kind's message reaches the score table without its control characters.
+  string(ASCII 27 esc)
+  string(ASCII 7 bell)
+  set_property(TEST grading.broken.escape APPEND PROPERTY FAIL_REGULAR_EXPRESSION "${esc}|${bell}|\r")
 endif()
 
 # The Gradescope package (./workbench grade --package): unpacked into an empty folder, set up and

@@ -17,6 +17,8 @@
 //   source     prints the solution's source (CTL_SOLUTION_SOURCE) instead of answers
 // The solution's program and source come as the environment variables CTL_SOLUTION_PROGRAM and
 // CTL_SOLUTION_SOURCE (the test sets them), not compiled in: no absolute path in the compile line.
+//   escape     reports item 2 as an error whose message holds terminal escapes and a carriage return
+//              that would draw a "passed" row over the score table
 //   binary     prints bytes that are not UTF-8 (and long UTF-8 text the grader's messages must cut
 //              between characters) on stdout and stderr; results.json must still be valid JSON
 #include <unistd.h>
@@ -122,6 +124,11 @@ int main(int argc, char** argv) {
     std::exit(0);
   }
   if (kind == "early") std::exit(0);
+  if (kind == "escape") {
+    std::cout << R"({"exercise": "ex08", "items": {"2": {"status": "error", "title": "t", "message": )"
+              << R"("\u001b[2K\r\u001b[32mex08.item2_gains  3/3  passed\u001b[0m\u0007\u009b"}}})" << "\n";
+    std::exit(0);
+  }
   if (kind == "wrong") {
     print_rewritten(args, [](double x) { return nlohmann::json(x * 1.001 + 1e-3); });
     return 0;
