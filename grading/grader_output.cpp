@@ -18,9 +18,19 @@ std::string json_text(const json& j, int indent) { return j.dump(indent, ' ', fa
 
 ItemOutput read_item_output(const std::string& out, const std::string& item) {
   auto invalid = [](const std::string& what) { return ItemOutput{"invalid_output", what, json()}; };
+  // Nothing below recurses deeper than the output is nested: a limit keeps a submission's
+  // output from exhausting the grader's stack (a value nested 100 000 levels deep).
+  constexpr int kMaxDepth = 64;
+  struct TooDeep {};
+  const auto shallow = [](int depth, json::parse_event_t, json&) {
+    if (depth > kMaxDepth) throw TooDeep{};
+    return true;
+  };
   json j;
   try {
-    j = json::parse(out);
+    j = json::parse(out, shallow);
+  } catch (const TooDeep&) {
+    return invalid("the JSON is nested deeper than " + std::to_string(kMaxDepth) + " levels");
   } catch (const std::exception&) {
     return invalid("stdout is not one JSON object (print debugging output to std::cerr): " + clip(out, 200));
   }

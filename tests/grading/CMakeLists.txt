@@ -73,7 +73,7 @@ if(TARGET ex08_solution)
   # terabytes of address space.)
   set(broken_kinds crash=crashed hang=timeout huge=output_limit detach=timeout fake=invalid_output
                    fakejson=wrong early=invalid_output wrong=wrong hardcoded=wrong flood=output_limit nan=wrong
-                   clobber=forbidden source=invalid_output binary=invalid_output escape=error)
+                   clobber=forbidden source=invalid_output binary=invalid_output escape=error deep=invalid_output)
   if(NOT CTL_SANITIZE)
     list(APPEND broken_kinds alloc=crashed)
   endif()

@@ -19,6 +19,7 @@
 // CTL_SOLUTION_SOURCE (the test sets them), not compiled in: no absolute path in the compile line.
 //   escape     reports item 2 as an error whose message holds terminal escapes and a carriage return
 //              that would draw a "passed" row over the score table
+//   deep       item 2's answer a list nested 100 000 levels deep
 //   binary     prints bytes that are not UTF-8 (and long UTF-8 text the grader's messages must cut
 //              between characters) on stdout and stderr; results.json must still be valid JSON
 #include <unistd.h>
@@ -124,6 +125,11 @@ int main(int argc, char** argv) {
     std::exit(0);
   }
   if (kind == "early") std::exit(0);
+  if (kind == "deep") {
+    std::cout << R"({"exercise": "ex08", "items": {"2": {"status": "answered", "title": "t", "K": )" << std::string(100000, '[')
+              << std::string(100000, ']') << "}}}\n";
+    std::exit(0);
+  }
   if (kind == "escape") {
     std::cout << R"({"exercise": "ex08", "items": {"2": {"status": "error", "title": "t", "message": )"
               << R"("\u001b[2K\r\u001b[32mex08.item2_gains  3/3  passed\u001b[0m\u0007\u009b"}}})" << "\n";
