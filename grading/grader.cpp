@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <iomanip>
 #include <sstream>
 
@@ -86,15 +87,19 @@ std::optional<json> run_item(const std::string& item, const json& data, const st
   std::error_code ec;
   std::filesystem::create_directory(scratch, ec);
   limits.working_dir = scratch.string();
+  // The answers come on a channel of their own (--answers FILE, outside the working folder);
+  // stdout and stderr are the student's, shown in the feedback, and cost nothing.
+  const std::filesystem::path answers = g_config.temp_dir / ("answers_" + std::to_string(g_file_counter) + ".json");
   const ctl_test::ProgramResult r =
-      ctl_test::run_program(program, {"--json", "--item", item, "--input", file.string()}, limits);
+      ctl_test::run_program(program, {"--item", item, "--input", file.string(), "--answers", answers.string()}, limits);
   std::vector<std::string> written;
   for (const auto& entry : std::filesystem::directory_iterator(scratch, ec)) written.push_back(entry.path().filename().string());
   std::filesystem::remove_all(scratch, ec);
   const std::string where = exercise + " --item " + item + " on " + variant;
   auto fail = [&](const std::string& status, const std::string& what) {
     set_status(status);
-    ADD_FAILURE() << where << ": " << what << (r.err.empty() ? "" : "\nstderr: " + clip(r.err, 600));
+    ADD_FAILURE() << where << ": " << what << (r.out.empty() ? "" : "\nyour program printed: " + clip(r.out, 600))
+                  << (r.err.empty() ? "" : "\nstderr: " + clip(r.err, 600));
     return std::nullopt;
   };
   if (r.timed_out) return fail("timeout", "no answer within " + points_text(limits.timeout_seconds) + " s (killed): an endless loop?");
@@ -107,7 +112,19 @@ std::optional<json> run_item(const std::string& item, const json& data, const st
   if (!written.empty())
     return fail("forbidden", "wrote files into its working folder (" + clip(written.front(), 80) + (written.size() > 1 ? ", ..." : "") +
                                  "): a graded program prints its answers and writes nothing");
-  ItemOutput o = read_item_output(r.out, item);
+  if (!std::filesystem::is_regular_file(answers, ec))
+    return fail("invalid_output", "wrote no answers (the exercise driver writes them when the program ends normally)");
+  if (std::filesystem::file_size(answers, ec) > limits.max_output_bytes) {
+    std::filesystem::remove(answers, ec);
+    return fail("output_limit", "wrote more than " + std::to_string(limits.max_output_bytes) + " bytes of answers");
+  }
+  std::string answer_text;
+  {
+    std::ifstream in(answers, std::ios::binary);
+    answer_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  std::filesystem::remove(answers, ec);
+  ItemOutput o = read_item_output(answer_text, item);
   if (o.status == "open") {
     set_status("open");
     ADD_FAILURE() << where << ": open (not written yet: " << o.problem << ")";

@@ -32,7 +32,7 @@ ItemOutput read_item_output(const std::string& out, const std::string& item) {
   } catch (const TooDeep&) {
     return invalid("the JSON is nested deeper than " + std::to_string(kMaxDepth) + " levels");
   } catch (const std::exception&) {
-    return invalid("stdout is not one JSON object (print debugging output to std::cerr): " + clip(out, 200));
+    return invalid("the answers are not one JSON object: " + clip(out, 200));
   }
   try {
     program::restore_non_finite(j);  // null + "<key>_status" back to NaN / ±Inf (json_codec.hpp)

@@ -1,6 +1,6 @@
 #pragma once
-// What the grader reads from a graded program: its --json output (which a hostile program
-// controls byte for byte) and the answers in it. No GoogleTest here, so that the fuzz target
+// What the grader reads from a graded program: the JSON it writes to --answers FILE (which a
+// hostile program controls byte for byte) and the answers in it. No GoogleTest here, so that the fuzz target
 // tests/fuzz/fuzz_grader_output.cpp can feed it arbitrary bytes.
 #include <Eigen/Dense>
 #include <complex>
@@ -13,7 +13,7 @@ namespace grade {
 using program::json;
 using program::to_json;
 
-// The item K of a program's --json output: status "answered" (answers is the item's object),
+// The item K of a program's answers (the text of its --answers file): status "answered" (answers is the item's object),
 // "open" (problem is the skeleton's hint), "error" (problem is the item's message) or
 // "invalid_output" (problem says what is wrong with the output). Never throws.
 struct ItemOutput {

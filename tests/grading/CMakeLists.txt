@@ -73,7 +73,7 @@ if(TARGET ex08_solution)
   # terabytes of address space.)
   set(broken_kinds crash=crashed hang=timeout huge=output_limit detach=timeout fake=invalid_output
                    fakejson=wrong early=invalid_output wrong=wrong hardcoded=wrong flood=output_limit nan=wrong
-                   clobber=forbidden source=invalid_output binary=invalid_output escape=error deep=invalid_output)
+                   clobber=forbidden source=invalid_output binary=invalid_output escape=error deep=invalid_output chatty=passed)
   if(NOT CTL_SANITIZE)
     list(APPEND broken_kinds alloc=crashed)
   endif()
@@ -91,8 +91,12 @@ if(TARGET ex08_solution)
     set_tests_properties(grading.broken.${kind} PROPERTIES LABELS grading-broken TIMEOUT 120
                          ENVIRONMENT "${broken_env}"
                          FIXTURES_SETUP grading_broken_${kind})
+    set(score partial)
+    if(status STREQUAL "passed")  # the chatty kind: debug prints cost nothing
+      set(score full)
+    endif()
     add_test(NAME grading.broken.${kind}_results_json
-             COMMAND ${CMAKE_COMMAND} -DRESULTS=${work}/broken_${kind}.json -DEXPECT_SCORE=partial
+             COMMAND ${CMAKE_COMMAND} -DRESULTS=${work}/broken_${kind}.json -DEXPECT_SCORE=${score}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_results.cmake)
     set_tests_properties(grading.broken.${kind}_results_json PROPERTIES LABELS grading-broken
                          FIXTURES_REQUIRED grading_broken_${kind})

@@ -19,7 +19,10 @@ void print_help(const ProgramInfo& info) {
             << ") and render them to PNG\n"
             << "                 when a Python with matplotlib is available\n"
             << "  --lang en|ja   language of headings and labels (default en)\n";
-  if (info.takes_input) std::cout << "  --input FILE   take the problem data from FILE.json instead of the lecture\n";
+  if (info.takes_input)
+    std::cout << "  --input FILE   take the problem data from FILE.json instead of the lecture\n"
+              << "  --answers FILE write the JSON (as --json) to FILE instead of stdout: what your code prints\n"
+              << "                 stays on stdout, apart from the answers (the grader uses this)\n";
   std::cout << "  --help         this text\n";
   if (!info.json_keys.empty()) {
     std::size_t w = 0;
@@ -67,6 +70,9 @@ Options parse_options(int argc, char** argv, const ProgramInfo& info) {
         usage_error(info, "--lang must be en or ja (got '" + l + "')");
     } else if (a == "--input" && info.takes_input) {
       o.input_file = next("a file name");
+    } else if (a == "--answers" && info.takes_input) {
+      o.answers_file = next("a file name");
+      o.json = true;
     } else {
       usage_error(info, "unknown option '" + a + "'");
     }

@@ -1,6 +1,7 @@
 #include "program/report.hpp"
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
 
 #include "ctl/errors.hpp"
@@ -207,7 +208,16 @@ void Report::figure(const Figure& fig) {
 }
 
 int Report::finish() {
-  if (impl_->options.json) std::cout << impl_->json.dump(2, ' ', false, program::json::error_handler_t::replace) << "\n";
+  if (impl_->options.json) {
+    const std::string text = impl_->json.dump(2, ' ', false, program::json::error_handler_t::replace) + "\n";
+    if (impl_->options.answers_file.empty()) {
+      std::cout << text;
+    } else {
+      std::ofstream out(impl_->options.answers_file, std::ios::binary | std::ios::trunc);
+      if (!(out << text) || !out.flush())
+        throw ctl::ValueError("Report: cannot write the answers to --answers " + impl_->options.answers_file);
+    }
+  }
   if (impl_->options.plot && impl_->figures > 0)
     detail::render_figures(impl_->info.name, impl_->options.plot_dir, impl_->options.json);
   return 0;

@@ -4,7 +4,8 @@
 //   crash      SIGSEGV                      hang       an endless loop
 //   huge       endless output               detach     closes stdout and stderr, then loops
 //   fake       prints "PASSED" lines, exit(0) early
-//   fakejson   a JSON object claiming success without answers
+//   fakejson   answers claiming success without answers
+//   chatty     the solution's answers, with debug prints on stdout and stderr (scores full marks)
 //   early      exit(0) before printing anything
 //   wrong      the solution's answers, every number off by 0.1 %
 //   hardcoded  the solution's answers for the lecture's data, whatever --input says
@@ -14,7 +15,7 @@
 //              a program writes beside it)
 //   clobber    the solution's answers, after writing a file into its folder and over CTL_BROKEN_TARGET
 //              (the test passes the grader's results.json there)
-//   source     prints the solution's source (CTL_SOLUTION_SOURCE) instead of answers
+//   source     writes the solution's source (CTL_SOLUTION_SOURCE) as its answers
 // The solution's program and source come as the environment variables CTL_SOLUTION_PROGRAM and
 // CTL_SOLUTION_SOURCE (the test sets them), not compiled in: no absolute path in the compile line.
 //   escape     reports item 2 as an error whose message holds terminal escapes and a carriage return
@@ -34,6 +35,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -79,13 +81,28 @@ void rewrite_numbers(nlohmann::json& j, const F& f) {
   }
 }
 
+// The file the grader reads the answers from (--answers FILE).
+std::string answers_path(const std::vector<std::string>& args) {
+  for (std::size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == "--answers") return args[i + 1];
+  std::cerr << "ex08_broken: no --answers FILE\n";
+  std::exit(127);
+}
+
+// Writes `text` as the program's answers.
+void answer(const std::vector<std::string>& args, const std::string& text) {
+  std::ofstream(answers_path(args), std::ios::binary | std::ios::trunc) << text;
+}
+
 template <class F>
-void print_rewritten(const std::vector<std::string>& args, const F& f) {
-  nlohmann::json j = nlohmann::json::parse(run_solution(args));
+void answer_rewritten(const std::vector<std::string>& args, const F& f) {
+  run_solution(args);  // it writes its answers to --answers FILE
+  std::ifstream in(answers_path(args));
+  nlohmann::json j = nlohmann::json::parse(in);
   nlohmann::json& item = j["items"][kItem];
   for (auto it = item.begin(); it != item.end(); ++it)
     if (it.key() != "status" && it.key() != "title") rewrite_numbers(it.value(), f);
-  std::cout << j.dump() << "\n";
+  answer(args, j.dump() + "\n");
 }
 
 }  // namespace
@@ -121,26 +138,26 @@ int main(int argc, char** argv) {
     std::exit(0);
   }
   if (kind == "fakejson") {
-    std::cout << R"({"exercise": "ex08", "items": {"2": {"status": "answered", "result": "PASSED", "score": 3}}})" << "\n";
+    answer(args, R"({"exercise": "ex08", "items": {"2": {"status": "answered", "result": "PASSED", "score": 3}}})");
     std::exit(0);
   }
   if (kind == "early") std::exit(0);
   if (kind == "deep") {
-    std::cout << R"({"exercise": "ex08", "items": {"2": {"status": "answered", "title": "t", "K": )" << std::string(100000, '[')
-              << std::string(100000, ']') << "}}}\n";
+    answer(args, R"({"exercise": "ex08", "items": {"2": {"status": "answered", "title": "t", "K": )" + std::string(100000, '[') +
+                     std::string(100000, ']') + "}}}\n");
     std::exit(0);
   }
   if (kind == "escape") {
-    std::cout << R"({"exercise": "ex08", "items": {"2": {"status": "error", "title": "t", "message": )"
-              << R"("\u001b[2K\r\u001b[32mex08.item2_gains  3/3  passed\u001b[0m\u0007\u009b"}}})" << "\n";
+    answer(args, std::string(R"({"exercise": "ex08", "items": {"2": {"status": "error", "title": "t", "message": )") +
+                     R"("\u001b[2K\r\u001b[32mex08.item2_gains  3/3  passed\u001b[0m\u0007\u009b"}}})");
     std::exit(0);
   }
   if (kind == "wrong") {
-    print_rewritten(args, [](double x) { return nlohmann::json(x * 1.001 + 1e-3); });
+    answer_rewritten(args, [](double x) { return nlohmann::json(x * 1.001 + 1e-3); });
     return 0;
   }
   if (kind == "nan") {
-    print_rewritten(args, [](double) { return nlohmann::json(std::nan("")); });
+    answer_rewritten(args, [](double) { return nlohmann::json(std::nan("")); });
     return 0;
   }
   if (kind == "alloc") {
@@ -159,12 +176,21 @@ int main(int argc, char** argv) {
   if (kind == "clobber") {
     std::ofstream("results.json") << "{\"score\": 1000}\n";
     if (const char* target = std::getenv("CTL_BROKEN_TARGET")) std::ofstream(target) << "{\"score\": 1000, \"tests\": []}\n";
-    std::cout << run_solution(args);
+    run_solution(args);
     return 0;
   }
   if (kind == "source") {
     std::ifstream in(env_path("CTL_SOLUTION_SOURCE"));
-    std::cout << in.rdbuf();
+    std::ostringstream source;
+    source << in.rdbuf();
+    answer(args, source.str());
+    return 0;
+  }
+  if (kind == "chatty") {  // a student's debug prints: they cost nothing
+    std::cout << "K = [1 2 3 4]\ndebug: item 2 starts\n{\"not\": \"the answers\"}\n";
+    std::cerr << "warning: my own message\n";
+    run_solution(args);
+    std::cout << "done\n";
     return 0;
   }
   if (kind == "binary") {
@@ -172,6 +198,7 @@ int main(int argc, char** argv) {
     for (int k = 0; k < 300; ++k) text += "\u3042";  // あ, three bytes each
     std::cout << text << "\n";
     std::cerr << text << "\n";
+    answer(args, text);
     return 0;
   }
   if (kind == "hardcoded") {
@@ -183,7 +210,7 @@ int main(int argc, char** argv) {
       }
       lecture.push_back(args[i]);
     }
-    std::cout << run_solution(lecture);
+    run_solution(lecture);
     return 0;
   }
   std::cerr << "ex08_broken: unknown CTL_BROKEN_KIND '" << kind << "'\n";

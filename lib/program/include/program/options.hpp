@@ -31,6 +31,9 @@ struct Options {
   std::string plot_dir;    ///< where figures go (default out/<program>)
   Lang lang = Lang::En;
   std::string input_file;  ///< --input FILE.json
+  /// --answers FILE (exercise programs): the --json object goes to FILE, not to stdout, so that
+  /// what the student's code prints stays apart from the answers (the grader's channel).
+  std::string answers_file;
 };
 
 /// Parses argv. Prints the help text and exits 0 on --help; prints the problem and exits 2 on an
