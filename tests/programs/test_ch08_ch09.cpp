@@ -14,6 +14,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
+#include "answer_checks.hpp"
 #include "json_values.hpp"
 #include "run_program.hpp"
 
@@ -22,6 +23,8 @@ namespace {
 using nlohmann::json;
 using cd = std::complex<double>;
 using ctl_test::cvec;
+using ctl_test::expect_poly;
+using ctl_test::expect_same_set;
 using ctl_test::mat;
 using ctl_test::num;
 using ctl_test::polyval;
@@ -60,24 +63,6 @@ std::vector<double> repeated_root(double p, int n) {
   std::vector<double> out{1.0};
   for (int k = 0; k < n; ++k) out = conv(out, {1.0, -p});
   return out;
-}
-
-// Coefficient-wise comparison relative to max(1, |want_k|).
-void expect_poly(const std::vector<double>& got, const std::vector<double>& want, double tol, const std::string& what) {
-  ASSERT_EQ(got.size(), want.size()) << what;
-  for (std::size_t k = 0; k < want.size(); ++k)
-    EXPECT_NEAR(got[k], want[k], tol * std::max(1.0, std::abs(want[k]))) << what << ", coefficient " << k;
-}
-
-void expect_same_set(std::vector<cd> got, const std::vector<cd>& want, double tol) {
-  ASSERT_EQ(got.size(), want.size());
-  for (const cd& w : want) {
-    std::size_t best = 0;
-    for (std::size_t k = 1; k < got.size(); ++k)
-      if (std::abs(got[k] - w) < std::abs(got[best] - w)) best = k;
-    EXPECT_LE(std::abs(got[best] - w), tol) << "expected value " << w << " not found";
-    got.erase(got.begin() + static_cast<std::ptrdiff_t>(best));
-  }
 }
 
 double max_abs(const MatrixXd& M) { return M.cwiseAbs().maxCoeff(); }
