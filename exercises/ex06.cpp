@@ -45,7 +45,7 @@ BodeAnswer item4_bode(const ctl::TransferFunction& L, const VectorXd& w) {
   (void)w;
   throw ctl::NotImplemented(
       "演習6-4: ctl::bode(L, w) gives mag_db and phase_deg (6-4); for proper L (L.is_proper()) ctl::margin(L) the gain and "
-      "phase margins with their frequencies (6-5)");
+      "phase margins with their frequencies (6-5), and ctl::allmargin(L) every crossover and the closed loop's stability");
 }
 
 }  // namespace ex06

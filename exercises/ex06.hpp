@@ -42,11 +42,13 @@ struct Tuning {
 Tuning item3_pid_design(const ctl::TransferFunction& G, double inner_gain, const Eigen::VectorXd& gains, double settling_time);
 
 // 4: Bode data of L at the frequencies w [rad/s] (6-4): 20 log10 |L(jω)| [dB] and ∠L(jω) [deg];
-// for a proper L also the margins of the loop (6-5) as MATLAB's margin reports them.
+// for a proper L also the margins of the loop (6-5) as MATLAB's margin reports them, and every
+// crossover with the stability of the closed loop 1/(1 + L) as MATLAB's allmargin reports them.
 struct BodeAnswer {
   Eigen::VectorXd mag_db, phase_deg;
   bool proper = false;
   ctl::Margins margins{0.0, 0.0, 0.0, 0.0};  // only when proper
+  ctl::AllMargins all;                       // only when proper
 };
 BodeAnswer item4_bode(const ctl::TransferFunction& L, const Eigen::VectorXd& w);
 

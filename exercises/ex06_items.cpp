@@ -14,6 +14,7 @@
 using Eigen::VectorXcd;
 using Eigen::VectorXd;
 using program::Report;
+using program::Text;
 using exercise::json;
 
 namespace {
@@ -135,12 +136,13 @@ void item3(const json& d, program::Report& out) {
   out.json("T", a.T);
   out.string("", {"tuned gains", "調整したゲイン"}, gains_text(a.tuned_gains));
   out.complex_vector("", {"poles of the tuned loop", "調整後の極"}, a.tuned_poles);
-  out.json("tuned", program::json({{"gains", program::to_json(a.tuned_gains)}, {"poles", program::to_json(a.tuned_poles)}}));
+  json tuned{{"gains", program::to_json(a.tuned_gains)}, {"poles", program::to_json(a.tuned_poles)}};
   // what the tuned gains achieve, measured here
   const ctl::TransferFunction P = ctl::feedback(G, ctl::tf(VectorXd::Constant(1, inner), VectorXd::Ones(1)));
   const VectorXd& k = a.tuned_gains;
   const ctl::TransferFunction C = ctl::tf((VectorXd(3) << k(2), k(0), k(1)).finished(), (VectorXd(2) << 1, 0).finished());
   const ctl::TransferFunction T = ctl::minreal(ctl::feedback(ctl::series(C, P), ctl::tf(VectorXd::Ones(1), VectorXd::Ones(1))));
+  tuned["stable"] = ctl::is_stable(T);
   if (!ctl::is_stable(T)) {
     out.conclusion({"the tuned loop is unstable", "調整後のループは不安定"});
   } else if (!T.is_proper() || ctl::dcgain(T) == 0.0) {
@@ -148,13 +150,19 @@ void item3(const json& d, program::Report& out) {
                     "調整後のループには整定時間がない (非プロパー、または T(0) = 0)"});
   } else {
     const ctl::StepInfo info = ctl::stepinfo(T);
-    out.text({"The tuned loop: steady-state error " + program::format_number(1.0 - ctl::dcgain(T), 3) + ", settling time (2 %) " +
-                  program::format_number(info.settling_time, 4) + " s (target " + fmt(target) + " s), overshoot " +
-                  program::format_number(info.overshoot, 3) + " %",
-              "調整後: 定常偏差 " + program::format_number(1.0 - ctl::dcgain(T), 3) + "、整定時間 (2 %) " +
-                  program::format_number(info.settling_time, 4) + " s (目標 " + fmt(target) + " s)、オーバーシュート " +
-                  program::format_number(info.overshoot, 3) + " %"});
+    const double error = 1.0 - ctl::dcgain(T);
+    tuned["steady_state_error"] = program::to_json(error);
+    tuned["rise_time"] = program::to_json(info.rise_time);
+    tuned["settling_time"] = program::to_json(info.settling_time);
+    tuned["overshoot"] = program::to_json(info.overshoot);
+    out.text({"The tuned loop: steady-state error " + program::format_number(error, 3) + ", rise time (10 → 90 %) " +
+                  program::format_number(info.rise_time, 4) + " s, settling time (2 %) " + program::format_number(info.settling_time, 4) +
+                  " s (target " + fmt(target) + " s), overshoot " + program::format_number(info.overshoot, 3) + " %",
+              "調整後: 定常偏差 " + program::format_number(error, 3) + "、立ち上がり時間 (10 → 90 %) " +
+                  program::format_number(info.rise_time, 4) + " s、整定時間 (2 %) " + program::format_number(info.settling_time, 4) +
+                  " s (目標 " + fmt(target) + " s)、オーバーシュート " + program::format_number(info.overshoot, 3) + " %"});
   }
+  out.json("tuned", tuned);
 }
 
 void item4(const json& d, program::Report& out) {
@@ -178,8 +186,13 @@ void item4(const json& d, program::Report& out) {
       j["margins"] = {{"gm", program::to_json(a.margins.gm)}, {"gm_db", program::to_json(a.margins.gm_db())},
                       {"pm", program::to_json(a.margins.pm)}, {"wcg", program::to_json(a.margins.wcg)},
                       {"wcp", program::to_json(a.margins.wcp)}};
+      j["all_margins"] = {{"gain_margins", program::to_json(a.all.gain_margins)}, {"gm_frequencies", program::to_json(a.all.gm_frequencies)},
+                          {"phase_margins", program::to_json(a.all.phase_margins)}, {"pm_frequencies", program::to_json(a.all.pm_frequencies)},
+                          {"closed_loop_stable", a.all.stable}};
       m = program::format_number(a.margins.gm_db(), 4) + " dB @ " + program::format_number(a.margins.wcg, 4) + ", " +
-          program::format_number(a.margins.pm, 4) + "° @ " + program::format_number(a.margins.wcp, 4);
+          program::format_number(a.margins.pm, 4) + "° @ " + program::format_number(a.margins.wcp, 4) + "; " +
+          std::to_string(a.all.pm_frequencies.size()) + " / " + std::to_string(a.all.gm_frequencies.size()) + ", " +
+          out.tr(a.all.stable ? Text{"stable", "安定"} : Text{"unstable", "不安定"});
     }
     systems.push_back(j);
     std::string g, p;
@@ -195,8 +208,9 @@ void item4(const json& d, program::Report& out) {
   std::string ws;
   for (Eigen::Index k = 0; k < w.size(); ++k) ws += (k ? ", " : "") + fmt(w(k));
   out.text({"ω = " + ws + " rad/s; margins: gain margin [dB] @ ω_cg, phase margin [deg] @ ω_cp (MATLAB's margin; "
-            "- for an improper L):",
-            "ω = " + ws + " rad/s。余裕: ゲイン余裕 [dB] @ ω_cg、位相余裕 [deg] @ ω_cp (MATLAB の margin、非プロパーは -):"});
+            "- for an improper L); then the numbers of gain and phase crossovers (allmargin) and the closed loop 1/(1 + L):",
+            "ω = " + ws + " rad/s。余裕: ゲイン余裕 [dB] @ ω_cg、位相余裕 [deg] @ ω_cp (MATLAB の margin、非プロパーは -)。"
+            "続いてゲイン交点と位相交点の数 (allmargin) と閉ループ 1/(1 + L) の安定性:"});
   out.table({"L(s)", out.tr({"gain [dB]", "ゲイン [dB]"}), out.tr({"phase [deg]", "位相 [deg]"}), out.tr({"margins", "余裕"})}, rows);
   out.json("w", w);
   out.json("systems", systems);
@@ -213,8 +227,10 @@ exercise::Exercise ex06::definition() {
   ex.info.json_keys = {
       {"items.1", "t, loops [{K, T {num, den}, poles, stable, y, e, steady_state_error}]"},
       {"items.2", "t, loops [{gains, T, poles, stable, y, e, steady_state_error}]"},
-      {"items.3", "T {num, den}, tuned {gains, poles}"},
-      {"items.4", "w, systems [{num, den, mag_db, phase_deg, proper, margins {gm, gm_db, pm, wcg, wcp} when proper}]"}};
+      {"items.3", "T {num, den}, tuned {gains, poles, stable, and when it settles: steady_state_error, rise_time [s] "
+                  "(10 -> 90 %), settling_time [s] (2 %), overshoot [%], measured by the program}"},
+      {"items.4", "w, systems [{num, den, mag_db, phase_deg, proper, when proper margins {gm, gm_db, pm, wcg, wcp} and "
+                  "all_margins {gain_margins, gm_frequencies, phase_margins, pm_frequencies, closed_loop_stable}}]"}};
   ex.data = ex06::data_json;  // exercises/data/ex06.json
   ex.items = {
       {"1", "演習6-1", {"Example 6-1: step responses and steady-state errors for several K", "例 6-1: ゲイン K による応答と定常偏差"}, item1},

@@ -190,10 +190,30 @@ bool ex06_same_margin(const std::string& what, const json& got, double want, dou
   return grade::close(what, x, want, rtol, 1e-9);
 }
 
+// Every crossover of L (allmargin, sorted by frequency) and the stability of 1/(1 + L) (the roots of den + num).
+bool ex06_same_crossovers(const std::string& what, const json& got, const VectorXd& num, const VectorXd& den) {
+  const ctl::AllMargins all = ctl::allmargin(ctl::tf(num, den));
+  if (!grade::close(what + ": every phase crossover frequency", grade::vector(grade::get(got, "gm_frequencies"), "gm_frequencies"),
+                    all.gm_frequencies, 1e-6, 1e-9) ||
+      !grade::close(what + ": the gain margin at each", grade::vector(grade::get(got, "gain_margins"), "gain_margins"), all.gain_margins,
+                    1e-6, 1e-9) ||
+      !grade::close(what + ": every gain crossover frequency", grade::vector(grade::get(got, "pm_frequencies"), "pm_frequencies"),
+                    all.pm_frequencies, 1e-6, 1e-9) ||
+      !grade::close(what + ": the phase margin at each [deg]", grade::vector(grade::get(got, "phase_margins"), "phase_margins"),
+                    all.phase_margins, 1e-6, 1e-9))
+    return false;
+  const bool stable = ctl::roots(ctl::polyadd(den, num)).real().maxCoeff() < 0.0;
+  const json& verdict = grade::get(got, "closed_loop_stable");
+  if (!verdict.is_boolean() || verdict.get<bool>() != stable)
+    return grade::wrong(what + ": closed_loop_stable must be " + std::string(stable ? "true" : "false") + " (the roots of den + num)");
+  return true;
+}
+
 TEST(ex06, item4_bode) {
   GRADE(3, "演習6-4: for each L, 20 log10|L(jω)| [dB] and the phase of L(jω) [deg] (any branch) at the frequencies, whether "
            "L is proper, and for proper L the gain margin (absolute and dB), the phase margin and the crossover frequencies "
-           "as MATLAB's margin reports them. Reread 6-4, 6-5; ctl::bode, ctl::margin.");
+           "as MATLAB's margin reports them, every crossover as allmargin lists them and whether the closed loop 1/(1 + L) "
+           "is stable. Reread 6-4, 6-5; ctl::bode, ctl::margin, ctl::allmargin.");
   grade::check_variants("4", ex06_lecture(), ex06_random, [](const grade::Variant& v, const json& a) {
     const json& systems = grade::get(a, "systems");
     if (!grade::is_list(systems, v.data["bode"].size(), v.label + ": expected one answer per transfer function")) return false;
@@ -228,7 +248,8 @@ TEST(ex06, item4_bode) {
           !ex06_same_margin(what + ": gain margin [dB]", grade::get(got, "gm_db"), m.gm_db(), 1e-6) ||
           !ex06_same_margin(what + ": phase margin [deg]", grade::get(got, "pm"), m.pm, 1e-6) ||
           !ex06_same_margin(what + ": phase crossover frequency", grade::get(got, "wcg"), m.wcg, 1e-6) ||
-          !ex06_same_margin(what + ": gain crossover frequency", grade::get(got, "wcp"), m.wcp, 1e-6))
+          !ex06_same_margin(what + ": gain crossover frequency", grade::get(got, "wcp"), m.wcp, 1e-6) ||
+          !ex06_same_crossovers(what + ", allmargin", grade::get(systems[i], "all_margins"), num, den))
         return false;
     }
     return true;

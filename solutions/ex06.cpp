@@ -64,7 +64,10 @@ BodeAnswer item4_bode(const ctl::TransferFunction& L, const VectorXd& w) {
   a.mag_db = B.mag_db;
   a.phase_deg = B.phase_deg;
   a.proper = L.is_proper();
-  if (a.proper) a.margins = ctl::margin(L);
+  if (a.proper) {
+    a.margins = ctl::margin(L);
+    a.all = ctl::allmargin(L);
+  }
   return a;
 }
 

@@ -85,6 +85,10 @@ if(CTL_BUILD_PROGRAMS)
   if(TARGET ctl_exercise_tests)
     get_property(programs GLOBAL PROPERTY CTL_PROGRAMS)
     add_dependencies(ctl_exercise_tests ${programs})
+    # The checks of the reference solutions' answers are compiled only with solutions/.
+    if(TARGET ex01_solution)
+      target_compile_definitions(ctl_exercise_tests PRIVATE CTL_WITH_SOLUTIONS)
+    endif()
   endif()
 endif()
 

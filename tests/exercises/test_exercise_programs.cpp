@@ -471,63 +471,6 @@ TEST(Ex04Solution, Exercise42And43ClosedForms) {
   EXPECT_NEAR(num(info["peak"]), 1.0 + std::exp(-pi / r3), 1e-5);
 }
 
-// 演習6 on the lecture's data: the numbers of the chapter program ch06_output_feedback (held to the
-// lecture by its program test): the closed-loop poles 0.5 - K of example 6-1 and the errors (6-4)
-// (K - 1.5)/(K - 0.5), the errors (6-8)-(6-10) of P (K_P = 1, 4), I and D control, the PID loop
-// K_P = K_I = 10 (10/(s + 10) after the cancellation), and the Bode data and margins of 演習6-4.
-TEST(Ex06Solution, SameNumbersAsTheChapterProgram) {
-  if (!have("ex06_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json ch = ctl_test::run_json("ch06_output_feedback");
-  const json ex = ctl_test::run_json("ex06_solution")["items"];
-  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
-  const json& loops1 = ex["1"]["loops"];
-  ASSERT_EQ(loops1.size(), 6u);
-  const std::vector<double> ch_K = vec(ch["ex6_1_K"]), ch_poles = vec(ch["ex6_1_poles"]);
-  for (const json& L : loops1)
-    for (std::size_t k = 0; k < ch_K.size(); ++k)
-      if (L["K"].get<double>() == ch_K[k]) {
-        EXPECT_NEAR(ctl_test::cvec(L["poles"]).at(0).real(), ch_poles[k], 1e-12) << ch_K[k];
-      }
-  EXPECT_FALSE(loops1[0]["stable"].get<bool>());
-  EXPECT_TRUE(std::isnan(loops1[0]["steady_state_error"].get<double>()));  // unstable: no steady state
-  const std::vector<double> e62 = vec(ch["ex6_2_error_formula"]);
-  for (std::size_t k = 0; k < e62.size(); ++k) EXPECT_NEAR(loops1[k + 1]["steady_state_error"].get<double>(), e62[k], 1e-12) << k;
-  const json& loops2 = ex["2"]["loops"];
-  ASSERT_EQ(loops2.size(), 7u);
-  const std::vector<double> e63 = vec(ch["ex6_3_error_formula"]);
-  for (std::size_t k = 0; k < e63.size(); ++k) EXPECT_NEAR(loops2[k]["steady_state_error"].get<double>(), e63[k], 1e-12) << k;
-  for (std::complex<double> s : {std::complex<double>(0.3, 0.9), std::complex<double>(-1.4, 2.2)})
-    EXPECT_LT(std::abs(tf_at(loops2[6]["T"], s) - tf_at(ch["ex6_3_pid_T"], s)), 1e-12);
-  const auto p = ctl_test::cvec(loops2[6]["poles"]);
-  ASSERT_EQ(p.size(), 1u);  // -1 cancels
-  EXPECT_NEAR(p[0].real(), -10.0, 1e-9);
-  EXPECT_EQ(loops2[6]["steady_state_error"].get<double>(), ch["ex6_3_pid_error"].get<double>());
-  const json& sys = ex["4"]["systems"];
-  ASSERT_EQ(sys.size(), 7u);
-  const char* names[] = {"int", "diff", "lag1", "lead1", "second", "second_zero", "third"};
-  for (std::size_t k = 0; k < 7; ++k) {
-    const std::string n = names[k];
-    const std::vector<double> g = vec(sys[k]["mag_db"]), chg = vec(ch["ex6_4_" + n + "_gain_db"]);
-    const std::vector<double> ph = vec(sys[k]["phase_deg"]), chph = vec(ch["ex6_4_" + n + "_phase_deg"]);
-    ASSERT_EQ(g.size(), chg.size()) << n;
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      EXPECT_NEAR(g[i], chg[i], 1e-9) << n;
-      EXPECT_NEAR(ph[i], chph[i], 1e-9) << n;
-    }
-    EXPECT_EQ(sys[k]["proper"].get<bool>(), ch["ex6_5_" + n + "_proper"].get<bool>()) << n;
-    if (!sys[k]["proper"].get<bool>()) continue;
-    for (const char* m : {"gm", "pm", "wcg", "wcp"}) {
-      const json& mine = sys[k]["margins"][m];
-      const json& theirs = ch["ex6_5_" + n + "_" + m];
-      if (theirs.is_number()) {
-        EXPECT_NEAR(num(mine), num(theirs), 1e-9) << n << " " << m;
-      } else {
-        EXPECT_EQ(mine, theirs) << n << " " << m;
-      }
-    }
-  }
-}
-
 // 演習1 on the lecture's data: 2¹⁰⁰ exactly and as a double, N[2¹⁰⁰, 2], π/2, the complex powers
 // (exact: every product involves only 0 and ±1); the roots of x³ + x² + 1 (its real root by
 // Cardano's formula, computed here, among them) and x⁵ + x² + 1 satisfy their polynomials; the

@@ -242,111 +242,62 @@ TEST(Chapter5, FirstOrderAndEigenvalues) {
 
 // --- chapter 6 ------------------------------------------------------------------------------------
 
-TEST(Chapter6, FeedbackAndSteadyStateErrors) {
+TEST(Chapter6, FeedbackAndSteadyStateError) {
   const json j = ctl_test::run_json("ch06_output_feedback");
-  const std::vector<double> K = vec(j["ex6_1_K"]), p = vec(j["ex6_1_poles"]);
-  ASSERT_EQ(K.size(), p.size());
-  for (std::size_t k = 0; k < K.size(); ++k) EXPECT_NEAR(p[k], 0.5 - K[k], 1e-14);  // (6-3)
-  const std::vector<double> K2 = vec(j["ex6_2_K"]);
-  for (std::size_t k = 0; k < K2.size(); ++k) {
-    const double e = (K2[k] - 1.5) / (K2[k] - 0.5);  // (6-4)
-    EXPECT_NEAR(vec(j["ex6_2_error_formula"])[k], e, 1e-14);
-    EXPECT_NEAR(vec(j["ex6_2_error_dcgain"])[k], e, 1e-12);
-    EXPECT_NEAR(vec(j["ex6_2_error_simulated"])[k], e, 1e-6);
-    if (K2[k] == 1.5) {
-      EXPECT_EQ(vec(j["ex6_2_error_simulated"])[k], 0.0);
-    }
-  }
-  expect_tf(j["ex6_3_plant"], {1}, {1, 1});
-  // (6-8) P: 1/(1 + Kp) for Kp = 1, 4; (6-9) I: 0; (6-10) D: r
-  const std::vector<double> want{0.5, 0.2, 0.0, 1.0};
-  for (const char* key : {"ex6_3_error_formula", "ex6_3_error_dcgain", "ex6_3_error_simulated"}) {
-    const std::vector<double> e = vec(j[key]);
-    ASSERT_EQ(e.size(), 4u);
-    for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(e[k], want[k], 1e-6) << key << " " << k;
-  }
+  expect_tf(j["eq6_1_G"], {1}, {1, -0.5});  // (6-1)
+  expect_same_set(cvec(j["eq6_1_poles"]), {0.5}, 1e-15);
+  const double K = num(j["eq6_2_K"]);
+  EXPECT_EQ(K, 1.5);
+  expect_tf(j["eq6_3_T"], {1}, {1, -0.5 + K});  // (6-3)
+  expect_same_set(cvec(j["eq6_3_poles"]), {0.5 - K}, 1e-14);
+  // (6-4): (K - 1.5)/(K - 0.5) = 0 for the lecture's K, by the formula, T(0) and a simulation
+  EXPECT_EQ(num(j["eq6_4_K"]), K);
+  EXPECT_NEAR(num(j["eq6_4_error_formula"]), (K - 1.5) / (K - 0.5), 1e-15);
+  EXPECT_NEAR(num(j["eq6_4_error_dcgain"]), 0.0, 1e-12);
+  EXPECT_NEAR(num(j["eq6_4_error_simulated"]), 0.0, 1e-9);  // e^{-40} of the transient left
 }
 
-TEST(Chapter6, TunedPid) {
+TEST(Chapter6, PIDControlErrors) {
   const json j = ctl_test::run_json("ch06_output_feedback");
-  const std::vector<double> g = vec(j["ex6_3_pid_gains"]);
+  expect_tf(j["eq6_3_plant"], {1}, {1, 1});
+  const std::vector<double> g = vec(j["eq6_5_7_gains"]);
   ASSERT_EQ(g.size(), 3u);
-  const double Kp = g[0], Ki = g[1], Kd = g[2];
-  // Y/R = (Kd s² + Kp s + Ki)/((1 + Kd) s² + (1 + Kp) s + Ki) for P = 1/(s + 1)
-  expect_tf(j["ex6_3_pid_T"], {Kd, Kp, Ki}, {1 + Kd, 1 + Kp, Ki});
-  ASSERT_EQ(Kp, Ki);  // the tuning of the program: the PI zero cancels the plant pole
-  ASSERT_EQ(Kd, 0.0);
-  expect_tf(j["ex6_3_pid_T_minreal"], {Kp}, {1, Kp});
-  EXPECT_EQ(vec(j["ex6_3_pid_T_minreal"]["den"]).size(), 2u);
-  expect_same_set(cvec(j["ex6_3_pid_poles"]), {-1.0, -Kp}, 1e-9);
-  // first order Kp/(s + Kp): rise ln 9/Kp, settling ln 50/Kp, no overshoot
-  EXPECT_NEAR(num(j["ex6_3_pid_rise_time"]), std::log(9.0) / Kp, 2e-3 * std::log(9.0) / Kp);
-  EXPECT_NEAR(num(j["ex6_3_pid_settling_time"]), std::log(50.0) / Kp, 2e-3 * std::log(50.0) / Kp);
-  EXPECT_NEAR(num(j["ex6_3_pid_overshoot"]), 0.0, 1e-6);
-  EXPECT_NEAR(num(j["ex6_3_pid_error"]), 0.0, 1e-12);
-}
-
-TEST(Chapter6, BodeValues) {
-  const json j = ctl_test::run_json("ch06_output_feedback");
-  const std::vector<double> w{0.1, 1.0, 10.0};
-  const double deg = 180.0 / kPi;
-  struct Item {
-    const char* key;
-    std::function<cd(cd)> G;
-  };
-  const std::vector<Item> items{{"int", [](cd s) { return 1.0 / s; }},
-                                {"diff", [](cd s) { return s; }},
-                                {"lag1", [](cd s) { return 1.0 / (s + 1.0); }},
-                                {"lead1", [](cd s) { return s + 1.0; }},
-                                {"second", [](cd s) { return 1.0 / (s * s + s + 1.0); }},
-                                {"second_zero", [](cd s) { return (s + 1.0) / (s * s + s + 1.0); }},
-                                {"third", [](cd s) { return 1.0 / (s * s * s + s * s + s + 2.0); }}};
-  for (const Item& it : items) {
-    const std::vector<double> mag = vec(j[std::string("ex6_4_") + it.key + "_gain_db"]);
-    const std::vector<double> ph = vec(j[std::string("ex6_4_") + it.key + "_phase_deg"]);
-    for (std::size_t k = 0; k < w.size(); ++k) {
-      const cd g = it.G(cd(0.0, w[k]));
-      EXPECT_NEAR(mag[k], 20.0 * std::log10(std::abs(g)), 1e-9) << it.key << " ω = " << w[k];
-      // the continuous phase of these at 0.1, 1, 10 rad/s stays within (-180°, 180°]
-      EXPECT_NEAR(ph[k], std::arg(g) * deg, 1e-9) << it.key << " ω = " << w[k];
-    }
+  // (6-8) P: 1/(1 + K_P); (6-9) I: 0; (6-10) D: r
+  const std::vector<double> want{1.0 / (1.0 + g[0]), 0.0, 1.0};
+  for (const char* key : {"eq6_8_10_error_formula", "eq6_8_10_error_dcgain", "eq6_8_10_error_simulated"}) {
+    const std::vector<double> e = vec(j[key]);
+    ASSERT_EQ(e.size(), 3u) << key;
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(e[k], want[k], 1e-8) << key << " " << k;
   }
 }
 
-TEST(Chapter6, Margins) {
+// 6-4, 6-5 on L = 1.5/(s - 0.5): |L(jω)| = 1.5/√(ω² + 1/4), ∠L = -180° + atan(2ω); |L| = 1 at ω = √2,
+// pm = atan(2√2); the phase is -180° only at ω = 0, gm = 1/|L(0)| = 1/3; the closed loop s + 1 is stable.
+TEST(Chapter6, BodeAndMarginsOfTheLoop61) {
   const json j = ctl_test::run_json("ch06_output_feedback");
-  EXPECT_FALSE(j["ex6_5_diff_proper"].get<bool>());
-  EXPECT_FALSE(j["ex6_5_lead1_proper"].get<bool>());
-  // 1/s: |L| = 1 at ω = 1, phase -90°: pm = 90°, never -180°: gm = ∞
-  EXPECT_NEAR(num(j["ex6_5_int_pm"]), 90.0, 1e-9);
-  EXPECT_NEAR(num(j["ex6_5_int_wcp"]), 1.0, 1e-12);
-  EXPECT_TRUE(std::isinf(num(j["ex6_5_int_gm"])));
-  EXPECT_TRUE(j["ex6_5_int_closed_loop_stable"].get<bool>());
-  // 1/(s+1): |L| < 1 for every ω > 0, phase above -90°: both margins infinite
-  EXPECT_TRUE(std::isinf(num(j["ex6_5_lag1_pm"])));
-  EXPECT_TRUE(std::isinf(num(j["ex6_5_lag1_gm"])));
-  // 1/(s²+s+1): (1-ω²)² + ω² = 1 at ω = 1, phase -90°
-  EXPECT_NEAR(num(j["ex6_5_second_pm"]), 90.0, 1e-9);
-  EXPECT_NEAR(num(j["ex6_5_second_wcp"]), 1.0, 1e-12);
-  EXPECT_TRUE(std::isinf(num(j["ex6_5_second_gm"])));
-  // (s+1)/(s²+s+1): |L| = 1 at ω = √2, pm = 2·atan(√2)
-  EXPECT_NEAR(num(j["ex6_5_second_zero_wcp"]), std::sqrt(2.0), 1e-12);
-  EXPECT_NEAR(num(j["ex6_5_second_zero_pm"]), 2.0 * std::atan(std::sqrt(2.0)) * 180.0 / kPi, 1e-9);
-  // 1/(s³+s²+s+2): |L| = 1 ⟺ (ω² - 1)(ω⁴ - 3) = 0; L(j) = 1 (pm 180°) and at ω = 3^(1/4)
-  const std::vector<double> wcp = vec(j["ex6_5_third_all_wcp"]), pm = vec(j["ex6_5_third_all_pm"]);
-  ASSERT_EQ(wcp.size(), 2u);
-  EXPECT_NEAR(wcp[0], 1.0, 1e-12);
-  EXPECT_NEAR(wcp[1], std::pow(3.0, 0.25), 1e-12);
-  const cd L2 = 1.0 / polyval({1, 1, 1, 2}, cd(0.0, wcp[1]));
-  double pm2 = 180.0 + std::arg(L2) * 180.0 / kPi;
-  if (pm2 > 180.0) pm2 -= 360.0;
-  EXPECT_NEAR(std::abs(pm[0]), 180.0, 1e-9);
-  EXPECT_NEAR(pm[1], pm2, 1e-9);
-  EXPECT_TRUE(vec(j["ex6_5_third_all_wcg"]).empty());  // L(jω) real only at ω = 0, 1, where it is positive
-  EXPECT_NEAR(num(j["ex6_5_third_margin_pm"]), pm2, 1e-9);  // the crossover nearest 0°
-  EXPECT_NEAR(num(j["ex6_5_third_margin_wcp"]), std::pow(3.0, 0.25), 1e-12);
-  EXPECT_FALSE(j["ex6_5_third_closed_loop_stable"].get<bool>());
-  EXPECT_EQ(j["ex6_5_third_closed_loop_rhp"].get<int>(), 2);  // s³ + s² + s + 3: 1·1 < 3
+  expect_tf(j["bode_L"], {1.5}, {1, -0.5});
+  const std::vector<double> w = vec(j["bode_w"]), mag = vec(j["bode_gain_db"]), ph = vec(j["bode_phase_deg"]);
+  ASSERT_EQ(w.size(), 3u);
+  ASSERT_EQ(mag.size(), 3u);
+  ASSERT_EQ(ph.size(), 3u);
+  const double deg = 180.0 / kPi;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    EXPECT_NEAR(mag[k], 20.0 * std::log10(1.5 / std::sqrt(w[k] * w[k] + 0.25)), 1e-9) << w[k];
+    EXPECT_NEAR(ph[k], -180.0 + std::atan(2.0 * w[k]) * deg, 1e-9) << w[k];
+  }
+  EXPECT_NEAR(num(j["margin_wcp"]), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(num(j["margin_pm"]), std::atan(2.0 * std::sqrt(2.0)) * deg, 1e-9);
+  EXPECT_EQ(num(j["margin_wcg"]), 0.0);
+  EXPECT_NEAR(num(j["margin_gm"]), 1.0 / 3.0, 1e-14);
+  EXPECT_NEAR(num(j["margin_gm_db"]), 20.0 * std::log10(1.0 / 3.0), 1e-12);
+  EXPECT_EQ(vec(j["margin_all_wcg"]), std::vector<double>{0.0});
+  ASSERT_EQ(vec(j["margin_all_gm"]).size(), 1u);
+  EXPECT_NEAR(vec(j["margin_all_gm"])[0], 1.0 / 3.0, 1e-14);
+  ASSERT_EQ(vec(j["margin_all_wcp"]).size(), 1u);
+  EXPECT_NEAR(vec(j["margin_all_wcp"])[0], std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(vec(j["margin_all_pm"])[0], std::atan(2.0 * std::sqrt(2.0)) * deg, 1e-9);
+  EXPECT_TRUE(j["margin_closed_loop_stable"].get<bool>());
+  EXPECT_EQ(j["margin_open_loop_rhp_poles"].get<int>(), 1);
 }
 
 // --- chapter 7 ------------------------------------------------------------------------------------

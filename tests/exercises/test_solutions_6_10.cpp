@@ -1,0 +1,173 @@
+// The reference solutions of 演習6 .. 演習10 on the lecture's data hold the lecture's numbers:
+// closed forms, exact integer arithmetic or a second route computed here with Eigen (never the
+// solution's own route through the library). These answers live in solutions/ only (the chapter
+// programs walk through them with it), so this file is compiled only when solutions/ is built.
+#ifdef CTL_WITH_SOLUTIONS
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "answer_checks.hpp"
+#include "json_values.hpp"
+#include "run_program.hpp"
+
+namespace {
+
+using cd = std::complex<double>;
+using ctl_test::cvec;
+using ctl_test::expect_poly;
+using ctl_test::expect_same_set;
+using ctl_test::expect_tf;
+using ctl_test::mat;
+using ctl_test::num;
+using ctl_test::polyval;
+using ctl_test::vec;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using nlohmann::json;
+const double kPi = std::acos(-1.0);
+
+// The answered items of a solution program on the lecture's data.
+json answered_items(const std::string& program) {
+  const json items = ctl_test::run_json(program)["items"];
+  for (const auto& [id, item] : items.items()) EXPECT_EQ(item["status"], "answered") << program << " item " << id;
+  return items;
+}
+
+// --- 演習6 ---------------------------------------------------------------------------------------
+
+// 6-1: G = 1/(s - 0.5), u = r - Ky: T = 1/(s - 0.5 + K) (6-3), the pole 0.5 - K, the unit step
+// y = (1 - e^{-(K - 0.5)t})/(K - 0.5) (y = t for K = 0.5) and the error (K - 1.5)/(K - 0.5) (6-4)
+// for K > 0.5, none otherwise. Every gain of the lecture's list, the unstable and marginal ones too.
+TEST(Ex06Solution, StaticFeedbackClosedForms) {
+  const json ex = answered_items("ex06_solution");
+  const json& loops = ex["1"]["loops"];
+  const std::vector<double> t = vec(ex["1"]["t"]);
+  ASSERT_EQ(loops.size(), 8u);
+  for (const json& L : loops) {
+    const double K = L["K"].get<double>(), a = K - 0.5;
+    expect_tf(L["T"], {1}, {1, a});
+    expect_same_set(cvec(L["poles"]), {-a}, 1e-12);
+    EXPECT_EQ(L["stable"].get<bool>(), K > 0.5) << K;
+    const std::vector<double> y = vec(L["y"]), e = vec(L["e"]);
+    ASSERT_EQ(y.size(), t.size());
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const double want = a == 0.0 ? t[k] : (1.0 - std::exp(-a * t[k])) / a;
+      EXPECT_NEAR(y[k], want, 1e-9 * std::max(1.0, std::abs(want))) << "K = " << K << ", t = " << t[k];
+      EXPECT_NEAR(e[k], 1.0 - want, 1e-9 * std::max(1.0, std::abs(want))) << "K = " << K << ", t = " << t[k];
+    }
+    if (K > 0.5)
+      EXPECT_NEAR(num(L["steady_state_error"]), (K - 1.5) / a, 1e-12) << K;
+    else
+      EXPECT_FALSE(std::isfinite(num(L["steady_state_error"]))) << K;
+  }
+}
+
+// 6-2: P = 1/(s + 1), C = K_P + K_I/s + K_D s: T = (K_D s² + K_P s + K_I)/((1 + K_D)s² + (1 + K_P)s + K_I)
+// (without the factor s when K_I = 0); the error is 0 with K_I > 0 (6-9), 1/(1 + K_P) without
+// ((6-8); (6-10) with K_P = 0). K_P = K_I cancels the plant pole -1.
+TEST(Ex06Solution, PidLoopsClosedForms) {
+  const json ex = answered_items("ex06_solution");
+  const json& loops = ex["2"]["loops"];
+  ASSERT_EQ(loops.size(), 7u);
+  for (const json& L : loops) {
+    const std::vector<double> g = vec(L["gains"]);
+    ASSERT_EQ(g.size(), 3u);
+    const double Kp = g[0], Ki = g[1], Kd = g[2];
+    if (Ki != 0.0)
+      expect_tf(L["T"], {Kd, Kp, Ki}, {1 + Kd, 1 + Kp, Ki});
+    else
+      expect_tf(L["T"], {Kd, Kp}, {1 + Kd, 1 + Kp});
+    EXPECT_TRUE(L["stable"].get<bool>());
+    EXPECT_NEAR(num(L["steady_state_error"]), Ki > 0.0 ? 0.0 : 1.0 / (1.0 + Kp), 1e-12) << L["gains"].dump();
+    if (Kp == Ki && Kd == 0.0) expect_same_set(cvec(L["poles"]), {-Kp}, 1e-9);  // Kp/(s + Kp) after the cancellation
+  }
+}
+
+// 6-3: Y/R for (1, 1, 1) is (s² + s + 1)/(2s² + 2s + 1); the tuned gains cancel the plant pole
+// (K_P = K_I, K_D = 0): Kp/(s + Kp), rise ln 9/Kp, settling ln 50/Kp, no overshoot, no error.
+TEST(Ex06Solution, PidDesign) {
+  const json ex = answered_items("ex06_solution");
+  expect_tf(ex["3"]["T"], {1, 1, 1}, {2, 2, 1});
+  const json& tuned = ex["3"]["tuned"];
+  const std::vector<double> g = vec(tuned["gains"]);
+  ASSERT_EQ(g.size(), 3u);
+  const double Kp = g[0];
+  EXPECT_EQ(g[1], Kp);
+  EXPECT_EQ(g[2], 0.0);
+  expect_same_set(cvec(tuned["poles"]), {-Kp}, 1e-9);
+  EXPECT_TRUE(tuned["stable"].get<bool>());
+  EXPECT_NEAR(num(tuned["steady_state_error"]), 0.0, 1e-12);
+  EXPECT_NEAR(num(tuned["rise_time"]), std::log(9.0) / Kp, 2e-3 * std::log(9.0) / Kp);
+  EXPECT_NEAR(num(tuned["settling_time"]), std::log(50.0) / Kp, 2e-3 * std::log(50.0) / Kp);
+  EXPECT_LE(num(tuned["settling_time"]), 1.0);  // the lecture data's target
+  EXPECT_NEAR(num(tuned["overshoot"]), 0.0, 1e-6);
+}
+
+// 6-4: the Bode values of the seven L against L(jω) evaluated here, and the margins in closed form:
+// 1/s and 1/(s² + s + 1) cross |L| = 1 at ω = 1 with the phase -90°; (s + 1)/(s² + s + 1) at √2
+// with pm = 2 atan √2; 1/(s + 1) never; 1/(s³ + s² + s + 2) where (ω² - 1)(ω⁴ - 3) = 0, at ω = 1
+// (L = 1) and 3^(1/4) (margin() reports the latter), never at -180° (L(jω) is real only at 0, 1,
+// where it is positive); its closed loop s³ + s² + s + 3 is unstable (roots computed here).
+TEST(Ex06Solution, BodeValuesAndMargins) {
+  const json ex = answered_items("ex06_solution");
+  const json& sys = ex["4"]["systems"];
+  const std::vector<double> w = vec(ex["4"]["w"]);
+  ASSERT_EQ(sys.size(), 7u);
+  const double deg = 180.0 / kPi;
+  for (const json& L : sys) {
+    const std::vector<double> n = vec(L["num"]), d = vec(L["den"]), mag = vec(L["mag_db"]), ph = vec(L["phase_deg"]);
+    ASSERT_EQ(mag.size(), w.size());
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      const cd g = polyval(n, cd(0.0, w[k])) / polyval(d, cd(0.0, w[k]));
+      EXPECT_NEAR(mag[k], 20.0 * std::log10(std::abs(g)), 1e-9) << L.dump();
+      const double diff = ph[k] - std::arg(g) * deg;
+      EXPECT_NEAR(diff - 360.0 * std::round(diff / 360.0), 0.0, 1e-9) << L.dump();
+    }
+    EXPECT_EQ(L["proper"].get<bool>(), n.size() <= d.size());
+  }
+  const auto margins = [&](std::size_t k) { return sys[k]["margins"]; };
+  const auto all = [&](std::size_t k) { return sys[k]["all_margins"]; };
+  // 1/s
+  EXPECT_NEAR(num(margins(0)["pm"]), 90.0, 1e-9);
+  EXPECT_NEAR(num(margins(0)["wcp"]), 1.0, 1e-12);
+  EXPECT_FALSE(std::isfinite(num(margins(0)["gm"])));
+  EXPECT_TRUE(all(0)["closed_loop_stable"].get<bool>());
+  // 1/(s + 1): |L| < 1 for every ω > 0, the phase above -90°
+  EXPECT_FALSE(std::isfinite(num(margins(2)["pm"])));
+  EXPECT_FALSE(std::isfinite(num(margins(2)["gm"])));
+  EXPECT_TRUE(vec(all(2)["pm_frequencies"]).empty());
+  // 1/(s² + s + 1): (1 - ω²)² + ω² = 1 at ω = 1
+  EXPECT_NEAR(num(margins(4)["pm"]), 90.0, 1e-9);
+  EXPECT_NEAR(num(margins(4)["wcp"]), 1.0, 1e-12);
+  EXPECT_FALSE(std::isfinite(num(margins(4)["gm"])));
+  // (s + 1)/(s² + s + 1)
+  EXPECT_NEAR(num(margins(5)["wcp"]), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(num(margins(5)["pm"]), 2.0 * std::atan(std::sqrt(2.0)) * deg, 1e-9);
+  // 1/(s³ + s² + s + 2)
+  const std::vector<double> wcp = vec(all(6)["pm_frequencies"]), pm = vec(all(6)["phase_margins"]);
+  ASSERT_EQ(wcp.size(), 2u);
+  ASSERT_EQ(pm.size(), 2u);
+  EXPECT_NEAR(wcp[0], 1.0, 1e-12);
+  EXPECT_NEAR(wcp[1], std::pow(3.0, 0.25), 1e-12);
+  double pm2 = 180.0 + std::arg(1.0 / polyval({1, 1, 1, 2}, cd(0.0, wcp[1]))) * deg;
+  if (pm2 > 180.0) pm2 -= 360.0;
+  EXPECT_NEAR(std::abs(pm[0]), 180.0, 1e-9);
+  EXPECT_NEAR(pm[1], pm2, 1e-9);
+  EXPECT_TRUE(vec(all(6)["gm_frequencies"]).empty());
+  EXPECT_NEAR(num(margins(6)["pm"]), pm2, 1e-9);
+  EXPECT_NEAR(num(margins(6)["wcp"]), std::pow(3.0, 0.25), 1e-12);
+  Eigen::Matrix3d companion;
+  companion << -1, -1, -3, 1, 0, 0, 0, 1, 0;  // s³ + s² + s + 3
+  EXPECT_EQ((companion.eigenvalues().real().array() > 0.0).count(), 2);
+  EXPECT_FALSE(all(6)["closed_loop_stable"].get<bool>());
+}
+
+}  // namespace
+#endif  // CTL_WITH_SOLUTIONS
