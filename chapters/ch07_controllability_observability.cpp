@@ -1,6 +1,7 @@
 // Chapter 7 可制御性・可観測性 (controllability and observability): the uncontrollable and
 // unobservable example (7-1)-(7-4), the rank tests (7-5), (7-6), (7-12), (7-13), the canonical
-// forms (7-7), (7-14), stabilizability (7-15)-(7-18), the dual system (7-19)-(7-21) and 演習7.
+// forms (7-7), (7-14), stabilizability (7-15)-(7-18) and the dual system (7-19)-(7-21); 演習7 is
+// walked through at the end, with the reference solution when solutions/ is built (chapter_exercise.hpp).
 // A readable script over the ctl library: what a student would type in MATLAB, line by line.
 #include <Eigen/Dense>
 #include <ctl/ctl.hpp>
@@ -9,6 +10,7 @@
 #include <cstdint>
 #include <random>
 
+#include "chapter_exercise.hpp"
 #include "chapter_tools.hpp"
 
 using chapter::chop;
@@ -23,36 +25,6 @@ using Eigen::VectorXd;
 namespace {
 
 MatrixXd zero11() { return MatrixXd::Zero(1, 1); }
-
-Text yes_no(bool x, const Text& yes, const Text& no) { return x ? yes : no; }
-
-// The controllable and observable part of a single-input single-output (A, b, c) (Kalman's
-// decomposition, MATLAB's minreal on a state-space model): the staircase form keeps the
-// controllable part, the staircase of its dual keeps the observable part of that. Its transfer
-// function is c(sI - A)⁻¹b with every uncontrollable or unobservable mode removed.
-struct MinimalPart {
-  int order = 0;
-  TransferFunction G;
-  Eigen::VectorXcd poles;
-};
-MinimalPart minimal_part(const MatrixXd& A, const MatrixXd& B, const MatrixXd& C) {
-  const ctl::ControllabilityStaircase sc = ctl::controllability_staircase(A, B);
-  const int nc = sc.ncont;
-  const MatrixXd Ac = sc.A.topLeftCorner(nc, nc), Bc = sc.B.topRows(nc), Cc = (C * sc.Tinv).leftCols(nc);
-  MinimalPart out;
-  out.G = ctl::tf(vec({0}), vec({1}));
-  if (nc == 0) return out;
-  const ctl::ControllabilityStaircase so = ctl::controllability_staircase(Ac.transpose(), Cc.transpose());
-  out.order = so.ncont;
-  if (out.order == 0) return out;
-  const int n = out.order;
-  const MatrixXd Ao = so.A.topLeftCorner(n, n), Co = so.B.topRows(n).transpose(),
-                 Bo = (Bc.transpose() * so.Tinv).leftCols(n).transpose();
-  const ctl::StateSpace m = ctl::ss(Ao.transpose(), Bo, Co, zero11());
-  out.G = ctl::ss2tf(m);
-  out.poles = ctl::pole(m);
-  return out;
-}
 
 // PBH matrices of (7-6) and (7-13) at a point λ.
 MatrixXd pbh_controllability(const MatrixXd& A, const MatrixXd& B, double lambda) {
@@ -236,125 +208,13 @@ void dual_section(Report& r) {
                 "(A, b) 可制御 ⇔ (bᵀ, Aᵀ) 可観測、(c, A) 可観測 ⇔ (Aᵀ, cᵀ) 可制御 (1 = はい)"});
 }
 
-// 演習7 1.-4.: the 4x4 A with b1 = e1, b2 = e3, c1 = e2ᵀ, c2 = e1ᵀ.
-void exercise_7(Report& r) {
-  r.section({"演習7"}, {"Controllability and observability of a 4-state system", "可制御性・可観測性"});
-  MatrixXd A(4, 4);
-  A << 0, 1, 3, -1, 0, -1, -2, 2, -1, 0, -2, -1, -1, 0, -3, 0;
-  const MatrixXd I = MatrixXd::Identity(4, 4);
-  const std::vector<MatrixXd> bs{I.col(0), I.col(2)};
-  const std::vector<MatrixXd> cs{I.row(1), I.row(0)};
-  r.matrix("", "A", A);
-  r.text({"b1 = (1 0 0 0)ᵀ, b2 = (0 0 1 0)ᵀ, c1 = (0 1 0 0), c2 = (1 0 0 0)", "b1 = (1 0 0 0)ᵀ, b2 = (0 0 1 0)ᵀ, c1 = (0 1 0 0), c2 = (1 0 0 0)"});
-
-  r.text({"1. Controllability (7-5):", "1. 可制御性 (7-5):"}, true);
-  std::vector<std::vector<std::string>> rows;
-  std::vector<bool> controllable, observable;
-  for (std::size_t k = 0; k < bs.size(); ++k) {
-    const MatrixXd Cc = ctl::ctrb(A, bs[k]);
-    const bool ok = ctl::is_controllable(A, bs[k]);
-    controllable.push_back(ok);
-    const std::string key = "ex7_1_b" + std::to_string(k + 1);
-    rows.push_back({"(A, b" + std::to_string(k + 1) + ")", std::to_string(ctl::rank(Cc)),
-                    std::to_string(ctl::controllable_rank(A, bs[k])), r.tr(yes_no(ok, {"controllable", "可制御"}, {"not controllable", "不可制御"}))});
-    r.json(key + "_rank", ctl::rank(Cc));
-    r.json(key + "_controllable", ok);
-    if (!r.options().brief) r.matrix("", "ctrb(A, b" + std::to_string(k + 1) + ")", chop(Cc));
-  }
-  r.table({r.tr({"pair", "組"}), "rank ctrb", r.tr({"staircase rank", "階段形のランク"}), r.tr({"verdict", "判定"})}, rows);
-
-  r.text({"2. Observability (7-12):", "2. 可観測性 (7-12):"}, true);
-  rows.clear();
-  for (std::size_t k = 0; k < cs.size(); ++k) {
-    const MatrixXd Co = ctl::obsv(A, cs[k]);
-    const bool ok = ctl::is_observable(A, cs[k]);
-    observable.push_back(ok);
-    const std::string key = "ex7_2_c" + std::to_string(k + 1);
-    rows.push_back({"(c" + std::to_string(k + 1) + ", A)", std::to_string(ctl::rank(Co)),
-                    std::to_string(ctl::observable_rank(A, cs[k])), r.tr(yes_no(ok, {"observable", "可観測"}, {"not observable", "不可観測"}))});
-    r.json(key + "_rank", ctl::rank(Co));
-    r.json(key + "_observable", ok);
-    if (!r.options().brief) r.matrix("", "obsv(A, c" + std::to_string(k + 1) + ")", chop(Co));
-  }
-  r.table({r.tr({"pair", "組"}), "rank obsv", r.tr({"staircase rank", "階段形のランク"}), r.tr({"verdict", "判定"})}, rows);
-
-  r.text({"3. Transfer functions c(sI - A)⁻¹b (3-20) with the full denominator |sI - A|, and of the controllable and "
-          "observable part (Kalman decomposition by the staircase forms, MATLAB's minreal of the state-space model), "
-          "where the uncontrollable or unobservable modes have cancelled:",
-          "3. 伝達関数 c(sI - A)⁻¹b (3-20) (分母 |sI - A|)、および可制御かつ可観測な部分 (階段形によるカルマン分解、"
-          "状態空間モデルの minreal) の伝達関数。不可制御または不可観測なモードは約分される:"},
-         true);
-  const VectorXd p = ctl::charpoly(A);
-  std::vector<Eigen::VectorXcd> tf_poles;
-  rows.clear();
-  for (std::size_t i = 0; i < cs.size(); ++i)
-    for (std::size_t j = 0; j < bs.size(); ++j) {
-      const std::string name = "(c" + std::to_string(i + 1) + ", A, b" + std::to_string(j + 1) + ")";
-      const std::string key = "ex7_3_c" + std::to_string(i + 1) + "b" + std::to_string(j + 1);
-      const TransferFunction G = ctl::ss2tf(ctl::ss(A, bs[j], cs[i], zero11()));
-      const MinimalPart m = minimal_part(A, bs[j], cs[i]);
-      const int order = m.order;
-      const TransferFunction& Gm = m.G;
-      const TransferFunction G_clean = ctl::tf(chapter::tidy(G.num), chapter::tidy(G.den));
-      const TransferFunction Gm_clean = ctl::tf(chapter::tidy(Gm.num), chapter::tidy(Gm.den));
-      r.transfer_function(key, name, G_clean);
-      r.transfer_function(key + "_minreal", {"  minimal part", "  最小実現"}, Gm_clean);
-      const Eigen::VectorXcd full = ctl::roots(G.den);
-      const Eigen::VectorXcd& kept = m.poles;
-      tf_poles.push_back(kept);
-      const int cancelled = static_cast<int>(full.size() - kept.size());
-      std::string why;
-      if (cancelled > 0) {
-        const bool unc = !controllable[j], uno = !observable[i];
-        why = unc && uno ? r.tr({"b" + std::to_string(j + 1) + " uncontrollable and c" + std::to_string(i + 1) + " unobservable",
-                                  "b" + std::to_string(j + 1) + " 不可制御かつ c" + std::to_string(i + 1) + " 不可観測"})
-              : unc     ? r.tr({"(A, b" + std::to_string(j + 1) + ") uncontrollable", "(A, b" + std::to_string(j + 1) + ") が不可制御"})
-              : uno     ? r.tr({"(c" + std::to_string(i + 1) + ", A) unobservable", "(c" + std::to_string(i + 1) + ", A) が不可観測"})
-                        : r.tr({"(a cancellation in a minimal pair?)", "(最小実現なのに約分?)"});
-      }
-      rows.push_back({name, std::to_string(ctl::degree(G.den)), std::to_string(order),
-                      chapter::format_clusters(chapter::cluster_roots(kept), 4),
-                      cancelled > 0 ? std::to_string(cancelled) + " (" + why + ")" : r.tr({"none", "なし"})});
-      r.json(key + "_order", order);
-      r.json(key + "_poles", chop(chapter::expand(chapter::cluster_roots(kept))));
-    }
-  r.table({"(c, A, b)", r.tr({"deg |sI - A|", "|sI - A| の次数"}), r.tr({"order of the minimal part", "最小実現の次数"}),
-           r.tr({"remaining poles", "残る極"}), r.tr({"cancelled", "約分された数"})},
-          rows);
-
-  r.text({"4. Poles:", "4. 極:"}, true);
-  const auto eig = chapter::cluster_roots(ctl::roots(p));
-  r.polynomial("ex7_4_charpoly", {"i) |sI - A|", "i) |sI - A|"}, chapter::tidy(p));
-  r.string("", {"   roots of |sI - A| = 0", "   |sI - A| = 0 の根"}, chapter::format_clusters(eig));
-  r.json("ex7_4_poles", chapter::expand(eig));
-  Eigen::Index total = 0;
-  for (const auto& q : tf_poles) total += q.size();
-  Eigen::VectorXcd all(total);
-  total = 0;
-  for (const auto& q : tf_poles) {
-    all.segment(total, q.size()) = q;
-    total += q.size();
-  }
-  // Distinct values among the denominators' roots (each transfer function lists a pole once).
-  std::vector<chapter::RootCluster> distinct = chapter::cluster_roots(all);
-  for (auto& c : distinct) c.multiplicity = 1;
-  r.string("", {"ii) roots of the denominators of 3. (distinct values)", "ii) 3. の伝達関数の分母 = 0 の根 (異なる値)"},
-           chapter::format_clusters(distinct));
-  r.text({"The repeated eigenvalue is printed once with its multiplicity (×2): the solver returns two values about 1e-8 "
-          "apart, whose mean is exact to rounding.",
-          "重複する固有値は重複度 (×2) とともに一度だけ示す: 数値計算では約 1e-8 離れた 2 つの値になり、その平均は丸め誤差の精度をもつ。"});
-  r.conclusion({"every pole of A appears in some transfer function unless a mode is cancelled in all four; the poles "
-                "from |sI - A| = 0 are the complete set",
-                "モードが 4 つ全てで約分されない限り、A の極はどれかの伝達関数に現れる。|sI - A| = 0 から求めた極が全体"});
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const program::ProgramInfo info{
       "ch07_controllability_observability",
       {"Controllability and observability", "可制御性・可観測性"},
-      "7-1 .. 7-5, (7-1)-(7-21), 演習7",
+      "7-1 .. 7-5, (7-1)-(7-21), 演習7 (with solutions/)",
       {{"eq7_1_ctrb, eq7_1_ctrb_rank, eq7_1_controllable", "(7-1): ctrb, its rank, verdict"},
        {"eq7_1_obsv, eq7_1_obsv_rank, eq7_1_observable", "(7-1): obsv, its rank, verdict"},
        {"eq7_6_pbh_ranks, eq7_13_pbh_ranks", "rank(λI-A | b) and rank(λI-A; c) at λ = 1, 2"},
@@ -369,11 +229,8 @@ int main(int argc, char** argv) {
        {"eq7_18_A, eq7_18_poles", "A - bK for K = (2 0) and its poles"},
        {"eq7_21_dual, eq7_19_difference", "dual of the 7-2 example; max |ctrb(A,b)^T - obsv(A^T,b^T)|"},
        {"eq7_21_dual_7_1_controllable, eq7_21_dual_7_1_observable", "the dual of (7-1)"},
-       {"ex7_1_b<j>_rank, ex7_1_b<j>_controllable", "演習7 1.: rank ctrb(A, b_j) and verdict, j = 1, 2"},
-       {"ex7_2_c<i>_rank, ex7_2_c<i>_observable", "演習7 2.: rank obsv(A, c_i) and verdict, i = 1, 2"},
-       {"ex7_3_c<i>b<j>, ex7_3_c<i>b<j>_minreal", "演習7 3.: c_i(sI-A)^-1 b_j, and of its controllable and observable part"},
-       {"ex7_3_c<i>b<j>_order, ex7_3_c<i>b<j>_poles", "order and poles of that part"},
-       {"ex7_4_charpoly, ex7_4_poles", "演習7 4. i): |sI - A| and its roots (repeated root as its mean)"}}};
+       {"exercise", "演習7 walked through: {program, items {K: the items of ex07_solution}} with solutions/, "
+                    "otherwise {program: ex07, reference: absent}"}}};
   return program::run_program(argc, argv, info, [](Report& r) {
     r.chapter("7", {"Controllability and observability", "可制御性・可観測性"});
     example_7_1_section(r);
@@ -381,6 +238,6 @@ int main(int argc, char** argv) {
     observable_canonical_section(r);
     stabilizable_section(r);
     dual_section(r);
-    exercise_7(r);
+    chapter::exercise_items(r, {"1", "2", "3", "4"});
   });
 }

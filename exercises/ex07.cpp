@@ -13,14 +13,14 @@ using Eigen::MatrixXd;
 RankAnswer item1_controllability(const MatrixXd& A, const MatrixXd& b) {
   (void)A, (void)b;
   throw ctl::NotImplemented(
-      "演習7-1: the controllability matrix (7-5) is ctl::ctrb(A, b) = [b, Ab, ..., A^(n-1)b]; its rank "
+      "演習7-1: the controllability matrix (7-5) is ctl::ctrb(A, b) = [b, Ab, ..., A^(n-1)b] (the answer's matrix); its rank "
       "ctl::rank(...) (or ctl::controllable_rank(A, b)), controllable when it is n (ctl::is_controllable)");
 }
 
 RankAnswer item2_observability(const MatrixXd& A, const MatrixXd& c) {
   (void)A, (void)c;
   throw ctl::NotImplemented(
-      "演習7-2: the observability matrix (7-12) is ctl::obsv(A, c) = [c; cA; ...; cA^(n-1)]; its rank "
+      "演習7-2: the observability matrix (7-12) is ctl::obsv(A, c) = [c; cA; ...; cA^(n-1)] (the answer's matrix); its rank "
       "ctl::rank(...) (or ctl::observable_rank(A, c)), observable when it is n (ctl::is_observable)");
 }
 
@@ -36,7 +36,7 @@ TransferFunctions item3_transfer_functions(const MatrixXd& A, const MatrixXd& b,
 Poles item4_poles(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c) {
   (void)A, (void)b, (void)c;
   throw ctl::NotImplemented(
-      "演習7-4: i) ctl::roots(ctl::charpoly(A)) (or A.eigenvalues()); ii) ctl::roots(G.den) of the minimal transfer "
+      "演習7-4: i) |sI - A| = ctl::charpoly(A) and its roots ctl::roots(...) (or A.eigenvalues()); ii) ctl::roots(G.den) of the minimal transfer "
       "function of item 3 (5-1)");
 }
 

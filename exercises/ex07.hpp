@@ -9,9 +9,10 @@
 
 namespace ex07 {
 
-// 7-1, 7-2: the rank of the controllability matrix (7-5) (or of the observability matrix (7-12))
-// and the verdict: rank = n.
+// 7-1, 7-2: the controllability matrix (B, AB, ..., A^(n-1)B) (7-5) (or the observability matrix
+// (C; CA; ...; CA^(n-1)) (7-12)), its rank and the verdict: rank = n.
 struct RankAnswer {
+  Eigen::MatrixXd matrix;
   int rank = 0;
   bool full = false;
 };
@@ -30,9 +31,10 @@ struct TransferFunctions {
 };
 TransferFunctions item3_transfer_functions(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c);
 
-// 4. the poles both ways: i) the roots of |sI - A| = 0 (n of them), ii) the roots of the
-// denominator of the minimal transfer function of 3.
+// 4. the poles both ways: i) the characteristic polynomial |sI - A| (descending powers, monic) and
+// its n roots, ii) the roots of the denominator of the minimal transfer function of 3.
 struct Poles {
+  Eigen::VectorXd charpoly;
   Eigen::VectorXcd from_A, from_tf;
 };
 Poles item4_poles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c);

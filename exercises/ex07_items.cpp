@@ -40,11 +40,14 @@ Data data(const json& d) {
 
 void item1(const json& d, program::Report& out) {
   const Data p = data(d);
+  const Eigen::Index n = p.A.rows();
   json pairs = json::array();
   std::vector<std::vector<std::string>> rows;
   for (std::size_t j = 0; j < p.bs.size(); ++j) {
     const ex07::RankAnswer a = ex07::item1_controllability(p.A, p.bs[j]);
-    pairs.push_back({{"b", j}, {"rank", a.rank}, {"controllable", a.full}});
+    if (a.matrix.rows() != n || a.matrix.cols() != n) throw ctl::DimensionError("item 1: the controllability matrix must be n x n");
+    out.matrix("", "ctrb(A, b" + std::to_string(j + 1) + ")", a.matrix);
+    pairs.push_back({{"b", j}, {"matrix", program::to_json(a.matrix)}, {"rank", a.rank}, {"controllable", a.full}});
     rows.push_back({"(A, b" + std::to_string(j + 1) + ")", std::to_string(a.rank),
                     out.tr({a.full ? "controllable" : "not controllable", a.full ? "可制御" : "不可制御"})});
   }
@@ -54,11 +57,14 @@ void item1(const json& d, program::Report& out) {
 
 void item2(const json& d, program::Report& out) {
   const Data p = data(d);
+  const Eigen::Index n = p.A.rows();
   json pairs = json::array();
   std::vector<std::vector<std::string>> rows;
   for (std::size_t i = 0; i < p.cs.size(); ++i) {
     const ex07::RankAnswer a = ex07::item2_observability(p.A, p.cs[i]);
-    pairs.push_back({{"c", i}, {"rank", a.rank}, {"observable", a.full}});
+    if (a.matrix.rows() != n || a.matrix.cols() != n) throw ctl::DimensionError("item 2: the observability matrix must be n x n");
+    out.matrix("", "obsv(A, c" + std::to_string(i + 1) + ")", a.matrix);
+    pairs.push_back({{"c", i}, {"matrix", program::to_json(a.matrix)}, {"rank", a.rank}, {"observable", a.full}});
     rows.push_back({"(c" + std::to_string(i + 1) + ", A)", std::to_string(a.rank),
                     out.tr({a.full ? "observable" : "not observable", a.full ? "可観測" : "不可観測"})});
   }
@@ -90,11 +96,16 @@ void item4(const json& d, program::Report& out) {
   for (std::size_t i = 0; i < p.cs.size(); ++i)
     for (std::size_t j = 0; j < p.bs.size(); ++j) {
       const ex07::Poles a = ex07::item4_poles(p.A, p.bs[j], p.cs[i]);
-      if (a.from_A.size() != p.A.rows()) throw ctl::DimensionError("item 4: |sI - A| = 0 has n roots");
+      if (a.charpoly.size() != p.A.rows() + 1 || a.from_A.size() != p.A.rows())
+        throw ctl::DimensionError("item 4: |sI - A| has n + 1 coefficients and n roots");
       const std::string name = "(c" + std::to_string(i + 1) + ", A, b" + std::to_string(j + 1) + ")";
-      if (i == 0 && j == 0) out.complex_vector("", {"i) roots of |sI - A| = 0", "i) |sI - A| = 0 の根"}, a.from_A);
+      if (i == 0 && j == 0) {
+        out.polynomial("", "i) |sI - A|", a.charpoly);
+        out.complex_vector("", {"i) roots of |sI - A| = 0", "i) |sI - A| = 0 の根"}, a.from_A);
+      }
       out.complex_vector("", {"ii) poles of the minimal G " + name, "ii) 最小実現の伝達関数の極 " + name}, a.from_tf);
-      pairs.push_back({{"c", i}, {"b", j}, {"from_A", program::to_json(a.from_A)}, {"from_tf", program::to_json(a.from_tf)}});
+      pairs.push_back({{"c", i}, {"b", j}, {"charpoly", program::to_json(a.charpoly)}, {"from_A", program::to_json(a.from_A)},
+                       {"from_tf", program::to_json(a.from_tf)}});
     }
   out.json("pairs", pairs);
 }
@@ -107,10 +118,10 @@ exercise::Exercise ex07::definition() {
   ex.info.title = {"Controllability and observability", "可制御性・可観測性"};
   ex.info.sections = "演習7 1.-4. (7-5), (7-12), (3-20), 5-1";
   ex.info.json_keys = {
-      {"items.1", "pairs [{b, rank, controllable}] (b: index into bs)"},
-      {"items.2", "pairs [{c, rank, observable}] (c: index into cs)"},
+      {"items.1", "pairs [{b, matrix, rank, controllable}] (b: index into bs; matrix: (b, Ab, ..., A^(n-1)b))"},
+      {"items.2", "pairs [{c, matrix, rank, observable}] (c: index into cs; matrix: (c; cA; ...; cA^(n-1)))"},
       {"items.3", "pairs [{c, b, raw {num, den}, minimal {num, den}}] for every c of cs and b of bs"},
-      {"items.4", "pairs [{c, b, from_A, from_tf}]: roots of |sI - A| and of the minimal denominator"}};
+      {"items.4", "pairs [{c, b, charpoly, from_A, from_tf}]: |sI - A|, its roots and the roots of the minimal denominator"}};
   ex.data = ex07::data_json;  // exercises/data/ex07.json
   ex.items = {
       {"1", "演習7-1", {"Controllability of (A, b1), (A, b2)", "可制御性 (A, b1), (A, b2)"}, item1},

@@ -120,7 +120,7 @@ bool ex07_rank_ok(const std::string& what, const json& got, const MatrixXd& M) {
 }
 
 // 演習7-1 (controllability: (A, b) for each b of bs) and 7-2 (observability: (c, A) for each c of
-// cs): one answer {rank, <verdict>} per pair, checked against the rank of its matrix; the verdict
+// cs): one answer {matrix, rank, <verdict>} per pair, checked against the matrix and its rank; the verdict
 // must be true exactly when the rank is n. False (after grade::wrong) at the first wrong answer.
 bool ex07_check_ranks(const grade::Variant& v, const json& answer, bool controllability) {
   const Ex07Data d = ex07_data(v.data);
@@ -135,6 +135,8 @@ bool ex07_check_ranks(const grade::Variant& v, const json& answer, bool controll
     const std::string number = std::to_string(k + 1);
     const std::string what = v.label + ", " + (controllability ? "(A, b" + number + ")" : "(c" + number + ", A)");
     const MatrixXd M = controllability ? ctl::ctrb(d.A, vectors[k]) : ctl::obsv(d.A, vectors[k]);
+    if (!grade::close(what + ": the " + matrix_name, grade::matrix(grade::get(pairs[k], "matrix"), "matrix"), M, 1e-9, 1e-12))
+      return false;
     if (!ex07_rank_ok(what + ": rank of the " + matrix_name, grade::get(pairs[k], "rank"), M)) return false;
     const int rank = static_cast<int>(grade::number(grade::get(pairs[k], "rank")));
     const json& verdict = grade::get(pairs[k], verdict_key);
@@ -147,14 +149,14 @@ bool ex07_check_ranks(const grade::Variant& v, const json& answer, bool controll
 }
 
 TEST(ex07, item1_controllability) {
-  GRADE(2, "演習7-1: for each b of bs, the rank of the controllability matrix [b, Ab, ..., A^(n-1)b] and whether (A, b) "
+  GRADE(2, "演習7-1: for each b of bs, the controllability matrix [b, Ab, ..., A^(n-1)b], its rank and whether (A, b) "
            "is controllable (rank n). Reread 7-1 (7-5); ctl::ctrb and ctl::rank, or ctl::controllable_rank.");
   grade::check_variants("1", ex07_lecture(), ex07_random,
                         [](const grade::Variant& v, const json& a) { return ex07_check_ranks(v, a, true); });
 }
 
 TEST(ex07, item2_observability) {
-  GRADE(2, "演習7-2: for each c of cs, the rank of the observability matrix [c; cA; ...; cA^(n-1)] and whether (c, A) "
+  GRADE(2, "演習7-2: for each c of cs, the observability matrix [c; cA; ...; cA^(n-1)], its rank and whether (c, A) "
            "is observable (rank n). Reread 7-2 (7-12); ctl::obsv and ctl::rank, or ctl::observable_rank.");
   grade::check_variants("2", ex07_lecture(), ex07_random,
                         [](const grade::Variant& v, const json& a) { return ex07_check_ranks(v, a, false); });
@@ -204,11 +206,13 @@ TEST(ex07, item3_transfer_functions) {
 }
 
 TEST(ex07, item4_poles) {
-  GRADE(2, "演習7-4: i) the n roots of |sI - A| = 0; ii) for every pair (c, b) the roots of the denominator of its minimal "
+  GRADE(2, "演習7-4: i) |sI - A| and its n roots; ii) for every pair (c, b) the roots of the denominator of its minimal "
            "transfer function (item 3). Reread 5-1 and 7-1, 7-2; ctl::roots(ctl::charpoly(A)), ctl::roots(G.den).");
   grade::check_variants("4", ex07_lecture(), ex07_random, [](const grade::Variant& v, const json& a) {
     return ex07_check_pairs(v, a, [](const Ex07Data& d, const MatrixXd& b, const MatrixXd& c, const json& p,
                                      const std::string& what) {
+      if (!grade::same_polynomial(what + ": i) |sI - A|", grade::vector(grade::get(p, "charpoly"), "charpoly"), ctl::charpoly(d.A), 1e-8))
+        return false;
       if (!grade::same_roots(what + ": i) roots of |sI - A|", grade::complex_vector(grade::get(p, "from_A"), "from_A"),
                              ctl::charpoly(d.A), 1e-7))
         return false;

@@ -36,13 +36,15 @@ std::optional<ctl::StateSpace> minimal_part(const MatrixXd& A, const MatrixXd& b
 }  // namespace
 
 RankAnswer item1_controllability(const MatrixXd& A, const MatrixXd& b) {
-  const int r = ctl::rank(ctl::ctrb(A, b));  // MATLAB rank(ctrb(A, b)), the SVD
-  return {r, r == A.rows()};
+  const MatrixXd M = ctl::ctrb(A, b);
+  const int r = ctl::rank(M);  // MATLAB rank(ctrb(A, b)), the SVD
+  return {M, r, r == A.rows()};
 }
 
 RankAnswer item2_observability(const MatrixXd& A, const MatrixXd& c) {
-  const int r = ctl::rank(ctl::obsv(A, c));  // MATLAB rank(obsv(A, c))
-  return {r, r == A.rows()};
+  const MatrixXd M = ctl::obsv(A, c);
+  const int r = ctl::rank(M);  // MATLAB rank(obsv(A, c))
+  return {M, r, r == A.rows()};
 }
 
 TransferFunctions item3_transfer_functions(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c) {
@@ -53,7 +55,8 @@ TransferFunctions item3_transfer_functions(const MatrixXd& A, const MatrixXd& b,
 
 Poles item4_poles(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c) {
   const std::optional<ctl::StateSpace> m = minimal_part(A, b, c);
-  return {ctl::roots(ctl::charpoly(A)), m ? ctl::pole(*m) : Eigen::VectorXcd()};
+  const Eigen::VectorXd p = ctl::charpoly(A);
+  return {p, ctl::roots(p), m ? ctl::pole(*m) : Eigen::VectorXcd()};
 }
 
 }  // namespace ex07

@@ -255,49 +255,6 @@ TEST(Ex10Solution, SameNumbersAsTheChapterProgram) {
     }
 }
 
-// 演習7 on the lecture's data: the ranks, verdicts, transfer functions, orders and poles of the
-// chapter program ch07_controllability_observability (held to the lecture by its program test:
-// |sI - A| = (s - 1)(s + 1)²(s + 2)).
-TEST(Ex07Solution, SameNumbersAsTheChapterProgram) {
-  if (!have("ex07_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json ch = ctl_test::run_json("ch07_controllability_observability");
-  const json ex = ctl_test::run_json("ex07_solution")["items"];
-  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
-  for (int k = 0; k < 2; ++k) {
-    const std::string bk = "ex7_1_b" + std::to_string(k + 1), ck = "ex7_2_c" + std::to_string(k + 1);
-    EXPECT_EQ(ex["1"]["pairs"][k]["rank"].get<int>(), ch[bk + "_rank"].get<int>()) << bk;
-    EXPECT_EQ(ex["1"]["pairs"][k]["controllable"].get<bool>(), ch[bk + "_controllable"].get<bool>()) << bk;
-    EXPECT_EQ(ex["2"]["pairs"][k]["rank"].get<int>(), ch[ck + "_rank"].get<int>()) << ck;
-    EXPECT_EQ(ex["2"]["pairs"][k]["observable"].get<bool>(), ch[ck + "_observable"].get<bool>()) << ck;
-  }
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) {
-      const std::string key = "ex7_3_c" + std::to_string(i + 1) + "b" + std::to_string(j + 1);
-      const json& p = ex["3"]["pairs"][2 * i + j];
-      for (std::complex<double> s : {std::complex<double>(0.3, 0.9), std::complex<double>(-1.4, 2.2), std::complex<double>(3.0, 0.1)}) {
-        const std::complex<double> want = tf_at(ch[key], s);
-        EXPECT_LT(std::abs(tf_at(p["raw"], s) - want), 1e-9 * std::max(1.0, std::abs(want))) << key;
-        EXPECT_LT(std::abs(tf_at(p["minimal"], s) - want), 1e-7 * std::max(1.0, std::abs(want))) << key;
-      }
-      EXPECT_EQ(vec(p["raw"]["den"]).size(), 5u) << key;
-      EXPECT_EQ(vec(p["minimal"]["den"]).size(), static_cast<std::size_t>(ch[key + "_order"].get<int>() + 1)) << key;
-      const auto got = ctl_test::cvec(ex["4"]["pairs"][2 * i + j]["from_tf"]), want = ctl_test::cvec(ch[key + "_poles"]);
-      ASSERT_EQ(got.size(), want.size()) << key;
-      for (const auto& z : want) {
-        double best = INFINITY;
-        for (const auto& g : got) best = std::min(best, std::abs(g - z));
-        EXPECT_LT(best, 1e-6) << key;
-      }
-      const auto eig = ctl_test::cvec(ex["4"]["pairs"][2 * i + j]["from_A"]);
-      ASSERT_EQ(eig.size(), 4u);
-      for (const auto& z : ctl_test::cvec(ch["ex7_4_poles"])) {
-        double best = INFINITY;
-        for (const auto& g : eig) best = std::min(best, std::abs(g - z));
-        EXPECT_LT(best, 1e-7) << key;  // the double root -1 splits by about 1e-8
-      }
-    }
-}
-
 // The computed roots of p with Re > 0 (beyond rounding).
 int right_half_plane(const std::vector<std::complex<double>>& z) {
   int n = 0;

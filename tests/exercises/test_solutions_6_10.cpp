@@ -24,9 +24,12 @@ using ctl_test::cvec;
 using ctl_test::expect_poly;
 using ctl_test::expect_same_set;
 using ctl_test::expect_tf;
+using ctl_test::int_rank;
+using ctl_test::krylov;
 using ctl_test::mat;
 using ctl_test::num;
 using ctl_test::polyval;
+using ctl_test::ss_value;
 using ctl_test::vec;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -167,6 +170,68 @@ TEST(Ex06Solution, BodeValuesAndMargins) {
   companion << -1, -1, -3, 1, 0, 0, 0, 1, 0;  // s³ + s² + s + 3
   EXPECT_EQ((companion.eigenvalues().real().array() > 0.0).count(), 2);
   EXPECT_FALSE(all(6)["closed_loop_stable"].get<bool>());
+}
+
+// --- 演習7 ---------------------------------------------------------------------------------------
+
+// The matrix of 演習7 and its b1 = e1, b2 = e3, c1 = e2ᵀ, c2 = e1ᵀ.
+MatrixXd ex07_A() {
+  MatrixXd A(4, 4);
+  A << 0, 1, 3, -1, 0, -1, -2, 2, -1, 0, -2, -1, -1, 0, -3, 0;
+  return A;
+}
+
+// 1., 2.: the Krylov matrices and their exact ranks (integer arithmetic); 3.: each transfer function
+// against c(sI - A)⁻¹b, the order of its minimal part the rank of the Hankel matrix obsv·ctrb (the
+// dimension of the controllable and observable part); 4.: |sI - A| = (s - 1)(s + 1)²(s + 2).
+TEST(Ex07Solution, RanksTransferFunctionsAndPoles) {
+  const json ex = answered_items("ex07_solution");
+  const MatrixXd A = ex07_A(), I = MatrixXd::Identity(4, 4);
+  const std::vector<MatrixXd> b{I.col(0), I.col(2)}, c{I.row(1), I.row(0)};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const MatrixXd C = krylov(A, b[k]), O = krylov(A.transpose(), c[k].transpose()).transpose();
+    const json& pc = ex["1"]["pairs"][k];
+    const json& po = ex["2"]["pairs"][k];
+    EXPECT_EQ(mat(pc["matrix"]), C) << k;
+    EXPECT_EQ(pc["rank"].get<int>(), int_rank(C)) << k;
+    EXPECT_EQ(pc["controllable"].get<bool>(), int_rank(C) == 4) << k;
+    EXPECT_EQ(mat(po["matrix"]), O) << k;
+    EXPECT_EQ(po["rank"].get<int>(), int_rank(O)) << k;
+    EXPECT_EQ(po["observable"].get<bool>(), int_rank(O) == 4) << k;
+  }
+  // (A, b1) and (c1, A) have rank 2: the lecture's pairs are not all controllable or observable
+  EXPECT_FALSE(ex["1"]["pairs"][0]["controllable"].get<bool>());
+  EXPECT_TRUE(ex["1"]["pairs"][1]["controllable"].get<bool>());
+  EXPECT_FALSE(ex["2"]["pairs"][0]["observable"].get<bool>());
+  EXPECT_TRUE(ex["2"]["pairs"][1]["observable"].get<bool>());
+  for (std::size_t i = 0; i < 2; ++i)
+    for (std::size_t j = 0; j < 2; ++j) {
+      const json& p = ex["3"]["pairs"][2 * i + j];
+      const std::string what = "(c" + std::to_string(i + 1) + ", A, b" + std::to_string(j + 1) + ")";
+      for (cd s : {cd(0.3, 0.9), cd(-1.4, 2.2), cd(3.0, 0.1)}) {
+        const cd g = ss_value(A, b[j], c[i], 0.0, s);
+        for (const char* form : {"raw", "minimal"}) {
+          const cd got = polyval(vec(p[form]["num"]), s) / polyval(vec(p[form]["den"]), s);
+          EXPECT_NEAR(std::abs(got - g), 0.0, 1e-7 * std::max(1.0, std::abs(g))) << what << " " << form;
+        }
+      }
+      const MatrixXd hankel = krylov(A.transpose(), c[i].transpose()).transpose() * krylov(A, b[j]);
+      EXPECT_EQ(vec(p["raw"]["den"]).size(), 5u) << what;
+      EXPECT_EQ(vec(p["minimal"]["den"]).size(), static_cast<std::size_t>(int_rank(hankel) + 1)) << what;
+      const json& q = ex["4"]["pairs"][2 * i + j];
+      const std::vector<double> charpoly = vec(q["charpoly"]);
+      ASSERT_EQ(charpoly.size(), 5u);
+      for (double s : {-3.0, 0.5, 2.0}) EXPECT_NEAR(polyval(charpoly, s).real(), (s * I - A).determinant(), 1e-9) << what;
+      expect_same_set(cvec(q["from_A"]), {1.0, -1.0, -1.0, -2.0}, 1e-7);  // the double root -1 splits by about 1e-8
+      // ii) the poles of the minimal part: the roots of its denominator, a subset of those of A
+      const std::vector<double> den = vec(p["minimal"]["den"]);
+      const std::vector<cd> poles = cvec(q["from_tf"]);
+      ASSERT_EQ(poles.size(), den.size() - 1) << what;
+      for (const cd& z : poles) {
+        EXPECT_LT(std::abs(polyval(den, z)), 1e-7 * std::max(1.0, std::abs(den[0]))) << what << " " << z;
+        EXPECT_LT(std::abs((z * Eigen::Matrix4cd::Identity() - A.cast<cd>()).determinant()), 1e-6) << what << " " << z;
+      }
+    }
 }
 
 }  // namespace

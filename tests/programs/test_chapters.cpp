@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "answer_checks.hpp"
 #include "json_values.hpp"
 #include "run_program.hpp"
 #include "test_paths.hpp"
@@ -24,9 +25,11 @@ namespace {
 using nlohmann::json;
 using cd = std::complex<double>;
 using ctl_test::cvec;
+using ctl_test::krylov;
 using ctl_test::mat;
 using ctl_test::num;
 using ctl_test::polyval;
+using ctl_test::ss_value;
 using ctl_test::vec;
 const double kPi = std::acos(-1.0);
 
@@ -45,13 +48,6 @@ void expect_tf(const json& G, const std::vector<double>& n, const std::vector<do
   }
 }
 
-// c (sI - A)⁻¹ b + d by a dense solve.
-cd tf_of(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C, double d, cd s) {
-  const Eigen::Index n = A.rows();
-  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - A.cast<cd>();
-  return (C.cast<cd>() * M.partialPivLu().solve(B.cast<cd>()))(0, 0) + d;
-}
-
 // Multiset comparison of complex values (order-free): each expected value is matched once.
 void expect_same_set(std::vector<cd> got, std::vector<cd> want, double tol) {
   ASSERT_EQ(got.size(), want.size());
@@ -66,20 +62,6 @@ void expect_same_set(std::vector<cd> got, std::vector<cd> want, double tol) {
     EXPECT_LE(dist, tol) << "expected value " << w << " not found";
     got.erase(got.begin() + static_cast<std::ptrdiff_t>(best));
   }
-}
-
-// Exact rank of a matrix with small integer entries (full pivoting on exact integers is exact in
-// floating point for these sizes).
-int int_rank(const Eigen::MatrixXd& M) { return static_cast<int>(Eigen::FullPivLU<Eigen::MatrixXd>(M).rank()); }
-
-Eigen::MatrixXd krylov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b) {
-  Eigen::MatrixXd K(A.rows(), A.rows());
-  Eigen::MatrixXd x = b;
-  for (Eigen::Index k = 0; k < A.rows(); ++k) {
-    K.col(k) = x;
-    x = A * x;
-  }
-  return K;
 }
 
 // --- every program runs ---------------------------------------------------------------------------
@@ -339,9 +321,9 @@ TEST(Chapter7, CanonicalFormsAndDual) {
   // same transfer function (7-9), also for the observable form (7-14)
   const Eigen::MatrixXd Ao = mat(j["eq7_14"]["A"]), Bo = mat(j["eq7_14"]["B"]), Co = mat(j["eq7_14"]["C"]);
   for (cd s : {cd(0.4, 1.3), cd(-2.2, 0.5)}) {
-    const cd g = tf_of(A, B, C, 0.0, s);
-    EXPECT_NEAR(std::abs(tf_of(Ac, Bc, Cc, 0.0, s) - g), 0.0, 1e-9 * std::max(1.0, std::abs(g)));
-    EXPECT_NEAR(std::abs(tf_of(Ao, Bo, Co, 0.0, s) - g), 0.0, 1e-9 * std::max(1.0, std::abs(g)));
+    const cd g = ss_value(A, B, C, 0.0, s);
+    EXPECT_NEAR(std::abs(ss_value(Ac, Bc, Cc, 0.0, s) - g), 0.0, 1e-9 * std::max(1.0, std::abs(g)));
+    EXPECT_NEAR(std::abs(ss_value(Ao, Bo, Co, 0.0, s) - g), 0.0, 1e-9 * std::max(1.0, std::abs(g)));
     EXPECT_NEAR(std::abs(tf_at(j["eq7_9_G"], s) - g), 0.0, 1e-9 * std::max(1.0, std::abs(g)));
   }
   EXPECT_LT((Co - Eigen::RowVector3d(0, 0, 1)).cwiseAbs().maxCoeff(), 1e-12);
@@ -368,45 +350,6 @@ TEST(Chapter7, Stabilisable) {
   EXPECT_TRUE(j["eq7_15_stabilizable"].get<bool>());
   EXPECT_EQ(mat(j["eq7_18_A"]), (Eigen::MatrixXd(2, 2) << -1, 0, 0, -1).finished());  // 1 - k1 = -1
   expect_same_set(cvec(j["eq7_18_poles"]), {-1.0, -1.0}, 1e-14);
-}
-
-TEST(Chapter7, Exercise7) {
-  const json j = ctl_test::run_json("ch07_controllability_observability");
-  Eigen::Matrix4d A;
-  A << 0, 1, 3, -1, 0, -1, -2, 2, -1, 0, -2, -1, -1, 0, -3, 0;
-  const Eigen::Matrix4d I = Eigen::Matrix4d::Identity();
-  const std::vector<Eigen::MatrixXd> b{I.col(0), I.col(2)}, c{I.row(1), I.row(0)};
-  // 1., 2.: ranks of the integer Krylov matrices, exactly
-  for (int k = 0; k < 2; ++k) {
-    const int rc = int_rank(krylov(A, b[static_cast<std::size_t>(k)]));
-    const int ro = int_rank(krylov(A.transpose(), c[static_cast<std::size_t>(k)].transpose()));
-    const std::string bk = "ex7_1_b" + std::to_string(k + 1), ck = "ex7_2_c" + std::to_string(k + 1);
-    EXPECT_EQ(j[bk + "_rank"].get<int>(), rc) << bk;
-    EXPECT_EQ(j[bk + "_controllable"].get<bool>(), rc == 4) << bk;
-    EXPECT_EQ(j[ck + "_rank"].get<int>(), ro) << ck;
-    EXPECT_EQ(j[ck + "_observable"].get<bool>(), ro == 4) << ck;
-  }
-  // 3.: each transfer function against c (sI - A)⁻¹ b; its order after minreal is the rank of the
-  // Hankel matrix obsv·ctrb (the dimension of the controllable and observable part).
-  for (int i = 0; i < 2; ++i)
-    for (int k = 0; k < 2; ++k) {
-      const std::string key = "ex7_3_c" + std::to_string(i + 1) + "b" + std::to_string(k + 1);
-      const Eigen::MatrixXd& bb = b[static_cast<std::size_t>(k)];
-      const Eigen::MatrixXd& cc = c[static_cast<std::size_t>(i)];
-      for (cd s : {cd(0.3, 0.9), cd(-1.4, 2.2), cd(3.0, 0.1)}) {
-        const cd g = tf_of(A, bb, cc, 0.0, s);
-        EXPECT_NEAR(std::abs(tf_at(j[key], s) - g), 0.0, 1e-9 * std::max(1.0, std::abs(g))) << key;
-        EXPECT_NEAR(std::abs(tf_at(j[key + "_minreal"], s) - g), 0.0, 1e-7 * std::max(1.0, std::abs(g))) << key;
-      }
-      const Eigen::MatrixXd hankel = krylov(A.transpose(), cc.transpose()).transpose() * krylov(A, bb);
-      const int order = int_rank(hankel);
-      EXPECT_EQ(j[key + "_order"].get<int>(), order) << key;
-      EXPECT_EQ(vec(j[key + "_minreal"]["den"]).size(), static_cast<std::size_t>(order + 1)) << key;
-    }
-  // 4.: |sI - A| = (s - 1)(s + 1)²(s + 2)
-  for (double s : {-3.0, 0.5, 2.0})
-    EXPECT_NEAR(polyval(vec(j["ex7_4_charpoly"]), s).real(), (s * I - A).determinant(), 1e-9);
-  expect_same_set(cvec(j["ex7_4_poles"]), {1.0, -1.0, -1.0, -2.0}, 1e-10);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
@@ -31,5 +32,24 @@ void expect_poly(const std::vector<double>& got, const std::vector<double>& want
   for (std::size_t k = 0; k < want.size(); ++k)
     EXPECT_NEAR(got[k], want[k], tol * std::max(1.0, std::abs(want[k]))) << what << ", coefficient " << k;
 }
+
+std::complex<double> ss_value(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c, double d,
+                              std::complex<double> s) {
+  const Eigen::Index n = A.rows();
+  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - A.cast<std::complex<double>>();
+  return (c.cast<std::complex<double>>() * M.partialPivLu().solve(b.cast<std::complex<double>>()))(0, 0) + d;
+}
+
+Eigen::MatrixXd krylov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b) {
+  Eigen::MatrixXd K(A.rows(), A.rows());
+  Eigen::MatrixXd x = b;
+  for (Eigen::Index k = 0; k < A.rows(); ++k) {
+    K.col(k) = x;
+    x = A * x;
+  }
+  return K;
+}
+
+int int_rank(const Eigen::MatrixXd& M) { return static_cast<int>(Eigen::FullPivLU<Eigen::MatrixXd>(M).rank()); }
 
 }  // namespace ctl_test

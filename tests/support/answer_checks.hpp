@@ -1,7 +1,9 @@
 #pragma once
 // Checks of the values a program prints under --json, shared by the program and exercise tests:
 // a transfer function by its values, a set of complex numbers in any order, a polynomial
-// coefficient by coefficient. Each adds GoogleTest failures that name what differs.
+// coefficient by coefficient (each adds GoogleTest failures that name what differs); and the
+// references they are checked against, computed with Eigen alone.
+#include <Eigen/Core>
 #include <complex>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -18,5 +20,15 @@ void expect_same_set(std::vector<std::complex<double>> got, const std::vector<st
 
 // Coefficient-wise comparison relative to max(1, |want_k|).
 void expect_poly(const std::vector<double>& got, const std::vector<double>& want, double tol, const std::string& what);
+
+// c(sI - A)⁻¹b + d at s, by a dense solve (one input, one output).
+std::complex<double> ss_value(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c, double d,
+                              std::complex<double> s);
+
+// The Krylov matrix (b, Ab, ..., A^(n-1)b) of a column b: the controllability matrix (7-5).
+Eigen::MatrixXd krylov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b);
+
+// Rank of a matrix with small integer entries by full pivoting (exact in floating point for these sizes).
+int int_rank(const Eigen::MatrixXd& M);
 
 }  // namespace ctl_test
