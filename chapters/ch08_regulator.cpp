@@ -1,7 +1,8 @@
 // Chapter 8 レギュレータ (regulator): pole placement by state feedback (8-1)-(8-11) with the
 // example (8-6)-(8-11), the trade-off between convergence and input (8-12)-(8-15), the optimal
-// regulator (8-16)-(8-19), and 演習8 (responses of a system with an undamped mode, pole placement
-// and LQR on the 4-state system of 演習7).
+// regulator (8-16)-(8-19) and the finite-horizon LQ problem of the example (8-12) as an NLP; 演習8
+// is walked through at the end, with the reference solution when solutions/ is built
+// (chapter_exercise.hpp).
 // A readable script over the ctl library: what a student would type in MATLAB, line by line.
 // Signs: the library (and MATLAB's acker/place/lqr) returns K for u = -Kx; the lecture writes
 // u = Kx (8-2), (8-7), so its gain is -K. Both are printed where the lecture prints a gain.
@@ -16,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "chapter_exercise.hpp"
 #include "chapter_tools.hpp"
 
 using chapter::add_columns;
@@ -55,15 +57,13 @@ double simpson(const VectorXd& t, const VectorXd& f) {
 VectorXd row_norms(const MatrixXd& X) { return X.rowwise().norm(); }
 
 // The regulated system x' = (A - BK)x from x0 (the lecture's (8-3) with its K = -ours): states,
-// input u = -Kx, the output y = Cx, and what the exercises compare.
+// input u = -Kx, the output y = Cx, and what the examples compare.
 struct Regulated {
   ctl::Response resp;  // resp.x: states, resp.y: output
   MatrixXd u;          // N x m input
-  double peak_u = 0.0, peak_y = 0.0;
-  double settling = 0.0;       // last time ‖x(t)‖ > 2 % of ‖x0‖
-  double cost = 0.0;           // ∫(x'Qx + u'Ru)dt by Simpson's rule (when Q, R are given)
-  double state_energy = 0.0;   // ∫x'x dt
-  double input_energy = 0.0;   // ∫u'u dt
+  double peak_u = 0.0;
+  double settling = 0.0;  // last time ‖x(t)‖ > 2 % of ‖x0‖
+  double cost = 0.0;      // ∫(x'Qx + u'Ru)dt by Simpson's rule (when Q, R are given)
 };
 
 Regulated regulate(const MatrixXd& A, const MatrixXd& B, const MatrixXd& C, const MatrixXd& K, const VectorXd& x0,
@@ -72,10 +72,7 @@ Regulated regulate(const MatrixXd& A, const MatrixXd& B, const MatrixXd& C, cons
   out.resp = ctl::initial(ctl::ss(A - B * K, B, C, MatrixXd::Zero(C.rows(), B.cols())), x0, t);
   out.u = -out.resp.x * K.transpose();
   out.peak_u = out.u.cwiseAbs().maxCoeff();
-  out.peak_y = out.resp.y.cwiseAbs().maxCoeff();
   out.settling = settling_time(t, row_norms(out.resp.x), 0.02 * x0.norm());
-  out.state_energy = simpson(t, out.resp.x.rowwise().squaredNorm());
-  out.input_energy = simpson(t, out.u.rowwise().squaredNorm());
   if (Q.size() > 0) {
     const VectorXd integrand = ((out.resp.x * Q).cwiseProduct(out.resp.x).rowwise().sum() +
                                 (out.u * R).cwiseProduct(out.u).rowwise().sum());
@@ -94,13 +91,6 @@ VectorXd grid_for(const VectorXcd& poles) {
     fast = std::max(fast, std::abs(poles(i)));
   }
   return simpson_grid(25.0 / slow, std::min(0.01, 0.005 / fast));
-}
-
-// The gain written as a row (k₁ k₂ ...).
-std::string row(const MatrixXd& K, int digits = 6) {
-  std::string s = "(";
-  for (Eigen::Index i = 0; i < K.size(); ++i) s += (i ? "  " : "") + program::format_number(K(i), digits);
-  return s + ")";
 }
 
 std::string clustered(const VectorXcd& p) { return chapter::format_clusters(chapter::cluster_roots(p)); }
@@ -265,275 +255,25 @@ void lqr_summary(Report& r) {
                 "シミュレーションの評価関数値は x(0)Px(0) (8-19) に一致"});
 }
 
-// 演習8-1: A with the poles -1, ±3j; c sees only the mode e^{-t}.
-void exercise_8_1(Report& r) {
-  r.section({"演習8-1"}, {"Poles and responses of a system with an undamped mode", "極と応答"});
-  MatrixXd A(3, 3), b(3, 1), c(1, 3);
-  A << 0, 1, 0, 0, 0, 1, -9, -9, -1;
-  b << 0, 0, 1;
-  c << 9, 0, 1;
-  const ctl::StateSpace sys = ctl::ss(A, b, c, zero11());
-  r.state_space("", {"(A, b, c)", "(A, b, c)"}, sys);
-  const VectorXd p = tidy(ctl::charpoly(A));
-  r.polynomial("ex8_1_charpoly", "|sI - A|", p);
-  const VectorXcd poles = chapter::expand(chapter::cluster_roots(ctl::pole(sys)));
-  r.complex_vector("ex8_1_poles", {"poles", "極"}, poles);
-  r.text({"|sI - A| = (s + 1)(s² + 9): a decaying mode e^{-t} and an undamped oscillation at ω = 3 rad/s (poles ±3j).",
-          "|sI - A| = (s + 1)(s² + 9): 減衰するモード e^{-t} と、減衰しない角周波数 3 rad/s の振動モード (極 ±3j)。"});
-  const ctl::TransferFunction G = ctl::ss2tf(sys);
-  r.transfer_function("", {"c(sI - A)⁻¹b", "c(sI - A)⁻¹b"}, ctl::tf(tidy(G.num), tidy(G.den)));
-  const ctl::TransferFunction Gm = ctl::minreal(G);
-  r.transfer_function("ex8_1_G_minreal", {"after minreal", "約分後"}, ctl::tf(tidy(Gm.num), tidy(Gm.den)));
-  r.integer("ex8_1_obsv_rank", {"rank obsv(A, c)", "rank obsv(A, c)"}, ctl::rank(ctl::obsv(A, c)));
-  r.matrix("ex8_1_cA", {"cA (= -c: c is a left eigenvector of A)", "cA (= -c: c は A の左固有ベクトル)"}, c * A);
-
-  const VectorXd t = simpson_grid(20.0, 0.001);
-  const std::vector<double> show{1.0, 2.0, 5.0, 10.0};
-  auto at = [&](const VectorXd& y) {
-    VectorXd out(static_cast<Eigen::Index>(show.size()));
-    for (std::size_t k = 0; k < show.size(); ++k) out(static_cast<Eigen::Index>(k)) = y(std::lround(show[k] / (t(1) - t(0))));
-    return out;
-  };
-  // i) free responses from two initial states.
-  const VectorXd x0a = vec({1, 0, 0}), x0b = vec({0, 1, 0});
-  const ctl::Response ia = ctl::initial(sys, x0a, t), ib = ctl::initial(sys, x0b, t);
-  // ii) the step u = 1 and u = 5 sin t (first-order hold: exact for the piecewise-linear input,
-  // second order in dt for the sine).
-  const ctl::Response st = ctl::step(sys, t);
-  const MatrixXd u_sin = 5.0 * t.array().sin().matrix();
-  const ctl::Response sn = ctl::lsim(sys, u_sin, t, VectorXd(), ctl::Hold::FOH);
-
-  std::vector<std::vector<std::string>> rows;
-  const VectorXd ya = at(ia.y.col(0)), yb = chop(at(ib.y.col(0))), x1a = at(ia.x.col(0)), x1b = at(ib.x.col(0));
-  const VectorXd ys = at(st.y.col(0)), x1s = at(st.x.col(0)), yn = at(sn.y.col(0)), x1n = at(sn.x.col(0));
-  for (std::size_t k = 0; k < show.size(); ++k) {
-    const auto i = static_cast<Eigen::Index>(k);
-    rows.push_back({fmt(show[k]), fmt(x1a(i), 6), fmt(ya(i), 6), fmt(x1b(i), 6), fmt(yb(i), 6), fmt(x1s(i), 6), fmt(ys(i), 6),
-                    fmt(x1n(i), 6), fmt(yn(i), 6)});
-  }
-  r.text({"i) u = 0 from x(0) = (1, 0, 0) and (0, 1, 0); ii) u = 1 and u = 5 sin t from x(0) = 0:",
-          "i) u = 0、初期値 x(0) = (1, 0, 0) と (0, 1, 0)。ii) u = 1 と u = 5 sin t、初期値 0:"},
-         true);
-  r.table({"t [s]", "x₁ (1,0,0)", "y (1,0,0)", "x₁ (0,1,0)", "y (0,1,0)", "x₁ (u = 1)", "y (u = 1)", "x₁ (5 sin t)", "y (5 sin t)"},
-          rows);
-  r.json("ex8_1_t", vec({1, 2, 5, 10}));
-  r.json("ex8_1_initial_100_y", ya);
-  r.json("ex8_1_initial_100_x1", x1a);
-  r.json("ex8_1_initial_010_y", yb);
-  r.json("ex8_1_initial_010_x1", x1b);
-  r.json("ex8_1_step_y", ys);
-  r.json("ex8_1_step_x1", x1s);
-  r.json("ex8_1_sine_y", yn);
-  r.json("ex8_1_sine_x1", x1n);
-  // the oscillation left in the states after e^{-t} has died out (t >= 10 s)
-  const Eigen::Index tail = std::lround(10.0 / (t(1) - t(0)));
-  const double swing = st.x.col(0).tail(t.size() - tail).maxCoeff() - st.x.col(0).tail(t.size() - tail).minCoeff();
-  r.value("ex8_1_step_x1_swing",
-          {"ii) step: peak-to-peak of x₁ over 10 ≤ t ≤ 20 s", "ii) ステップ: 10 ≤ t ≤ 20 s での x₁ の振れ幅 (峰-峰)"},
-          sig(swing, 6));
-
-  const std::vector<std::pair<std::string, const ctl::Response*>> runs{
-      {"ex8-1_initial_100", &ia}, {"ex8-1_initial_010", &ib}, {"ex8-1_step", &st}, {"ex8-1_sine", &sn}};
-  const std::vector<Text> titles{{"Exercise 8-1 i) u = 0, x(0) = (1, 0, 0)", "演習8-1 i) u = 0, x(0) = (1, 0, 0)"},
-                                 {"Exercise 8-1 i) u = 0, x(0) = (0, 1, 0)", "演習8-1 i) u = 0, x(0) = (0, 1, 0)"},
-                                 {"Exercise 8-1 ii) u = 1", "演習8-1 ii) u = 1"},
-                                 {"Exercise 8-1 ii) u = 5 sin t", "演習8-1 ii) u = 5 sin t"}};
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    program::Axes xs = time_axes(r.tr({"states", "状態"}), "x"), ys_ax = time_axes(r.tr({"output y = 9x₁ + x₃", "出力 y = 9x₁ + x₃"}), "y");
-    add_columns(xs, t, runs[k].second->x, "x");
-    ys_ax.plot("y", t, chop(VectorXd(runs[k].second->y.col(0))));
-    r.figure(program::Figure{runs[k].first, r.tr(titles[k]), {xs, ys_ax}});
-  }
-  r.conclusion({"the states carry the undamped mode ±3j (and the input modes); the output does not: cA = -c, so "
-                "ẏ = -y + u and y = e^{-t}y(0) for u = 0, G(s) = 1/(s + 1) — the oscillation is unobservable from y",
-                "状態には減衰しない振動モード ±3j (と入力モード) が現れるが、出力には現れない: cA = -c なので ẏ = -y + u、"
-                "u = 0 では y = e^{-t}y(0)、G(s) = 1/(s + 1) — 振動は y から不可観測"});
-}
-
-// The 4-state system of 演習7 / 演習8-2.
-struct Plant4 {
-  MatrixXd A, b, c;
-};
-Plant4 plant4() {
-  Plant4 p{MatrixXd(4, 4), MatrixXd(4, 1), MatrixXd(1, 4)};
-  p.A << 0, 1, 3, -1, 0, -1, -2, 2, -1, 0, -2, -1, -1, 0, -3, 0;
-  p.b << 0, 0, 1, 0;
-  p.c << 1, 0, 0, 0;
-  return p;
-}
-
-// 演習8-2, 8-3: all poles at -1 and at -3, and the regulated responses.
-void exercise_8_2(Report& r) {
-  r.section({"演習8-2, 8-3"}, {"Pole placement on the 4-state system and its responses", "極配置を行う状態フィードバック則と応答"});
-  const Plant4 P = plant4();
-  r.matrix("", "A", P.A);
-  r.text({"b = (0 0 1 0)ᵀ, c = (1 0 0 0)", "b = (0 0 1 0)ᵀ, c = (1 0 0 0)"});
-  r.polynomial("ex8_2_charpoly_open", "|sI - A|", tidy(ctl::charpoly(P.A)));
-  r.string("", {"poles of A", "A の極"}, clustered(ctl::pole(ctl::ss(P.A, P.b, P.c, zero11()))));
-  r.flag("ex8_2_controllable", {"(A, b) controllable (演習7)", "(A, b) 可制御 (演習7)"}, ctl::is_controllable(P.A, P.b),
-         {"yes", "可制御"}, {"no", "不可制御"});
-  const VectorXd x0 = vec({1, 0, 1, 0});
-  // The unstable mode e^t: its left eigenvector w (wA = w) measures how much of it x(0) holds.
-  const Eigen::RowVectorXd w = vec({0, 0, 1, -1}).transpose();
-  r.text({"The unstable mode e^t has the left eigenvector w = (0 0 1 -1) (wA = w): x(0) = (1, 0, 1, 0) excites it "
-          "(wx(0) = 1), x(0) = e₁ would not (we₁ = 0). The responses of 演習8-3, 8-6 and 演習9 start from this x(0).",
-          "不安定なモード e^t の左固有ベクトルは w = (0 0 1 -1) (wA = w): x(0) = (1, 0, 1, 0) はこのモードを含む "
-          "(wx(0) = 1) が、x(0) = e₁ は含まない (we₁ = 0)。演習8-3, 8-6 と演習9 の応答はこの x(0) から始める。"});
-  r.value("ex8_2_left_eigenvector_residual", {"max |wA - w|", "max |wA - w|"}, (w * P.A - w).cwiseAbs().maxCoeff());
-  r.value("ex8_2_unstable_mode_in_x0", {"w x(0)", "w x(0)"}, w.dot(x0.transpose()));
-  const VectorXd t = simpson_grid(15.0, 0.005);
-  std::vector<std::vector<std::string>> rows;
-  std::vector<double> settle, peak;
-  for (double pole : {-1.0, -3.0}) {
-    const std::string d = pole == -1.0 ? "m1" : "m3";
-    const std::string at = fmt(pole);
-    const VectorXcd want = VectorXcd::Constant(4, pole);
-    const std::string mark = pole == -1.0 ? "①" : "②";
-    r.text({mark + " all poles at " + at + ":", mark + " 全ての極を " + at + " にする:"}, true);
-    const MatrixXd Ka = ctl::acker(P.A, P.b, want);
-    const ctl::PlaceResult pr = ctl::place_checked(P.A, P.b, want);
-    const ctl::PlaceResult ea = ctl::placement_errors(P.A, P.b, Ka, want);
-    r.matrix("ex8_2_" + d + "_K_acker",
-             {"acker(A, b, p): K for u = -Kx (MATLAB)", "acker(A, b, p): u = -Kx の K (MATLAB)"}, tidy(Ka));
-    r.matrix("ex8_2_" + d + "_K_lecture", {"lecture's sign: u = Kx with K", "講義の符号: u = Kx の K"}, tidy(MatrixXd(-Ka)));
-    r.matrix("ex8_2_" + d + "_K_place", {"place(A, b, p): K (u = -Kx)", "place(A, b, p): K (u = -Kx)"}, tidy(pr.K));
-    r.polynomial("ex8_2_" + d + "_charpoly", {"|sI - (A - bK)|", "|sI - (A - bK)|"},
-                 tidy(ctl::charpoly(P.A - P.b * Ka)));
-    r.string("", {"expected (s - p)⁴", "目標 (s - p)⁴"}, program::format_polynomial(ctl::poly(want)));
-    r.value("ex8_2_" + d + "_acker_charpoly_error", {"charpoly error: acker", "特性多項式の誤差: acker"},
-            sig(ea.charpoly_error));
-    r.value("ex8_2_" + d + "_place_charpoly_error", {"charpoly error: place", "特性多項式の誤差: place"},
-            sig(pr.charpoly_error));
-    r.value("ex8_2_" + d + "_acker_place_difference", {"max |K_acker - K_place|", "max |K_acker - K_place|"},
-            sig((Ka - pr.K).cwiseAbs().maxCoeff()));
-
-    const Regulated run = regulate(P.A, P.b, P.c, Ka, x0, t);
-    r.json("ex8_3_" + d + "_peak_u", run.peak_u);
-    r.json("ex8_3_" + d + "_peak_y", run.peak_y);
-    r.json("ex8_3_" + d + "_settling_time", run.settling);
-    rows.push_back({at + " (×4)", row(tidy(MatrixXd(-Ka)), 5), fmt(run.peak_y), fmt(run.peak_u), fmt(run.settling) + " s"});
-    settle.push_back(run.settling);
-    peak.push_back(run.peak_u);
-    program::Axes ys = time_axes(r.tr({"output y = x₁", "出力 y = x₁"}), "y"), xs = time_axes(r.tr({"states", "状態"}), "x"),
-              us = time_axes(r.tr({"input u", "制御入力 u"}), "u");
-    ys.plot("y", t, run.resp.y.col(0));
-    add_columns(xs, t, run.resp.x, "x");
-    us.plot("u", t, run.u.col(0));
-    r.figure(program::Figure{"ex8-3_poles_" + d,
-                         r.tr({"Exercise 8-3: all poles at " + at + ", x(0) = (1, 0, 1, 0)",
-                                "演習8-3 全ての極を " + at + "、x(0) = (1, 0, 1, 0)"}),
-                         {ys, xs, us}});
-  }
-  r.text({"演習8-3: the regulated responses from x(0) = (1, 0, 1, 0) (settling: ‖x(t)‖ stays below 2 % of ‖x(0)‖):",
-          "演習8-3: x(0) = (1, 0, 1, 0) からの応答 (整定時間: ‖x(t)‖ が ‖x(0)‖ の 2 % 以下にとどまる時刻):"},
-         true);
-  r.table({r.tr({"poles", "極"}), r.tr({"u = Kx (lecture)", "u = Kx (講義の符号)"}), "max |y|", "max |u|", r.tr({"settling", "整定時間"})},
-          rows);
-  r.conclusion({"poles at -3 settle in " + fmt(settle[1], 3) + " s instead of " + fmt(settle[0], 3) + " s but need max |u| = " +
-                    fmt(peak[1], 3) + " instead of " + fmt(peak[0], 3),
-                "極を -3 にすると整定時間は " + fmt(settle[0], 3) + " s から " + fmt(settle[1], 3) + " s に短くなるが、入力の最大値は " +
-                    fmt(peak[0], 3) + " から " + fmt(peak[1], 3) + " に増える"});
-}
-
-// 演習8-4 .. 8-6: LQR with three weightings, poles, responses.
-void exercise_8_4(Report& r) {
-  r.section({"演習8-4 .. 8-6"}, {"Optimal regulators with three weightings", "最適レギュレータと重みの効果"});
-  const Plant4 P = plant4();
-  struct Weight {
-    double q, r;
-    std::string key, label;
-  };
-  const std::vector<Weight> ws{{1, 1, "w1", "Q = I, r = 1"}, {1, 1000, "w2", "Q = I, r = 1000"}, {1000, 1, "w3", "Q = 1000 I, r = 1"}};
-  const VectorXd x0 = vec({1, 0, 1, 0});
-  std::vector<std::vector<std::string>> rows;
-  program::Axes ys = time_axes(r.tr({"output y = x₁", "出力 y = x₁"}), "y"), us = time_axes(r.tr({"input u", "制御入力 u"}), "u"),
-            ns = time_axes("‖x(t)‖", "‖x‖");
-  program::Axes pz{r.tr({"closed-loop poles", "閉ループ系の極"}), "Re", "Im", false, false, true, {}, {}, {}, {}};
-  const VectorXd t_show = simpson_grid(15.0, 0.005);
-  std::vector<Regulated> runs;
-  std::vector<VectorXcd> closed;
-  for (const Weight& w : ws) {
-    const MatrixXd Q = w.q * MatrixXd::Identity(4, 4), R = MatrixXd::Constant(1, 1, w.r);
-    r.text({"④ " + w.label + ":", "④ " + w.label + ":"}, true);
-    const ctl::LqrResult d = ctl::lqr(P.A, P.b, Q, R);
-    const ctl::CareResult cr = ctl::care_checked(P.A, P.b, Q, R);
-    r.matrix("ex8_4_" + w.key + "_K", {"K = lqr(A, b, Q, r) (u = -Kx)", "K = lqr(A, b, Q, r) (u = -Kx)"}, d.K);
-    if (!r.options().brief) r.matrix("", {"P (8-18)", "P (8-18)"}, d.S);
-    r.json("ex8_4_" + w.key + "_q_r", vec({w.q, w.r}));
-    if (r.options().json) r.json("ex8_4_" + w.key + "_P", d.S);
-    r.value("ex8_4_" + w.key + "_residual", {"CARE residual (care_checked)", "Riccati 方程式の残差 (care_checked)"},
-            sig(cr.residual));
-    r.value("ex8_4_" + w.key + "_condition", {"condition of P (care_checked)", "P の条件数 (care_checked)"},
-            sig(cr.condition, 3));
-    r.value("", {"max |P_lqr - X_care|", "max |P_lqr - X_care|"}, sig((d.S - cr.X).cwiseAbs().maxCoeff()));
-    r.complex_vector("ex8_5_" + w.key + "_poles", {"⑤ closed-loop poles eig(A - bK)", "⑤ 閉ループ系の極 eig(A - bK)"},
-                     chop(d.poles));
-
-    const Regulated run = regulate(P.A, P.b, P.c, d.K, x0, grid_for(d.poles), Q, R);
-    const double J = x0.dot(d.S * x0);
-    r.json("ex8_6_" + w.key + "_peak_u", run.peak_u);
-    r.json("ex8_6_" + w.key + "_peak_y", run.peak_y);
-    r.json("ex8_6_" + w.key + "_settling_time", run.settling);
-    r.json("ex8_6_" + w.key + "_J_formula", J);
-    r.json("ex8_6_" + w.key + "_J_simulated", run.cost);
-    r.json("ex8_6_" + w.key + "_state_energy", run.state_energy);
-    r.json("ex8_6_" + w.key + "_input_energy", run.input_energy);
-    rows.push_back({w.label, fmt(chapter::max_real(d.poles)), fmt(run.peak_u), fmt(run.settling) + " s", fmt(run.state_energy),
-                    fmt(run.input_energy), program::format_number(J, 8), program::format_number(run.cost, 8)});
-    const Regulated shown = regulate(P.A, P.b, P.c, d.K, x0, t_show);
-    ys.plot(w.label, t_show, shown.resp.y.col(0));
-    us.plot(w.label, t_show, shown.u.col(0));
-    ns.plot(w.label, t_show, row_norms(shown.resp.x));
-    pz.add(w.label, d.poles.real(), d.poles.imag(), "x");
-    runs.push_back(run);
-    closed.push_back(d.poles);
-  }
-  pz.hlines.push_back({0.0, ""});
-  pz.vlines.push_back({0.0, ""});
-  r.text({"⑥ Initial responses from x(0) = (1, 0, 1, 0); J = x(0)'Px(0) (8-19) against the cost integrated along "
-          "the simulated response:",
-          "⑥ x(0) = (1, 0, 1, 0) からの初期値応答。J = x(0)'Px(0) (8-19) とシミュレーションで積分した評価関数の比較:"},
-         true);
-  r.table({r.tr({"weights", "重み"}), r.tr({"slowest pole", "最も遅い極"}), "max |u|", r.tr({"settling", "整定時間"}), "∫x'x dt",
-           "∫u² dt", "x(0)'Px(0)", "∫(x'Qx + ru²)dt"},
-          rows);
-  r.figure(program::Figure{"ex8-6_lqr_initial",
-                       r.tr({"Exercise 8-6: LQR initial responses, x(0) = (1, 0, 1, 0)", "演習8-6 最適レギュレータの初期値応答"}),
-                       {ys, us, ns}});
-  r.figure(program::Figure{"ex8-5_lqr_poles", r.tr({"Exercise 8-5: closed-loop poles", "演習8-5 閉ループ系の極"}), {pz}});
-  r.conclusion({"r = 1000 (input expensive): ∫u² = " + fmt(runs[1].input_energy, 3) + " instead of " + fmt(runs[0].input_energy, 3) +
-                    ", but ∫x'x = " + fmt(runs[1].state_energy, 3) + " instead of " + fmt(runs[0].state_energy, 3) +
-                    " (the unstable pole 1 is just mirrored to about -1); Q = 1000 I (states expensive): ∫x'x = " +
-                    fmt(runs[2].state_energy, 3) + " for ∫u² = " + fmt(runs[2].input_energy, 3) + " (max |u| = " + fmt(runs[2].peak_u, 3) +
-                    "); the 2 % settling does not improve: the slow pole near -0.6 hardly moves (" + fmt(chapter::max_real(closed[0]), 3) +
-                    " → " + fmt(chapter::max_real(closed[2]), 3) + ")",
-                "r = 1000 (入力を重視): ∫u² = " + fmt(runs[1].input_energy, 3) + " (r = 1 では " + fmt(runs[0].input_energy, 3) + ") だが ∫x'x = " +
-                    fmt(runs[1].state_energy, 3) + " (同 " + fmt(runs[0].state_energy, 3) +
-                    ")。不安定な極 1 はほぼ -1 に鏡映されるだけ。Q = 1000 I (状態を重視): ∫x'x = " + fmt(runs[2].state_energy, 3) +
-                    "、その代わり ∫u² = " + fmt(runs[2].input_energy, 3) + " (max |u| = " + fmt(runs[2].peak_u, 3) + ")。ただし -0.6 付近の遅い極はほとんど動かず (" + fmt(chapter::max_real(closed[0]), 3) + " → " +
-                    fmt(chapter::max_real(closed[2]), 3) + ")、2 % 整定時間は短くならない"});
-}
-
 // 8-2, (8-16)-(8-19) once more: the LQ problem on a finite horizon T as a nonlinear program,
-// transcribed by Hermite-Simpson collocation and solved by Ipopt, against the LQR of 演習8-4 (w1).
+// transcribed by Hermite-Simpson collocation and solved by Ipopt, against the LQR of the example
+// (8-12) with q = r = 1.
 void lq_as_nlp(Report& r) {
   r.section("8-2", {"The finite-horizon LQ problem as an NLP (Ipopt)", "有限時間 LQ 問題を非線形計画問題として解く (Ipopt)"});
   r.text({"A first check of optimization by NLP: minimize ∫₀ᵀ (x'Qx + u'Ru)dt for ẋ = Ax + Bu, x(0) = x0, x(T) free, "
           "by direct collocation (Hermite-Simpson, h = 0.025, the states and inputs at the grid points are the unknowns, "
           "the dynamics are equality constraints) and Ipopt's interior-point method. The finite-horizon optimum "
           "J_T = x0'P(0)x0 grows with T towards the infinite-horizon cost x0'Sx0 (8-19), and u(0) tends to the LQR's "
-          "-Kx0 (8-17). The 4-state system of 演習8-2 with Q = I, r = 1, x(0) = (1, 0, 1, 0):",
+          "-Kx0 (8-17). The example ẋ = x + u (8-12) with q = r = 1, x(0) = 1 (S = k = 1 + √2):",
           "NLP による最適化の最初の確認: ẋ = Ax + Bu, x(0) = x0, x(T) 自由のもとで ∫₀ᵀ (x'Qx + u'Ru)dt を最小化する。"
           "直接コロケーション (Hermite-Simpson 法、h = 0.025、格子点の状態と入力が未知数、状態方程式が等式制約) と Ipopt "
           "の内点法で解く。有限時間の最適値 J_T = x0'P(0)x0 は T とともに無限時間の評価関数値 x0'Sx0 (8-19) に近づき、"
-          "u(0) は LQR の -Kx0 (8-17) に近づく。演習8-2 の 4 次系、Q = I, r = 1, x(0) = (1, 0, 1, 0):"});
-  const Plant4 P = plant4();
-  const MatrixXd Q = MatrixXd::Identity(4, 4), R = MatrixXd::Ones(1, 1);
-  const VectorXd x0 = vec({1, 0, 1, 0});
-  const ctl::LqrResult d = ctl::lqr(P.A, P.b, Q, R);
+          "u(0) は LQR の -Kx0 (8-17) に近づく。例 ẋ = x + u (8-12)、q = r = 1、x(0) = 1 (S = k = 1 + √2):"});
+  const MatrixXd A = MatrixXd::Ones(1, 1), B = MatrixXd::Ones(1, 1), Q = MatrixXd::Ones(1, 1), R = MatrixXd::Ones(1, 1);
+  const VectorXd x0 = vec({1});
+  const ctl::LqrResult d = ctl::lqr(A, B, Q, R);
   const double J_inf = x0.dot(d.S * x0);
   const double u_inf = -(d.K * x0)(0);
-  const MatrixXd A = P.A, B = P.b;
   auto dynamics = [A, B](const auto& x, const auto& u) {
     using S = typename std::decay_t<decltype(x)>::Scalar;
     return Eigen::Matrix<S, Eigen::Dynamic, 1>(A.cast<S>() * x + B.cast<S>() * u);
@@ -542,7 +282,7 @@ void lq_as_nlp(Report& r) {
     using S = typename std::decay_t<decltype(x)>::Scalar;
     return S((x.transpose() * Q.cast<S>() * x).value() + (u.transpose() * R.cast<S>() * u).value());
   };
-  const VectorXd horizons = vec({2, 5, 10});
+  const VectorXd horizons = vec({0.5, 1, 2, 5});
   const Eigen::Index nh = horizons.size();
   VectorXd J(nh), gap(nh), u0(nh), iterations(nh), seconds(nh);
   bool solved = true;
@@ -580,11 +320,11 @@ void lq_as_nlp(Report& r) {
   r.json("lq_nlp_solved", solved);
   if (!solved)
     r.conclusion({"Ipopt did not solve every horizon: see the last column", "Ipopt がすべての T で解けたわけではない: 最後の列を参照"});
-  r.conclusion({"the gap (x0'Sx0 - J_T)/x0'Sx0 falls from " + program::format_number(sig(gap(0)), 2) + " (T = 2) to " +
-                    program::format_number(sig(gap(nh - 1)), 2) + " (T = 10), about as e^{2 max Re λ T} of the slowest closed-loop "
-                    "pole: on a long horizon the optimal control is the LQR u = -Kx",
-                "相対差 (x0'Sx0 - J_T)/x0'Sx0 は " + program::format_number(sig(gap(0)), 2) + " (T = 2) から " +
-                    program::format_number(sig(gap(nh - 1)), 2) + " (T = 10) に減る (最も遅い閉ループ極で e^{2 max Re λ T} 程度): "
+  r.conclusion({"the gap (x0'Sx0 - J_T)/x0'Sx0 falls from " + program::format_number(gap(0), 2) + " (T = 0.5) to " +
+                    program::format_number(gap(nh - 1), 2) + " (T = 5), about as e^{-2√2 T} (the closed-loop pole -√2, twice): "
+                    "on a long horizon the optimal control is the LQR u = -Kx",
+                "相対差 (x0'Sx0 - J_T)/x0'Sx0 は " + program::format_number(gap(0), 2) + " (T = 0.5) から " +
+                    program::format_number(gap(nh - 1), 2) + " (T = 5) に減る (閉ループ極 -√2 の 2 倍で e^{-2√2 T} 程度): "
                     "長い区間の最適制御は LQR の u = -Kx になる"});
 }
 
@@ -594,7 +334,7 @@ int main(int argc, char** argv) {
   const program::ProgramInfo info{
       "ch08_regulator",
       {"Regulators: pole placement and LQR", "レギュレータ"},
-      "8-1, 8-2, (8-1)-(8-19), 演習8-1 .. 8-6",
+      "8-1, 8-2, (8-1)-(8-19), 演習8-1 .. 8-6 (with solutions/)",
       {{"eq8_6_A, eq8_6_b, eq8_6_poles", "the example (8-6) and the poles 1 ± sqrt 2 of A"},
        {"eq8_9_charpoly_open, eq8_10_desired", "|sI - A| and the desired (s + 1)^2 (8-10)"},
        {"eq8_11_K_lecture", "(8-11) gain for u = Kx (lecture's sign), from k_i = a_i - alpha_i (8-5)"},
@@ -606,34 +346,19 @@ int main(int argc, char** argv) {
        {"eq8_18_q, eq8_18_r, eq8_18_P_closed_form, eq8_18_P, eq8_18_residual", "scalar LQR: weights, r + sqrt(r^2 + qr), lqr's P, CARE residual"},
        {"eq8_17_k, eq8_17_pole", "k = P/r (8-17) and the pole 1 - k"},
        {"eq8_19_J_formula, eq8_19_J_simulated, eq8_19_relative_difference", "x(0)Px(0) (8-19) and the integrated cost"},
-       {"ex8_1_charpoly, ex8_1_poles, ex8_1_G_minreal, ex8_1_obsv_rank, ex8_1_cA", "演習8-1: |sI - A|, poles, c(sI-A)^-1 b, rank obsv, cA"},
-       {"ex8_1_t, ex8_1_<run>_y, ex8_1_<run>_x1", "y and x1 at t = 1, 2, 5, 10 for run = initial_100, initial_010, step, sine (u = 5 sin t)"},
-       {"ex8_1_step_x1_swing", "peak-to-peak of x1 of the step response over 10 <= t <= 20"},
-       {"ex8_2_charpoly_open, ex8_2_controllable", "演習8-2: |sI - A|, (A, b) controllable"},
-       {"ex8_2_left_eigenvector_residual, ex8_2_unstable_mode_in_x0", "max |wA - w| for w = (0 0 1 -1), and w x(0)"},
-       {"ex8_2_<d>_K_acker, ex8_2_<d>_K_lecture, ex8_2_<d>_K_place", "d = m1 (poles at -1), m3 (at -3): K for u = -Kx, -K, place's K"},
-       {"ex8_2_<d>_charpoly, ex8_2_<d>_acker_charpoly_error, ex8_2_<d>_place_charpoly_error, ex8_2_<d>_acker_place_difference",
-        "|sI - (A - bK)| and the placement checks"},
-       {"ex8_3_<d>_peak_u, ex8_3_<d>_peak_y, ex8_3_<d>_settling_time", "演習8-3 from x(0) = (1, 0, 1, 0): max |u|, max |y|, last time ||x|| > 2 % of ||x(0)||"},
-       {"ex8_4_<w>_q_r, ex8_4_<w>_K, ex8_4_<w>_P, ex8_4_<w>_residual, ex8_4_<w>_condition",
-        "演習8-4, w = w1 (Q = I, r = 1), w2 (r = 1000), w3 (Q = 1000 I): weights (q, r), K, P, CARE residual and condition"},
-       {"ex8_5_<w>_poles", "演習8-5 closed-loop poles"},
-       {"ex8_6_<w>_peak_u, ex8_6_<w>_peak_y, ex8_6_<w>_settling_time, ex8_6_<w>_state_energy, ex8_6_<w>_input_energy",
-        "演習8-6 from x(0) = (1, 0, 1, 0): max |u|, max |y|, settling, integrals of x'x and u^2"},
-       {"ex8_6_<w>_J_formula, ex8_6_<w>_J_simulated", "x(0)'Px(0) (8-19) and the integrated cost"},
        {"lq_nlp_T, lq_nlp_cost, lq_nlp_J_lqr, lq_nlp_gap",
-        "finite-horizon LQ as an NLP (Hermite-Simpson, h = 0.025, Ipopt), 4-state system, Q = I, r = 1: horizons T, "
-        "NLP costs J_T, x0'Sx0, relative gaps (x0'Sx0 - J_T)/x0'Sx0"},
+        "finite-horizon LQ as an NLP (Hermite-Simpson, h = 0.025, Ipopt), x' = x + u (8-12), q = r = 1, x(0) = 1: "
+        "horizons T, NLP costs J_T, x0'Sx0, relative gaps (x0'Sx0 - J_T)/x0'Sx0"},
        {"lq_nlp_u0, lq_nlp_minus_Kx0, lq_nlp_iterations, lq_nlp_solved",
-        "the NLP's u(0) for each T, the LQR's -Kx0, Ipopt iterations, all solved"}}};
+        "the NLP's u(0) for each T, the LQR's -Kx0, Ipopt iterations, all solved"},
+       {"exercise", "演習8 walked through: {program, items {K: the items of ex08_solution}} with solutions/, "
+                    "otherwise {program: ex08, reference: absent}"}}};
   return program::run_program(argc, argv, info, [](Report& r) {
     r.chapter("8", {"Regulators", "レギュレータ"});
     pole_placement(r);
     gain_and_input(r);
     lqr_summary(r);
-    exercise_8_1(r);
-    exercise_8_2(r);
-    exercise_8_4(r);
     lq_as_nlp(r);
+    chapter::exercise_items(r, {"1", "2", "3", "4", "5", "6"});
   });
 }

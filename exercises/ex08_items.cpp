@@ -146,8 +146,9 @@ void item2(const json& d, program::Report& out) {
     if (K.rows() != 1 || K.cols() != p.A.rows()) throw ctl::DimensionError("item 2: K must be 1 x n");
     out.complex_vector("", {"poles", "極"}, poles);
     out.matrix("", {"K (u = -Kx)", "K (u = -Kx)"}, K);
-    out.polynomial("", "|sI - (A - bK)|", ctl::charpoly(p.A - p.b * K));
-    gains.push_back({{"poles", program::to_json(poles)}, {"K", program::to_json(K)}});
+    const VectorXd charpoly = ctl::charpoly(p.A - p.b * K);
+    out.polynomial("", "|sI - (A - bK)|", charpoly);
+    gains.push_back({{"poles", program::to_json(poles)}, {"K", program::to_json(K)}, {"charpoly", program::to_json(charpoly)}});
   }
   out.json("gains", gains);
 }
@@ -245,7 +246,7 @@ exercise::Exercise ex08::definition() {
   ex.info.sections = "演習8-1 .. 8-6 (8-1, 8-2, (8-1)-(8-19))";
   ex.info.json_keys = {
       {"items.1", "charpoly, poles, t (= sample_times), initial [{x0, x, y, peak_y}], step {x, y, peak_y}, sine {x, y, peak_y}"},
-      {"items.2", "gains [{poles, K}] (K for u = -Kx, one per pole set)"},
+      {"items.2", "gains [{poles, K, charpoly}] (K for u = -Kx, one per pole set; charpoly: |sI - (A - bK)| of that K)"},
       {"items.3", "t, runs [{poles, x, y, u, peak_y, peak_u}] from x0"},
       {"items.4", "designs [{q, r, K, P}] (Q = qI, R = r)"},
       {"items.5", "designs [{q, r, poles}]"},

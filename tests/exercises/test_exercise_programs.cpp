@@ -94,55 +94,6 @@ TEST_P(Skeleton, OptionsOfTheDriver) {
 
 INSTANTIATE_TEST_SUITE_P(Exercises, Skeleton, ::testing::Values("ex01", "ex02", "ex03", "ex04", "ex05", "ex06", "ex07", "ex08", "ex09", "ex10"));
 
-// 演習8-1 on the lecture's data: |sI - A| = (s + 1)(s² + 9); cA = -c, so y = e^{-t} y(0): from
-// x(0) = (1, 0, 0) y = 9e^{-t}, from (0, 1, 0) y = 0; the step gives y = 1 - e^{-t}, u = 5 sin t
-// gives y = 2.5(sin t - cos t + e^{-t}) (G(s) = 1/(s + 1)).
-TEST(Ex08Solution, Exercise81ClosedForms) {
-  if (!have("ex08_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json j = ctl_test::run_json("ex08_solution", {"--item", "1"})["items"]["1"];
-  ASSERT_EQ(j["status"], "answered");
-  const std::vector<double> p = vec(j["charpoly"]), want{1, 1, 9, 9};
-  ASSERT_EQ(p.size(), 4u);
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(p[i], want[i], 1e-13);
-  const std::vector<double> t = vec(j["t"]);
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    const double s = t[k];
-    EXPECT_NEAR(vec(j["initial"][0]["y"])[k], 9.0 * std::exp(-s), 1e-10);
-    EXPECT_NEAR(vec(j["initial"][1]["y"])[k], 0.0, 1e-10);
-    EXPECT_NEAR(vec(j["step"]["y"])[k], 1.0 - std::exp(-s), 1e-10);
-    EXPECT_NEAR(vec(j["sine"]["y"])[k], 2.5 * (std::sin(s) - std::cos(s) + std::exp(-s)), 1e-5);
-  }
-}
-
-// 演習8-2 .. 8-6: the same gains, Riccati solutions and poles as the chapter program.
-TEST(Ex08Solution, SameNumbersAsTheChapterProgram) {
-  if (!have("ex08_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json ch = ctl_test::run_json("ch08_regulator");
-  const json ex = ctl_test::run_json("ex08_solution")["items"];
-  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
-  const char* sets[] = {"m1", "m3"};
-  for (int k = 0; k < 2; ++k) {
-    EXPECT_LT(max_abs(mat(ex["2"]["gains"][k]["K"]) - mat(ch[std::string("ex8_2_") + sets[k] + "_K_acker"])), 1e-9) << sets[k];
-    EXPECT_NEAR(num(ex["3"]["runs"][k]["peak_u"]), num(ch[std::string("ex8_3_") + sets[k] + "_peak_u"]), 1e-9) << sets[k];
-    EXPECT_NEAR(num(ex["3"]["runs"][k]["peak_y"]), num(ch[std::string("ex8_3_") + sets[k] + "_peak_y"]), 1e-9) << sets[k];
-  }
-  const char* weights[] = {"w1", "w2", "w3"};
-  for (int k = 0; k < 3; ++k) {
-    const std::string w = weights[k];
-    EXPECT_LT(max_abs(mat(ex["4"]["designs"][k]["K"]) - mat(ch["ex8_4_" + w + "_K"])), 1e-9 * std::max(1.0, max_abs(mat(ch["ex8_4_" + w + "_K"]))));
-    EXPECT_LT(max_abs(mat(ex["4"]["designs"][k]["P"]) - mat(ch["ex8_4_" + w + "_P"])), 1e-9 * std::max(1.0, max_abs(mat(ch["ex8_4_" + w + "_P"]))));
-    const auto got = ctl_test::cvec(ex["5"]["designs"][k]["poles"]), want = ctl_test::cvec(ch["ex8_5_" + w + "_poles"]);
-    ASSERT_EQ(got.size(), want.size());
-    for (const auto& z : want) {
-      double best = INFINITY;
-      for (const auto& g : got) best = std::min(best, std::abs(g - z));
-      EXPECT_LT(best, 1e-8 * std::max(1.0, std::abs(z))) << w;
-    }
-    // the chapter program integrates on a longer grid; on 0 .. 15 s the peak of |u| is at t = 0 for both
-    EXPECT_NEAR(num(ex["6"]["runs"][k]["peak_u"]), num(ch["ex8_6_" + w + "_peak_u"]), 1e-9 * num(ch["ex8_6_" + w + "_peak_u"])) << w;
-  }
-}
-
 // An item whose data is wrong reports an error; the other items still answer.
 TEST(Ex08Solution, AnErrorStaysInItsItem) {
   if (!have("ex08_solution")) GTEST_SKIP() << "no solutions/ in this course";

@@ -11,6 +11,7 @@
 #include <complex>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
 #include "answer_checks.hpp"
@@ -20,6 +21,9 @@
 namespace {
 
 using cd = std::complex<double>;
+using ctl_test::ackermann;
+using ctl_test::charpoly;
+using ctl_test::conv;
 using ctl_test::cvec;
 using ctl_test::expect_poly;
 using ctl_test::expect_same_set;
@@ -29,7 +33,10 @@ using ctl_test::krylov;
 using ctl_test::mat;
 using ctl_test::num;
 using ctl_test::polyval;
+using ctl_test::quadratic_integral;
+using ctl_test::repeated_root;
 using ctl_test::ss_value;
+using ctl_test::trajectory;
 using ctl_test::vec;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -172,6 +179,8 @@ TEST(Ex06Solution, BodeValuesAndMargins) {
   EXPECT_FALSE(all(6)["closed_loop_stable"].get<bool>());
 }
 
+double max_abs(const MatrixXd& M) { return M.cwiseAbs().maxCoeff(); }
+
 // --- 演習7 ---------------------------------------------------------------------------------------
 
 // The matrix of 演習7 and its b1 = e1, b2 = e3, c1 = e2ᵀ, c2 = e1ᵀ.
@@ -232,6 +241,140 @@ TEST(Ex07Solution, RanksTransferFunctionsAndPoles) {
         EXPECT_LT(std::abs((z * Eigen::Matrix4cd::Identity() - A.cast<cd>()).determinant()), 1e-6) << what << " " << z;
       }
     }
+}
+
+// --- 演習8 ---------------------------------------------------------------------------------------
+
+// 8-1: |sI - A| = (s + 1)(s² + 9); cA = -c, so y = e^{-t}y(0) and G(s) = 1/(s + 1): from x(0) =
+// (1, 0, 0) y = 9e^{-t}, from (0, 1, 0) y = 0; the step gives y = 1 - e^{-t} and
+// X₁ = 1/(s(s + 1)(s² + 9)) = 1/9·1/s - 1/10·1/(s + 1) - (s/90 + 1/10)/(s² + 9); u = 5 sin t gives
+// y = 2.5(sin t - cos t + e^{-t}). The states against e^{At} (the sine through the exosystem).
+TEST(Ex08Solution, PolesAndResponsesOfTheUndampedSystem) {
+  const json j = answered_items("ex08_solution")["1"];
+  MatrixXd A(3, 3);
+  A << 0, 1, 0, 0, 0, 1, -9, -9, -1;
+  const Eigen::Vector3d b(0, 0, 1);
+  const std::vector<double> p = charpoly(A);
+  expect_poly(p, {1, 1, 9, 9}, 1e-14, "Faddeev-LeVerrier");
+  expect_poly(vec(j["charpoly"]), p, 1e-13, "|sI - A|");
+  expect_same_set(cvec(j["poles"]), {-1.0, cd(0, 3), cd(0, -3)}, 1e-12);
+  MatrixXd Ab = MatrixXd::Zero(5, 5);  // [x; sin t; cos t] for u = 5 sin t
+  Ab.topLeftCorner(3, 3) = A;
+  Ab.block(0, 3, 3, 1) = 5.0 * b;
+  Ab(3, 4) = 1.0;
+  Ab(4, 3) = -1.0;
+  VectorXd z0 = VectorXd::Zero(5);
+  z0(4) = 1.0;
+  const std::vector<double> t = vec(j["t"]);
+  ASSERT_EQ(t, (std::vector<double>{1, 2, 5, 10}));
+  ASSERT_EQ(j["initial"].size(), 2u);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double s = t[i];
+    const MatrixXd E = (A * s).exp();
+    for (std::size_t k = 0; k < 2; ++k) {
+      const MatrixXd x = mat(j["initial"][k]["x"]);
+      EXPECT_LT(max_abs(x.row(static_cast<Eigen::Index>(i)).transpose() - E.col(static_cast<Eigen::Index>(k))), 1e-10) << s;
+    }
+    EXPECT_NEAR(vec(j["initial"][0]["y"])[i], 9.0 * std::exp(-s), 1e-10);
+    EXPECT_NEAR(vec(j["initial"][1]["y"])[i], 0.0, 1e-10);
+    EXPECT_NEAR(vec(j["step"]["y"])[i], 1.0 - std::exp(-s), 1e-10);
+    EXPECT_NEAR(mat(j["step"]["x"])(static_cast<Eigen::Index>(i), 0),
+                1.0 / 9 - std::exp(-s) / 10 - std::cos(3 * s) / 90 - std::sin(3 * s) / 30, 1e-10);
+    EXPECT_NEAR(vec(j["sine"]["y"])[i], 2.5 * (std::sin(s) - std::cos(s) + std::exp(-s)), 1e-5);
+    EXPECT_LT(max_abs(mat(j["sine"]["x"]).row(static_cast<Eigen::Index>(i)).transpose() - ((Ab * s).exp() * z0).head(3)), 1e-5);
+  }
+}
+
+// The system of 演習8-2 (= 演習7 with b = e3, c = e1) and x(0) = (1, 0, 1, 0), which excites the
+// unstable mode e^t (its left eigenvector w = (0 0 1 -1): wA = w, wx(0) = 1).
+MatrixXd ex08_A() { return ex07_A(); }
+const Eigen::Vector4d kB4(0, 0, 1, 0);
+const Eigen::Vector4d kX0(1, 0, 1, 0);
+
+// 8-2, 8-3: the single-input gain is unique, |sI - (A - bK)| = (s - p)⁴ decides it and Ackermann's
+// formula written out gives it; the regulated response e^{(A - bK)t}x0 on the grid 0 .. 15 s,
+// dt = 0.005 (x, y = x₁ and u = -Kx at the sample times, the peaks); poles at -3 need more input.
+TEST(Ex08Solution, PolePlacementAndRegulatedResponses) {
+  const json ex = answered_items("ex08_solution");
+  const MatrixXd A = ex08_A();
+  const Eigen::RowVector4d w(0, 0, 1, -1);
+  ASSERT_EQ(max_abs(w * A - w), 0.0);
+  ASSERT_EQ(w.dot(kX0), 1.0);
+  const std::vector<double> times = vec(ex["3"]["t"]);
+  std::vector<double> peak_u;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const double pole = k == 0 ? -1.0 : -3.0;
+    const json& g = ex["2"]["gains"][k];
+    const MatrixXd K = mat(g["K"]);
+    ASSERT_EQ(K.rows(), 1);
+    ASSERT_EQ(K.cols(), 4);
+    const std::vector<double> want = repeated_root(pole, 4);
+    expect_poly(charpoly(A - kB4 * K), want, 1e-10, "eig(A - bK) of the gain");
+    expect_poly(vec(g["charpoly"]), want, 1e-10, "the printed |sI - (A - bK)|");
+    EXPECT_LT(max_abs(K - ackermann(A, kB4, {pole, pole, pole, pole})), 1e-9 * max_abs(K)) << pole;
+    const json& run = ex["3"]["runs"][k];
+    const MatrixXd F = A - kB4 * K;
+    double pu = 0.0, py = 0.0;
+    for (const VectorXd& x : trajectory(F, kX0, 15.0, 0.005)) {
+      pu = std::max(pu, std::abs((K * x)(0)));
+      py = std::max(py, std::abs(x(0)));
+    }
+    EXPECT_NEAR(num(run["peak_u"]), pu, 1e-9 * pu) << pole;
+    EXPECT_NEAR(num(run["peak_y"]), py, 1e-9) << pole;
+    EXPECT_GE(pu, std::abs((K * kX0)(0)) - 1e-12);  // |u(0)| = |K x0|
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      const VectorXd x = (F * times[i]).exp() * kX0;
+      const auto row = static_cast<Eigen::Index>(i);
+      EXPECT_LT(max_abs(mat(run["x"]).row(row).transpose() - x), 1e-9 * std::max(1.0, x.norm())) << pole;
+      EXPECT_NEAR(vec(run["y"])[i], x(0), 1e-9) << pole;
+      EXPECT_NEAR(vec(run["u"])[i], -(K * x)(0), 1e-9 * std::max(1.0, pu)) << pole;
+    }
+    peak_u.push_back(pu);
+  }
+  EXPECT_GT(peak_u[1], peak_u[0]);
+}
+
+// 8-4 .. 8-6: P solves (8-18) (relative residual), is symmetric positive definite, K = b'P/r (8-17);
+// the closed-loop poles are the eigenvalues of A - bK and stable; J = x0'Px0 (8-19) equals ∫x'(Q +
+// K'rK)x dt by a Lyapunov equation; the peaks of the initial responses on 0 .. 15 s. r = 1000 (input
+// expensive) needs the least input and lets the states move most, Q = 1000 I the reverse.
+TEST(Ex08Solution, OptimalRegulatorsForThreeWeightings) {
+  const json ex = answered_items("ex08_solution");
+  const MatrixXd A = ex08_A();
+  ASSERT_EQ(ex["4"]["designs"].size(), 3u);
+  std::vector<double> peak_u, state_energy, input_energy;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const json& d = ex["4"]["designs"][k];
+    const MatrixXd Q = num(d["q"]) * MatrixXd::Identity(4, 4);
+    const double r = num(d["r"]);
+    const MatrixXd P = mat(d["P"]), K = mat(d["K"]);
+    const MatrixXd res = P * A + A.transpose() * P - P * kB4 * kB4.transpose() * P / r + Q;
+    EXPECT_LT(res.norm() / (Q.norm() + 2.0 * A.norm() * P.norm() + P.norm() * P.norm() / r), 1e-13) << k;
+    EXPECT_LT(max_abs(P - P.transpose()), 1e-12 * P.norm()) << k;
+    EXPECT_EQ(Eigen::LLT<MatrixXd>(P).info(), Eigen::Success) << k << ": P positive definite";
+    EXPECT_LT(max_abs(K - kB4.transpose() * P / r), 1e-12 * std::max(1.0, max_abs(K))) << k;
+    const MatrixXd F = A - kB4 * K;
+    const Eigen::VectorXcd eig = F.eigenvalues();
+    std::vector<cd> want(eig.data(), eig.data() + eig.size());
+    for (const cd& z : want) EXPECT_LT(z.real(), 0.0) << k;
+    EXPECT_EQ(num(ex["5"]["designs"][k]["q"]), num(d["q"]));
+    expect_same_set(cvec(ex["5"]["designs"][k]["poles"]), want, 1e-8 * std::max(1.0, std::abs(want[0])));
+    const double J = kX0.dot(P * kX0);
+    EXPECT_NEAR(J, quadratic_integral(F, Q + K.transpose() * K * r, kX0), 1e-10 * J) << k;
+    const json& run = ex["6"]["runs"][k];
+    double pu = 0.0;
+    for (const VectorXd& x : trajectory(F, kX0, 15.0, 0.005)) pu = std::max(pu, std::abs((K * x)(0)));
+    EXPECT_NEAR(num(run["peak_u"]), pu, 1e-9 * pu) << k;
+    peak_u.push_back(pu);
+    state_energy.push_back(quadratic_integral(F, MatrixXd::Identity(4, 4), kX0));
+    input_energy.push_back(quadratic_integral(F, K.transpose() * K, kX0));
+  }
+  EXPECT_LT(peak_u[1], peak_u[0]);
+  EXPECT_GT(peak_u[2], peak_u[0]);
+  EXPECT_LT(input_energy[1], input_energy[0]);
+  EXPECT_GT(input_energy[2], input_energy[0]);
+  EXPECT_GT(state_energy[1], state_energy[0]);
+  EXPECT_LT(state_energy[2], state_energy[0]);
 }
 
 }  // namespace

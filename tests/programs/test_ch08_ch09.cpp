@@ -22,12 +22,18 @@ namespace {
 
 using nlohmann::json;
 using cd = std::complex<double>;
+using ctl_test::ackermann;
+using ctl_test::charpoly;
+using ctl_test::conv;
 using ctl_test::cvec;
 using ctl_test::expect_poly;
 using ctl_test::expect_same_set;
 using ctl_test::mat;
 using ctl_test::num;
 using ctl_test::polyval;
+using ctl_test::quadratic_integral;
+using ctl_test::repeated_root;
+using ctl_test::trajectory;
 using ctl_test::vec;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -35,35 +41,6 @@ using Eigen::VectorXd;
 // --- reading the JSON ------------------------------------------------------------------------------
 
 // --- independent computations ---------------------------------------------------------------------
-
-// det(sI - M) in descending powers by the Faddeev-LeVerrier recursion
-// N₁ = I, c_{n-k} = -tr(M N_k)/k, N_{k+1} = M N_k + c_{n-k} I.
-std::vector<double> charpoly(const MatrixXd& M) {
-  const Eigen::Index n = M.rows();
-  std::vector<double> c(static_cast<std::size_t>(n + 1), 0.0);
-  c[0] = 1.0;
-  MatrixXd N = MatrixXd::Identity(n, n);
-  for (Eigen::Index k = 1; k <= n; ++k) {
-    const MatrixXd MN = M * N;
-    c[static_cast<std::size_t>(k)] = -MN.trace() / static_cast<double>(k);
-    N = MN + c[static_cast<std::size_t>(k)] * MatrixXd::Identity(n, n);
-  }
-  return c;
-}
-
-std::vector<double> conv(const std::vector<double>& a, const std::vector<double>& b) {
-  std::vector<double> out(a.size() + b.size() - 1, 0.0);
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t k = 0; k < b.size(); ++k) out[i + k] += a[i] * b[k];
-  return out;
-}
-
-// (s - p)^n.
-std::vector<double> repeated_root(double p, int n) {
-  std::vector<double> out{1.0};
-  for (int k = 0; k < n; ++k) out = conv(out, {1.0, -p});
-  return out;
-}
 
 double max_abs(const MatrixXd& M) { return M.cwiseAbs().maxCoeff(); }
 
@@ -78,44 +55,6 @@ const Eigen::RowVector4d kC4(1, 0, 0, 0);
 // The initial state of the 4-state exercises: it excites the unstable mode e^t, whose left
 // eigenvector is w = (0 0 1 -1).
 const Eigen::Vector4d kX0(1, 0, 1, 0);
-
-// Ackermann's formula written out: K = e_nᵀ ctrb(A, b)⁻¹ ∏(A - pᵢI).
-MatrixXd ackermann(const MatrixXd& A, const VectorXd& b, const std::vector<double>& poles) {
-  const Eigen::Index n = A.rows();
-  MatrixXd Ct(n, n), phi = MatrixXd::Identity(n, n);
-  VectorXd x = b;
-  for (Eigen::Index k = 0; k < n; ++k) {
-    Ct.col(k) = x;
-    x = A * x;
-  }
-  for (double p : poles) phi = phi * (A - p * MatrixXd::Identity(n, n));
-  return Ct.transpose().fullPivLu().solve(VectorXd::Unit(n, n - 1)).transpose() * phi;
-}
-
-// ∫₀^∞ x'Wx dt along x' = Fx from x0 (F stable): x0'Xx0 with F'X + XF + W = 0, solved as the
-// Kronecker system (I ⊗ F' + F' ⊗ I) vec X = -vec W.
-double quadratic_integral(const MatrixXd& F, const MatrixXd& W, const VectorXd& x0) {
-  const Eigen::Index n = F.rows();
-  MatrixXd Kr = MatrixXd::Zero(n * n, n * n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index k = 0; k < n; ++k) {
-      Kr.block(i * n, k * n, n, n) += (i == k ? 1.0 : 0.0) * F.transpose();
-      Kr.block(i * n, k * n, n, n) += F(k, i) * MatrixXd::Identity(n, n);
-    }
-  const VectorXd w = Eigen::Map<const VectorXd>(W.data(), n * n);
-  const VectorXd xv = Kr.fullPivLu().solve(-w);
-  const MatrixXd X = Eigen::Map<const MatrixXd>(xv.data(), n, n);
-  return x0.dot(X * x0);
-}
-
-// Samples of e^{Ft}x0 on t = 0, dt, ..., t_end (by powers of e^{F dt}).
-std::vector<VectorXd> trajectory(const MatrixXd& F, const VectorXd& x0, double t_end, double dt) {
-  const MatrixXd Phi = (F * dt).exp();
-  std::vector<VectorXd> xs{x0};
-  const auto n = static_cast<int>(std::lround(t_end / dt));
-  for (int k = 0; k < n; ++k) xs.push_back(Phi * xs.back());
-  return xs;
-}
 
 // --- chapter 8 ------------------------------------------------------------------------------------
 
@@ -203,142 +142,6 @@ TEST_F(Chapter8, ScalarLqrClosedFormAndCost) {
   for (double c : vec(j()["eq8_15_cost"])) EXPECT_LT(Jf[0], c);
 }
 
-TEST_F(Chapter8, Exercise81UndampedModeUnobservable) {
-  MatrixXd A(3, 3);
-  A << 0, 1, 0, 0, 0, 1, -9, -9, -1;
-  const Eigen::Vector3d b(0, 0, 1);
-  const Eigen::RowVector3d c(9, 0, 1);
-  const std::vector<double> p = charpoly(A);  // (s + 1)(s² + 9)
-  expect_poly(p, {1, 1, 9, 9}, 1e-14, "Faddeev-LeVerrier");
-  expect_poly(vec(j()["ex8_1_charpoly"]), p, 1e-14, "printed |sI - A|");
-  expect_same_set(cvec(j()["ex8_1_poles"]), {-1.0, cd(0, 3), cd(0, -3)}, 1e-12);
-  // c(sI - A)⁻¹b = (s² + 9)/((s + 1)(s² + 9)) = 1/(s + 1)
-  for (cd s : {cd(0.3, 0.7), cd(-1.7, 2.1), cd(2.5, -0.4)}) {
-    const json& G = j()["ex8_1_G_minreal"];
-    EXPECT_NEAR(std::abs(polyval(vec(G["num"]), s) / polyval(vec(G["den"]), s) - 1.0 / (s + 1.0)), 0.0, 1e-10);
-  }
-  EXPECT_EQ(vec(j()["ex8_1_G_minreal"]["den"]).size(), 2u);
-  EXPECT_EQ(j()["ex8_1_obsv_rank"].get<int>(), 1);
-  EXPECT_LT(max_abs(mat(j()["ex8_1_cA"]) + c), 1e-15);  // cA = -c
-  // Responses at t = 1, 2, 5, 10: y in closed form (ẏ = -y + u), x₁ by e^{At} or partial fractions.
-  const std::vector<double> t = vec(j()["ex8_1_t"]);
-  ASSERT_EQ(t, (std::vector<double>{1, 2, 5, 10}));
-  MatrixXd Ab = MatrixXd::Zero(5, 5);  // [x; sin t; cos t] for u = 5 sin t
-  Ab.topLeftCorner(3, 3) = A;
-  Ab.block(0, 3, 3, 1) = 5.0 * b;
-  Ab(3, 4) = 1.0;
-  Ab(4, 3) = -1.0;
-  VectorXd z0 = VectorXd::Zero(5);
-  z0(4) = 1.0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const double s = t[i];
-    const MatrixXd E = (A * s).exp();
-    EXPECT_NEAR(vec(j()["ex8_1_initial_100_y"])[i], 9.0 * std::exp(-s), 1e-11);
-    EXPECT_NEAR(vec(j()["ex8_1_initial_100_x1"])[i], E(0, 0), 1e-11);
-    EXPECT_NEAR(vec(j()["ex8_1_initial_010_y"])[i], 0.0, 1e-11);
-    EXPECT_NEAR(vec(j()["ex8_1_initial_010_x1"])[i], E(0, 1), 1e-11);
-    EXPECT_NEAR(vec(j()["ex8_1_step_y"])[i], 1.0 - std::exp(-s), 1e-11);
-    // X₁ = 1/(s(s + 1)(s² + 9)) = 1/9·1/s - 1/10·1/(s + 1) + (-s/90 - 1/10)/(s² + 9)
-    EXPECT_NEAR(vec(j()["ex8_1_step_x1"])[i], 1.0 / 9 - std::exp(-s) / 10 - std::cos(3 * s) / 90 - std::sin(3 * s) / 30, 1e-11);
-    EXPECT_NEAR(vec(j()["ex8_1_sine_y"])[i], 2.5 * (std::sin(s) - std::cos(s) + std::exp(-s)), 1e-6);
-    EXPECT_NEAR(vec(j()["ex8_1_sine_x1"])[i], ((Ab * s).exp() * z0)(0), 1e-6);
-  }
-  // the undamped part -cos(3t)/90 - sin(3t)/30 of the step response: amplitude √10/90
-  EXPECT_NEAR(num(j()["ex8_1_step_x1_swing"]), 2.0 * std::sqrt(10.0) / 90.0, 1e-5);
-}
-
-TEST_F(Chapter8, Exercise82PolePlacement) {
-  const MatrixXd A = plant4_A();
-  expect_poly(vec(j()["ex8_2_charpoly_open"]), charpoly(A), 1e-13, "|sI - A|");
-  EXPECT_TRUE(j()["ex8_2_controllable"].get<bool>());
-  const Eigen::RowVector4d w(0, 0, 1, -1);
-  EXPECT_EQ(max_abs(w * A - w), 0.0);
-  EXPECT_EQ(num(j()["ex8_2_left_eigenvector_residual"]), 0.0);
-  EXPECT_EQ(num(j()["ex8_2_unstable_mode_in_x0"]), w.dot(kX0));
-  const VectorXd x0 = kX0;
-  std::vector<double> settle;
-  for (const auto& [d, pole] : std::vector<std::pair<std::string, double>>{{"m1", -1.0}, {"m3", -3.0}}) {
-    const MatrixXd K = mat(j()["ex8_2_" + d + "_K_acker"]);
-    ASSERT_EQ(K.rows(), 1);
-    ASSERT_EQ(K.cols(), 4);
-    // The single-input gain is unique: |sI - (A - bK)| = (s - p)⁴ decides it.
-    const std::vector<double> want = repeated_root(pole, 4);
-    expect_poly(charpoly(A - kB4 * K), want, 1e-10, d + ": eig(A - bK) from the acker gain");
-    expect_poly(charpoly(A - kB4 * mat(j()["ex8_2_" + d + "_K_place"])), want, 1e-9, d + ": place gain");
-    expect_poly(vec(j()["ex8_2_" + d + "_charpoly"]), want, 1e-10, d + ": printed polynomial");
-    EXPECT_LT(max_abs(mat(j()["ex8_2_" + d + "_K_lecture"]) + K), 1e-12) << d;  // u = Kx with K = -K_MATLAB
-    EXPECT_LT(num(j()["ex8_2_" + d + "_acker_charpoly_error"]), 1e-10);
-    EXPECT_LT(num(j()["ex8_2_" + d + "_place_charpoly_error"]), 1e-10);
-    // 演習8-3: the regulated response e^{(A - bK)t}x0 on the program's grid (0 .. 15 s, dt = 0.005)
-    const MatrixXd F = A - kB4 * K;
-    const auto xs = trajectory(F, x0, 15.0, 0.005);
-    double peak_u = 0.0, peak_y = 0.0;
-    for (const VectorXd& x : xs) {
-      peak_u = std::max(peak_u, std::abs((K * x)(0)));
-      peak_y = std::max(peak_y, std::abs(x(0)));
-    }
-    EXPECT_NEAR(num(j()["ex8_3_" + d + "_peak_u"]), peak_u, 1e-9 * peak_u) << d;
-    EXPECT_NEAR(num(j()["ex8_3_" + d + "_peak_y"]), peak_y, 1e-9) << d;
-    EXPECT_GE(peak_u, std::abs((K * x0)(0)) - 1e-12);  // |u(0)| = |K x0|
-    // the settling measure: ‖x(t)‖ = 2 % of ‖x0‖ there and below it afterwards
-    const double ts = num(j()["ex8_3_" + d + "_settling_time"]), level = 0.02 * x0.norm();
-    EXPECT_NEAR(((F * ts).exp() * x0).norm(), level, 1e-4) << d;
-    for (double s = ts + 0.05; s < 15.0; s += 0.05) EXPECT_LT(((F * s).exp() * x0).norm(), level) << d << " at t = " << s;
-    settle.push_back(ts);
-  }
-  EXPECT_LT(settle[1], settle[0]);  // poles at -3 settle faster
-  EXPECT_GT(num(j()["ex8_3_m3_peak_u"]), num(j()["ex8_3_m1_peak_u"]));
-}
-
-TEST_F(Chapter8, Exercise84LqrWeights) {
-  const MatrixXd A = plant4_A();
-  const VectorXd x0 = kX0;
-  std::vector<double> peak_u, state_energy, input_energy;
-  for (const std::string w : {"w1", "w2", "w3"}) {
-    const std::vector<double> qr = vec(j()["ex8_4_" + w + "_q_r"]);
-    ASSERT_EQ(qr.size(), 2u);
-    const MatrixXd Q = qr[0] * MatrixXd::Identity(4, 4);
-    const double r = qr[1];
-    const MatrixXd P = mat(j()["ex8_4_" + w + "_P"]), K = mat(j()["ex8_4_" + w + "_K"]);
-    // (8-18): PA + A'P - Pbr⁻¹b'P + Q = 0, relative to the size of its terms
-    const MatrixXd res = P * A + A.transpose() * P - P * kB4 * kB4.transpose() * P / r + Q;
-    const double scale = Q.norm() + 2.0 * A.norm() * P.norm() + P.norm() * P.norm() / r;
-    EXPECT_LT(res.norm() / scale, 1e-13) << w;
-    EXPECT_LT(num(j()["ex8_4_" + w + "_residual"]), 1e-13) << w;
-    EXPECT_LT(max_abs(P - P.transpose()), 1e-12 * P.norm()) << w;
-    EXPECT_EQ(Eigen::LLT<MatrixXd>(P).info(), Eigen::Success) << w << ": P positive definite";
-    EXPECT_LT(max_abs(K - kB4.transpose() * P / r), 1e-12 * std::max(1.0, max_abs(K))) << w;  // (8-17)
-    // 演習8-5: the closed-loop poles are stable and are the eigenvalues of A - bK
-    const Eigen::VectorXcd eig = (A - kB4 * K).eigenvalues();
-    std::vector<cd> want(eig.data(), eig.data() + eig.size());
-    for (const cd& z : want) EXPECT_LT(z.real(), 0.0) << w;
-    expect_same_set(cvec(j()["ex8_5_" + w + "_poles"]), want, 1e-8 * std::max(1.0, std::abs(want[0])));
-    // 演習8-6: J = x0'Px0 (8-19) equals the integrated cost
-    const double J = x0.dot(P * x0);
-    EXPECT_NEAR(num(j()["ex8_6_" + w + "_J_formula"]), J, 1e-13 * J) << w;
-    EXPECT_NEAR(num(j()["ex8_6_" + w + "_J_simulated"]), J, 1e-7 * J) << w;
-    const MatrixXd F = A - kB4 * K;
-    EXPECT_NEAR(J, quadratic_integral(F, Q + K.transpose() * K * r, x0), 1e-10 * J) << w;  // (8-19) by Lyapunov
-    const double ts = num(j()["ex8_6_" + w + "_settling_time"]);
-    EXPECT_NEAR(((F * ts).exp() * x0).norm(), 0.02 * x0.norm(), 1e-4) << w;
-    peak_u.push_back(num(j()["ex8_6_" + w + "_peak_u"]));
-    EXPECT_GE(peak_u.back(), std::abs((K * x0)(0)) - 1e-12) << w;  // |u(0)| = |K x0|
-    // ∫x'x dt and ∫u² dt, by Lyapunov equations
-    const double ex = quadratic_integral(F, MatrixXd::Identity(4, 4), x0), eu = quadratic_integral(F, K.transpose() * K, x0);
-    EXPECT_NEAR(num(j()["ex8_6_" + w + "_state_energy"]), ex, 1e-7 * ex) << w;
-    EXPECT_NEAR(num(j()["ex8_6_" + w + "_input_energy"]), eu, 1e-7 * eu) << w;
-    state_energy.push_back(ex);
-    input_energy.push_back(eu);
-  }
-  // r = 1000: the least input and the most state energy; Q = 1000 I: the reverse
-  EXPECT_LT(peak_u[1], peak_u[0]);
-  EXPECT_GT(peak_u[2], peak_u[0]);
-  EXPECT_LT(input_energy[1], input_energy[0]);
-  EXPECT_GT(input_energy[2], input_energy[0]);
-  EXPECT_GT(state_energy[1], state_energy[0]);
-  EXPECT_LT(state_energy[2], state_energy[0]);
-}
-
 // P(0) of the Riccati differential equation -P' = A'P + PA - Pbb'P/r + Q, P(T) = 0, by classical
 // RK4 in τ = T - t with 1000 steps per unit time: the finite-horizon optimum is x0'P(0)x0.
 MatrixXd finite_horizon_P0(const MatrixXd& A, const VectorXd& b, const MatrixXd& Q, double r, double T) {
@@ -355,6 +158,9 @@ MatrixXd finite_horizon_P0(const MatrixXd& A, const VectorXd& b, const MatrixXd&
   return P;
 }
 
+// The example (8-12) with q = r = 1, x(0) = 1: S = k = 1 + √2; with a = 1 + √2, b = 1 - √2 the roots of
+// P² - 2P - 1, the Riccati equation P' = 2P - P² + 1 in τ = T - t from P = 0 gives
+// P = (a - gb)/(1 - g), g = (a/b)e^{-(a - b)τ}; RK4 below checks that closed form.
 TEST_F(Chapter8, FiniteHorizonLqAsNlpApproachesTheLqr) {
   ASSERT_TRUE(j().contains("lq_nlp_solved"));
   EXPECT_TRUE(j()["lq_nlp_solved"].get<bool>());
@@ -365,30 +171,27 @@ TEST_F(Chapter8, FiniteHorizonLqAsNlpApproachesTheLqr) {
   ASSERT_EQ(gap.size(), T.size());
   ASSERT_EQ(u0.size(), T.size());
   ASSERT_EQ(iterations.size(), T.size());
-  const MatrixXd A = plant4_A(), Q = MatrixXd::Identity(4, 4);
-  const VectorXd b = kB4, x0 = kX0;
-  // x0'Sx0 and -Kx0 of the LQR with Q = I, r = 1 (w1 of 演習8-4, whose P and K are checked above).
-  const MatrixXd S = mat(j()["ex8_4_w1_P"]), K = mat(j()["ex8_4_w1_K"]);
-  const double J_inf = x0.dot(S * x0);
-  EXPECT_NEAR(num(j()["lq_nlp_J_lqr"]), J_inf, 1e-12 * J_inf);
-  EXPECT_NEAR(num(j()["lq_nlp_minus_Kx0"]), -(K * x0)(0), 1e-12);
+  const double a = 1.0 + std::sqrt(2.0), b = 1.0 - std::sqrt(2.0);
+  EXPECT_NEAR(num(j()["lq_nlp_J_lqr"]), a, 1e-13);
+  EXPECT_NEAR(num(j()["lq_nlp_minus_Kx0"]), -a, 1e-13);
+  const MatrixXd one = MatrixXd::Ones(1, 1);
   for (std::size_t i = 0; i < T.size(); ++i) {
+    const double g = a / b * std::exp(-(a - b) * T[i]), J_T = (a - g * b) / (1.0 - g);
+    EXPECT_NEAR(finite_horizon_P0(one, VectorXd::Ones(1), one, 1.0, T[i])(0, 0), J_T, 1e-10 * J_T) << "T = " << T[i];
     // The NLP's optimum is the finite-horizon optimum to the collocation's O(h⁴) accuracy.
-    const MatrixXd P0 = finite_horizon_P0(A, b, Q, 1.0, T[i]);
-    const double J_T = x0.dot(P0 * x0);
     EXPECT_NEAR(J[i], J_T, 1e-6 * J_T) << "T = " << T[i];
-    EXPECT_NEAR(u0[i], -b.dot(P0 * x0), 1e-3) << "T = " << T[i];  // the end node's control: O(h²), h = 0.025
-    EXPECT_NEAR(gap[i], (J_inf - J[i]) / J_inf, 1e-12) << "T = " << T[i];
+    EXPECT_NEAR(u0[i], -J_T, 1e-3) << "T = " << T[i];  // u(0) = -P(0)x0/r; the end node's control: O(h²), h = 0.025
+    EXPECT_NEAR(gap[i], (a - J[i]) / a, 1e-12) << "T = " << T[i];
     EXPECT_LE(iterations[i], 30) << "T = " << T[i];  // a convex QP with the exact Hessian
     if (i > 0) {
       EXPECT_GT(T[i], T[i - 1]);
       EXPECT_LT(gap[i], gap[i - 1]) << "the gap shrinks as the horizon grows";
     }
   }
-  EXPECT_GT(gap.front(), 1e-3);      // T = 2 is visibly short of the infinite horizon
-  EXPECT_LT(gap.back(), 1e-4);       // T = 10: the LQR's cost
-  EXPECT_GT(gap.back(), -1e-6);      // and not below it (J_T <= x0'Sx0 up to the discretization)
-  EXPECT_NEAR(u0.back(), -(K * x0)(0), 1e-3);
+  EXPECT_GT(gap.front(), 0.1);   // T = 0.5 is far short of the infinite horizon
+  EXPECT_LT(gap.back(), 1e-4);   // T = 5: the LQR's cost
+  EXPECT_GT(gap.back(), -1e-6);  // and not below it (J_T <= x0'Sx0 up to the discretization)
+  EXPECT_NEAR(u0.back(), -a, 1e-3);
 }
 
 // --- chapter 9 ------------------------------------------------------------------------------------

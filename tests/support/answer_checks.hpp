@@ -31,4 +31,23 @@ Eigen::MatrixXd krylov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b);
 // Rank of a matrix with small integer entries by full pivoting (exact in floating point for these sizes).
 int int_rank(const Eigen::MatrixXd& M);
 
+// det(sI - M) in descending powers by the Faddeev-LeVerrier recursion
+// N₁ = I, c_{n-k} = -tr(M N_k)/k, N_{k+1} = M N_k + c_{n-k} I.
+std::vector<double> charpoly(const Eigen::MatrixXd& M);
+
+// The product of two polynomials (descending powers), and (s - p)^n.
+std::vector<double> conv(const std::vector<double>& a, const std::vector<double>& b);
+std::vector<double> repeated_root(double p, int n);
+
+// Ackermann's formula written out: K = e_nᵀ ctrb(A, b)⁻¹ ∏(A - pᵢI), the gain of u = -Kx placing
+// the real poles pᵢ.
+Eigen::MatrixXd ackermann(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const std::vector<double>& poles);
+
+// ∫₀^∞ x'Wx dt along x' = Fx from x0 (F stable): x0'Xx0 with F'X + XF + W = 0, solved as the
+// Kronecker system (I ⊗ F' + F' ⊗ I) vec X = -vec W.
+double quadratic_integral(const Eigen::MatrixXd& F, const Eigen::MatrixXd& W, const Eigen::VectorXd& x0);
+
+// Samples of e^{Ft}x0 on t = 0, dt, ..., t_end (by powers of e^{F dt}, Eigen's matrix exponential).
+std::vector<Eigen::VectorXd> trajectory(const Eigen::MatrixXd& F, const Eigen::VectorXd& x0, double t_end, double dt);
+
 }  // namespace ctl_test
