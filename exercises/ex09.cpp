@@ -28,14 +28,21 @@ MatrixXd item2_estimation_error(const MatrixXd& A, const MatrixXd& b, const Matr
       "ctl::full_order_observer and subtract)");
 }
 
-ctl::Response item3_observer_regulator(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c, const VectorXcd& k_poles,
-                                       const VectorXcd& l_poles, const VectorXd& x0, const VectorXd& xhat0,
-                                       const VectorXd& t) {
+RegulatorAnswer item3_observer_regulator(const MatrixXd& A, const MatrixXd& b, const MatrixXd& c, const VectorXcd& k_poles,
+                                         const VectorXcd& l_poles, const VectorXd& x0, const VectorXd& xhat0,
+                                         const VectorXd& t) {
   (void)A, (void)b, (void)c, (void)k_poles, (void)l_poles, (void)x0, (void)xhat0, (void)t;
   throw ctl::NotImplemented(
       "演習9-2: K = ctl::acker(A, b, k_poles) (演習8-2), L from item 1 with l_poles; the loop (9-15) is "
       "ctl::observer_regulator(ctl::ss(A, b, c, D), K, L) with state [x; x̂]: ctl::initial(it, [x0; xhat0], t), "
-      "then u = -x̂ K' (response.u = -response.x.rightCols(n) * K.transpose())");
+      "then u = -x̂ K' (response.u = -response.x.rightCols(n) * K.transpose()); charpoly = ctl::charpoly(loop.A) (9-16)");
+}
+
+KalmanAnswer item4_kalman_filter(const MatrixXd& A, const MatrixXd& c, double q, double r) {
+  (void)A, (void)c, (void)q, (void)r;
+  throw ctl::NotImplemented(
+      "演習9 (9-4): ctl::lqe(A, G, c, Q, R) with G = I (the noise enters every state), Q = q I, R = r gives P of (9-20), "
+      "L = Pc'/r (9-19) and the poles of A - Lc");
 }
 
 }  // namespace ex09

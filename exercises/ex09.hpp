@@ -27,9 +27,24 @@ Eigen::MatrixXd item2_estimation_error(const Eigen::MatrixXd& A, const Eigen::Ma
 // 9-2: the observer-based regulator (9-14), (9-15): the state feedback of 演習8-2 placing the poles
 // of A - bK at k_poles, applied to the estimate (u = -Kx̂) of the observer with poles l_poles.
 // From x(0) = x0, x̂(0) = xhat0 on the grid t: x of the response holds [x, x̂] (N x 2n), y = cx
-// (N x 1) and u = -Kx̂ (N x 1).
-ctl::Response item3_observer_regulator(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c,
-                                       const Eigen::VectorXcd& k_poles, const Eigen::VectorXcd& l_poles,
-                                       const Eigen::VectorXd& x0, const Eigen::VectorXd& xhat0, const Eigen::VectorXd& t);
+// (N x 1) and u = -Kx̂ (N x 1); and the characteristic polynomial |sI - M| of the loop (9-15)
+// (descending powers, 2n + 1 coefficients), which is |sI - (A - bK)|·|sI - (A - Lc)| (9-16).
+struct RegulatorAnswer {
+  ctl::Response response;
+  Eigen::VectorXd charpoly;
+};
+RegulatorAnswer item3_observer_regulator(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c,
+                                         const Eigen::VectorXcd& k_poles, const Eigen::VectorXcd& l_poles,
+                                         const Eigen::VectorXd& x0, const Eigen::VectorXd& xhat0, const Eigen::VectorXd& t);
+
+// 9-4 (the Kalman filter (9-17)-(9-20) for the same system): process noise v with covariance
+// Q = qI on every state and measurement noise w with variance r. P (n x n) is the positive definite
+// solution of PA' + AP - Pc'r⁻¹cP + Q = 0 (9-20), L = Pc'/r (n x 1) the gain (9-19) of
+// x̂' = Ax̂ + bu + L(y - cx̂) (the lecture's -L), and poles the n eigenvalues of A - Lc.
+struct KalmanAnswer {
+  Eigen::MatrixXd P, L;
+  Eigen::VectorXcd poles;
+};
+KalmanAnswer item4_kalman_filter(const Eigen::MatrixXd& A, const Eigen::MatrixXd& c, double q, double r);
 
 }  // namespace ex09

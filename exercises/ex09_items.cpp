@@ -59,8 +59,9 @@ void item1(const json& d, program::Report& out) {
     if (L.rows() != p.A.rows() || L.cols() != 1) throw ctl::DimensionError("item 1: L must be n x 1");
     out.complex_vector("", {"observer poles", "オブザーバの極"}, poles);
     out.matrix("", {"L (x̂' = Ax̂ + bu + L(y - cx̂))", "L (x̂' = Ax̂ + bu + L(y - cx̂)、講義の -L)"}, L);
-    out.polynomial("", "|sI - (A - Lc)|", ctl::charpoly(p.A - L * p.c));
-    gains.push_back({{"poles", program::to_json(poles)}, {"L", program::to_json(L)}});
+    const VectorXd charpoly = ctl::charpoly(p.A - L * p.c);
+    out.polynomial("", "|sI - (A - Lc)|", charpoly);
+    gains.push_back({{"poles", program::to_json(poles)}, {"L", program::to_json(L)}, {"charpoly", program::to_json(charpoly)}});
   }
   out.json("gains", gains);
 }
@@ -108,10 +109,12 @@ void item3(const json& d, program::Report& out) {
     program::Axes ys = program::time_axes(out.tr({"output y, regulator poles ", "出力 y、レギュレータの極 "}) + label(kp), "y"),
               us = program::time_axes(out.tr({"input u, regulator poles ", "制御入力 u、レギュレータの極 "}) + label(kp), "u");
     for (const VectorXcd& lp : pole_sets(d, "observer_pole_sets", n)) {
-      const ctl::Response r = ex09::item3_observer_regulator(p.A, p.b, p.c, kp, lp, p.x0, p.xhat0, p.t);
+      const ex09::RegulatorAnswer a = ex09::item3_observer_regulator(p.A, p.b, p.c, kp, lp, p.x0, p.xhat0, p.t);
+      const ctl::Response& r = a.response;
       const Eigen::Index N = p.t.size();
       if (r.x.rows() != N || r.x.cols() != 2 * n || r.y.rows() != N || r.y.cols() != 1 || r.u.rows() != N || r.u.cols() != 1)
         throw ctl::DimensionError("item 3: x must be N x 2n ([x, x̂]), y and u N x 1 (one row per time of t)");
+      if (a.charpoly.size() != 2 * n + 1) throw ctl::DimensionError("item 3: |sI - (9-15)| has 2n + 1 coefficients");
       MatrixXd x(p.times.size(), 2 * n);
       VectorXd y(p.times.size()), u(p.times.size());
       for (Eigen::Index k = 0; k < p.times.size(); ++k) {
@@ -123,8 +126,8 @@ void item3(const json& d, program::Report& out) {
       const double peak_y = r.y.cwiseAbs().maxCoeff(), peak_u = r.u.cwiseAbs().maxCoeff();
       runs.push_back({{"k_poles", program::to_json(kp)}, {"l_poles", program::to_json(lp)}, {"x", program::to_json(x)},
                       {"y", program::to_json(y)}, {"u", program::to_json(u)}, {"peak_y", program::to_json(peak_y)},
-                      {"peak_u", program::to_json(peak_u)}});
-      rows.push_back({label(kp), label(lp), fmt(peak_y), fmt(peak_u)});
+                      {"peak_u", program::to_json(peak_u)}, {"charpoly", program::to_json(a.charpoly)}});
+      rows.push_back({label(kp), label(lp), fmt(peak_y), fmt(peak_u), program::format_polynomial(a.charpoly)});
       ys.plot(out.tr({"observer poles ", "オブザーバの極 "}) + label(lp), p.t, r.y.col(0));
       us.plot(out.tr({"observer poles ", "オブザーバの極 "}) + label(lp), p.t, r.u.col(0));
     }
@@ -132,7 +135,23 @@ void item3(const json& d, program::Report& out) {
   }
   out.json("t", p.times);
   out.json("runs", runs);
-  out.table({out.tr({"regulator poles", "レギュレータの極"}), out.tr({"observer poles", "オブザーバの極"}), "max |y|", "max |u|"}, rows);
+  out.table({out.tr({"regulator poles", "レギュレータの極"}), out.tr({"observer poles", "オブザーバの極"}), "max |y|", "max |u|",
+             "|sI - (9-15)| (9-16)"},
+            rows);
+}
+
+void item4(const json& d, program::Report& out) {
+  const Data p = data(d);
+  const Eigen::Index n = p.A.rows();
+  const double q = exercise::number(d, "process_noise"), r = exercise::number(d, "measurement_noise");
+  if (!(q > 0) || !(r > 0)) throw ctl::ValueError("input: process_noise and measurement_noise must be > 0");
+  const ex09::KalmanAnswer a = ex09::item4_kalman_filter(p.A, p.c, q, r);
+  if (a.P.rows() != n || a.P.cols() != n || a.L.rows() != n || a.L.cols() != 1 || a.poles.size() != n)
+    throw ctl::DimensionError("item 4: P must be n x n, L n x 1, and n poles");
+  out.text({"Q = " + fmt(q) + " I, r = " + fmt(r) + " (9-17):", "Q = " + fmt(q) + " I、r = " + fmt(r) + " (9-17):"});
+  out.matrix("P", {"P (9-20)", "P (9-20)"}, a.P);
+  out.matrix("L", {"L = Pc'/r (9-19)", "L = Pc'/r (9-19)"}, a.L);
+  out.complex_vector("poles", {"poles of A - Lc", "A - Lc の極"}, a.poles);
 }
 
 }  // namespace
@@ -141,15 +160,18 @@ exercise::Exercise ex09::definition() {
   exercise::Exercise ex;
   ex.info.name = "ex09";
   ex.info.title = {"Observers", "オブザーバ"};
-  ex.info.sections = "演習9-1, 9-2 (9-1, 9-3, (9-1)-(9-5), (9-14)-(9-16))";
+  ex.info.sections = "演習9-1, 9-2 (9-1, 9-3, 9-4, (9-1)-(9-5), (9-14)-(9-20))";
   ex.info.json_keys = {
-      {"items.1", "gains [{poles, L}] (L for x̂' = Ax̂ + bu + L(y - cx̂), one per observer pole set)"},
+      {"items.1", "gains [{poles, L, charpoly}] (L for x̂' = Ax̂ + bu + L(y - cx̂), one per observer pole set; "
+                  "charpoly: |sI - (A - Lc)| of that L)"},
       {"items.2", "t (= sample_times), runs [{poles, e, error_norm}]: e = x - x̂ and ‖e‖ at t"},
-      {"items.3", "t, runs [{k_poles, l_poles, x ([x, x̂] at t), y, u, peak_y, peak_u}], every pairing"}};
+      {"items.3", "t, runs [{k_poles, l_poles, x ([x, x̂] at t), y, u, peak_y, peak_u, charpoly (|sI - (9-15)|)}], every pairing"},
+      {"items.4", "P, L, poles: the Kalman filter (9-19), (9-20) for Q = process_noise·I, R = measurement_noise"}};
   ex.data = ex09::data_json;  // exercises/data/ex09.json
   ex.items = {
       {"1", "演習9-1", {"Observer gains for poles -1 and -3", "オブザーバの設計 (極 -1, -3)"}, item1},
       {"2", "演習9-1", {"Convergence of the estimation error", "推定誤差の収束"}, item2},
-      {"3", "演習9-2", {"Regulators with the observers (9-15)", "オブザーバを用いたレギュレータの応答"}, item3}};
+      {"3", "演習9-2", {"Regulators with the observers (9-15)", "オブザーバを用いたレギュレータの応答"}, item3},
+      {"4", "演習9 (9-4)", {"The Kalman filter for the same system (9-17)-(9-20)", "同じシステムのカルマンフィルタ"}, item4}};
   return ex;
 }

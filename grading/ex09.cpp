@@ -51,7 +51,7 @@ json ex09_pole_set(std::mt19937_64& g, int kind) {
 }
 
 // Random variants: a random controllable and observable 4-state system, two observer pole sets
-// and two regulator pole sets of different kinds, random x0 and x̂(0).
+// and two regulator pole sets of different kinds, random x0 and x̂(0) and noise intensities.
 json ex09_random_once(std::mt19937_64& g);
 
 // Variants whose observer-based loops stay moderate (‖[x; x̂](t)‖ below 100 at the sample times for
@@ -91,7 +91,9 @@ json ex09_random_once(std::mt19937_64& g) {
           {"observer_pole_sets", json::array({ex09_pole_set(g, lk), ex09_pole_set(g, (lk + 1) % 3)})},
           {"pole_sets", json::array({ex09_pole_set(g, kk), ex09_pole_set(g, (kk + 2) % 3)})},
           {"x0", grade::to_json(VectorXd(grade::random_matrix(g, 4, 1, -1.0, 1.0).col(0)))},
-          {"xhat0", grade::to_json(VectorXd(grade::random_matrix(g, 4, 1, -1.0, 1.0).col(0)))}};
+          {"xhat0", grade::to_json(VectorXd(grade::random_matrix(g, 4, 1, -1.0, 1.0).col(0)))},
+          {"process_noise", grade::round_to(grade::uniform(g, 0.1, 10.0), 0.01)},
+          {"measurement_noise", grade::round_to(grade::uniform(g, 0.1, 10.0), 0.01)}};
 }
 
 // L for x̂' = Ax̂ + bu + L(y - cx̂): A - Lc must have the poles.
@@ -150,8 +152,8 @@ TEST(ex09, item2_estimation_error) {
 TEST(ex09, item3_observer_regulator) {
   GRADE(4, "演習9-2: for every pairing of a regulator pole set (K of 演習8-2, u = -Kx̂) and an observer pole set (L of item 1), "
            "the response of the loop (9-15) from x(0) = x0, x̂(0) = xhat0: [x, x̂], y = cx and u = -Kx̂ at sample_times, "
-           "and the peaks of |y| and |u|. Reread 9-3 (9-14)-(9-16); ctl::observer_regulator(ctl::ss(A, b, c, 0), K, L), "
-           "ctl::initial from [x0; xhat0].");
+           "the peaks of |y| and |u|, and |sI - M| of the loop's matrix M. Reread 9-3 (9-14)-(9-16); "
+           "ctl::observer_regulator(ctl::ss(A, b, c, 0), K, L), ctl::initial from [x0; xhat0], ctl::charpoly.");
   grade::check_variants("3", ex09_lecture(), ex09_random, [](const grade::Variant& v, const json& a) {
     const Ex09Data d = ex09_data(v.data);
     const Eigen::Index n = d.A.rows();
@@ -180,8 +182,39 @@ TEST(ex09, item3_observer_regulator) {
         // rounding of a simulation over thousands of steps to about 1e-6 of the peak
         if (!grade::check_run(what, run, Z, C2, &K2, 1e-5)) return false;
         if (!grade::check_peaks(what, run, M, MatrixXd::Zero(2 * n, 1), C2, K2, z0, v.data, 1e-5)) return false;
+        // (9-16): the poles of the loop are those of A - bK and of A - Lc
+        const VectorXd want = ctl::conv(ctl::poly(grade::complex_vector(v.data["pole_sets"][i], "pole_sets")),
+                                        ctl::poly(grade::complex_vector(v.data["observer_pole_sets"][j], "observer_pole_sets")));
+        if (!grade::same_polynomial(what + ": |sI - (9-15)| = |sI - (A - bK)|·|sI - (A - Lc)| (9-16)",
+                                    grade::vector(grade::get(run, "charpoly"), "charpoly"), want, 1e-7))
+          return false;
       }
     return true;
+  });
+}
+
+TEST(ex09, item4_kalman_filter) {
+  GRADE(3, "演習9 (9-4): the steady-state Kalman filter for Q = q I (process_noise) and R = r (measurement_noise): P, the "
+           "positive definite solution of PA' + AP - Pc'r⁻¹cP + Q = 0, the gain L = Pc'/r and the poles of A - Lc. Reread "
+           "9-4 (9-17)-(9-20); ctl::lqe with G = I.");
+  grade::check_variants("4", ex09_lecture(), ex09_random, [](const grade::Variant& v, const json& a) {
+    const Ex09Data d = ex09_data(v.data);
+    const Eigen::Index n = d.A.rows();
+    const double q = grade::number(v.data["process_noise"]), r = grade::number(v.data["measurement_noise"]);
+    const MatrixXd P = grade::matrix(grade::get(a, "P"), "P"), L = grade::matrix(grade::get(a, "L"), "L");
+    if (P.rows() != n || P.cols() != n || L.rows() != n || L.cols() != 1)
+      return grade::wrong(v.label + ": P must be " + std::to_string(n) + " x " + std::to_string(n) + " and L " + std::to_string(n) + " x 1");
+    // (9-20) relative to the size of its terms, and the stabilizing (positive definite) solution
+    const MatrixXd Q = q * MatrixXd::Identity(n, n);
+    const MatrixXd res = P * d.A.transpose() + d.A * P - P * d.c.transpose() * d.c * P / r + Q;
+    const double scale = Q.norm() + 2.0 * d.A.norm() * P.norm() + P.squaredNorm() / r;
+    if (!grade::close(v.label + ": the residual of (9-20) relative to its terms", res.norm() / scale, 0.0, 0.0, 1e-9)) return false;
+    if (!grade::close(v.label + ": P symmetric", P, MatrixXd(P.transpose()), 1e-9, 1e-12)) return false;
+    if (Eigen::LLT<MatrixXd>(0.5 * (P + P.transpose())).info() != Eigen::Success)
+      return grade::wrong(v.label + ": P must be positive definite (the stabilizing solution of (9-20))");
+    if (!grade::close(v.label + ": L = Pc'/r (9-19)", L, MatrixXd(P * d.c.transpose() / r), 1e-9, 1e-12)) return false;
+    return grade::same_roots(v.label + ": the poles of A - Lc", grade::complex_vector(grade::get(a, "poles"), "poles"),
+                             ctl::charpoly(d.A - L * d.c), 1e-7);
   });
 }
 

@@ -110,62 +110,6 @@ TEST(Ex08Solution, AnErrorStaysInItsItem) {
   for (const char* id : {"1", "2", "3"}) EXPECT_EQ(j["items"][id]["status"], "answered") << id;
 }
 
-// 演習9 on the lecture's data (the system of 演習8-2): the observer gains make |sI - (A - Lc)| =
-// (s + 1)^4 and (s + 3)^4 and are the chapter program's; the estimation error norms and the
-// peaks of the observer-based regulators (every pairing of K and L poles -1, -3, 30 s) are the
-// numbers ch09_observer prints for 演習9-1 and 9-2.
-TEST(Ex09Solution, SameNumbersAsTheChapterProgram) {
-  if (!have("ex09_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json ch = ctl_test::run_json("ch09_observer");
-  const json ex = ctl_test::run_json("ex09_solution")["items"];
-  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
-  MatrixXd A(4, 4), c(1, 4);
-  A << 0, 1, 3, -1, 0, -1, -2, 2, -1, 0, -2, -1, -1, 0, -3, 0;
-  c << 1, 0, 0, 0;
-  const char* sets[] = {"m1", "m3"};
-  const double poles[] = {-1.0, -3.0};
-  for (int k = 0; k < 2; ++k) {
-    const MatrixXd L = mat(ex["1"]["gains"][k]["L"]);
-    ASSERT_EQ(L.rows(), 4);
-    ASSERT_EQ(L.cols(), 1);
-    EXPECT_LT(max_abs(L - mat(ch[std::string("eq9_4_") + sets[k] + "_L"])), 1e-9 * std::max(1.0, max_abs(L))) << sets[k];
-    // |sI - (A - Lc)| = (s - p)^4 = s^4 - 4p s^3 + 6p^2 s^2 - 4p^3 s + p^4
-    const double p = poles[k];
-    const std::vector<double> want{1, -4 * p, 6 * p * p, -4 * p * p * p, p * p * p * p};
-    const MatrixXd F = A - L * c;
-    Eigen::VectorXd coeffs = Eigen::VectorXd::Zero(5);
-    {
-      // Faddeev-LeVerrier on the 4 x 4 F
-      MatrixXd M = MatrixXd::Identity(4, 4);
-      coeffs(0) = 1.0;
-      for (int i = 1; i <= 4; ++i) {
-        const MatrixXd FM = F * M;
-        coeffs(i) = -FM.trace() / i;
-        M = FM + coeffs(i) * MatrixXd::Identity(4, 4);
-      }
-    }
-    for (int i = 0; i < 5; ++i) EXPECT_NEAR(coeffs(i), want[i], 1e-8 * std::max(1.0, std::abs(want[i]))) << sets[k] << " s^" << 4 - i;
-    const std::vector<double> got = vec(ex["2"]["runs"][k]["error_norm"]), chn = vec(ch[std::string("eq9_5_") + sets[k] + "_error_norm"]);
-    ASSERT_EQ(got.size(), chn.size());
-    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], chn[i], 1e-9 * std::max(1.0, chn[i])) << sets[k] << " #" << i;
-  }
-  // the error dies out, far faster with poles -3: ‖e‖ at t = 1, 2, 5, 10 is about 5.1, 8.2, 3.5, 0.14
-  // with poles -1 and 3.4, 0.17, 1.3e-3, 3.8e-9 with -3
-  const std::vector<double> e1 = vec(ex["2"]["runs"][0]["error_norm"]), e3 = vec(ex["2"]["runs"][1]["error_norm"]);
-  ASSERT_EQ(e1.size(), 4u);
-  ASSERT_EQ(e3.size(), 4u);
-  EXPECT_LT(e1[3], 0.05 * e1[1]);
-  EXPECT_LT(e3[3], 1e-8);
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_LT(e3[i], e1[i]) << i;
-  const char* pairs[] = {"K1_L1", "K1_L3", "K3_L1", "K3_L3"};
-  ASSERT_EQ(ex["3"]["runs"].size(), 4u);
-  for (int k = 0; k < 4; ++k) {
-    const std::string key = std::string("ex9_2_") + pairs[k];
-    EXPECT_NEAR(num(ex["3"]["runs"][k]["peak_y"]), num(ch[key + "_peak_y"]), 1e-9 * std::max(1.0, num(ch[key + "_peak_y"]))) << key;
-    EXPECT_NEAR(num(ex["3"]["runs"][k]["peak_u"]), num(ch[key + "_peak_u"]), 1e-9 * std::max(1.0, num(ch[key + "_peak_u"]))) << key;
-  }
-}
-
 // 演習10 on the lecture's data: the same internal models, gains (u = -Kz), closed-loop poles and
 // simulated errors as the chapter program ch10_servo (plants 2/(s² ± s + 1), y_d = 3, 2t, sin t,
 // poles -2, -3, -4 (, -5), 20 s with dt = 1 ms); every error vanishes (the internal model).

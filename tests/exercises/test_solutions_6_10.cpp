@@ -377,5 +377,98 @@ TEST(Ex08Solution, OptimalRegulatorsForThreeWeightings) {
   EXPECT_LT(state_energy[2], state_energy[0]);
 }
 
+// --- 演習9 ---------------------------------------------------------------------------------------
+
+// 9-1 on the system of 演習8-2 (x(0) = (1, 0, 1, 0), x̂(0) = 0): |sI - (A - Lc)| = (s + 1)⁴ and
+// (s + 3)⁴ by Faddeev-LeVerrier, e(t) = e^{(A - Lc)t}e(0) at t = 1, 2, 5, 10 (about 5.1, 8.2, 3.5, 0.14
+// with poles -1 and 3.4, 0.17, 1.3e-3, 3.8e-9 with -3: the error dies out, far faster with -3).
+TEST(Ex09Solution, ObserverGainsAndEstimationErrors) {
+  const json ex = answered_items("ex09_solution");
+  const MatrixXd A = ex08_A();
+  const Eigen::RowVector4d c(1, 0, 0, 0);
+  const std::vector<double> t = vec(ex["2"]["t"]);
+  ASSERT_EQ(t, (std::vector<double>{1, 2, 5, 10}));
+  std::vector<std::vector<double>> norms;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const double pole = k == 0 ? -1.0 : -3.0;
+    const json& g = ex["1"]["gains"][k];
+    const MatrixXd L = mat(g["L"]);
+    ASSERT_EQ(L.rows(), 4);
+    ASSERT_EQ(L.cols(), 1);
+    expect_poly(charpoly(A - L * c), repeated_root(pole, 4), 1e-8, "|sI - (A - Lc)| of the gain");
+    expect_poly(vec(g["charpoly"]), repeated_root(pole, 4), 1e-8, "the printed |sI - (A - Lc)|");
+    const json& run = ex["2"]["runs"][k];
+    const MatrixXd F = A - L * c;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const VectorXd e = (F * t[i]).exp() * kX0;
+      EXPECT_LT(max_abs(mat(run["e"]).row(static_cast<Eigen::Index>(i)).transpose() - e), 1e-9 * std::max(1.0, e.norm())) << pole;
+      EXPECT_NEAR(vec(run["error_norm"])[i], e.norm(), 1e-9 * std::max(1.0, e.norm())) << pole;
+    }
+    norms.push_back(vec(run["error_norm"]));
+  }
+  EXPECT_LT(norms[0][3], 0.05 * norms[0][1]);
+  EXPECT_LT(norms[1][3], 1e-8);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_LT(norms[1][i], norms[0][i]) << i;
+}
+
+// 9-2: every pairing of the regulator poles (-1, -3, the gain of 演習8-2 by Ackermann's formula) and
+// the observer poles (the L of 9-1): the loop (9-15) [A, -bK; Lc, A - bK - Lc] from (x(0), 0) on
+// 0 .. 30 s (dt = 0.005), its peaks and samples, and |sI - (9-15)| = (s - p_K)⁴(s - p_L)⁴ (9-16).
+// The faster observer recovers from x̂(0) = 0 sooner; swapping the poles of K and L gives the same
+// output feedback, hence the same y.
+TEST(Ex09Solution, ObserverBasedRegulators) {
+  const json ex = answered_items("ex09_solution");
+  const MatrixXd A = ex08_A();
+  const Eigen::RowVector4d c(1, 0, 0, 0);
+  const json& runs = ex["3"]["runs"];
+  ASSERT_EQ(runs.size(), 4u);
+  const std::vector<double> times = vec(ex["3"]["t"]);
+  std::vector<double> peak_y;
+  for (std::size_t i = 0; i < 2; ++i)
+    for (std::size_t j = 0; j < 2; ++j) {
+      const double pk = i == 0 ? -1.0 : -3.0, pl = j == 0 ? -1.0 : -3.0;
+      const MatrixXd K = ackermann(A, kB4, {pk, pk, pk, pk}), L = mat(ex["1"]["gains"][j]["L"]);
+      MatrixXd M(8, 8);
+      M << A, -kB4 * K, L * c, A - kB4 * K - L * c;
+      VectorXd z0 = VectorXd::Zero(8);
+      z0.head(4) = kX0;
+      double py = 0.0, pu = 0.0;
+      for (const VectorXd& z : trajectory(M, z0, 30.0, 0.005)) {
+        py = std::max(py, std::abs(z(0)));
+        pu = std::max(pu, std::abs((K * z.tail(4))(0)));
+      }
+      const json& run = runs[2 * i + j];
+      const std::string what = "K poles " + std::to_string(pk) + ", L poles " + std::to_string(pl);
+      EXPECT_NEAR(num(run["peak_y"]), py, 1e-9 * py) << what;
+      EXPECT_NEAR(num(run["peak_u"]), pu, 1e-9 * pu) << what;
+      for (std::size_t k = 0; k < times.size(); ++k) {
+        const VectorXd z = (M * times[k]).exp() * z0;
+        EXPECT_LT(max_abs(mat(run["x"]).row(static_cast<Eigen::Index>(k)).transpose() - z), 1e-8 * std::max(1.0, z.norm())) << what;
+      }
+      expect_poly(vec(run["charpoly"]), conv(repeated_root(pk, 4), repeated_root(pl, 4)), 1e-8, what + ": (9-16)");
+      peak_y.push_back(py);
+    }
+  EXPECT_LT(peak_y[1], peak_y[0]);                 // K at -1: the observer at -3 beats the one at -1
+  EXPECT_NEAR(peak_y[1], peak_y[2], 1e-9 * peak_y[1]);  // (K -1, L -3) and (K -3, L -1): the same C(s)
+}
+
+// 9-4 for the system of 演習8-2 with Q = I, R = 1: P solves (9-20) (relative residual), is positive
+// definite, L = Pc'/r (9-19), and A - Lc is stable with the stated poles.
+TEST(Ex09Solution, KalmanFilterOfTheSystem) {
+  const json j = answered_items("ex09_solution")["4"];
+  const MatrixXd A = ex08_A(), P = mat(j["P"]), L = mat(j["L"]);
+  const Eigen::RowVector4d c(1, 0, 0, 0);
+  ASSERT_EQ(P.rows(), 4);
+  const MatrixXd res = P * A.transpose() + A * P - P * c.transpose() * c * P + MatrixXd::Identity(4, 4);
+  EXPECT_LT(res.norm() / (1.0 + 2.0 * A.norm() * P.norm() + P.norm() * P.norm()), 1e-13);
+  EXPECT_LT(max_abs(P - P.transpose()), 1e-12 * P.norm());
+  EXPECT_EQ(Eigen::LLT<MatrixXd>(P).info(), Eigen::Success);
+  EXPECT_LT(max_abs(L - P * c.transpose()), 1e-12 * std::max(1.0, max_abs(L)));
+  const Eigen::VectorXcd eig = (A - L * c).eigenvalues();
+  std::vector<cd> want(eig.data(), eig.data() + eig.size());
+  for (const cd& z : want) EXPECT_LT(z.real(), 0.0);
+  expect_same_set(cvec(j["poles"]), want, 1e-9);
+}
+
 }  // namespace
 #endif  // CTL_WITH_SOLUTIONS

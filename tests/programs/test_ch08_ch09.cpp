@@ -1,5 +1,5 @@
 // The chapter programs 8 (regulator) and 9 (observer) run with --json, and their output holds the
-// lecture's numbers and the exercise results. Every expected value is computed here on its own
+// lecture's numbers (the answers of 演習8, 9: tests/exercises/test_solutions_6_10.cpp). Every expected value is computed here on its own
 // route: closed forms from the lecture, characteristic polynomials by the Faddeev-LeVerrier
 // recursion, matrix exponentials by Eigen's MatrixFunctions module, Riccati residuals of the JSON
 // matrices — never the program's route through the ctl library.
@@ -44,17 +44,12 @@ using Eigen::VectorXd;
 
 double max_abs(const MatrixXd& M) { return M.cwiseAbs().maxCoeff(); }
 
-MatrixXd plant4_A() {
-  MatrixXd A(4, 4);
-  A << 0, 1, 3, -1, 0, -1, -2, 2, -1, 0, -2, -1, -1, 0, -3, 0;
-  return A;
-}
-const Eigen::Vector4d kB4(0, 0, 1, 0);
-const Eigen::RowVector4d kC4(1, 0, 0, 0);
-
-// The initial state of the 4-state exercises: it excites the unstable mode e^t, whose left
-// eigenvector is w = (0 0 1 -1).
-const Eigen::Vector4d kX0(1, 0, 1, 0);
+// The example (8-6) measured by y = x₁, the runs' initial state and the observer pole of chapter 9.
+MatrixXd example_8_6_A() { return (MatrixXd(2, 2) << 0, 1, 1, 2).finished(); }
+const Eigen::Vector2d kB(0, 1);
+const Eigen::RowVector2d kC(1, 0);
+const Eigen::Vector2d kX0(1, 1);
+constexpr double kObserverPole = -4.0;
 
 // --- chapter 8 ------------------------------------------------------------------------------------
 
@@ -208,139 +203,113 @@ class Chapter9 : public ::testing::Test {
 };
 json* Chapter9::j_ = nullptr;
 
+// 9-1 on (8-6) with c = (1 0): |sI - (A - Lc)| = s² + (l₁ - 2)s + l₂ - 2l₁ - 1 = (s + 4)² for L = (10, 37).
 TEST_F(Chapter9, FullOrderObserverAndErrorConvergence) {
-  const MatrixXd A = plant4_A();
+  const MatrixXd A = example_8_6_A();
   EXPECT_TRUE(j()["eq9_1_observable"].get<bool>());
   const VectorXd e0 = kX0;  // x(0) - x̂(0) with x̂(0) = 0
   const std::vector<double> t{1, 2, 5, 10};
   // (9-2) without correction: e' = Ae
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double want = ((A * t[i]).exp() * e0).norm();
-    EXPECT_NEAR(vec(j()["eq9_2_error_norm"])[i], want, 1e-3 * want);  // printed to 4 digits
+    EXPECT_NEAR(vec(j()["eq9_2_error_norm"])[i], want, 1e-9 * want);
   }
-  for (const auto& [d, pole] : std::vector<std::pair<std::string, double>>{{"m1", -1.0}, {"m3", -3.0}}) {
-    const MatrixXd L = mat(j()["eq9_4_" + d + "_L"]);
-    ASSERT_EQ(L.rows(), 4);
-    ASSERT_EQ(L.cols(), 1);
-    const std::vector<double> want = repeated_root(pole, 4);
-    expect_poly(charpoly(A - L * kC4), want, 1e-10, d + ": eig(A - Lc)");
-    expect_poly(charpoly(A - mat(j()["eq9_4_" + d + "_L_acker"]) * kC4), want, 1e-10, d + ": acker");
-    expect_poly(vec(j()["eq9_5_" + d + "_charpoly"]), want, 1e-10, d + ": printed");
-    // (9-4), (9-5) in the lecture's sign: eig(A + L_lecture c) = the same poles
-    const MatrixXd Ll = mat(j()["eq9_4_" + d + "_L_lecture"]);
-    EXPECT_LT(max_abs(Ll + L), 1e-12);
-    expect_poly(charpoly(A + Ll * kC4), want, 1e-10, d + ": lecture's A + Lc");
-    // 演習9-1: ‖e(t)‖ = ‖e^{(A - Lc)t}e(0)‖
-    const MatrixXd F = A - L * kC4;
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      const double e = ((F * t[i]).exp() * e0).norm();
-      EXPECT_NEAR(vec(j()["eq9_5_" + d + "_error_norm"])[i], e, 1e-7 * e + 1e-13) << d << " t = " << t[i];
-    }
-    EXPECT_LT(num(j()["eq9_5_" + d + "_error_law_gap"]), 1e-9);
-    const double ts = num(j()["eq9_5_" + d + "_settling_time"]);
-    EXPECT_NEAR(((F * ts).exp() * e0).norm(), 0.02 * e0.norm(), 1e-4) << d;
+  const MatrixXd L = mat(j()["eq9_4_L"]);
+  ASSERT_EQ(L.rows(), 2);
+  ASSERT_EQ(L.cols(), 1);
+  EXPECT_LT(max_abs(L - Eigen::Vector2d(10, 37)), 1e-10);
+  const std::vector<double> want = repeated_root(kObserverPole, 2);
+  expect_poly(charpoly(A - L * kC), want, 1e-12, "eig(A - Lc)");
+  expect_poly(charpoly(A - mat(j()["eq9_4_L_acker"]) * kC), want, 1e-10, "acker");
+  expect_poly(vec(j()["eq9_5_charpoly"]), want, 1e-12, "printed");
+  // (9-4), (9-5) in the lecture's sign: eig(A + L_lecture c) = the same poles
+  const MatrixXd Ll = mat(j()["eq9_4_L_lecture"]);
+  EXPECT_LT(max_abs(Ll + L), 1e-12);
+  expect_poly(charpoly(A + Ll * kC), want, 1e-12, "lecture's A + Lc");
+  // ‖e(t)‖ = ‖e^{(A - Lc)t}e(0)‖
+  const MatrixXd F = A - L * kC;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double e = ((F * t[i]).exp() * e0).norm();
+    EXPECT_NEAR(vec(j()["eq9_5_error_norm"])[i], e, 1e-7 * e + 1e-13) << "t = " << t[i];
   }
-  EXPECT_LT(num(j()["eq9_5_m3_settling_time"]), num(j()["eq9_5_m1_settling_time"]));
+  EXPECT_LT(num(j()["eq9_5_error_law_gap"]), 1e-9);
+  const double ts = num(j()["eq9_5_settling_time"]);
+  EXPECT_NEAR(((F * ts).exp() * e0).norm(), 0.02 * e0.norm(), 1e-4);
 }
 
 TEST_F(Chapter9, MinimalOrderObserver) {
-  const MatrixXd A = plant4_A();
+  const MatrixXd A = example_8_6_A();
   const MatrixXd T = mat(j()["eq9_8_T"]), V = mat(j()["eq9_6_V"]), L = mat(j()["eq9_8_L"]);
-  ASSERT_EQ(T.rows(), 3);
-  ASSERT_EQ(V.rows(), 3);
-  ASSERT_EQ(V.cols(), 4);
-  EXPECT_LT(max_abs(V * (A - L * kC4) - T * V), 1e-10);  // (9-8)
+  ASSERT_EQ(T.rows(), 1);
+  ASSERT_EQ(V.rows(), 1);
+  ASSERT_EQ(V.cols(), 2);
+  EXPECT_NEAR(T(0, 0), kObserverPole, 1e-12);
+  EXPECT_LT(max_abs(V * (A - L * kC) - T * V), 1e-10);  // (9-8)
   EXPECT_LT(num(j()["eq9_8_residual"]), 1e-10);
   EXPECT_LT(max_abs(mat(j()["eq9_10_VL"]) - V * L), 1e-12);
-  EXPECT_LT(max_abs(mat(j()["eq9_10_VB"]) - V * kB4), 1e-12);
-  expect_poly(charpoly(T), repeated_root(-3.0, 3), 1e-10, "eig(T)");
-  expect_poly(vec(j()["eq9_13_charpoly_T"]), repeated_root(-3.0, 3), 1e-10, "printed |sI - T|");
+  EXPECT_LT(max_abs(mat(j()["eq9_10_VB"]) - V * kB), 1e-12);
+  expect_poly(vec(j()["eq9_13_charpoly_T"]), repeated_root(kObserverPole, 1), 1e-12, "printed |sI - T|");
   // (9-6), (9-9): [C; V] invertible with inverse (Ψ Θ)
-  MatrixXd CV(4, 4), inv(4, 4);
-  CV << kC4, V;
+  MatrixXd CV(2, 2), inv(2, 2);
+  CV << kC, V;
   inv << mat(j()["eq9_9_Psi"]), mat(j()["eq9_9_Theta"]);
-  EXPECT_EQ(j()["eq9_6_rank"].get<int>(), 4);
-  EXPECT_LT(max_abs(CV * inv - MatrixXd::Identity(4, 4)), 1e-10);
-  // From x(0) = (1, 0, 1, 0), ẑ(0) = 0: x - x̂ = Θ(z - ẑ) = Θe^{Tt}Vx(0) (9-13)
+  EXPECT_EQ(j()["eq9_6_rank"].get<int>(), 2);
+  EXPECT_LT(max_abs(CV * inv - MatrixXd::Identity(2, 2)), 1e-10);
+  // From x(0) = (1, 1), ẑ(0) = 0: x - x̂ = Θ(z - ẑ) = Θe^{Tt}Vx(0) (9-13)
   const VectorXd x0 = kX0;
   const MatrixXd Theta = mat(j()["eq9_9_Theta"]);
-  EXPECT_NEAR(num(j()["eq9_9_initial_error"]), (Theta * V * x0).norm(), 1e-5 * (Theta * V * x0).norm());
+  EXPECT_NEAR(num(j()["eq9_9_initial_error"]), (Theta * V * x0).norm(), 1e-9 * (Theta * V * x0).norm());
   const std::vector<double> t{1, 2, 5, 10};
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double want = (Theta * (T * t[i]).exp() * V * x0).norm();
-    EXPECT_NEAR(vec(j()["eq9_13_error_norm"])[i], want, 1e-3 * want + 1e-12);
+    EXPECT_NEAR(vec(j()["eq9_13_error_norm"])[i], want, 1e-7 * want + 1e-13);
   }
   EXPECT_LT(num(j()["eq9_13_error_law_gap"]), 1e-9);
 }
 
 TEST_F(Chapter9, SeparationPrinciple) {
-  const MatrixXd A = plant4_A();
+  const MatrixXd A = example_8_6_A();
   const MatrixXd K = mat(j()["eq9_15_K"]), L = mat(j()["eq9_15_L"]), M = mat(j()["eq9_15_A"]);
-  ASSERT_EQ(M.rows(), 8);
-  // K places the regulator poles at -1, L the observer poles at -3
-  expect_poly(charpoly(A - kB4 * K), repeated_root(-1.0, 4), 1e-10, "A - bK");
-  expect_poly(charpoly(A - L * kC4), repeated_root(-3.0, 4), 1e-10, "A - Lc");
+  ASSERT_EQ(M.rows(), 4);
+  // K is the gain (2 4) of (8-11) (poles -1), L the observer of 9-1 (poles -4)
+  EXPECT_LT(max_abs(K - ackermann(A, kB, {-1, -1})), 1e-12);
+  EXPECT_LT(max_abs(K - Eigen::RowVector2d(2, 4)), 1e-12);
+  expect_poly(charpoly(A - L * kC), repeated_root(kObserverPole, 2), 1e-10, "A - Lc");
   // (9-15) in the lecture's signs (K_l = -K, L_l = -L): [A, BK_l; -L_lC, A + BK_l + L_lC]
-  MatrixXd lecture(8, 8);
-  lecture << A, kB4 * (-K), L * kC4, A + kB4 * (-K) + (-L) * kC4;
+  MatrixXd lecture(4, 4);
+  lecture << A, kB * (-K), L * kC, A + kB * (-K) + (-L) * kC;
   EXPECT_LT(max_abs(M - lecture), 1e-12);
   EXPECT_LT(num(j()["eq9_15_difference"]), 1e-12);
-  // (9-16): |sI - (9-15)| = |sI - (A + BK)||sI - (A + LC)| = (s + 1)⁴(s + 3)⁴
-  const std::vector<double> want = conv(repeated_root(-1.0, 4), repeated_root(-3.0, 4));
-  expect_poly(charpoly(M), want, 1e-9, "|sI - (9-15)|");
-  expect_poly(vec(j()["eq9_16_charpoly"]), want, 1e-9, "printed |sI - (9-15)|");
-  expect_poly(vec(j()["eq9_16_charpoly_product"]), want, 1e-10, "printed product");
-  EXPECT_LT(num(j()["eq9_16_difference"]), 1e-9);
-}
-
-TEST_F(Chapter9, Exercise92ObserverRegulatorResponses) {
-  const MatrixXd A = plant4_A();
-  // the gains of 演習8-2 by Ackermann's formula written out, the observers of 9-1 from the JSON
-  // (their poles are checked in FullOrderObserverAndErrorConvergence)
-  const MatrixXd K1 = ackermann(A, kB4, {-1, -1, -1, -1}), K3 = ackermann(A, kB4, {-3, -3, -3, -3});
-  expect_poly(charpoly(A - kB4 * K1), repeated_root(-1.0, 4), 1e-10, "test's own Ackermann gain");
-  EXPECT_LT(max_abs(K1 - mat(j()["eq9_15_K"])), 1e-10);
-  const MatrixXd L1 = mat(j()["eq9_4_m1_L"]), L3 = mat(j()["eq9_4_m3_L"]);
-  struct Pair {
-    const char* key;
-    MatrixXd K, L;
-  };
-  for (const Pair& p : {Pair{"K1_L1", K1, L1}, Pair{"K1_L3", K1, L3}, Pair{"K3_L1", K3, L1}, Pair{"K3_L3", K3, L3}}) {
-    // (9-15) from x(0) = (1, 0, 1, 0), x̂(0) = 0 on the program's grid (0 .. 30 s, dt = 0.005)
-    MatrixXd M(8, 8);
-    M << A, -kB4 * p.K, p.L * kC4, A - kB4 * p.K - p.L * kC4;
-    VectorXd z0 = VectorXd::Zero(8);
-    z0.head(4) = kX0;
-    const auto zs = trajectory(M, z0, 30.0, 0.005);
-    double peak_y = 0.0, peak_u = 0.0;
-    for (const VectorXd& z : zs) {
-      peak_y = std::max(peak_y, std::abs(z(0)));
-      peak_u = std::max(peak_u, std::abs((p.K * z.tail(4))(0)));
-    }
-    const std::string key = std::string("ex9_2_") + p.key;
-    EXPECT_NEAR(num(j()[key + "_peak_y"]), peak_y, 1e-9 * peak_y) << key;
-    EXPECT_NEAR(num(j()[key + "_peak_u"]), peak_u, 1e-9 * peak_u) << key;
-    const double ts = num(j()[key + "_settling_time"]);
-    EXPECT_LT(ts, 30.0) << key;
-    EXPECT_NEAR(((M * ts).exp() * z0).head(4).norm(), 0.02 * kX0.norm(), 1e-4) << key;
-  }
-  // the faster observer recovers from x̂(0) = 0 sooner
-  EXPECT_LT(num(j()["ex9_2_K1_L3_peak_y"]), num(j()["ex9_2_K1_L1_peak_y"]));
-  EXPECT_LT(num(j()["ex9_2_K1_L3_settling_time"]), num(j()["ex9_2_K1_L1_settling_time"]));
-  // C(s) = K(sI - A + bK + Lc)⁻¹L: the same for (K1, L3) and (K3, L1), the printed ratio of polynomials
+  // (9-16): |sI - (9-15)| = |sI - (A + BK)||sI - (A + LC)| = (s + 1)²(s + 4)²
+  const std::vector<double> want = conv(repeated_root(-1.0, 2), repeated_root(kObserverPole, 2));
+  expect_poly(charpoly(M), want, 1e-10, "|sI - (9-15)|");
+  expect_poly(vec(j()["eq9_16_charpoly"]), want, 1e-10, "printed |sI - (9-15)|");
+  expect_poly(vec(j()["eq9_16_charpoly_product"]), want, 1e-12, "printed product");
+  EXPECT_LT(num(j()["eq9_16_difference"]), 1e-10);
+  // the responses from x(0) = (1, 1), x̂(0) = 0 on the program's grid (0 .. 10 s, dt = 0.005)
+  double sf = 0.0, ob = 0.0;
+  for (const VectorXd& x : trajectory(A - kB * K, kX0, 10.0, 0.005)) sf = std::max(sf, std::abs(x(0)));
+  VectorXd z0 = VectorXd::Zero(4);
+  z0.head(2) = kX0;
+  for (const VectorXd& z : trajectory(M, z0, 10.0, 0.005)) ob = std::max(ob, std::abs(z(0)));
+  EXPECT_NEAR(num(j()["eq9_15_peak_y_state_feedback"]), sf, 1e-9 * sf);
+  EXPECT_NEAR(num(j()["eq9_15_peak_y_observer"]), ob, 1e-9 * ob);
+  EXPECT_GT(ob, sf);  // the wrong start x̂(0) = 0 costs overshoot
+  // C(s) = K(sI - A + bK + Lc)⁻¹L is the same with the poles of K and L swapped (-1 and -4)
+  const MatrixXd K4 = ackermann(A, kB, {kObserverPole, kObserverPole});
+  const MatrixXd L1 = ackermann(A.transpose(), kC.transpose(), {-1, -1}).transpose();
   for (cd s : {cd(0.3, 0.8), cd(-0.7, 1.9), cd(2.2, -0.5)}) {
-    const auto C_of = [&](const MatrixXd& K, const MatrixXd& L) {
-      const Eigen::MatrixXcd Ms = s * Eigen::MatrixXcd::Identity(4, 4) - (A - kB4 * K - L * kC4).cast<cd>();
-      return (K.cast<cd>() * Ms.partialPivLu().solve(L.cast<cd>()))(0, 0);
+    const auto C_of = [&](const MatrixXd& Kc, const MatrixXd& Lc) {
+      const Eigen::MatrixXcd Ms = s * Eigen::MatrixXcd::Identity(2, 2) - (A - kB * Kc - Lc * kC).cast<cd>();
+      return (Kc.cast<cd>() * Ms.partialPivLu().solve(Lc.cast<cd>()))(0, 0);
     };
-    const cd c13 = C_of(K1, L3), c31 = C_of(K3, L1);
-    EXPECT_NEAR(std::abs(c13 - c31), 0.0, 1e-9 * std::abs(c13));
-    for (const char* key : {"ex9_2_controller_K1_L3", "ex9_2_controller_K3_L1"}) {
+    const cd c14 = C_of(K, L), c41 = C_of(K4, L1);
+    EXPECT_NEAR(std::abs(c14 - c41), 0.0, 1e-9 * std::abs(c14));
+    for (const char* key : {"eq9_14_controller_K1_L4", "eq9_14_controller_K4_L1"}) {
       const json& G = j()[key];
-      EXPECT_NEAR(std::abs(polyval(vec(G["num"]), s) / polyval(vec(G["den"]), s) - c13), 0.0, 1e-9 * std::abs(c13)) << key;
+      EXPECT_NEAR(std::abs(polyval(vec(G["num"]), s) / polyval(vec(G["den"]), s) - c14), 0.0, 1e-9 * std::abs(c14)) << key;
     }
   }
-  EXPECT_NEAR(num(j()["ex9_2_K1_L3_peak_y"]), num(j()["ex9_2_K3_L1_peak_y"]), 1e-9);
 }
 
 TEST_F(Chapter9, KalmanFilter) {
@@ -363,14 +332,6 @@ TEST_F(Chapter9, KalmanFilter) {
   const double l1 = p1 / r, l2 = p2 / r, disc = l1 * l1 - 4 * l2;
   ASSERT_LT(disc, 0.0);
   expect_same_set(cvec(j()["eq9_19_poles"]), {cd(-l1 / 2, std::sqrt(-disc) / 2), cd(-l1 / 2, -std::sqrt(-disc) / 2)}, 1e-12);
-  // the plant of 演習8-2 with G = I, Q = I, R = 1
-  const MatrixXd A4 = plant4_A(), P4 = mat(j()["eq9_20_plant4_P"]), L4 = mat(j()["eq9_19_plant4_L"]);
-  const MatrixXd res4 = P4 * A4.transpose() + A4 * P4 - P4 * kC4.transpose() * kC4 * P4 + MatrixXd::Identity(4, 4);
-  EXPECT_LT(res4.norm() / (1.0 + 2.0 * A4.norm() * P4.norm() + P4.norm() * P4.norm()), 1e-13);
-  EXPECT_EQ(Eigen::LLT<MatrixXd>(P4).info(), Eigen::Success);
-  EXPECT_LT(max_abs(L4 - P4 * kC4.transpose()), 1e-12 * std::max(1.0, max_abs(L4)));
-  for (const cd& z : cvec(j()["eq9_19_plant4_poles"])) EXPECT_LT(z.real(), 0.0);
-  EXPECT_LT(num(j()["eq9_20_plant4_residual"]), 1e-13);
 
   // The sampled run: Φ = e^{A Ts}, discrete Riccati equation of the a-priori covariance
   const double Ts = num(j()["kalman_Ts"]);
