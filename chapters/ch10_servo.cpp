@@ -1,8 +1,9 @@
 // Chapter 10 サーボ系 (servo systems): the type of the loop and the steady-state error (10-1)-(10-4)
 // with table 10-1 reproduced numerically, the internal model principle (10-5)-(10-7) as a servo
-// design on the plant augmented by the reference model, and 演習10 (a stable and an unstable plant
-// following a step, a ramp and a sinusoid); 10-3: the computed-torque method (10-8)-(10-12) on a
-// two-link arm whose equations of motion come from its Lagrangian (chapters/two_link_arm.hpp).
+// design on the plant augmented by the reference model (both on the plant 1/(s + 1) of 例 6-3),
+// and 10-3: the computed-torque method (10-8)-(10-12) on a two-link arm whose equations of motion
+// come from its Lagrangian (chapters/two_link_arm.hpp). 演習10 is walked through at the end, with
+// the reference solution when solutions/ is built (chapter_exercise.hpp).
 // A readable script over the ctl library: what a student would type in MATLAB, line by line.
 #include <ctl/ctl.hpp>
 #include <ctl/servo.hpp>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "chapter_exercise.hpp"
 #include "chapter_tools.hpp"
 #include "two_link_arm.hpp"
 
@@ -33,12 +35,8 @@ std::string fmt(double x, int digits = 6) {
   return program::format_number(sig(x, digits), digits);
 }
 
-// Every k-th sample (figures do not need the 1 ms grid of the simulation).
-VectorXd every(const VectorXd& x, Eigen::Index k) {
-  VectorXd out((x.size() + k - 1) / k);
-  for (Eigen::Index i = 0; i < out.size(); ++i) out(i) = x(i * k);
-  return out;
-}
+// The plant of 例 6-3, P(s) = 1/(s + 1), the example of this chapter.
+TransferFunction plant_6_3() { return ctl::tf(vec({1}), vec({1, 1})); }
 
 // s^k as a polynomial (the denominators of the step, ramp and parabola references).
 VectorXd s_power(int k) {
@@ -49,7 +47,7 @@ VectorXd s_power(int k) {
 
 // --- 10-1 ---------------------------------------------------------------------------------------
 
-// (10-1)-(10-4) on the plant of 演習10: P control leaves r_d/(1 + 2K), an integrator removes it.
+// (10-1)-(10-4) on the plant of 例 6-3: P control leaves r_d/(1 + K), an integrator removes it.
 void steady_state_error_section(Report& r) {
   r.section("10-1", {"System type and steady-state error (10-1)-(10-4)", "システムの形と定常偏差"});
   r.text({"A servo system makes y follow the reference r. For a constant r_d (10-2), R(s) = r_d/s, and the final value "
@@ -60,21 +58,21 @@ void steady_state_error_section(Report& r) {
           "図 10-1 のフィードバック制御系の定常偏差は (10-1), (10-3)\n"
           "  e_ss = lim_{s→0} s·1/(1 + P(s)C_b(s))·r_d/s = r_d/(1 + P(0)C_b(0))\n"
           "となる。P か C_b が積分器を含めば (C_b = C_b'/s) 0 になる (10-4)。"});
-  const TransferFunction P = ctl::tf(vec({2}), vec({1, 1, 1}));
-  const double rd = 3.0;
-  r.transfer_function("", {"P(s) (演習10-1)", "P(s) (演習10-1)"}, P);
+  const TransferFunction P = plant_6_3();
+  const double rd = 1.0;
+  r.transfer_function("", {"P(s) (例 6-3)", "P(s) (例 6-3)"}, P);
   struct Item {
     Text name;
     TransferFunction C;
     std::string formula;
     double value;  // the closed form of (10-3), (10-4)
   };
-  // P control with K = 1, and PID control C_b = (Kd s² + Kp s + Ki)/s with Kd = Kp = 1, Ki = 0.5, which
-  // makes the closed loop (s + 1)³ (the integrator removes the error, P and D speed up the transient).
+  // P control with K = 1, and PI control C_b = (Kp s + Ki)/s with Kp = 3, Ki = 4, which makes the
+  // closed loop (s + 2)² (the integrator removes the error, the P part speeds up the transient).
   const double K = 1.0;
   const std::vector<Item> items{
-      {{"P: C_b = 1", "比例: C_b = 1"}, ctl::tf(vec({K}), vec({1})), "r_d/(1 + 2K) (10-3)", rd / (1.0 + 2.0 * K)},
-      {{"PID: C_b = (s² + s + 0.5)/s", "PID: C_b = (s² + s + 0.5)/s"}, ctl::tf(vec({1, 1, 0.5}), vec({1, 0})), "0 (10-4)", 0.0}};
+      {{"P: C_b = 1", "比例: C_b = 1"}, ctl::tf(vec({K}), vec({1})), "r_d/(1 + K) (10-3)", rd / (1.0 + K)},
+      {{"PI: C_b = (3s + 4)/s", "PI: C_b = (3s + 4)/s"}, ctl::tf(vec({3, 4}), vec({1, 0})), "0 (10-4)", 0.0}};
   const VectorXd t = ctl::time_grid(60.0, 0.01);
   std::vector<std::vector<std::string>> rows;
   VectorXd formula(2), library(2), simulated(2);
@@ -84,11 +82,11 @@ void steady_state_error_section(Report& r) {
     const TransferFunction T = ctl::feedback(L, ctl::tf(vec({1}), vec({1})));
     formula(kk) = items[k].value;
     library(kk) = ctl::steady_state_error(L, vec({rd}), vec({1, 0}));
-    simulated(kk) = chop(VectorXd::Constant(1, rd - ctl::lsim(T, VectorXd::Constant(t.size(), rd), t).y(t.size() - 1, 0)), 1e-8)(0);
+    simulated(kk) = rd - ctl::lsim(T, VectorXd::Constant(t.size(), rd), t).y(t.size() - 1, 0);
     rows.push_back({r.tr(items[k].name), std::to_string(ctl::system_type(L)), chapter::ratio(T.num, T.den),
                     items[k].formula + " = " + fmt(formula(kk)), fmt(library(kk)), fmt(simulated(kk))});
   }
-  r.text({"r_d = 3:", "r_d = 3:"});
+  r.text({"r_d = 1:", "r_d = 1:"});
   r.table({"C_b(s)", r.tr({"type", "形"}), "Y/R", r.tr({"e_ss (lecture)", "e_ss (講義)"}), "steady_state_error",
            r.tr({"simulated e(60)", "シミュレーション e(60)"})},
           rows);
@@ -97,10 +95,10 @@ void steady_state_error_section(Report& r) {
   r.json("eq10_3_error_formula", formula);
   r.json("eq10_3_error", library);
   r.json("eq10_3_error_simulated", simulated);
-  r.conclusion({"the integrator makes the steady-state error 0 for any gains that keep the loop stable; P and D terms "
-                "only shape the transient (here the closed loop (s + 1)³)",
-                "積分器を含めると、閉ループが安定である限りゲインによらず定常偏差は 0。比例・微分要素は過渡応答を"
-                "速くする (ここでは閉ループ (s + 1)³)"});
+  r.conclusion({"the integrator makes the steady-state error 0 for any gains that keep the loop stable; the P term "
+                "only shapes the transient (here the closed loop (s + 2)²)",
+                "積分器を含めると、閉ループが安定である限りゲインによらず定常偏差は 0。比例要素は過渡応答を"
+                "速くする (ここでは閉ループ (s + 2)²)"});
 }
 
 struct TypeExample {
@@ -205,32 +203,35 @@ void internal_model_section(Report& r) {
           "  z' = [A 0; -b_r C A_r] z + [B; -b_r D] u + [0; b_r] r\n"
           "となり、u = -K_x x - K_ξ ξ で A_a - B_a K の極を配置する (条件 ①)。コントローラは r(s) を含む (条件 ②)。"
           "講義の符号 (u = Kx, 8-2) ではゲインは -K。"});
-  const ctl::StateSpace P = ctl::tf2ss(ctl::tf(vec({2}), vec({1, 1, 1})));
-  r.text({"Example: the plant 2/(s² + s + 1) of 演習10 (controllable canonical form (7-7)) and r(s) = s² + 1 (y_d = sin t):",
-          "例: 演習10 の制御対象 2/(s² + s + 1) (可制御正準形 (7-7)) と r(s) = s² + 1 (y_d = sin t):"});
-  const ctl::ServoPlant sp = ctl::servo_augment(P, vec({1, 0, 1}));
+  const TransferFunction G = plant_6_3();
+  const ctl::StateSpace P = ctl::tf2ss(G);
+  const VectorXd model = vec({1, 0, 1});
+  r.text({"Example: the plant 1/(s + 1) of 例 6-3 (b(s) = 1, a(s) = s + 1) and the reference y_d = sin t, "
+          "R(s) = 1/(s² + 1), r(s) = s² + 1:",
+          "例: 例 6-3 の制御対象 1/(s + 1) (b(s) = 1, a(s) = s + 1) と目標値 y_d = sin t、R(s) = 1/(s² + 1)、r(s) = s² + 1:"});
+  r.transfer_function("eq10_6_plant", {"(10-6) P(s) = b(s)/a(s)", "(10-6) P(s) = b(s)/a(s)"}, G);
+  r.polynomial("eq10_5_model", {"(10-5) r(s), the internal model", "(10-5) r(s) (内部モデル)"}, model);
+  const ctl::ServoPlant sp = ctl::servo_augment(P, model);
   if (!r.options().brief) {
     r.matrix("eq10_7_Aa", "A_a", chop(sp.A_a));
     r.matrix("eq10_7_Ba", "B_a", chop(sp.B_a));
     r.matrix("eq10_7_Br", "B_r", chop(sp.B_r));
   }
-  const ctl::ServoDesign d = ctl::servo_place(P, vec({1, 0, 1}), chosen_poles(4));
+  const ctl::ServoDesign d = ctl::servo_place(P, model, chosen_poles(3));
   const TransferFunction E = error_tf(d);
-  r.transfer_function("eq10_7_E",
-                      {"E(s)/R(s) of the servo (poles -2, -3, -4, -5)", "サーボ系の E(s)/R(s) (極 -2, -3, -4, -5)"}, E);
-  const ctl::PolyDivision qr = ctl::deconv(E.num, vec({1, 0, 1}));
-  r.polynomial("eq10_7_quotient", {"numerator / r(s): quotient", "分子 / r(s) の商"}, chapter::tidy(qr.quotient, 1e-9));
-  const double remainder = qr.remainder.cwiseAbs().maxCoeff();
-  r.value("eq10_7_remainder", {"remainder (max |coefficient|)", "余り (係数の最大絶対値)"}, sig(remainder));
+  r.transfer_function("eq10_7_E", {"E(s)/R(s) of the servo (poles -2, -3, -4)", "サーボ系の E(s)/R(s) (極 -2, -3, -4)"}, E);
+  const ctl::PolyDivision qr = ctl::deconv(E.num, model);
+  r.polynomial("eq10_7_quotient", {"numerator / r(s): quotient", "分子 / r(s) の商"}, qr.quotient);
+  r.value("eq10_7_remainder", {"remainder (max |coefficient|)", "余り (係数の最大絶対値)"}, qr.remainder.cwiseAbs().maxCoeff());
   r.conclusion({"the numerator a(s)c(s) of E/R contains r(s) = s² + 1: it cancels the reference's poles ±j and e → 0 (10-7)",
                 "E/R の分子 a(s)c(s) は r(s) = s² + 1 を含み、目標値の極 ±j を打ち消すので e → 0 (10-7)"});
 
-  r.text({"A plant whose numerator shares a root with r(s), here s/(s² + s + 1) with r(s) = s (a step), is refused:",
-          "制御対象の分子が r(s) と共通の根を持つ場合 (ここでは s/(s² + s + 1) と r(s) = s) は構成できない:"});
+  r.text({"A plant whose numerator shares a root with r(s), here s/(s + 1) with r(s) = s (a step), is refused:",
+          "制御対象の分子が r(s) と共通の根を持つ場合 (ここでは s/(s + 1) と r(s) = s) は構成できない:"});
   bool refused = false;
   std::string message;
   try {
-    ctl::servo_augment(ctl::tf2ss(ctl::tf(vec({1, 0}), vec({1, 1, 1}))), vec({1, 0}));
+    ctl::servo_augment(ctl::tf2ss(ctl::tf(vec({1, 0}), vec({1, 1}))), vec({1, 0}));
   } catch (const ctl::StructureError& e) {
     refused = true;
     message = e.what();
@@ -366,157 +367,32 @@ void computed_torque_section(Report& r) {
                     fmt(pd_payload, 2) + " rad に減る (ゲインを上げるか積分動作を加えるとさらに小さくなる)"});
 }
 
-// --- 演習10 --------------------------------------------------------------------------------------
-
-struct Target {
-  std::string key;  // step, ramp, sine
-  Text name;
-  VectorXd model;   // r(s)
-  double (*yd)(double t);
-};
-
-double yd_step(double) { return 3.0; }
-double yd_ramp(double t) { return 2.0 * t; }
-double yd_sine(double t) { return std::sin(t); }
-
-const std::vector<Target>& targets() {
-  static const std::vector<Target> list{
-      {"step", {"① constant position y_d = 3", "① 一定位置 y_d = 3"}, vec({1, 0}), yd_step},
-      {"ramp", {"② constant velocity y_d = 2t", "② 一定速度 y_d = 2t"}, vec({1, 0, 0}), yd_ramp},
-      {"sine", {"③ periodic motion y_d = sin t", "③ 周期運動 y_d = sin t"}, vec({1, 0, 1}), yd_sine}};
-  return list;
-}
-
-// One plant of 演習10: servo designs for the three references, simulated to t = 20 s.
-void exercise(Report& r, const std::string& number, const Text& title, const VectorXd& den) {
-  r.section(number, title);
-  const TransferFunction G = ctl::tf(vec({2}), den);
-  const ctl::StateSpace P = ctl::tf2ss(G);
-  const bool first = number == "演習10-1";
-  const std::string key = first ? "ex10_1" : "ex10_2";
-  r.transfer_function(key + "_plant", {"plant y = P(s)u", "制御対象 y = P(s)u"}, G);
-  r.complex_vector("", {"its poles", "その極"}, chop(ctl::pole(G)));
-  r.text({"Design: u = -K_x x - K_ξ ξ with the internal model r(s) of each reference, closed-loop poles placed at "
-          "-2, -3, -4 (, -5) (place on the augmented plant). Simulated with lsim (first-order hold, exact for the "
-          "step and the ramp) to t = 20 s with dt = 1 ms; |e| is the largest error over the last 5 s.",
-          "設計: 各目標値の内部モデル r(s) を持つ u = -K_x x - K_ξ ξ。閉ループ極を -2, -3, -4 (, -5) に配置 "
-          "(拡大系に place)。lsim (一次ホールド、ステップとランプでは厳密) で t = 20 s まで dt = 1 ms で"
-          "シミュレーションし、|e| は最後の 5 s の偏差の最大値。"});
-  const double t_end = 20.0, dt = 1e-3, t_tail = 15.0;
-  const VectorXd t = ctl::time_grid(t_end, dt);
-  const auto tail = static_cast<Eigen::Index>(std::lround(t_tail / dt));
-  std::vector<std::vector<std::string>> rows;
-  program::Figure fig{first ? "ex10-1_servo_stable_plant" : "ex10-2_servo_unstable_plant", r.tr({title.en + ": y and y_d", title.ja + ": y と y_d"}), {}};
-  const ctl::ServoDesign integral = ctl::servo_place(P, vec({1, 0}), chosen_poles(3));
-  double ramp_predicted = 0.0, ramp_simulated = 0.0;
-  for (const Target& target : targets()) {
-    const ctl::ServoDesign d = ctl::servo_place(P, target.model, chosen_poles(2 + target.model.size() - 1));
-    VectorXd u(t.size());
-    for (Eigen::Index k = 0; k < t.size(); ++k) u(k) = target.yd(t(k));
-    const ctl::Response res = ctl::lsim(d.closed_loop, u, t, {}, ctl::Hold::FOH);
-    const double e_end = res.y(t.size() - 1, 1);
-    const double e_tail = res.y.col(1).tail(t.size() - tail).cwiseAbs().maxCoeff();
-    const std::string k = key + "_" + target.key;
-    rows.push_back({r.tr(target.name), program::format_polynomial(d.plant.reference_poly), program::format_matrix(chop(d.K), ""),
-                    program::format_matrix(chop(-d.K), ""), fmt(sig(e_tail, 2), 2)});
-    r.json(k + "_model", d.plant.reference_poly);
-    r.json(k + "_K", d.K.row(0).transpose());
-    r.json(k + "_poles", chop(d.poles));
-    r.json(k + "_final_error", e_end);
-    r.json(k + "_tail_error", e_tail);
-
-    program::Axes ax;
-    ax.title = r.tr(target.name);
-    ax.xlabel = "t [s]";
-    ax.ylabel = "y";
-    const Eigen::Index step = 20;
-    const VectorXd tp = every(t, step);
-    ax.add(r.tr({"y (internal model ", "y (内部モデル "}) + program::format_polynomial(d.plant.reference_poly) + ")", tp,
-           every(res.y.col(0), step));
-    if (target.key != "step") {
-      // For comparison: the integrator-only design of ① on this reference.
-      const ctl::Response ri = ctl::lsim(integral.closed_loop, u, t, {}, ctl::Hold::FOH);
-      ax.add(r.tr({"y (integrator s only)", "y (積分器 s のみ)"}), tp, every(ri.y.col(0), step), "dashed");
-      const double ei_end = ri.y(t.size() - 1, 1);
-      const double ei_tail = ri.y.col(1).tail(t.size() - tail).cwiseAbs().maxCoeff();
-      r.json(k + "_integrator_final_error", ei_end);
-      r.json(k + "_integrator_tail_error", ei_tail);
-      rows.push_back({"  " + r.tr({"(integrator s only)", "(積分器 s のみ)"}), "s", program::format_matrix(chop(integral.K), ""),
-                      program::format_matrix(chop(-integral.K), ""), fmt(sig(ei_tail, 4), 4)});
-      if (target.key == "ramp") {
-        // The classical prediction of table 10-1: the servo with u = -K_x x - K_ξ ξ, ξ' = e, is the
-        // unity-feedback loop L = P'(s)·(-K_ξ/s) around the inner loop P' = C(sI - A + BK_x)⁻¹B.
-        const ctl::StateSpace inner = ctl::ss(P.A - P.B * integral.Kx, P.B, P.C, P.D);
-        const TransferFunction L = ctl::series(ctl::tf(-integral.Kxi.row(0).transpose(), vec({1, 0})), ctl::ss2tf(inner));
-        const double predicted = ctl::steady_state_error(L, vec({2}), vec({1, 0, 0}));
-        r.json(k + "_integrator_predicted_error", predicted);
-        r.json(key + "_integrator_K", integral.K.row(0).transpose());
-        ramp_predicted = predicted;
-        ramp_simulated = ei_end;
-      }
-    }
-    ax.add("y_d", tp, every(u, step), "dashed");
-    fig.axes.push_back(ax);
-  }
-  r.table({r.tr({"reference", "目標値"}), "r(s)", "K (u = -Kz)", r.tr({"lecture's K (u = Kz)", "講義の K (u = Kz)"}),
-           r.tr({"|e| over 15-20 s", "15-20 s の |e|"})},
-          rows);
-  const std::string hold = fmt(dt * dt / 12.0, 2);
-  r.text({"The residual for sin t is the interpolation error of the first-order hold (≈ dt²/12 = " + hold +
-              "), not a tracking error; the step and the ramp are simulated exactly.",
-          "sin t の残差は一次ホールドの補間誤差 (≈ dt²/12 = " + hold + ") であり、追従誤差ではない。"
-          "ステップとランプは厳密にシミュレーションされる。"});
-  r.value("",
-          {"ramp, integrator only: e(∞) = 2/K_v by steady_state_error (type 1, table 10-1)", "ランプ、積分器のみ: steady_state_error による e(∞) = 2/K_v (形 1、表 10-1)"},
-          sig(ramp_predicted, 6));
-  r.value("", {"ramp, integrator only: simulated e(20)", "ランプ、積分器のみ: シミュレーション e(20)"}, sig(ramp_simulated, 6));
-  r.figure(fig);
-}
-
-void exercise_10(Report& r) {
-  exercise(r, "演習10-1", {"Servo for the plant 2/(s² + s + 1)", "サーボ系の構成 (安定な制御対象)"}, vec({1, 1, 1}));
-  r.conclusion({"with the model r(s) of each reference in the controller the error vanishes (to rounding); the "
-                "integrator alone leaves a constant error for the ramp and an oscillating one for sin t",
-                "各目標値の内部モデル r(s) をコントローラに入れると偏差は (丸め誤差まで) 0 になる。積分器だけでは"
-                "ランプに一定偏差、sin t に振動する偏差が残る"});
-  exercise(r, "演習10-2", {"Servo for the unstable plant 2/(s² - s + 1)", "サーボ系の構成 (不安定な制御対象)"}, vec({1, -1, 1}));
-  r.conclusion({"the unstable poles 0.5 ± 0.866j are moved with the others: stabilization (①) and the internal model (②) "
-                "are achieved together, so the unstable plant follows all three references as well",
-                "不安定極 0.5 ± 0.866j も他の極と同時に配置される: 安定化 (①) と内部モデル (②) を同時に満たすので、"
-                "不安定な制御対象も三つの目標値すべてに追従する"});
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const program::ProgramInfo info{
       "ch10_servo",
       {"Servo systems", "サーボ系"},
-      "10-1 .. 10-3, (10-1)-(10-12), table 10-1, 演習10",
-      {{"eq10_3_rd, eq10_3_K", "(10-3) example: r_d and the P gain for 2/(s^2+s+1)"},
+      "10-1 .. 10-3, (10-1)-(10-12), table 10-1, 演習10 (with solutions/)",
+      {{"eq10_3_rd, eq10_3_K", "(10-3) example: r_d and the P gain for 1/(s + 1) of 例 6-3"},
        {"eq10_3_error_formula, eq10_3_error, eq10_3_error_simulated",
-        "steady-state errors [P, PID]: closed form, steady_state_error, simulation"},
+        "steady-state errors [P, PI (3s + 4)/s]: closed form, steady_state_error, simulation"},
        {"table10_1_type<N>_num, table10_1_type<N>_den", "the example loop of type N = 0..3"},
        {"table10_1_types, table10_1_constants", "their types and K_N = lim s^N L(s)"},
        {"table10_1_step, table10_1_ramp, table10_1_parabola", "errors for R = 1/s, 1/s^2, 1/s^3 (\"inf\": diverges)"},
        {"table10_1_agrees", "the 0 / constant / inf pattern of table 10-1 is reproduced"},
-       {"eq10_7_Aa, eq10_7_Ba, eq10_7_Br", "augmented plant of 2/(s^2+s+1) with r(s) = s^2 + 1"},
-       {"eq10_7_E, eq10_7_quotient, eq10_7_remainder", "E(s)/R(s) of its servo; numerator / r(s)"},
-       {"eq10_7_shared_root_refused", "s/(s^2+s+1) with r(s) = s is refused"},
+       {"eq10_6_plant, eq10_5_model", "the plant 1/(s + 1) and the internal model r(s) = s^2 + 1 of y_d = sin t"},
+       {"eq10_7_Aa, eq10_7_Ba, eq10_7_Br", "the augmented plant"},
+       {"eq10_7_E, eq10_7_quotient, eq10_7_remainder", "E(s)/R(s) of its servo (poles -2, -3, -4); numerator / r(s)"},
+       {"eq10_7_shared_root_refused", "s/(s + 1) with r(s) = s is refused"},
        {"eq10_11_omega, eq10_11_Kp, eq10_11_Kv", "computed torque (10-11): K_p = omega^2, K_v = 2 omega per joint"},
        {"eq10_12_poles, eq10_11_printed_sign_poles", "error-equation poles with the corrected and the printed sign"},
        {"eq10_11_payload", "tip payload [kg] unknown to the controller"},
        {"eq10_11_<run>_max_error, eq10_11_<run>_tail_error",
         "max ||q_d - q|| over 0-10 s and 5-10 s; run = ff_exact, ff_offset, ff_payload, pd_offset, pd_payload"},
        {"eq10_12_closed_form_gap", "pd_offset: max ||e(t) - (1 + omega t)e^{-omega t} e0||"},
-       {"ex10_<i>_plant", "演習10-i plant (i = 1: 2/(s^2+s+1), i = 2: 2/(s^2-s+1))"},
-       {"ex10_<i>_<ref>_model, ex10_<i>_<ref>_K, ex10_<i>_<ref>_poles",
-        "ref = step (y_d = 3), ramp (2t), sine (sin t): r(s), K on z = (x, xi) for u = -Kz, closed-loop poles"},
-       {"ex10_<i>_<ref>_final_error, ex10_<i>_<ref>_tail_error", "simulated e(20) and max |e| over 15-20 s"},
-       {"ex10_<i>_integrator_K", "the integrator-only design (r(s) = s)"},
-       {"ex10_<i>_<ref>_integrator_final_error, ex10_<i>_<ref>_integrator_tail_error",
-        "the same with the integrator only (ref = ramp, sine)"},
-       {"ex10_<i>_ramp_integrator_predicted_error", "2/K_v from steady_state_error of the equivalent loop"}}};
+       {"exercise", "演習10 walked through: {program, items {K: the items of ex10_solution}} with solutions/, "
+                    "otherwise {program: ex10, reference: absent}"}}};
   return program::run_program(argc, argv, info, [](Report& r) {
     r.chapter("10", {"Servo systems", "サーボ系"});
     r.text({"Of the structures of 図 10-1 (feedforward, feedback, two degrees of freedom) this chapter uses feedback: "
@@ -529,6 +405,6 @@ int main(int argc, char** argv) {
     table_10_1(r);
     internal_model_section(r);
     computed_torque_section(r);
-    exercise_10(r);
+    chapter::exercise_items(r, {"1", "2", "3", "4"});
   });
 }

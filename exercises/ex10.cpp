@@ -33,4 +33,13 @@ Tracking item3_tracking(const VectorXd& num, const VectorXd& den, const Referenc
       "with yd(k) = y_d(t(k)); its outputs are (y, e = r - y) (servo.hpp): y = column 0, e = column 1");
 }
 
+CrossAnswer item4_design_against_reference(const VectorXd& num, const VectorXd& den, const Reference& design, const Reference& ref,
+                                           const VectorXcd& poles, const VectorXd& t) {
+  (void)num, (void)den, (void)design, (void)ref, (void)poles, (void)t;
+  throw ctl::NotImplemented(
+      "演習10: d of item 2 for `design`, driven by y_d of `ref` as in item 3; E(s) = ctl::ss2tf(d.closed_loop, 0, 1) (r to e). "
+      "A step or ramp: the final value of (10-3), (10-7), e.g. ctl::steady_state_error(L, {a}, {1, 0} or {1, 0, 0}) with "
+      "the loop L = (1 - E)/E; a sine: a·|E(jω)| (ctl::polyval of E.num and E.den at jω)");
+}
+
 }  // namespace ex10

@@ -42,4 +42,17 @@ struct Tracking {
 Tracking item3_tracking(const Eigen::VectorXd& num, const Eigen::VectorXd& den, const Reference& ref,
                         const Eigen::VectorXcd& poles, const Eigen::VectorXd& t);
 
+// 10 (each design against each reference): the servo of item 2 designed with the internal model of
+// `design` (its first n + q poles placed), driven by y_d of `ref` from rest on the grid t: y and
+// e = y_d - y as in item 3, and the steady-state error of that pairing, from E(s) = e(s)/y_d(s) of
+// the closed loop: for a step or a ramp the final value lim e(t) (10-3), (10-7) (0 when the model
+// contains the reference's r(s), +∞ when |e(t)| grows without bound); for a sine a·sin(ωt) the
+// amplitude a·|E(jω)| of the error that stays (0 when the model contains s² + ω²).
+struct CrossAnswer {
+  Tracking tracking;
+  double steady_state_error = 0.0;
+};
+CrossAnswer item4_design_against_reference(const Eigen::VectorXd& num, const Eigen::VectorXd& den, const Reference& design,
+                                           const Reference& ref, const Eigen::VectorXcd& poles, const Eigen::VectorXd& t);
+
 }  // namespace ex10

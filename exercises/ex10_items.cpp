@@ -74,6 +74,14 @@ VectorXcd design_poles(const json& d, Eigen::Index count) {
   return all.head(count);
 }
 
+// Calls f(i, j, poles) for every plant i and reference j with the poles of their design (item 2):
+// the first n + q of the data's.
+template <typename F>
+void for_each_design(const json& d, const std::vector<Plant>& ps, const std::vector<ex10::Reference>& refs, F f) {
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    for (std::size_t j = 0; j < refs.size(); ++j) f(i, j, design_poles(d, ps[i].den.size() - 1 + model_degree(refs[j])));
+}
+
 std::string plant_label(const Plant& p) {
   return program::format_polynomial(p.num) + " / (" + program::format_polynomial(p.den) + ")";
 }
@@ -98,31 +106,54 @@ void item2(const json& d, program::Report& out) {
   std::vector<std::vector<std::string>> rows;
   const std::vector<ex10::Reference> refs = references(d);
   const std::vector<Plant> ps = plants(d);
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    for (std::size_t j = 0; j < refs.size(); ++j) {
-      const Eigen::Index n = ps[i].den.size() - 1, q = model_degree(refs[j]);
-      const VectorXcd poles = design_poles(d, n + q);
-      const ex10::ServoAnswer a = ex10::item2_servo_design(ps[i].num, ps[i].den, refs[j], poles);
-      if (a.K.rows() != 1 || a.K.cols() != n + q)
-        throw ctl::DimensionError("item 2: K must be 1 x (n + q) = 1 x " + std::to_string(n + q));
-      if (a.poles.size() != n + q) throw ctl::DimensionError("item 2: n + q closed-loop poles expected");
-      designs.push_back({{"plant", i}, {"reference", j}, {"K", program::to_json(a.K)}, {"poles", program::to_json(a.poles)}});
-      rows.push_back({plant_label(ps[i]), describe(refs[j]), program::format_matrix(a.K, ""), program::format_matrix(MatrixXd(-a.K), "")});
-      if (out.text_mode()) out.complex_vector("",
-                                         {plant_label(ps[i]) + ", " + describe(refs[j]) + ": closed-loop poles", plant_label(ps[i]) + "、" + describe(refs[j]) + ": 閉ループ極"},
-                                         a.poles);
-    }
+  for_each_design(d, ps, refs, [&](std::size_t i, std::size_t j, const VectorXcd& poles) {
+    const Eigen::Index nq = poles.size();
+    const ex10::ServoAnswer a = ex10::item2_servo_design(ps[i].num, ps[i].den, refs[j], poles);
+    if (a.K.rows() != 1 || a.K.cols() != nq)
+      throw ctl::DimensionError("item 2: K must be 1 x (n + q) = 1 x " + std::to_string(nq));
+    if (a.poles.size() != nq) throw ctl::DimensionError("item 2: n + q closed-loop poles expected");
+    designs.push_back({{"plant", i}, {"reference", j}, {"K", program::to_json(a.K)}, {"poles", program::to_json(a.poles)}});
+    rows.push_back({plant_label(ps[i]), describe(refs[j]), program::format_matrix(a.K, ""), program::format_matrix(MatrixXd(-a.K), "")});
+    if (out.text_mode()) out.complex_vector("",
+                                       {plant_label(ps[i]) + ", " + describe(refs[j]) + ": closed-loop poles", plant_label(ps[i]) + "、" + describe(refs[j]) + ": 閉ループ極"},
+                                       a.poles);
+  });
   out.json("designs", designs);
   out.table({out.tr({"plant", "制御対象"}), out.tr({"reference", "目標値"}), "K (u = -Kz)",
              out.tr({"lecture's K (u = Kz)", "講義の K (u = Kz)"})},
             rows);
 }
 
+// The simulation grid of items 3 and 4 and what they report of a run.
+struct Grid {
+  VectorXd t, times;
+  double t_tail;
+  Eigen::Index tail;
+};
+Grid grid(const json& d) {
+  Grid g{ctl::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt")), exercise::vector(d, "sample_times"),
+         exercise::number(d, "t_tail"), 0};
+  g.tail = exercise::grid_index(g.t, g.t_tail);
+  return g;
+}
+
+// A run of items 3 and 4: y and e at the sample times, e(t_end) and max |e| for t >= t_tail.
+json run_json(const ex10::Tracking& r, const Grid& g, const std::string& what) {
+  const VectorXd& t = g.t;
+  if (r.y.size() != t.size() || r.e.size() != t.size())
+    throw ctl::DimensionError(what + ": y and e must have one entry per time of t (" + std::to_string(t.size()) + ")");
+  VectorXd ys(g.times.size()), es(g.times.size());
+  for (Eigen::Index k = 0; k < g.times.size(); ++k) {
+    const Eigen::Index at = exercise::grid_index(t, g.times(k));
+    ys(k) = r.y(at);
+    es(k) = r.e(at);
+  }
+  return {{"y", program::to_json(ys)}, {"e", program::to_json(es)}, {"final_error", program::to_json(r.e(t.size() - 1))},
+          {"tail_error", program::to_json(r.e.tail(t.size() - g.tail).cwiseAbs().maxCoeff())}};
+}
+
 void item3(const json& d, program::Report& out) {
-  const VectorXd t = ctl::time_grid(exercise::number(d, "t_end"), exercise::number(d, "dt"));
-  const double t_tail = exercise::number(d, "t_tail");
-  const VectorXd times = exercise::vector(d, "sample_times");
-  const Eigen::Index tail = exercise::grid_index(t, t_tail);
+  const Grid g = grid(d);
   json runs = json::array();
   std::vector<std::vector<std::string>> rows;
   const std::vector<ex10::Reference> refs = references(d);
@@ -131,30 +162,53 @@ void item3(const json& d, program::Report& out) {
     std::vector<program::Axes> axes;
     for (std::size_t j = 0; j < refs.size(); ++j) {
       const Eigen::Index n = ps[i].den.size() - 1, q = model_degree(refs[j]);
-      const ex10::Tracking r = ex10::item3_tracking(ps[i].num, ps[i].den, refs[j], design_poles(d, n + q), t);
-      if (r.y.size() != t.size() || r.e.size() != t.size())
-        throw ctl::DimensionError("item 3: y and e must have one entry per time of t (" + std::to_string(t.size()) + ")");
-      VectorXd ys(times.size()), es(times.size());
-      for (Eigen::Index k = 0; k < times.size(); ++k) {
-        const Eigen::Index at = exercise::grid_index(t, times(k));
-        ys(k) = r.y(at);
-        es(k) = r.e(at);
-      }
-      const double final_error = r.e(t.size() - 1), tail_error = r.e.tail(t.size() - tail).cwiseAbs().maxCoeff();
-      runs.push_back({{"plant", i}, {"reference", j}, {"y", program::to_json(ys)}, {"e", program::to_json(es)},
-                      {"final_error", program::to_json(final_error)}, {"tail_error", program::to_json(tail_error)}});
-      rows.push_back({plant_label(ps[i]), describe(refs[j]), fmt(final_error), fmt(tail_error)});
+      const ex10::Tracking r = ex10::item3_tracking(ps[i].num, ps[i].den, refs[j], design_poles(d, n + q), g.t);
+      json run = run_json(r, g, "item 3");
+      rows.push_back({plant_label(ps[i]), describe(refs[j]), fmt(run["final_error"].get<double>()), fmt(run["tail_error"].get<double>())});
+      run["plant"] = i;
+      run["reference"] = j;
+      runs.push_back(run);
       program::Axes ax = program::time_axes(describe(refs[j]), "y");
-      ax.plot("y", t, r.y);
-      ax.plot("y_d", t, r.y + r.e);
+      ax.plot("y", g.t, r.y);
+      ax.plot("y_d", g.t, r.y + r.e);
       axes.push_back(ax);
     }
     out.figure(program::Figure{"ex10_plant_" + std::to_string(i + 1), "10 " + plant_label(ps[i]) + ": y and y_d", axes});
   }
-  out.json("t", times);
+  out.json("t", g.times);
   out.json("runs", runs);
   out.table({out.tr({"plant", "制御対象"}), out.tr({"reference", "目標値"}), "e(t_end)",
-             "max |e| (t >= " + fmt(t_tail) + ")"},
+             "max |e| (t >= " + fmt(g.t_tail) + ")"},
+            rows);
+}
+
+void item4(const json& d, program::Report& out) {
+  const Grid g = grid(d);
+  json runs = json::array();
+  std::vector<std::vector<std::string>> rows;
+  const std::vector<ex10::Reference> refs = references(d);
+  const std::vector<Plant> ps = plants(d);
+  for_each_design(d, ps, refs, [&](std::size_t i, std::size_t j, const VectorXcd& poles) {
+    for (std::size_t k = 0; k < refs.size(); ++k) {
+      const ex10::CrossAnswer a = ex10::item4_design_against_reference(ps[i].num, ps[i].den, refs[j], refs[k], poles, g.t);
+      json run = run_json(a.tracking, g, "item 4");
+      rows.push_back({plant_label(ps[i]), describe(refs[j]), describe(refs[k]), fmt(a.steady_state_error),
+                      fmt(run["tail_error"].get<double>())});
+      run["plant"] = i;
+      run["design"] = j;
+      run["reference"] = k;
+      run["steady_state_error"] = program::to_json(a.steady_state_error);
+      runs.push_back(run);
+    }
+  });
+  out.text({"The design for each reference (its internal model) driven by each reference; the steady-state error is "
+            "lim e(t) for a step or a ramp (inf: |e| grows) and the amplitude a|E(jω)| for a sine:",
+            "各目標値の設計 (その内部モデル) を各目標値で駆動する。定常偏差はステップとランプでは lim e(t) (inf: |e| が増大)、"
+            "正弦波では振幅 a|E(jω)|:"});
+  out.json("t", g.times);
+  out.json("runs", runs);
+  out.table({out.tr({"plant", "制御対象"}), out.tr({"designed for", "設計した目標値"}), out.tr({"driven by", "入力した目標値"}),
+             out.tr({"steady-state error", "定常偏差"}), "max |e| (t >= " + fmt(g.t_tail) + ")"},
             rows);
 }
 
@@ -168,11 +222,15 @@ exercise::Exercise ex10::definition() {
   ex.info.json_keys = {
       {"items.1", "models [{reference, model}] (index into references; r(s) in descending powers)"},
       {"items.2", "designs [{plant, reference, K, poles}] (indices into plants and references; K for u = -Kz)"},
-      {"items.3", "t (= sample_times), runs [{plant, reference, y, e, final_error, tail_error}]"}};
+      {"items.3", "t (= sample_times), runs [{plant, reference, y, e, final_error, tail_error}]"},
+      {"items.4", "t, runs [{plant, design, reference, y, e, final_error, tail_error, steady_state_error}]: the design for "
+                  "references[design] driven by references[reference]; steady_state_error: lim e(t) (step, ramp; +inf when "
+                  "|e| grows), a|E(jω)| (sine)"}};
   ex.data = ex10::data_json;  // exercises/data/ex10.json
   ex.items = {
       {"1", "演習10-1, 10-2", {"Internal models of y_d = 3, 2t, sin t", "目標値 3, 2t, sin t の内部モデル"}, item1},
       {"2", "演習10-1, 10-2", {"Servo designs: gains and closed-loop poles", "サーボ系の設計 (ゲイン, 閉ループ極)"}, item2},
-      {"3", "演習10-1, 10-2", {"Tracking of y_d = 3, 2t, sin t", "目標値 3, 2t, sin t への追従"}, item3}};
+      {"3", "演習10-1, 10-2", {"Tracking of y_d = 3, 2t, sin t", "目標値 3, 2t, sin t への追従"}, item3},
+      {"4", "演習10-1, 10-2", {"Each design against each reference: the steady-state errors", "各設計を各目標値で駆動したときの定常偏差"}, item4}};
   return ex;
 }

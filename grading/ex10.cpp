@@ -156,6 +156,44 @@ Ex10Ref ex10_exact(const ctl::ServoDesign& d, const json& ref) {
   return e;
 }
 
+// The servo of plant i designed (ctl::servo_place) for the internal model of ref with the data's poles.
+ctl::ServoDesign ex10_design(const json& data, std::size_t i, const json& ref) {
+  const VectorXd model = ex10_model(ref);
+  const ctl::StateSpace P = ex10_plant(data["plants"][i]);
+  return ctl::servo_place(P, model, ex10_poles(data, P.states() + model.size() - 1));
+}
+
+// A run of items 3 and 4 (the servo d driven by ref from rest) against the exact response: y and e at
+// the sample times, e(t_end) and the largest |e| for t >= t_tail on the grid.
+bool ex10_check_run(const std::string& what, const json& run, const ctl::ServoDesign& d, const json& ref, const json& data) {
+  const double t_end = grade::number(data["t_end"]), dt = grade::number(data["dt"]), t_tail = grade::number(data["t_tail"]);
+  const VectorXd times = grade::vector(data["sample_times"], "sample_times");
+  const auto steps = static_cast<Eigen::Index>(std::round(t_end / dt)), tail = static_cast<Eigen::Index>(std::round(t_tail / dt));
+  const Ex10Ref e = ex10_exact(d, ref);
+  VectorXd y(times.size()), err(times.size());
+  for (Eigen::Index k = 0; k < times.size(); ++k) {
+    const VectorXd o = e.C * ctl::expm(e.M * times(k)) * e.s0;
+    y(k) = o(0);
+    err(k) = o(1) - o(0);
+  }
+  // the tail on the grid: from t_tail, one step of e^{M dt} at a time
+  const MatrixXd Phi = ctl::expm(e.M * dt);
+  VectorXd s = ctl::expm(e.M * (tail * dt)) * e.s0;
+  double tail_error = 0.0, final_error = 0.0;
+  for (Eigen::Index k = tail; k <= steps; ++k) {
+    const VectorXd o = e.C * s;
+    final_error = o(1) - o(0);
+    tail_error = std::max(tail_error, std::abs(final_error));
+    s = Phi * s;
+  }
+  // a zero-order hold (lsim's default) lags the ramp and the sine by about dt/2: allowed
+  const double scale = std::max(1.0, y.cwiseAbs().maxCoeff());
+  return grade::close(what + ": y at the sample times", grade::vector(grade::get(run, "y"), "y"), y, 0.0, 5e-3 * scale) &&
+         grade::close(what + ": e = y_d - y at the sample times", grade::vector(grade::get(run, "e"), "e"), err, 0.0, 5e-3 * scale) &&
+         grade::close(what + ": e(t_end)", grade::number(grade::get(run, "final_error")), final_error, 1e-3, 5e-3) &&
+         grade::close(what + ": max |e| for t >= t_tail", grade::number(grade::get(run, "tail_error")), tail_error, 1e-3, 5e-3);
+}
+
 TEST(ex10, item3_tracking) {
   GRADE(4, "演習10: for each plant and reference, the servo of item 2 driven by y_d from rest: y and e = y_d - y at "
            "sample_times, the final error e(t_end) and the largest |e| for t >= t_tail (the error must vanish: the "
@@ -166,41 +204,60 @@ TEST(ex10, item3_tracking) {
     if (!grade::is_list(runs, np * nr,
                         v.label + ": expected one run per plant and reference (" + std::to_string(np * nr) + ")"))
       return false;
-    const double t_end = grade::number(v.data["t_end"]), dt = grade::number(v.data["dt"]), t_tail = grade::number(v.data["t_tail"]);
-    const VectorXd times = grade::vector(v.data["sample_times"], "sample_times");
-    const auto steps = static_cast<Eigen::Index>(std::round(t_end / dt)), tail = static_cast<Eigen::Index>(std::round(t_tail / dt));
     for (std::size_t i = 0; i < np; ++i)
       for (std::size_t j = 0; j < nr; ++j) {
         const json& ref = v.data["references"][j];
         const std::string what = v.label + ", plant " + std::to_string(i + 1) + ", reference " + ref.dump();
-        const VectorXd model = ex10_model(ref);
-        const ctl::StateSpace P = ex10_plant(v.data["plants"][i]);
-        const ctl::ServoDesign d = ctl::servo_place(P, model, ex10_poles(v.data, P.states() + model.size() - 1));
-        const Ex10Ref e = ex10_exact(d, ref);
-        VectorXd y(times.size()), err(times.size());
-        for (Eigen::Index k = 0; k < times.size(); ++k) {
-          const VectorXd o = e.C * ctl::expm(e.M * times(k)) * e.s0;
-          y(k) = o(0);
-          err(k) = o(1) - o(0);
+        if (!ex10_check_run(what, runs[i * nr + j], ex10_design(v.data, i, ref), ref, v.data)) return false;
+      }
+    return true;
+  });
+}
+
+// The steady-state error of the servo d driven by ref, from E(s) = C_e(sI - F)⁻¹B + D_e of its
+// closed loop (r to e) by the final value theorem: a step a·E(0); a ramp a·E'(0) = -a·C_e F⁻²B when
+// E(0) = 0, unbounded otherwise; a sine the amplitude a·|E(jω)|.
+double ex10_steady_state_error(const ctl::ServoDesign& d, const json& ref) {
+  const ctl::StateSpace& cl = d.closed_loop;
+  const MatrixXd Ce = cl.C.row(1);
+  const double a = grade::number(ref["amplitude"]), De = cl.D(1, 0);
+  const std::string kind = ref["kind"].get<std::string>();
+  if (kind == "sine") return a * std::abs(grade::ss_value(cl.A, cl.B, Ce, De, {0.0, grade::number(ref["omega"])}));
+  const Eigen::PartialPivLU<MatrixXd> F(cl.A);
+  const double E0 = De - (Ce * F.solve(cl.B))(0, 0);
+  if (kind == "step") return a * E0;
+  if (std::abs(E0) > 1e-9) return INFINITY;
+  return -a * (Ce * F.solve(F.solve(cl.B)))(0, 0);
+}
+
+TEST(ex10, item4_design_against_reference) {
+  GRADE(3, "演習10: for each plant, the servo designed for each reference (its internal model) driven by each reference: y "
+           "and e at sample_times, e(t_end), the largest |e| for t >= t_tail, and the steady-state error: lim e(t) for a step "
+           "or a ramp (+inf when |e| grows), the amplitude a|E(jω)| for a sine. Reread 10-1 (10-3), table 10-1 and 10-2 "
+           "(10-7); ctl::ss2tf(closed_loop, 0, 1), ctl::steady_state_error.");
+  grade::check_variants("4", ex10_lecture(), ex10_random, [](const grade::Variant& v, const json& a) {
+    const json& runs = grade::get(a, "runs");
+    const std::size_t np = v.data["plants"].size(), nr = v.data["references"].size();
+    if (!grade::is_list(runs, np * nr * nr,
+                        v.label + ": expected one run per plant, design and reference (" + std::to_string(np * nr * nr) + ")"))
+      return false;
+    for (std::size_t i = 0; i < np; ++i)
+      for (std::size_t j = 0; j < nr; ++j) {
+        const ctl::ServoDesign d = ex10_design(v.data, i, v.data["references"][j]);
+        for (std::size_t k = 0; k < nr; ++k) {
+          const json& ref = v.data["references"][k];
+          const json& run = runs[(i * nr + j) * nr + k];
+          const std::string what = v.label + ", plant " + std::to_string(i + 1) + ", designed for " +
+                                   v.data["references"][j].dump() + ", driven by " + ref.dump();
+          if (!ex10_check_run(what, run, d, ref, v.data)) return false;
+          const double want = ex10_steady_state_error(d, ref), got = grade::number(grade::get(run, "steady_state_error"));
+          if (std::isinf(want)) {
+            // +inf, or null where the JSON has no number for it
+            if (std::isfinite(got) || got < 0) return grade::wrong(what + ": |e| grows without bound, the steady-state error is +inf");
+          } else if (!grade::close(what + ": the steady-state error", got, want, 1e-6, 1e-9)) {
+            return false;
+          }
         }
-        // the tail on the grid: from t_tail, one step of e^{M dt} at a time
-        const MatrixXd Phi = ctl::expm(e.M * dt);
-        VectorXd s = ctl::expm(e.M * (tail * dt)) * e.s0;
-        double tail_error = 0.0, final_error = 0.0;
-        for (Eigen::Index k = tail; k <= steps; ++k) {
-          const VectorXd o = e.C * s;
-          final_error = o(1) - o(0);
-          tail_error = std::max(tail_error, std::abs(final_error));
-          s = Phi * s;
-        }
-        const json& run = runs[i * nr + j];
-        // a zero-order hold (lsim's default) lags the ramp and the sine by about dt/2: allowed
-        const double scale = std::max(1.0, y.cwiseAbs().maxCoeff());
-        if (!grade::close(what + ": y at the sample times", grade::vector(grade::get(run, "y"), "y"), y, 0.0, 5e-3 * scale) ||
-            !grade::close(what + ": e = y_d - y at the sample times", grade::vector(grade::get(run, "e"), "e"), err, 0.0, 5e-3 * scale) ||
-            !grade::close(what + ": e(t_end)", grade::number(grade::get(run, "final_error")), final_error, 1e-3, 5e-3) ||
-            !grade::close(what + ": max |e| for t >= t_tail", grade::number(grade::get(run, "tail_error")), tail_error, 1e-3, 5e-3))
-          return false;
       }
     return true;
   });

@@ -1,9 +1,7 @@
 // The exercise programs as a student runs them: the skeletons show every item open with its
 // hint, the driver's options (--item, --input, --json, --help) behave, one item's error does not
 // stop the others; and the reference solutions on the lecture's data reproduce the lecture's
-// numbers: for 演習1 .. 5 against closed forms computed here, for 演習8 the closed forms of 8-1
-// and the values the chapter program ch08_regulator prints for 演習8-2 .. 8-6 (the program tests
-// hold those to the lecture).
+// numbers: for 演習1 .. 5 against closed forms computed here (演習6 .. 10: test_solutions_6_10.cpp).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -108,46 +106,6 @@ TEST(Ex08Solution, AnErrorStaysInItsItem) {
     EXPECT_NE(j["items"][id]["message"].get<std::string>().find("weight"), std::string::npos) << id;
   }
   for (const char* id : {"1", "2", "3"}) EXPECT_EQ(j["items"][id]["status"], "answered") << id;
-}
-
-// 演習10 on the lecture's data: the same internal models, gains (u = -Kz), closed-loop poles and
-// simulated errors as the chapter program ch10_servo (plants 2/(s² ± s + 1), y_d = 3, 2t, sin t,
-// poles -2, -3, -4 (, -5), 20 s with dt = 1 ms); every error vanishes (the internal model).
-TEST(Ex10Solution, SameNumbersAsTheChapterProgram) {
-  if (!have("ex10_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json ch = ctl_test::run_json("ch10_servo");
-  const json ex = ctl_test::run_json("ex10_solution")["items"];
-  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
-  ASSERT_EQ(ex["1"]["models"].size(), 3u);
-  ASSERT_EQ(ex["2"]["designs"].size(), 6u);
-  ASSERT_EQ(ex["3"]["runs"].size(), 6u);
-  const char* plants[] = {"ex10_1", "ex10_2"};
-  const char* refs[] = {"step", "ramp", "sine"};
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const std::string key = std::string(plants[i]) + "_" + refs[j];
-      const json& d = ex["2"]["designs"][3 * i + j];
-      const std::vector<double> model = vec(ex["1"]["models"][j]["model"]), chm = vec(ch[key + "_model"]);
-      ASSERT_EQ(model.size(), chm.size()) << key;
-      for (std::size_t k = 0; k < model.size(); ++k) EXPECT_NEAR(model[k], chm[k], 1e-14) << key;
-      const MatrixXd K = mat(d["K"]);
-      const std::vector<double> chK = vec(ch[key + "_K"]);
-      ASSERT_EQ(static_cast<std::size_t>(K.cols()), chK.size()) << key;
-      for (std::size_t k = 0; k < chK.size(); ++k)
-        EXPECT_NEAR(K(0, static_cast<Eigen::Index>(k)), chK[k], 1e-9 * std::max(1.0, std::abs(chK[k]))) << key;
-      const auto got = ctl_test::cvec(d["poles"]), want = ctl_test::cvec(ch[key + "_poles"]);
-      ASSERT_EQ(got.size(), want.size()) << key;
-      for (const auto& z : want) {
-        double best = INFINITY;
-        for (const auto& g : got) best = std::min(best, std::abs(g - z));
-        EXPECT_LT(best, 1e-6 * std::max(1.0, std::abs(z))) << key;
-      }
-      const json& r = ex["3"]["runs"][3 * i + j];
-      EXPECT_NEAR(num(r["final_error"]), num(ch[key + "_final_error"]), 1e-9) << key;
-      EXPECT_NEAR(num(r["tail_error"]), num(ch[key + "_tail_error"]), 1e-9) << key;
-      EXPECT_LT(std::abs(num(r["final_error"])), 1e-6) << key;
-      EXPECT_LT(num(r["tail_error"]), 1e-6) << key;
-    }
 }
 
 // The computed roots of p with Re > 0 (beyond rounding).

@@ -470,5 +470,128 @@ TEST(Ex09Solution, KalmanFilterOfTheSystem) {
   expect_same_set(cvec(j["poles"]), want, 1e-9);
 }
 
+// --- 演習10 --------------------------------------------------------------------------------------
+
+// The plant 2/(s² + a₁s + 1) in the controllable canonical form (tf2ss, (7-7)) augmented by r(s)
+// for one output, built here by hand: z' = [A 0; -b_r C A_r] z + [B; 0] u + [0; b_r] r.
+struct Augmented {
+  MatrixXd A, B, Br, C;
+};
+Augmented augment(double a1, const std::vector<double>& r) {
+  const auto q = static_cast<Eigen::Index>(r.size()) - 1;
+  Augmented g;
+  g.A = MatrixXd::Zero(2 + q, 2 + q);
+  g.A(0, 1) = 1;
+  g.A(1, 0) = -1;
+  g.A(1, 1) = -a1;
+  for (Eigen::Index i = 0; i + 1 < q; ++i) g.A(2 + i, 3 + i) = 1;
+  for (Eigen::Index i = 0; i < q; ++i) g.A(1 + q, 2 + i) = -r[static_cast<std::size_t>(q - i)];
+  g.A(1 + q, 0) = -2;  // -b_r·C with C = (2 0)
+  g.B = MatrixXd::Zero(2 + q, 1);
+  g.B(1, 0) = 1;
+  g.Br = MatrixXd::Zero(2 + q, 1);
+  g.Br(1 + q, 0) = 1;
+  g.C = MatrixXd::Zero(1, 2 + q);
+  g.C(0, 0) = 2;
+  return g;
+}
+
+// E(s)/R(s) = 1 - C(sI - F)⁻¹B_r of the closed loop.
+cd error_tf(const Augmented& g, const MatrixXd& F, cd s) { return 1.0 - ss_value(F, g.Br, g.C, 0.0, s); }
+
+// d/ds E(s) at s = 0: C(sI - F)⁻²B_r at 0 = C F⁻² B_r.
+double error_slope_at_0(const Augmented& g, const MatrixXd& F) {
+  const Eigen::PartialPivLU<MatrixXd> lu = F.partialPivLu();
+  return (g.C * lu.solve(lu.solve(g.Br)))(0, 0);
+}
+
+// sup_ω |T(jω)| of y/r on a log grid, with a 10 % margin.
+double peak_gain(const Augmented& g, const MatrixXd& F) {
+  double peak = 0.0;
+  for (int k = 0; k <= 400; ++k) peak = std::max(peak, std::abs(1.0 - error_tf(g, F, cd(0, std::pow(10.0, -3.0 + 0.015 * k)))));
+  return 1.1 * peak;
+}
+
+// The lecture's references y_d = 3, 2t, sin t with their internal models s, s², s² + 1.
+const std::vector<std::vector<double>> kModels{{1, 0}, {1, 0, 0}, {1, 0, 1}};
+
+// The steady-state error of the design F driven by reference k from E(s)/R(s): 3E(0); 2E'(0) when
+// E(0) = 0 (+∞ otherwise); |E(j)| the amplitude for sin t (lim Im(E(j)e^{jt}) oscillates).
+double steady_state_error(const Augmented& g, const MatrixXd& F, std::size_t k) {
+  const cd E0 = error_tf(g, F, 0.0);
+  if (k == 0) return 3.0 * E0.real();
+  if (k == 1) return std::abs(E0) > 1e-9 ? INFINITY : 2.0 * error_slope_at_0(g, F);
+  return std::abs(error_tf(g, F, cd(0, 1)));
+}
+
+// y_d(t) of reference k at t_end = 20 s: e(20) of design F recomputed from E(s): the step 3E(0) and
+// the ramp 2E'(0) (when finite) are reached within e^{-2·15}; sin t leaves Im(E(j)e^{20j}).
+double final_error(const Augmented& g, const MatrixXd& F, std::size_t k) {
+  return k == 2 ? (error_tf(g, F, cd(0, 1)) * std::exp(cd(0, 20.0))).imag() : steady_state_error(g, F, k);
+}
+
+// 演習10 on the lecture's data (plants 2/(s² ± s + 1), poles -2, -3, -4 (, -5), 20 s with dt = 1 ms):
+// the internal models; each gain places its poles on the augmented plant built here; each design
+// driven by its own reference leaves no error (the internal model), and driven by every reference
+// the steady-state error of table 10-1 and (10-7): the integrator alone leaves 2/K_v for the ramp
+// and |E(j)| for sin t. Tolerance: the slowest pole -2 decays to e^{-2·15} times a modal amplitude
+// below 1e4 at the tail; the first-order hold of sin t errs by dt²/8·(1 + sup|T|) through the loop.
+TEST(Ex10Solution, ServoDesignsAndTheirErrors) {
+  const json ex = answered_items("ex10_solution");
+  ASSERT_EQ(ex["1"]["models"].size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(vec(ex["1"]["models"][k]["model"]), kModels[k]) << k;
+  ASSERT_EQ(ex["2"]["designs"].size(), 6u);
+  ASSERT_EQ(ex["3"]["runs"].size(), 6u);
+  ASSERT_EQ(ex["4"]["runs"].size(), 18u);
+  const double dt = 1e-3, settled = 1e4 * std::exp(-2.0 * 15.0) + 1e-9 * 40.0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double a1 = i == 0 ? 1.0 : -1.0;
+    for (std::size_t j = 0; j < 3; ++j) {
+      const json& d = ex["2"]["designs"][3 * i + j];
+      const Augmented g = augment(a1, kModels[j]);
+      const MatrixXd K = mat(d["K"]);
+      ASSERT_EQ(K.cols(), g.A.rows()) << i << " " << j;
+      const MatrixXd F = g.A - g.B * K;
+      // the stated poles -2, -3, ... are the eigenvalues of A_a - B_a K
+      std::vector<cd> want;
+      for (Eigen::Index m = 0; m < F.rows(); ++m) want.push_back(-2.0 - static_cast<double>(m));
+      expect_same_set(cvec(d["poles"]), want, 1e-6);
+      const Eigen::VectorXcd eig = F.eigenvalues();
+      expect_same_set(std::vector<cd>(eig.data(), eig.data() + eig.size()), want, 1e-6);
+      const double hold = 2.0 * dt * dt / 8.0 * (1.0 + peak_gain(g, F));
+      // item 3: its own reference, no error left
+      const json& own = ex["3"]["runs"][3 * i + j];
+      EXPECT_NEAR(steady_state_error(g, F, j), 0.0, 1e-8) << i << " " << j;
+      EXPECT_NEAR(num(own["final_error"]), final_error(g, F, j), settled + (j == 2 ? hold : 0.0)) << i << " " << j;
+      EXPECT_LE(num(own["tail_error"]), settled + (j == 2 ? hold : 0.0)) << i << " " << j;
+      // item 4: every reference
+      for (std::size_t k = 0; k < 3; ++k) {
+        const json& run = ex["4"]["runs"][9 * i + 3 * j + k];
+        const std::string what = "plant " + std::to_string(i + 1) + ", design " + std::to_string(j) + ", reference " + std::to_string(k);
+        EXPECT_EQ(run["design"].get<int>(), static_cast<int>(j)) << what;
+        EXPECT_EQ(run["reference"].get<int>(), static_cast<int>(k)) << what;
+        const double want_e = steady_state_error(g, F, k), got_e = num(run["steady_state_error"]);
+        if (std::isinf(want_e)) {
+          EXPECT_FALSE(std::isfinite(got_e)) << what;
+          continue;
+        }
+        EXPECT_NEAR(got_e, want_e, 1e-9 * std::max(1.0, std::abs(want_e))) << what;
+        const double tol = settled + (k == 2 ? hold : 0.0);
+        EXPECT_NEAR(num(run["final_error"]), final_error(g, F, k), tol) << what;
+        EXPECT_NEAR(num(run["tail_error"]), std::abs(want_e), tol + (k == 2 ? 1e-3 * std::abs(want_e) : 0.0)) << what;
+      }
+    }
+    // the integrator-only design on the ramp: e(∞) = 2/K_v, K_v = -K_ξ·P'(0), P'(0) = C(-(A - BK_x))⁻¹B (type 1)
+    const Augmented g = augment(a1, kModels[0]);
+    const MatrixXd K = mat(ex["2"]["designs"][3 * i]["K"]);
+    const MatrixXd Ai = g.A.topLeftCorner(2, 2) - g.B.topRows(2) * K.leftCols(2);
+    const double P0 = (g.C.leftCols(2) * (-Ai).partialPivLu().solve(g.B.topRows(2)))(0, 0);
+    const double e_ramp = 2.0 / (-K(0, 2) * P0);
+    EXPECT_GT(std::abs(e_ramp), 0.1);
+    EXPECT_NEAR(num(ex["4"]["runs"][9 * i + 1]["steady_state_error"]), e_ramp, 1e-9 * std::abs(e_ramp)) << i;
+    EXPECT_GT(num(ex["4"]["runs"][9 * i + 2]["steady_state_error"]), 0.01) << i;  // sin t: an oscillating error stays
+  }
+}
+
 }  // namespace
 #endif  // CTL_WITH_SOLUTIONS
