@@ -127,14 +127,15 @@ void example_6_3(Report& r) {
   chapter::exercise_items(r, {"2", "3"});
 }
 
-// The open loop of 例 6-1 with the lecture's gain, L = K·G = 1.5/(s - 0.5) (図 6-3).
-TransferFunction loop_6_1() { return ctl::series(gain(kGain), plant_6_1()); }
+// The open loop of 例 6-1 with K = 2, L = K·G = 2/(s - 0.5) (図 6-3), for 6-4 and 6-5.
+constexpr double kLoopGain = 2.0;
+TransferFunction loop_6_1() { return ctl::series(gain(kLoopGain), plant_6_1()); }
 
 // 6-4: the Bode diagram of the loop of 例 6-1.
 void bode_diagram(Report& r) {
   r.section("6-4", {"Frequency response and the Bode diagram", "周波数応答とボード線図"});
   const TransferFunction L = loop_6_1();
-  r.transfer_function("bode_L", {"L(s) = K G(s) of 例 6-1, K = 1.5", "例 6-1 の L(s) = K G(s)、K = 1.5"}, L);
+  r.transfer_function("bode_L", {"L(s) = K G(s) of 例 6-1, K = 2", "例 6-1 の L(s) = K G(s)、K = 2"}, L);
   r.text({"Gain 20 log10 |L(jω)| [dB] and phase ∠L(jω) [deg] (continuous from the lowest frequency):",
           "ゲイン 20 log10 |L(jω)| [dB] と位相 ∠L(jω) [deg] (低周波側から連続):"});
   const VectorXd w = vec({0.1, 1.0, 10.0});
@@ -146,7 +147,7 @@ void bode_diagram(Report& r) {
   r.json("bode_gain_db", b.mag_db);
   r.json("bode_phase_deg", b.phase_deg);
   const ctl::Margins m = ctl::margin(L);
-  r.figure(program::bode_figure("fig6-4_bode_loop_6_1", "Bode: 1.5/(s - 0.5)", {ctl::bode(L)}, {"1.5/(s - 0.5)"}, &m));
+  r.figure(program::bode_figure("fig6-4_bode_loop_6_1", "Bode: 2/(s - 0.5)", {ctl::bode(L)}, {"2/(s - 0.5)"}, &m));
   r.conclusion({"the unstable pole 0.5 starts the phase at -180° and lifts it by +90° above its corner 0.5 rad/s; the gain "
                 "falls by 20 dB/decade there",
                 "不安定な極 0.5 のため位相は -180° から始まり、折点 0.5 rad/s より上で +90° 上がる。ゲインはそこから -20 dB/dec で下がる"});
@@ -155,33 +156,33 @@ void bode_diagram(Report& r) {
 // 6-5: the margins of the same loop: a gain margin below 1 although the closed loop is stable.
 void margins(Report& r) {
   r.section("6-5", {"Phase margin and gain margin (図 6-4)", "位相余裕、ゲイン余裕"});
-  r.text({"L(s) = 1.5/(s - 0.5) as the open loop of a unit negative feedback loop (図 6-3): gm = 1/|L(jω_cg)| where the "
+  r.text({"L(s) = 2/(s - 0.5) as the open loop of a unit negative feedback loop (図 6-3): gm = 1/|L(jω_cg)| where the "
           "phase is -180°, pm = 180° + ∠L(jω_cp) where |L| = 1 (margin, as MATLAB; allmargin lists every crossover):",
-          "L(s) = 1.5/(s - 0.5) を単位負帰還の開ループ (図 6-3) とする。gm = 1/|L(jω_cg)| (位相が -180° となる周波数)、"
+          "L(s) = 2/(s - 0.5) を単位負帰還の開ループ (図 6-3) とする。gm = 1/|L(jω_cg)| (位相が -180° となる周波数)、"
           "pm = 180° + ∠L(jω_cp) (|L| = 1 となる周波数)。margin は MATLAB と同じ、allmargin は全ての交点:"});
   const TransferFunction L = loop_6_1();
   const ctl::Margins m = ctl::margin(L);
   const ctl::AllMargins all = ctl::allmargin(L);
   r.value("margin_gm", {"gain margin gm", "ゲイン余裕 gm"}, m.gm);
   r.value("margin_gm_db", {"gain margin [dB]", "ゲイン余裕 [dB]"}, m.gm_db(), "dB");
-  r.value("margin_wcg", {"phase crossover ω_cg (L(0) = -3)", "位相交点 ω_cg (L(0) = -3)"}, m.wcg, "rad/s");
+  r.value("margin_wcg", {"phase crossover ω_cg (L(0) = -4)", "位相交点 ω_cg (L(0) = -4)"}, m.wcg, "rad/s");
   r.value("margin_pm", {"phase margin pm", "位相余裕 pm"}, m.pm, "deg");
   r.value("margin_wcp", {"gain crossover ω_cp", "ゲイン交点 ω_cp"}, m.wcp, "rad/s");
   r.json("margin_all_gm", all.gain_margins);
   r.json("margin_all_wcg", all.gm_frequencies);
   r.json("margin_all_pm", all.phase_margins);
   r.json("margin_all_wcp", all.pm_frequencies);
-  r.flag("margin_closed_loop_stable", {"closed loop 1/(s + 1)", "閉ループ 1/(s + 1)"}, all.stable, {"stable", "安定"},
+  r.flag("margin_closed_loop_stable", {"closed loop L/(1 + L)", "閉ループ L/(1 + L)"}, all.stable, {"stable", "安定"},
          {"unstable", "不安定"});
   r.integer("margin_open_loop_rhp_poles", {"open-loop poles with Re > 0", "開ループの不安定極の数"},
             (ctl::pole(L).real().array() > 0.0).count());
-  r.text({"|L(jω)| = 1 at ω = √2 with ∠L = -180° + atan(2√2), so pm = atan(2√2) ≈ 70.5°; the phase is -180° at ω = 0, "
-          "where |L(0)| = 3: gm = 1/3 (-9.5 dB). The usual reading (gm < 1: unstable) fails, because the open loop has an "
-          "unstable pole (Nyquist's criterion counts it): here gm = 1/3 says the gain may be lowered by the factor 3, to "
+  r.text({"|L(jω)| = 1 at ω = √3.75 with ∠L = -180° + atan(2√3.75), so pm = atan(2√3.75) ≈ 75.5°; the phase is -180° at "
+          "ω = 0, where |L(0)| = 4: gm = 1/4 (-12 dB). The usual reading (gm < 1: unstable) fails, because the open loop has "
+          "an unstable pole (Nyquist's criterion counts it): here gm = 1/4 says the gain may be lowered by the factor 4, to "
           "the stability limit K = 0.5 of 例 6-1.",
-          "|L(jω)| = 1 となるのは ω = √2、そこで ∠L = -180° + atan(2√2) なので pm = atan(2√2) ≈ 70.5°。位相が -180° となるのは "
-          "ω = 0 で |L(0)| = 3: gm = 1/3 (-9.5 dB)。「gm < 1 なら不安定」という読み方はここでは成り立たない: 開ループが不安定な極を"
-          "もつ (ナイキストの判別法ではその数を数える)。gm = 1/3 はゲインを 1/3 倍、すなわち例 6-1 の安定限界 K = 0.5 まで"
+          "|L(jω)| = 1 となるのは ω = √3.75、そこで ∠L = -180° + atan(2√3.75) なので pm = atan(2√3.75) ≈ 75.5°。位相が -180° "
+          "となるのは ω = 0 で |L(0)| = 4: gm = 1/4 (-12 dB)。「gm < 1 なら不安定」という読み方はここでは成り立たない: 開ループが"
+          "不安定な極をもつ (ナイキストの判別法ではその数を数える)。gm = 1/4 はゲインを 1/4 倍、すなわち例 6-1 の安定限界 K = 0.5 まで"
           "下げられることを表す。"},
          true);
   r.conclusion({"with an unstable open loop the margins must be read with Nyquist's criterion; here the closed loop is "
@@ -206,7 +207,7 @@ int main(int argc, char** argv) {
        {"eq6_5_7_gains", "例 6-3: the gains (K_P, K_I, K_D) = (1, 1, 1) of P (6-5), I (6-6), D (6-7) control"},
        {"eq6_8_10_error_formula, eq6_8_10_error_dcgain, eq6_8_10_error_simulated",
         "steady-state errors [P, I, D] (6-8)-(6-10): closed form, 1 - G_cl(0), 1 - y(40)"},
-       {"bode_L, bode_w, bode_gain_db, bode_phase_deg", "6-4: the loop 1.5/(s - 0.5) of 例 6-1 and its Bode data at ω = 0.1, 1, 10"},
+       {"bode_L, bode_w, bode_gain_db, bode_phase_deg", "6-4: the loop 2/(s - 0.5) of 例 6-1 and its Bode data at ω = 0.1, 1, 10"},
        {"margin_gm, margin_gm_db, margin_wcg, margin_pm, margin_wcp", "6-5: margin() of that loop (gm absolute and in dB, pm [deg], ω [rad/s])"},
        {"margin_all_gm, margin_all_wcg, margin_all_pm, margin_all_wcp", "allmargin(): every crossover"},
        {"margin_closed_loop_stable, margin_open_loop_rhp_poles", "the closed loop's stability and the open loop's unstable poles"},

@@ -179,8 +179,10 @@ void item4(const json& d, program::Report& out) {
     const ex06::BodeAnswer a = ex06::item4_bode(L, w);
     if (a.mag_db.size() != w.size() || a.phase_deg.size() != w.size())
       throw ctl::DimensionError("item 4: one gain and one phase per frequency expected");
-    json j{{"num", program::to_json(L.num)}, {"den", program::to_json(L.den)}, {"mag_db", program::to_json(a.mag_db)},
-           {"phase_deg", program::to_json(a.phase_deg)}, {"proper", a.proper}};
+    json j = program::to_json(L);
+    j["mag_db"] = program::to_json(a.mag_db);
+    j["phase_deg"] = program::to_json(a.phase_deg);
+    j["proper"] = a.proper;
     std::string m = "-";
     if (a.proper) {
       j["margins"] = {{"gm", program::to_json(a.margins.gm)}, {"gm_db", program::to_json(a.margins.gm_db())},

@@ -201,7 +201,8 @@ void item5(const json& d, program::Report& out) {
   const Eigen::Index n = p.A.rows();
   json designs = json::array();
   for (const Weight& w : weights(d)) {
-    const VectorXcd poles = ex08::item5_closed_loop_poles(p.A, p.b, w.q * MatrixXd::Identity(n, n), MatrixXd::Constant(1, 1, w.r));
+    const VectorXcd poles =
+        ctl::sort_roots(ex08::item5_closed_loop_poles(p.A, p.b, w.q * MatrixXd::Identity(n, n), MatrixXd::Constant(1, 1, w.r)));
     if (poles.size() != n) throw ctl::DimensionError("item 5: n closed-loop poles expected");
     out.complex_vector("", weight_label(w), poles);
     designs.push_back({{"q", w.q}, {"r", w.r}, {"poles", program::to_json(poles)}});

@@ -151,7 +151,7 @@ void item4(const json& d, program::Report& out) {
   out.text({"Q = " + fmt(q) + " I, r = " + fmt(r) + " (9-17):", "Q = " + fmt(q) + " I、r = " + fmt(r) + " (9-17):"});
   out.matrix("P", {"P (9-20)", "P (9-20)"}, a.P);
   out.matrix("L", {"L = Pc'/r (9-19)", "L = Pc'/r (9-19)"}, a.L);
-  out.complex_vector("poles", {"poles of A - Lc", "A - Lc の極"}, a.poles);
+  out.complex_vector("poles", {"poles of A - Lc", "A - Lc の極"}, ctl::sort_roots(a.poles));
 }
 
 }  // namespace

@@ -140,7 +140,13 @@ TEST(Ex06Solution, BodeValuesAndMargins) {
       const double diff = ph[k] - std::arg(g) * deg;
       EXPECT_NEAR(diff - 360.0 * std::round(diff / 360.0), 0.0, 1e-9) << L.dump();
     }
-    EXPECT_EQ(L["proper"].get<bool>(), n.size() <= d.size());
+    // proper: deg num <= deg den (the JSON may pad num with leading zeros to the length of den)
+    const auto degree = [](const std::vector<double>& p) {
+      std::size_t k = 0;
+      while (k + 1 < p.size() && p[k] == 0.0) ++k;
+      return p.size() - 1 - k;
+    };
+    EXPECT_EQ(L["proper"].get<bool>(), degree(n) <= degree(d)) << L.dump();
   }
   const auto margins = [&](std::size_t k) { return sys[k]["margins"]; };
   const auto all = [&](std::size_t k) { return sys[k]["all_margins"]; };

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "answer_checks.hpp"
 #include "json_values.hpp"
 #include "run_program.hpp"
 
@@ -92,8 +93,7 @@ TEST(Chapter10, Table101) {
 
 TEST(Chapter10, InternalModelInTheErrorTransferFunction) {
   const json& j = program();
-  EXPECT_EQ(vec(j["eq10_6_plant"]["num"]), std::vector<double>{1});
-  EXPECT_EQ(vec(j["eq10_6_plant"]["den"]), (std::vector<double>{1, 1}));
+  ctl_test::expect_tf(j["eq10_6_plant"], {1}, {1, 1});
   EXPECT_EQ(vec(j["eq10_5_model"]), (std::vector<double>{1, 0, 1}));  // y_d = sin t
   // E(s)/R(s) vanishes at the reference poles ±j (10-7): its numerator is the printed quotient
   // q₀s + q₁ times r(s) = s² + 1.

@@ -253,31 +253,31 @@ TEST(Chapter6, PIDControlErrors) {
   }
 }
 
-// 6-4, 6-5 on L = 1.5/(s - 0.5): |L(jω)| = 1.5/√(ω² + 1/4), ∠L = -180° + atan(2ω); |L| = 1 at ω = √2,
-// pm = atan(2√2); the phase is -180° only at ω = 0, gm = 1/|L(0)| = 1/3; the closed loop s + 1 is stable.
+// 6-4, 6-5 on L = 2/(s - 0.5): |L(jω)| = 2/√(ω² + 1/4), ∠L = -180° + atan(2ω); |L| = 1 at ω = √3.75,
+// pm = atan(2√3.75); the phase is -180° only at ω = 0, gm = 1/|L(0)| = 1/4; the closed loop s + 1.5 is stable.
 TEST(Chapter6, BodeAndMarginsOfTheLoop61) {
   const json j = ctl_test::run_json("ch06_output_feedback");
-  expect_tf(j["bode_L"], {1.5}, {1, -0.5});
+  expect_tf(j["bode_L"], {2}, {1, -0.5});
   const std::vector<double> w = vec(j["bode_w"]), mag = vec(j["bode_gain_db"]), ph = vec(j["bode_phase_deg"]);
   ASSERT_EQ(w.size(), 3u);
   ASSERT_EQ(mag.size(), 3u);
   ASSERT_EQ(ph.size(), 3u);
   const double deg = 180.0 / kPi;
   for (std::size_t k = 0; k < w.size(); ++k) {
-    EXPECT_NEAR(mag[k], 20.0 * std::log10(1.5 / std::sqrt(w[k] * w[k] + 0.25)), 1e-9) << w[k];
+    EXPECT_NEAR(mag[k], 20.0 * std::log10(2.0 / std::sqrt(w[k] * w[k] + 0.25)), 1e-9) << w[k];
     EXPECT_NEAR(ph[k], -180.0 + std::atan(2.0 * w[k]) * deg, 1e-9) << w[k];
   }
-  EXPECT_NEAR(num(j["margin_wcp"]), std::sqrt(2.0), 1e-12);
-  EXPECT_NEAR(num(j["margin_pm"]), std::atan(2.0 * std::sqrt(2.0)) * deg, 1e-9);
+  EXPECT_NEAR(num(j["margin_wcp"]), std::sqrt(3.75), 1e-12);
+  EXPECT_NEAR(num(j["margin_pm"]), std::atan(2.0 * std::sqrt(3.75)) * deg, 1e-9);
   EXPECT_EQ(num(j["margin_wcg"]), 0.0);
-  EXPECT_NEAR(num(j["margin_gm"]), 1.0 / 3.0, 1e-14);
-  EXPECT_NEAR(num(j["margin_gm_db"]), 20.0 * std::log10(1.0 / 3.0), 1e-12);
+  EXPECT_NEAR(num(j["margin_gm"]), 0.25, 1e-14);
+  EXPECT_NEAR(num(j["margin_gm_db"]), 20.0 * std::log10(0.25), 1e-12);
   EXPECT_EQ(vec(j["margin_all_wcg"]), std::vector<double>{0.0});
   ASSERT_EQ(vec(j["margin_all_gm"]).size(), 1u);
-  EXPECT_NEAR(vec(j["margin_all_gm"])[0], 1.0 / 3.0, 1e-14);
+  EXPECT_NEAR(vec(j["margin_all_gm"])[0], 0.25, 1e-14);
   ASSERT_EQ(vec(j["margin_all_wcp"]).size(), 1u);
-  EXPECT_NEAR(vec(j["margin_all_wcp"])[0], std::sqrt(2.0), 1e-12);
-  EXPECT_NEAR(vec(j["margin_all_pm"])[0], std::atan(2.0 * std::sqrt(2.0)) * deg, 1e-9);
+  EXPECT_NEAR(vec(j["margin_all_wcp"])[0], std::sqrt(3.75), 1e-12);
+  EXPECT_NEAR(vec(j["margin_all_pm"])[0], std::atan(2.0 * std::sqrt(3.75)) * deg, 1e-9);
   EXPECT_TRUE(j["margin_closed_loop_stable"].get<bool>());
   EXPECT_EQ(j["margin_open_loop_rhp_poles"].get<int>(), 1);
 }
