@@ -1,9 +1,7 @@
 // The exercise programs as a student runs them: the skeletons show every item open with its
 // hint, the driver's options (--item, --input, --json, --help) behave, one item's error does not
 // stop the others; and the reference solutions on the lecture's data reproduce the lecture's
-// numbers: for 演習1 .. 5 against closed forms computed here, for 演習8 the closed forms of 8-1
-// and the values the chapter program ch08_regulator prints for 演習8-2 .. 8-6 (the program tests
-// hold those to the lecture).
+// numbers: for 演習1 .. 5 against closed forms computed here (演習6 .. 10: test_solutions_6_10.cpp).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -94,55 +92,6 @@ TEST_P(Skeleton, OptionsOfTheDriver) {
 
 INSTANTIATE_TEST_SUITE_P(Exercises, Skeleton, ::testing::Values("ex01", "ex02", "ex03", "ex04", "ex05", "ex06", "ex07", "ex08", "ex09", "ex10"));
 
-// 演習8-1 on the lecture's data: |sI - A| = (s + 1)(s² + 9); cA = -c, so y = e^{-t} y(0): from
-// x(0) = (1, 0, 0) y = 9e^{-t}, from (0, 1, 0) y = 0; the step gives y = 1 - e^{-t}, u = 5 sin t
-// gives y = 2.5(sin t - cos t + e^{-t}) (G(s) = 1/(s + 1)).
-TEST(Ex08Solution, Exercise81ClosedForms) {
-  if (!have("ex08_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json j = ctl_test::run_json("ex08_solution", {"--item", "1"})["items"]["1"];
-  ASSERT_EQ(j["status"], "answered");
-  const std::vector<double> p = vec(j["charpoly"]), want{1, 1, 9, 9};
-  ASSERT_EQ(p.size(), 4u);
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(p[i], want[i], 1e-13);
-  const std::vector<double> t = vec(j["t"]);
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    const double s = t[k];
-    EXPECT_NEAR(vec(j["initial"][0]["y"])[k], 9.0 * std::exp(-s), 1e-10);
-    EXPECT_NEAR(vec(j["initial"][1]["y"])[k], 0.0, 1e-10);
-    EXPECT_NEAR(vec(j["step"]["y"])[k], 1.0 - std::exp(-s), 1e-10);
-    EXPECT_NEAR(vec(j["sine"]["y"])[k], 2.5 * (std::sin(s) - std::cos(s) + std::exp(-s)), 1e-5);
-  }
-}
-
-// 演習8-2 .. 8-6: the same gains, Riccati solutions and poles as the chapter program.
-TEST(Ex08Solution, SameNumbersAsTheChapterProgram) {
-  if (!have("ex08_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json ch = ctl_test::run_json("ch08_regulator");
-  const json ex = ctl_test::run_json("ex08_solution")["items"];
-  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
-  const char* sets[] = {"m1", "m3"};
-  for (int k = 0; k < 2; ++k) {
-    EXPECT_LT(max_abs(mat(ex["2"]["gains"][k]["K"]) - mat(ch[std::string("ex8_2_") + sets[k] + "_K_acker"])), 1e-9) << sets[k];
-    EXPECT_NEAR(num(ex["3"]["runs"][k]["peak_u"]), num(ch[std::string("ex8_3_") + sets[k] + "_peak_u"]), 1e-9) << sets[k];
-    EXPECT_NEAR(num(ex["3"]["runs"][k]["peak_y"]), num(ch[std::string("ex8_3_") + sets[k] + "_peak_y"]), 1e-9) << sets[k];
-  }
-  const char* weights[] = {"w1", "w2", "w3"};
-  for (int k = 0; k < 3; ++k) {
-    const std::string w = weights[k];
-    EXPECT_LT(max_abs(mat(ex["4"]["designs"][k]["K"]) - mat(ch["ex8_4_" + w + "_K"])), 1e-9 * std::max(1.0, max_abs(mat(ch["ex8_4_" + w + "_K"]))));
-    EXPECT_LT(max_abs(mat(ex["4"]["designs"][k]["P"]) - mat(ch["ex8_4_" + w + "_P"])), 1e-9 * std::max(1.0, max_abs(mat(ch["ex8_4_" + w + "_P"]))));
-    const auto got = ctl_test::cvec(ex["5"]["designs"][k]["poles"]), want = ctl_test::cvec(ch["ex8_5_" + w + "_poles"]);
-    ASSERT_EQ(got.size(), want.size());
-    for (const auto& z : want) {
-      double best = INFINITY;
-      for (const auto& g : got) best = std::min(best, std::abs(g - z));
-      EXPECT_LT(best, 1e-8 * std::max(1.0, std::abs(z))) << w;
-    }
-    // the chapter program integrates on a longer grid; on 0 .. 15 s the peak of |u| is at t = 0 for both
-    EXPECT_NEAR(num(ex["6"]["runs"][k]["peak_u"]), num(ch["ex8_6_" + w + "_peak_u"]), 1e-9 * num(ch["ex8_6_" + w + "_peak_u"])) << w;
-  }
-}
-
 // An item whose data is wrong reports an error; the other items still answer.
 TEST(Ex08Solution, AnErrorStaysInItsItem) {
   if (!have("ex08_solution")) GTEST_SKIP() << "no solutions/ in this course";
@@ -157,145 +106,6 @@ TEST(Ex08Solution, AnErrorStaysInItsItem) {
     EXPECT_NE(j["items"][id]["message"].get<std::string>().find("weight"), std::string::npos) << id;
   }
   for (const char* id : {"1", "2", "3"}) EXPECT_EQ(j["items"][id]["status"], "answered") << id;
-}
-
-// 演習9 on the lecture's data (the system of 演習8-2): the observer gains make |sI - (A - Lc)| =
-// (s + 1)^4 and (s + 3)^4 and are the chapter program's; the estimation error norms and the
-// peaks of the observer-based regulators (every pairing of K and L poles -1, -3, 30 s) are the
-// numbers ch09_observer prints for 演習9-1 and 9-2.
-TEST(Ex09Solution, SameNumbersAsTheChapterProgram) {
-  if (!have("ex09_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json ch = ctl_test::run_json("ch09_observer");
-  const json ex = ctl_test::run_json("ex09_solution")["items"];
-  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
-  MatrixXd A(4, 4), c(1, 4);
-  A << 0, 1, 3, -1, 0, -1, -2, 2, -1, 0, -2, -1, -1, 0, -3, 0;
-  c << 1, 0, 0, 0;
-  const char* sets[] = {"m1", "m3"};
-  const double poles[] = {-1.0, -3.0};
-  for (int k = 0; k < 2; ++k) {
-    const MatrixXd L = mat(ex["1"]["gains"][k]["L"]);
-    ASSERT_EQ(L.rows(), 4);
-    ASSERT_EQ(L.cols(), 1);
-    EXPECT_LT(max_abs(L - mat(ch[std::string("eq9_4_") + sets[k] + "_L"])), 1e-9 * std::max(1.0, max_abs(L))) << sets[k];
-    // |sI - (A - Lc)| = (s - p)^4 = s^4 - 4p s^3 + 6p^2 s^2 - 4p^3 s + p^4
-    const double p = poles[k];
-    const std::vector<double> want{1, -4 * p, 6 * p * p, -4 * p * p * p, p * p * p * p};
-    const MatrixXd F = A - L * c;
-    Eigen::VectorXd coeffs = Eigen::VectorXd::Zero(5);
-    {
-      // Faddeev-LeVerrier on the 4 x 4 F
-      MatrixXd M = MatrixXd::Identity(4, 4);
-      coeffs(0) = 1.0;
-      for (int i = 1; i <= 4; ++i) {
-        const MatrixXd FM = F * M;
-        coeffs(i) = -FM.trace() / i;
-        M = FM + coeffs(i) * MatrixXd::Identity(4, 4);
-      }
-    }
-    for (int i = 0; i < 5; ++i) EXPECT_NEAR(coeffs(i), want[i], 1e-8 * std::max(1.0, std::abs(want[i]))) << sets[k] << " s^" << 4 - i;
-    const std::vector<double> got = vec(ex["2"]["runs"][k]["error_norm"]), chn = vec(ch[std::string("eq9_5_") + sets[k] + "_error_norm"]);
-    ASSERT_EQ(got.size(), chn.size());
-    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], chn[i], 1e-9 * std::max(1.0, chn[i])) << sets[k] << " #" << i;
-  }
-  // the error dies out, far faster with poles -3: ‖e‖ at t = 1, 2, 5, 10 is about 5.1, 8.2, 3.5, 0.14
-  // with poles -1 and 3.4, 0.17, 1.3e-3, 3.8e-9 with -3
-  const std::vector<double> e1 = vec(ex["2"]["runs"][0]["error_norm"]), e3 = vec(ex["2"]["runs"][1]["error_norm"]);
-  ASSERT_EQ(e1.size(), 4u);
-  ASSERT_EQ(e3.size(), 4u);
-  EXPECT_LT(e1[3], 0.05 * e1[1]);
-  EXPECT_LT(e3[3], 1e-8);
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_LT(e3[i], e1[i]) << i;
-  const char* pairs[] = {"K1_L1", "K1_L3", "K3_L1", "K3_L3"};
-  ASSERT_EQ(ex["3"]["runs"].size(), 4u);
-  for (int k = 0; k < 4; ++k) {
-    const std::string key = std::string("ex9_2_") + pairs[k];
-    EXPECT_NEAR(num(ex["3"]["runs"][k]["peak_y"]), num(ch[key + "_peak_y"]), 1e-9 * std::max(1.0, num(ch[key + "_peak_y"]))) << key;
-    EXPECT_NEAR(num(ex["3"]["runs"][k]["peak_u"]), num(ch[key + "_peak_u"]), 1e-9 * std::max(1.0, num(ch[key + "_peak_u"]))) << key;
-  }
-}
-
-// 演習10 on the lecture's data: the same internal models, gains (u = -Kz), closed-loop poles and
-// simulated errors as the chapter program ch10_servo (plants 2/(s² ± s + 1), y_d = 3, 2t, sin t,
-// poles -2, -3, -4 (, -5), 20 s with dt = 1 ms); every error vanishes (the internal model).
-TEST(Ex10Solution, SameNumbersAsTheChapterProgram) {
-  if (!have("ex10_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json ch = ctl_test::run_json("ch10_servo");
-  const json ex = ctl_test::run_json("ex10_solution")["items"];
-  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
-  ASSERT_EQ(ex["1"]["models"].size(), 3u);
-  ASSERT_EQ(ex["2"]["designs"].size(), 6u);
-  ASSERT_EQ(ex["3"]["runs"].size(), 6u);
-  const char* plants[] = {"ex10_1", "ex10_2"};
-  const char* refs[] = {"step", "ramp", "sine"};
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const std::string key = std::string(plants[i]) + "_" + refs[j];
-      const json& d = ex["2"]["designs"][3 * i + j];
-      const std::vector<double> model = vec(ex["1"]["models"][j]["model"]), chm = vec(ch[key + "_model"]);
-      ASSERT_EQ(model.size(), chm.size()) << key;
-      for (std::size_t k = 0; k < model.size(); ++k) EXPECT_NEAR(model[k], chm[k], 1e-14) << key;
-      const MatrixXd K = mat(d["K"]);
-      const std::vector<double> chK = vec(ch[key + "_K"]);
-      ASSERT_EQ(static_cast<std::size_t>(K.cols()), chK.size()) << key;
-      for (std::size_t k = 0; k < chK.size(); ++k)
-        EXPECT_NEAR(K(0, static_cast<Eigen::Index>(k)), chK[k], 1e-9 * std::max(1.0, std::abs(chK[k]))) << key;
-      const auto got = ctl_test::cvec(d["poles"]), want = ctl_test::cvec(ch[key + "_poles"]);
-      ASSERT_EQ(got.size(), want.size()) << key;
-      for (const auto& z : want) {
-        double best = INFINITY;
-        for (const auto& g : got) best = std::min(best, std::abs(g - z));
-        EXPECT_LT(best, 1e-6 * std::max(1.0, std::abs(z))) << key;
-      }
-      const json& r = ex["3"]["runs"][3 * i + j];
-      EXPECT_NEAR(num(r["final_error"]), num(ch[key + "_final_error"]), 1e-9) << key;
-      EXPECT_NEAR(num(r["tail_error"]), num(ch[key + "_tail_error"]), 1e-9) << key;
-      EXPECT_LT(std::abs(num(r["final_error"])), 1e-6) << key;
-      EXPECT_LT(num(r["tail_error"]), 1e-6) << key;
-    }
-}
-
-// 演習7 on the lecture's data: the ranks, verdicts, transfer functions, orders and poles of the
-// chapter program ch07_controllability_observability (held to the lecture by its program test:
-// |sI - A| = (s - 1)(s + 1)²(s + 2)).
-TEST(Ex07Solution, SameNumbersAsTheChapterProgram) {
-  if (!have("ex07_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json ch = ctl_test::run_json("ch07_controllability_observability");
-  const json ex = ctl_test::run_json("ex07_solution")["items"];
-  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
-  for (int k = 0; k < 2; ++k) {
-    const std::string bk = "ex7_1_b" + std::to_string(k + 1), ck = "ex7_2_c" + std::to_string(k + 1);
-    EXPECT_EQ(ex["1"]["pairs"][k]["rank"].get<int>(), ch[bk + "_rank"].get<int>()) << bk;
-    EXPECT_EQ(ex["1"]["pairs"][k]["controllable"].get<bool>(), ch[bk + "_controllable"].get<bool>()) << bk;
-    EXPECT_EQ(ex["2"]["pairs"][k]["rank"].get<int>(), ch[ck + "_rank"].get<int>()) << ck;
-    EXPECT_EQ(ex["2"]["pairs"][k]["observable"].get<bool>(), ch[ck + "_observable"].get<bool>()) << ck;
-  }
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) {
-      const std::string key = "ex7_3_c" + std::to_string(i + 1) + "b" + std::to_string(j + 1);
-      const json& p = ex["3"]["pairs"][2 * i + j];
-      for (std::complex<double> s : {std::complex<double>(0.3, 0.9), std::complex<double>(-1.4, 2.2), std::complex<double>(3.0, 0.1)}) {
-        const std::complex<double> want = tf_at(ch[key], s);
-        EXPECT_LT(std::abs(tf_at(p["raw"], s) - want), 1e-9 * std::max(1.0, std::abs(want))) << key;
-        EXPECT_LT(std::abs(tf_at(p["minimal"], s) - want), 1e-7 * std::max(1.0, std::abs(want))) << key;
-      }
-      EXPECT_EQ(vec(p["raw"]["den"]).size(), 5u) << key;
-      EXPECT_EQ(vec(p["minimal"]["den"]).size(), static_cast<std::size_t>(ch[key + "_order"].get<int>() + 1)) << key;
-      const auto got = ctl_test::cvec(ex["4"]["pairs"][2 * i + j]["from_tf"]), want = ctl_test::cvec(ch[key + "_poles"]);
-      ASSERT_EQ(got.size(), want.size()) << key;
-      for (const auto& z : want) {
-        double best = INFINITY;
-        for (const auto& g : got) best = std::min(best, std::abs(g - z));
-        EXPECT_LT(best, 1e-6) << key;
-      }
-      const auto eig = ctl_test::cvec(ex["4"]["pairs"][2 * i + j]["from_A"]);
-      ASSERT_EQ(eig.size(), 4u);
-      for (const auto& z : ctl_test::cvec(ch["ex7_4_poles"])) {
-        double best = INFINITY;
-        for (const auto& g : eig) best = std::min(best, std::abs(g - z));
-        EXPECT_LT(best, 1e-7) << key;  // the double root -1 splits by about 1e-8
-      }
-    }
 }
 
 // The computed roots of p with Re > 0 (beyond rounding).
@@ -469,63 +279,6 @@ TEST(Ex04Solution, Exercise42And43ClosedForms) {
   EXPECT_NEAR(num(info["overshoot"]), 100.0 * std::exp(-pi / r3), 1e-3);
   EXPECT_NEAR(num(info["peak_time"]), pi / (r3 / 2), 1e-3);
   EXPECT_NEAR(num(info["peak"]), 1.0 + std::exp(-pi / r3), 1e-5);
-}
-
-// 演習6 on the lecture's data: the numbers of the chapter program ch06_output_feedback (held to the
-// lecture by its program test): the closed-loop poles 0.5 - K of example 6-1 and the errors (6-4)
-// (K - 1.5)/(K - 0.5), the errors (6-8)-(6-10) of P (K_P = 1, 4), I and D control, the PID loop
-// K_P = K_I = 10 (10/(s + 10) after the cancellation), and the Bode data and margins of 演習6-4.
-TEST(Ex06Solution, SameNumbersAsTheChapterProgram) {
-  if (!have("ex06_solution")) GTEST_SKIP() << "no solutions/ in this course";
-  const json ch = ctl_test::run_json("ch06_output_feedback");
-  const json ex = ctl_test::run_json("ex06_solution")["items"];
-  for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
-  const json& loops1 = ex["1"]["loops"];
-  ASSERT_EQ(loops1.size(), 6u);
-  const std::vector<double> ch_K = vec(ch["ex6_1_K"]), ch_poles = vec(ch["ex6_1_poles"]);
-  for (const json& L : loops1)
-    for (std::size_t k = 0; k < ch_K.size(); ++k)
-      if (L["K"].get<double>() == ch_K[k]) {
-        EXPECT_NEAR(ctl_test::cvec(L["poles"]).at(0).real(), ch_poles[k], 1e-12) << ch_K[k];
-      }
-  EXPECT_FALSE(loops1[0]["stable"].get<bool>());
-  EXPECT_TRUE(std::isnan(loops1[0]["steady_state_error"].get<double>()));  // unstable: no steady state
-  const std::vector<double> e62 = vec(ch["ex6_2_error_formula"]);
-  for (std::size_t k = 0; k < e62.size(); ++k) EXPECT_NEAR(loops1[k + 1]["steady_state_error"].get<double>(), e62[k], 1e-12) << k;
-  const json& loops2 = ex["2"]["loops"];
-  ASSERT_EQ(loops2.size(), 7u);
-  const std::vector<double> e63 = vec(ch["ex6_3_error_formula"]);
-  for (std::size_t k = 0; k < e63.size(); ++k) EXPECT_NEAR(loops2[k]["steady_state_error"].get<double>(), e63[k], 1e-12) << k;
-  for (std::complex<double> s : {std::complex<double>(0.3, 0.9), std::complex<double>(-1.4, 2.2)})
-    EXPECT_LT(std::abs(tf_at(loops2[6]["T"], s) - tf_at(ch["ex6_3_pid_T"], s)), 1e-12);
-  const auto p = ctl_test::cvec(loops2[6]["poles"]);
-  ASSERT_EQ(p.size(), 1u);  // -1 cancels
-  EXPECT_NEAR(p[0].real(), -10.0, 1e-9);
-  EXPECT_EQ(loops2[6]["steady_state_error"].get<double>(), ch["ex6_3_pid_error"].get<double>());
-  const json& sys = ex["4"]["systems"];
-  ASSERT_EQ(sys.size(), 7u);
-  const char* names[] = {"int", "diff", "lag1", "lead1", "second", "second_zero", "third"};
-  for (std::size_t k = 0; k < 7; ++k) {
-    const std::string n = names[k];
-    const std::vector<double> g = vec(sys[k]["mag_db"]), chg = vec(ch["ex6_4_" + n + "_gain_db"]);
-    const std::vector<double> ph = vec(sys[k]["phase_deg"]), chph = vec(ch["ex6_4_" + n + "_phase_deg"]);
-    ASSERT_EQ(g.size(), chg.size()) << n;
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      EXPECT_NEAR(g[i], chg[i], 1e-9) << n;
-      EXPECT_NEAR(ph[i], chph[i], 1e-9) << n;
-    }
-    EXPECT_EQ(sys[k]["proper"].get<bool>(), ch["ex6_5_" + n + "_proper"].get<bool>()) << n;
-    if (!sys[k]["proper"].get<bool>()) continue;
-    for (const char* m : {"gm", "pm", "wcg", "wcp"}) {
-      const json& mine = sys[k]["margins"][m];
-      const json& theirs = ch["ex6_5_" + n + "_" + m];
-      if (theirs.is_number()) {
-        EXPECT_NEAR(num(mine), num(theirs), 1e-9) << n << " " << m;
-      } else {
-        EXPECT_EQ(mine, theirs) << n << " " << m;
-      }
-    }
-  }
 }
 
 // 演習1 on the lecture's data: 2¹⁰⁰ exactly and as a double, N[2¹⁰⁰, 2], π/2, the complex powers

@@ -1,5 +1,5 @@
 // The chapter programs 8 (regulator) and 9 (observer) run with --json, and their output holds the
-// lecture's numbers and the exercise results. Every expected value is computed here on its own
+// lecture's numbers (the answers of 演習8, 9: tests/exercises/test_solutions_6_10.cpp). Every expected value is computed here on its own
 // route: closed forms from the lecture, characteristic polynomials by the Faddeev-LeVerrier
 // recursion, matrix exponentials by Eigen's MatrixFunctions module, Riccati residuals of the JSON
 // matrices — never the program's route through the ctl library.
@@ -14,6 +14,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
+#include "answer_checks.hpp"
 #include "json_values.hpp"
 #include "run_program.hpp"
 
@@ -21,10 +22,18 @@ namespace {
 
 using nlohmann::json;
 using cd = std::complex<double>;
+using ctl_test::ackermann;
+using ctl_test::charpoly;
+using ctl_test::conv;
 using ctl_test::cvec;
+using ctl_test::expect_poly;
+using ctl_test::expect_same_set;
 using ctl_test::mat;
 using ctl_test::num;
 using ctl_test::polyval;
+using ctl_test::quadratic_integral;
+using ctl_test::repeated_root;
+using ctl_test::trajectory;
 using ctl_test::vec;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -33,104 +42,14 @@ using Eigen::VectorXd;
 
 // --- independent computations ---------------------------------------------------------------------
 
-// det(sI - M) in descending powers by the Faddeev-LeVerrier recursion
-// N₁ = I, c_{n-k} = -tr(M N_k)/k, N_{k+1} = M N_k + c_{n-k} I.
-std::vector<double> charpoly(const MatrixXd& M) {
-  const Eigen::Index n = M.rows();
-  std::vector<double> c(static_cast<std::size_t>(n + 1), 0.0);
-  c[0] = 1.0;
-  MatrixXd N = MatrixXd::Identity(n, n);
-  for (Eigen::Index k = 1; k <= n; ++k) {
-    const MatrixXd MN = M * N;
-    c[static_cast<std::size_t>(k)] = -MN.trace() / static_cast<double>(k);
-    N = MN + c[static_cast<std::size_t>(k)] * MatrixXd::Identity(n, n);
-  }
-  return c;
-}
-
-std::vector<double> conv(const std::vector<double>& a, const std::vector<double>& b) {
-  std::vector<double> out(a.size() + b.size() - 1, 0.0);
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t k = 0; k < b.size(); ++k) out[i + k] += a[i] * b[k];
-  return out;
-}
-
-// (s - p)^n.
-std::vector<double> repeated_root(double p, int n) {
-  std::vector<double> out{1.0};
-  for (int k = 0; k < n; ++k) out = conv(out, {1.0, -p});
-  return out;
-}
-
-// Coefficient-wise comparison relative to max(1, |want_k|).
-void expect_poly(const std::vector<double>& got, const std::vector<double>& want, double tol, const std::string& what) {
-  ASSERT_EQ(got.size(), want.size()) << what;
-  for (std::size_t k = 0; k < want.size(); ++k)
-    EXPECT_NEAR(got[k], want[k], tol * std::max(1.0, std::abs(want[k]))) << what << ", coefficient " << k;
-}
-
-void expect_same_set(std::vector<cd> got, const std::vector<cd>& want, double tol) {
-  ASSERT_EQ(got.size(), want.size());
-  for (const cd& w : want) {
-    std::size_t best = 0;
-    for (std::size_t k = 1; k < got.size(); ++k)
-      if (std::abs(got[k] - w) < std::abs(got[best] - w)) best = k;
-    EXPECT_LE(std::abs(got[best] - w), tol) << "expected value " << w << " not found";
-    got.erase(got.begin() + static_cast<std::ptrdiff_t>(best));
-  }
-}
-
 double max_abs(const MatrixXd& M) { return M.cwiseAbs().maxCoeff(); }
 
-MatrixXd plant4_A() {
-  MatrixXd A(4, 4);
-  A << 0, 1, 3, -1, 0, -1, -2, 2, -1, 0, -2, -1, -1, 0, -3, 0;
-  return A;
-}
-const Eigen::Vector4d kB4(0, 0, 1, 0);
-const Eigen::RowVector4d kC4(1, 0, 0, 0);
-
-// The initial state of the 4-state exercises: it excites the unstable mode e^t, whose left
-// eigenvector is w = (0 0 1 -1).
-const Eigen::Vector4d kX0(1, 0, 1, 0);
-
-// Ackermann's formula written out: K = e_nᵀ ctrb(A, b)⁻¹ ∏(A - pᵢI).
-MatrixXd ackermann(const MatrixXd& A, const VectorXd& b, const std::vector<double>& poles) {
-  const Eigen::Index n = A.rows();
-  MatrixXd Ct(n, n), phi = MatrixXd::Identity(n, n);
-  VectorXd x = b;
-  for (Eigen::Index k = 0; k < n; ++k) {
-    Ct.col(k) = x;
-    x = A * x;
-  }
-  for (double p : poles) phi = phi * (A - p * MatrixXd::Identity(n, n));
-  return Ct.transpose().fullPivLu().solve(VectorXd::Unit(n, n - 1)).transpose() * phi;
-}
-
-// ∫₀^∞ x'Wx dt along x' = Fx from x0 (F stable): x0'Xx0 with F'X + XF + W = 0, solved as the
-// Kronecker system (I ⊗ F' + F' ⊗ I) vec X = -vec W.
-double quadratic_integral(const MatrixXd& F, const MatrixXd& W, const VectorXd& x0) {
-  const Eigen::Index n = F.rows();
-  MatrixXd Kr = MatrixXd::Zero(n * n, n * n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index k = 0; k < n; ++k) {
-      Kr.block(i * n, k * n, n, n) += (i == k ? 1.0 : 0.0) * F.transpose();
-      Kr.block(i * n, k * n, n, n) += F(k, i) * MatrixXd::Identity(n, n);
-    }
-  const VectorXd w = Eigen::Map<const VectorXd>(W.data(), n * n);
-  const VectorXd xv = Kr.fullPivLu().solve(-w);
-  const MatrixXd X = Eigen::Map<const MatrixXd>(xv.data(), n, n);
-  return x0.dot(X * x0);
-}
-
-// Samples of e^{Ft}x0 on t = 0, dt, ..., t_end (by powers of e^{F dt}).
-std::vector<VectorXd> trajectory(const MatrixXd& F, const VectorXd& x0, double t_end, double dt) {
-  const MatrixXd Phi = (F * dt).exp();
-  std::vector<VectorXd> xs{x0};
-  const auto n = static_cast<int>(std::lround(t_end / dt));
-  for (int k = 0; k < n; ++k) xs.push_back(Phi * xs.back());
-  return xs;
-}
+// The example (8-6) measured by y = x₁, the runs' initial state and the observer pole of chapter 9.
+MatrixXd example_8_6_A() { return (MatrixXd(2, 2) << 0, 1, 1, 2).finished(); }
+const Eigen::Vector2d kB(0, 1);
+const Eigen::RowVector2d kC(1, 0);
+const Eigen::Vector2d kX0(1, 1);
+constexpr double kObserverPole = -4.0;
 
 // --- chapter 8 ------------------------------------------------------------------------------------
 
@@ -218,142 +137,6 @@ TEST_F(Chapter8, ScalarLqrClosedFormAndCost) {
   for (double c : vec(j()["eq8_15_cost"])) EXPECT_LT(Jf[0], c);
 }
 
-TEST_F(Chapter8, Exercise81UndampedModeUnobservable) {
-  MatrixXd A(3, 3);
-  A << 0, 1, 0, 0, 0, 1, -9, -9, -1;
-  const Eigen::Vector3d b(0, 0, 1);
-  const Eigen::RowVector3d c(9, 0, 1);
-  const std::vector<double> p = charpoly(A);  // (s + 1)(s² + 9)
-  expect_poly(p, {1, 1, 9, 9}, 1e-14, "Faddeev-LeVerrier");
-  expect_poly(vec(j()["ex8_1_charpoly"]), p, 1e-14, "printed |sI - A|");
-  expect_same_set(cvec(j()["ex8_1_poles"]), {-1.0, cd(0, 3), cd(0, -3)}, 1e-12);
-  // c(sI - A)⁻¹b = (s² + 9)/((s + 1)(s² + 9)) = 1/(s + 1)
-  for (cd s : {cd(0.3, 0.7), cd(-1.7, 2.1), cd(2.5, -0.4)}) {
-    const json& G = j()["ex8_1_G_minreal"];
-    EXPECT_NEAR(std::abs(polyval(vec(G["num"]), s) / polyval(vec(G["den"]), s) - 1.0 / (s + 1.0)), 0.0, 1e-10);
-  }
-  EXPECT_EQ(vec(j()["ex8_1_G_minreal"]["den"]).size(), 2u);
-  EXPECT_EQ(j()["ex8_1_obsv_rank"].get<int>(), 1);
-  EXPECT_LT(max_abs(mat(j()["ex8_1_cA"]) + c), 1e-15);  // cA = -c
-  // Responses at t = 1, 2, 5, 10: y in closed form (ẏ = -y + u), x₁ by e^{At} or partial fractions.
-  const std::vector<double> t = vec(j()["ex8_1_t"]);
-  ASSERT_EQ(t, (std::vector<double>{1, 2, 5, 10}));
-  MatrixXd Ab = MatrixXd::Zero(5, 5);  // [x; sin t; cos t] for u = 5 sin t
-  Ab.topLeftCorner(3, 3) = A;
-  Ab.block(0, 3, 3, 1) = 5.0 * b;
-  Ab(3, 4) = 1.0;
-  Ab(4, 3) = -1.0;
-  VectorXd z0 = VectorXd::Zero(5);
-  z0(4) = 1.0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const double s = t[i];
-    const MatrixXd E = (A * s).exp();
-    EXPECT_NEAR(vec(j()["ex8_1_initial_100_y"])[i], 9.0 * std::exp(-s), 1e-11);
-    EXPECT_NEAR(vec(j()["ex8_1_initial_100_x1"])[i], E(0, 0), 1e-11);
-    EXPECT_NEAR(vec(j()["ex8_1_initial_010_y"])[i], 0.0, 1e-11);
-    EXPECT_NEAR(vec(j()["ex8_1_initial_010_x1"])[i], E(0, 1), 1e-11);
-    EXPECT_NEAR(vec(j()["ex8_1_step_y"])[i], 1.0 - std::exp(-s), 1e-11);
-    // X₁ = 1/(s(s + 1)(s² + 9)) = 1/9·1/s - 1/10·1/(s + 1) + (-s/90 - 1/10)/(s² + 9)
-    EXPECT_NEAR(vec(j()["ex8_1_step_x1"])[i], 1.0 / 9 - std::exp(-s) / 10 - std::cos(3 * s) / 90 - std::sin(3 * s) / 30, 1e-11);
-    EXPECT_NEAR(vec(j()["ex8_1_sine_y"])[i], 2.5 * (std::sin(s) - std::cos(s) + std::exp(-s)), 1e-6);
-    EXPECT_NEAR(vec(j()["ex8_1_sine_x1"])[i], ((Ab * s).exp() * z0)(0), 1e-6);
-  }
-  // the undamped part -cos(3t)/90 - sin(3t)/30 of the step response: amplitude √10/90
-  EXPECT_NEAR(num(j()["ex8_1_step_x1_swing"]), 2.0 * std::sqrt(10.0) / 90.0, 1e-5);
-}
-
-TEST_F(Chapter8, Exercise82PolePlacement) {
-  const MatrixXd A = plant4_A();
-  expect_poly(vec(j()["ex8_2_charpoly_open"]), charpoly(A), 1e-13, "|sI - A|");
-  EXPECT_TRUE(j()["ex8_2_controllable"].get<bool>());
-  const Eigen::RowVector4d w(0, 0, 1, -1);
-  EXPECT_EQ(max_abs(w * A - w), 0.0);
-  EXPECT_EQ(num(j()["ex8_2_left_eigenvector_residual"]), 0.0);
-  EXPECT_EQ(num(j()["ex8_2_unstable_mode_in_x0"]), w.dot(kX0));
-  const VectorXd x0 = kX0;
-  std::vector<double> settle;
-  for (const auto& [d, pole] : std::vector<std::pair<std::string, double>>{{"m1", -1.0}, {"m3", -3.0}}) {
-    const MatrixXd K = mat(j()["ex8_2_" + d + "_K_acker"]);
-    ASSERT_EQ(K.rows(), 1);
-    ASSERT_EQ(K.cols(), 4);
-    // The single-input gain is unique: |sI - (A - bK)| = (s - p)⁴ decides it.
-    const std::vector<double> want = repeated_root(pole, 4);
-    expect_poly(charpoly(A - kB4 * K), want, 1e-10, d + ": eig(A - bK) from the acker gain");
-    expect_poly(charpoly(A - kB4 * mat(j()["ex8_2_" + d + "_K_place"])), want, 1e-9, d + ": place gain");
-    expect_poly(vec(j()["ex8_2_" + d + "_charpoly"]), want, 1e-10, d + ": printed polynomial");
-    EXPECT_LT(max_abs(mat(j()["ex8_2_" + d + "_K_lecture"]) + K), 1e-12) << d;  // u = Kx with K = -K_MATLAB
-    EXPECT_LT(num(j()["ex8_2_" + d + "_acker_charpoly_error"]), 1e-10);
-    EXPECT_LT(num(j()["ex8_2_" + d + "_place_charpoly_error"]), 1e-10);
-    // 演習8-3: the regulated response e^{(A - bK)t}x0 on the program's grid (0 .. 15 s, dt = 0.005)
-    const MatrixXd F = A - kB4 * K;
-    const auto xs = trajectory(F, x0, 15.0, 0.005);
-    double peak_u = 0.0, peak_y = 0.0;
-    for (const VectorXd& x : xs) {
-      peak_u = std::max(peak_u, std::abs((K * x)(0)));
-      peak_y = std::max(peak_y, std::abs(x(0)));
-    }
-    EXPECT_NEAR(num(j()["ex8_3_" + d + "_peak_u"]), peak_u, 1e-9 * peak_u) << d;
-    EXPECT_NEAR(num(j()["ex8_3_" + d + "_peak_y"]), peak_y, 1e-9) << d;
-    EXPECT_GE(peak_u, std::abs((K * x0)(0)) - 1e-12);  // |u(0)| = |K x0|
-    // the settling measure: ‖x(t)‖ = 2 % of ‖x0‖ there and below it afterwards
-    const double ts = num(j()["ex8_3_" + d + "_settling_time"]), level = 0.02 * x0.norm();
-    EXPECT_NEAR(((F * ts).exp() * x0).norm(), level, 1e-4) << d;
-    for (double s = ts + 0.05; s < 15.0; s += 0.05) EXPECT_LT(((F * s).exp() * x0).norm(), level) << d << " at t = " << s;
-    settle.push_back(ts);
-  }
-  EXPECT_LT(settle[1], settle[0]);  // poles at -3 settle faster
-  EXPECT_GT(num(j()["ex8_3_m3_peak_u"]), num(j()["ex8_3_m1_peak_u"]));
-}
-
-TEST_F(Chapter8, Exercise84LqrWeights) {
-  const MatrixXd A = plant4_A();
-  const VectorXd x0 = kX0;
-  std::vector<double> peak_u, state_energy, input_energy;
-  for (const std::string w : {"w1", "w2", "w3"}) {
-    const std::vector<double> qr = vec(j()["ex8_4_" + w + "_q_r"]);
-    ASSERT_EQ(qr.size(), 2u);
-    const MatrixXd Q = qr[0] * MatrixXd::Identity(4, 4);
-    const double r = qr[1];
-    const MatrixXd P = mat(j()["ex8_4_" + w + "_P"]), K = mat(j()["ex8_4_" + w + "_K"]);
-    // (8-18): PA + A'P - Pbr⁻¹b'P + Q = 0, relative to the size of its terms
-    const MatrixXd res = P * A + A.transpose() * P - P * kB4 * kB4.transpose() * P / r + Q;
-    const double scale = Q.norm() + 2.0 * A.norm() * P.norm() + P.norm() * P.norm() / r;
-    EXPECT_LT(res.norm() / scale, 1e-13) << w;
-    EXPECT_LT(num(j()["ex8_4_" + w + "_residual"]), 1e-13) << w;
-    EXPECT_LT(max_abs(P - P.transpose()), 1e-12 * P.norm()) << w;
-    EXPECT_EQ(Eigen::LLT<MatrixXd>(P).info(), Eigen::Success) << w << ": P positive definite";
-    EXPECT_LT(max_abs(K - kB4.transpose() * P / r), 1e-12 * std::max(1.0, max_abs(K))) << w;  // (8-17)
-    // 演習8-5: the closed-loop poles are stable and are the eigenvalues of A - bK
-    const Eigen::VectorXcd eig = (A - kB4 * K).eigenvalues();
-    std::vector<cd> want(eig.data(), eig.data() + eig.size());
-    for (const cd& z : want) EXPECT_LT(z.real(), 0.0) << w;
-    expect_same_set(cvec(j()["ex8_5_" + w + "_poles"]), want, 1e-8 * std::max(1.0, std::abs(want[0])));
-    // 演習8-6: J = x0'Px0 (8-19) equals the integrated cost
-    const double J = x0.dot(P * x0);
-    EXPECT_NEAR(num(j()["ex8_6_" + w + "_J_formula"]), J, 1e-13 * J) << w;
-    EXPECT_NEAR(num(j()["ex8_6_" + w + "_J_simulated"]), J, 1e-7 * J) << w;
-    const MatrixXd F = A - kB4 * K;
-    EXPECT_NEAR(J, quadratic_integral(F, Q + K.transpose() * K * r, x0), 1e-10 * J) << w;  // (8-19) by Lyapunov
-    const double ts = num(j()["ex8_6_" + w + "_settling_time"]);
-    EXPECT_NEAR(((F * ts).exp() * x0).norm(), 0.02 * x0.norm(), 1e-4) << w;
-    peak_u.push_back(num(j()["ex8_6_" + w + "_peak_u"]));
-    EXPECT_GE(peak_u.back(), std::abs((K * x0)(0)) - 1e-12) << w;  // |u(0)| = |K x0|
-    // ∫x'x dt and ∫u² dt, by Lyapunov equations
-    const double ex = quadratic_integral(F, MatrixXd::Identity(4, 4), x0), eu = quadratic_integral(F, K.transpose() * K, x0);
-    EXPECT_NEAR(num(j()["ex8_6_" + w + "_state_energy"]), ex, 1e-7 * ex) << w;
-    EXPECT_NEAR(num(j()["ex8_6_" + w + "_input_energy"]), eu, 1e-7 * eu) << w;
-    state_energy.push_back(ex);
-    input_energy.push_back(eu);
-  }
-  // r = 1000: the least input and the most state energy; Q = 1000 I: the reverse
-  EXPECT_LT(peak_u[1], peak_u[0]);
-  EXPECT_GT(peak_u[2], peak_u[0]);
-  EXPECT_LT(input_energy[1], input_energy[0]);
-  EXPECT_GT(input_energy[2], input_energy[0]);
-  EXPECT_GT(state_energy[1], state_energy[0]);
-  EXPECT_LT(state_energy[2], state_energy[0]);
-}
-
 // P(0) of the Riccati differential equation -P' = A'P + PA - Pbb'P/r + Q, P(T) = 0, by classical
 // RK4 in τ = T - t with 1000 steps per unit time: the finite-horizon optimum is x0'P(0)x0.
 MatrixXd finite_horizon_P0(const MatrixXd& A, const VectorXd& b, const MatrixXd& Q, double r, double T) {
@@ -370,6 +153,9 @@ MatrixXd finite_horizon_P0(const MatrixXd& A, const VectorXd& b, const MatrixXd&
   return P;
 }
 
+// The example (8-12) with q = r = 1, x(0) = 1: S = k = 1 + √2; with a = 1 + √2, b = 1 - √2 the roots of
+// P² - 2P - 1, the Riccati equation P' = 2P - P² + 1 in τ = T - t from P = 0 gives
+// P = (a - gb)/(1 - g), g = (a/b)e^{-(a - b)τ}; RK4 below checks that closed form.
 TEST_F(Chapter8, FiniteHorizonLqAsNlpApproachesTheLqr) {
   ASSERT_TRUE(j().contains("lq_nlp_solved"));
   EXPECT_TRUE(j()["lq_nlp_solved"].get<bool>());
@@ -380,30 +166,27 @@ TEST_F(Chapter8, FiniteHorizonLqAsNlpApproachesTheLqr) {
   ASSERT_EQ(gap.size(), T.size());
   ASSERT_EQ(u0.size(), T.size());
   ASSERT_EQ(iterations.size(), T.size());
-  const MatrixXd A = plant4_A(), Q = MatrixXd::Identity(4, 4);
-  const VectorXd b = kB4, x0 = kX0;
-  // x0'Sx0 and -Kx0 of the LQR with Q = I, r = 1 (w1 of 演習8-4, whose P and K are checked above).
-  const MatrixXd S = mat(j()["ex8_4_w1_P"]), K = mat(j()["ex8_4_w1_K"]);
-  const double J_inf = x0.dot(S * x0);
-  EXPECT_NEAR(num(j()["lq_nlp_J_lqr"]), J_inf, 1e-12 * J_inf);
-  EXPECT_NEAR(num(j()["lq_nlp_minus_Kx0"]), -(K * x0)(0), 1e-12);
+  const double a = 1.0 + std::sqrt(2.0), b = 1.0 - std::sqrt(2.0);
+  EXPECT_NEAR(num(j()["lq_nlp_J_lqr"]), a, 1e-13);
+  EXPECT_NEAR(num(j()["lq_nlp_minus_Kx0"]), -a, 1e-13);
+  const MatrixXd one = MatrixXd::Ones(1, 1);
   for (std::size_t i = 0; i < T.size(); ++i) {
+    const double g = a / b * std::exp(-(a - b) * T[i]), J_T = (a - g * b) / (1.0 - g);
+    EXPECT_NEAR(finite_horizon_P0(one, VectorXd::Ones(1), one, 1.0, T[i])(0, 0), J_T, 1e-10 * J_T) << "T = " << T[i];
     // The NLP's optimum is the finite-horizon optimum to the collocation's O(h⁴) accuracy.
-    const MatrixXd P0 = finite_horizon_P0(A, b, Q, 1.0, T[i]);
-    const double J_T = x0.dot(P0 * x0);
     EXPECT_NEAR(J[i], J_T, 1e-6 * J_T) << "T = " << T[i];
-    EXPECT_NEAR(u0[i], -b.dot(P0 * x0), 1e-3) << "T = " << T[i];  // the end node's control: O(h²), h = 0.025
-    EXPECT_NEAR(gap[i], (J_inf - J[i]) / J_inf, 1e-12) << "T = " << T[i];
+    EXPECT_NEAR(u0[i], -J_T, 1e-3) << "T = " << T[i];  // u(0) = -P(0)x0/r; the end node's control: O(h²), h = 0.025
+    EXPECT_NEAR(gap[i], (a - J[i]) / a, 1e-12) << "T = " << T[i];
     EXPECT_LE(iterations[i], 30) << "T = " << T[i];  // a convex QP with the exact Hessian
     if (i > 0) {
       EXPECT_GT(T[i], T[i - 1]);
       EXPECT_LT(gap[i], gap[i - 1]) << "the gap shrinks as the horizon grows";
     }
   }
-  EXPECT_GT(gap.front(), 1e-3);      // T = 2 is visibly short of the infinite horizon
-  EXPECT_LT(gap.back(), 1e-4);       // T = 10: the LQR's cost
-  EXPECT_GT(gap.back(), -1e-6);      // and not below it (J_T <= x0'Sx0 up to the discretization)
-  EXPECT_NEAR(u0.back(), -(K * x0)(0), 1e-3);
+  EXPECT_GT(gap.front(), 0.1);   // T = 0.5 is far short of the infinite horizon
+  EXPECT_LT(gap.back(), 1e-4);   // T = 5: the LQR's cost
+  EXPECT_GT(gap.back(), -1e-6);  // and not below it (J_T <= x0'Sx0 up to the discretization)
+  EXPECT_NEAR(u0.back(), -a, 1e-3);
 }
 
 // --- chapter 9 ------------------------------------------------------------------------------------
@@ -420,139 +203,113 @@ class Chapter9 : public ::testing::Test {
 };
 json* Chapter9::j_ = nullptr;
 
+// 9-1 on (8-6) with c = (1 0): |sI - (A - Lc)| = s² + (l₁ - 2)s + l₂ - 2l₁ - 1 = (s + 4)² for L = (10, 37).
 TEST_F(Chapter9, FullOrderObserverAndErrorConvergence) {
-  const MatrixXd A = plant4_A();
+  const MatrixXd A = example_8_6_A();
   EXPECT_TRUE(j()["eq9_1_observable"].get<bool>());
   const VectorXd e0 = kX0;  // x(0) - x̂(0) with x̂(0) = 0
   const std::vector<double> t{1, 2, 5, 10};
   // (9-2) without correction: e' = Ae
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double want = ((A * t[i]).exp() * e0).norm();
-    EXPECT_NEAR(vec(j()["eq9_2_error_norm"])[i], want, 1e-3 * want);  // printed to 4 digits
+    EXPECT_NEAR(vec(j()["eq9_2_error_norm"])[i], want, 1e-9 * want);
   }
-  for (const auto& [d, pole] : std::vector<std::pair<std::string, double>>{{"m1", -1.0}, {"m3", -3.0}}) {
-    const MatrixXd L = mat(j()["eq9_4_" + d + "_L"]);
-    ASSERT_EQ(L.rows(), 4);
-    ASSERT_EQ(L.cols(), 1);
-    const std::vector<double> want = repeated_root(pole, 4);
-    expect_poly(charpoly(A - L * kC4), want, 1e-10, d + ": eig(A - Lc)");
-    expect_poly(charpoly(A - mat(j()["eq9_4_" + d + "_L_acker"]) * kC4), want, 1e-10, d + ": acker");
-    expect_poly(vec(j()["eq9_5_" + d + "_charpoly"]), want, 1e-10, d + ": printed");
-    // (9-4), (9-5) in the lecture's sign: eig(A + L_lecture c) = the same poles
-    const MatrixXd Ll = mat(j()["eq9_4_" + d + "_L_lecture"]);
-    EXPECT_LT(max_abs(Ll + L), 1e-12);
-    expect_poly(charpoly(A + Ll * kC4), want, 1e-10, d + ": lecture's A + Lc");
-    // 演習9-1: ‖e(t)‖ = ‖e^{(A - Lc)t}e(0)‖
-    const MatrixXd F = A - L * kC4;
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      const double e = ((F * t[i]).exp() * e0).norm();
-      EXPECT_NEAR(vec(j()["eq9_5_" + d + "_error_norm"])[i], e, 1e-7 * e + 1e-13) << d << " t = " << t[i];
-    }
-    EXPECT_LT(num(j()["eq9_5_" + d + "_error_law_gap"]), 1e-9);
-    const double ts = num(j()["eq9_5_" + d + "_settling_time"]);
-    EXPECT_NEAR(((F * ts).exp() * e0).norm(), 0.02 * e0.norm(), 1e-4) << d;
+  const MatrixXd L = mat(j()["eq9_4_L"]);
+  ASSERT_EQ(L.rows(), 2);
+  ASSERT_EQ(L.cols(), 1);
+  EXPECT_LT(max_abs(L - Eigen::Vector2d(10, 37)), 1e-10);
+  const std::vector<double> want = repeated_root(kObserverPole, 2);
+  expect_poly(charpoly(A - L * kC), want, 1e-12, "eig(A - Lc)");
+  expect_poly(charpoly(A - mat(j()["eq9_4_L_acker"]) * kC), want, 1e-10, "acker");
+  expect_poly(vec(j()["eq9_5_charpoly"]), want, 1e-12, "printed");
+  // (9-4), (9-5) in the lecture's sign: eig(A + L_lecture c) = the same poles
+  const MatrixXd Ll = mat(j()["eq9_4_L_lecture"]);
+  EXPECT_LT(max_abs(Ll + L), 1e-12);
+  expect_poly(charpoly(A + Ll * kC), want, 1e-12, "lecture's A + Lc");
+  // ‖e(t)‖ = ‖e^{(A - Lc)t}e(0)‖
+  const MatrixXd F = A - L * kC;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double e = ((F * t[i]).exp() * e0).norm();
+    EXPECT_NEAR(vec(j()["eq9_5_error_norm"])[i], e, 1e-7 * e + 1e-13) << "t = " << t[i];
   }
-  EXPECT_LT(num(j()["eq9_5_m3_settling_time"]), num(j()["eq9_5_m1_settling_time"]));
+  EXPECT_LT(num(j()["eq9_5_error_law_gap"]), 1e-9);
+  const double ts = num(j()["eq9_5_settling_time"]);
+  EXPECT_NEAR(((F * ts).exp() * e0).norm(), 0.02 * e0.norm(), 1e-4);
 }
 
 TEST_F(Chapter9, MinimalOrderObserver) {
-  const MatrixXd A = plant4_A();
+  const MatrixXd A = example_8_6_A();
   const MatrixXd T = mat(j()["eq9_8_T"]), V = mat(j()["eq9_6_V"]), L = mat(j()["eq9_8_L"]);
-  ASSERT_EQ(T.rows(), 3);
-  ASSERT_EQ(V.rows(), 3);
-  ASSERT_EQ(V.cols(), 4);
-  EXPECT_LT(max_abs(V * (A - L * kC4) - T * V), 1e-10);  // (9-8)
+  ASSERT_EQ(T.rows(), 1);
+  ASSERT_EQ(V.rows(), 1);
+  ASSERT_EQ(V.cols(), 2);
+  EXPECT_NEAR(T(0, 0), kObserverPole, 1e-12);
+  EXPECT_LT(max_abs(V * (A - L * kC) - T * V), 1e-10);  // (9-8)
   EXPECT_LT(num(j()["eq9_8_residual"]), 1e-10);
   EXPECT_LT(max_abs(mat(j()["eq9_10_VL"]) - V * L), 1e-12);
-  EXPECT_LT(max_abs(mat(j()["eq9_10_VB"]) - V * kB4), 1e-12);
-  expect_poly(charpoly(T), repeated_root(-3.0, 3), 1e-10, "eig(T)");
-  expect_poly(vec(j()["eq9_13_charpoly_T"]), repeated_root(-3.0, 3), 1e-10, "printed |sI - T|");
+  EXPECT_LT(max_abs(mat(j()["eq9_10_VB"]) - V * kB), 1e-12);
+  expect_poly(vec(j()["eq9_13_charpoly_T"]), repeated_root(kObserverPole, 1), 1e-12, "printed |sI - T|");
   // (9-6), (9-9): [C; V] invertible with inverse (Ψ Θ)
-  MatrixXd CV(4, 4), inv(4, 4);
-  CV << kC4, V;
+  MatrixXd CV(2, 2), inv(2, 2);
+  CV << kC, V;
   inv << mat(j()["eq9_9_Psi"]), mat(j()["eq9_9_Theta"]);
-  EXPECT_EQ(j()["eq9_6_rank"].get<int>(), 4);
-  EXPECT_LT(max_abs(CV * inv - MatrixXd::Identity(4, 4)), 1e-10);
-  // From x(0) = (1, 0, 1, 0), ẑ(0) = 0: x - x̂ = Θ(z - ẑ) = Θe^{Tt}Vx(0) (9-13)
+  EXPECT_EQ(j()["eq9_6_rank"].get<int>(), 2);
+  EXPECT_LT(max_abs(CV * inv - MatrixXd::Identity(2, 2)), 1e-10);
+  // From x(0) = (1, 1), ẑ(0) = 0: x - x̂ = Θ(z - ẑ) = Θe^{Tt}Vx(0) (9-13)
   const VectorXd x0 = kX0;
   const MatrixXd Theta = mat(j()["eq9_9_Theta"]);
-  EXPECT_NEAR(num(j()["eq9_9_initial_error"]), (Theta * V * x0).norm(), 1e-5 * (Theta * V * x0).norm());
+  EXPECT_NEAR(num(j()["eq9_9_initial_error"]), (Theta * V * x0).norm(), 1e-9 * (Theta * V * x0).norm());
   const std::vector<double> t{1, 2, 5, 10};
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double want = (Theta * (T * t[i]).exp() * V * x0).norm();
-    EXPECT_NEAR(vec(j()["eq9_13_error_norm"])[i], want, 1e-3 * want + 1e-12);
+    EXPECT_NEAR(vec(j()["eq9_13_error_norm"])[i], want, 1e-7 * want + 1e-13);
   }
   EXPECT_LT(num(j()["eq9_13_error_law_gap"]), 1e-9);
 }
 
 TEST_F(Chapter9, SeparationPrinciple) {
-  const MatrixXd A = plant4_A();
+  const MatrixXd A = example_8_6_A();
   const MatrixXd K = mat(j()["eq9_15_K"]), L = mat(j()["eq9_15_L"]), M = mat(j()["eq9_15_A"]);
-  ASSERT_EQ(M.rows(), 8);
-  // K places the regulator poles at -1, L the observer poles at -3
-  expect_poly(charpoly(A - kB4 * K), repeated_root(-1.0, 4), 1e-10, "A - bK");
-  expect_poly(charpoly(A - L * kC4), repeated_root(-3.0, 4), 1e-10, "A - Lc");
+  ASSERT_EQ(M.rows(), 4);
+  // K is the gain (2 4) of (8-11) (poles -1), L the observer of 9-1 (poles -4)
+  EXPECT_LT(max_abs(K - ackermann(A, kB, {-1, -1})), 1e-12);
+  EXPECT_LT(max_abs(K - Eigen::RowVector2d(2, 4)), 1e-12);
+  expect_poly(charpoly(A - L * kC), repeated_root(kObserverPole, 2), 1e-10, "A - Lc");
   // (9-15) in the lecture's signs (K_l = -K, L_l = -L): [A, BK_l; -L_lC, A + BK_l + L_lC]
-  MatrixXd lecture(8, 8);
-  lecture << A, kB4 * (-K), L * kC4, A + kB4 * (-K) + (-L) * kC4;
+  MatrixXd lecture(4, 4);
+  lecture << A, kB * (-K), L * kC, A + kB * (-K) + (-L) * kC;
   EXPECT_LT(max_abs(M - lecture), 1e-12);
   EXPECT_LT(num(j()["eq9_15_difference"]), 1e-12);
-  // (9-16): |sI - (9-15)| = |sI - (A + BK)||sI - (A + LC)| = (s + 1)⁴(s + 3)⁴
-  const std::vector<double> want = conv(repeated_root(-1.0, 4), repeated_root(-3.0, 4));
-  expect_poly(charpoly(M), want, 1e-9, "|sI - (9-15)|");
-  expect_poly(vec(j()["eq9_16_charpoly"]), want, 1e-9, "printed |sI - (9-15)|");
-  expect_poly(vec(j()["eq9_16_charpoly_product"]), want, 1e-10, "printed product");
-  EXPECT_LT(num(j()["eq9_16_difference"]), 1e-9);
-}
-
-TEST_F(Chapter9, Exercise92ObserverRegulatorResponses) {
-  const MatrixXd A = plant4_A();
-  // the gains of 演習8-2 by Ackermann's formula written out, the observers of 9-1 from the JSON
-  // (their poles are checked in FullOrderObserverAndErrorConvergence)
-  const MatrixXd K1 = ackermann(A, kB4, {-1, -1, -1, -1}), K3 = ackermann(A, kB4, {-3, -3, -3, -3});
-  expect_poly(charpoly(A - kB4 * K1), repeated_root(-1.0, 4), 1e-10, "test's own Ackermann gain");
-  EXPECT_LT(max_abs(K1 - mat(j()["eq9_15_K"])), 1e-10);
-  const MatrixXd L1 = mat(j()["eq9_4_m1_L"]), L3 = mat(j()["eq9_4_m3_L"]);
-  struct Pair {
-    const char* key;
-    MatrixXd K, L;
-  };
-  for (const Pair& p : {Pair{"K1_L1", K1, L1}, Pair{"K1_L3", K1, L3}, Pair{"K3_L1", K3, L1}, Pair{"K3_L3", K3, L3}}) {
-    // (9-15) from x(0) = (1, 0, 1, 0), x̂(0) = 0 on the program's grid (0 .. 30 s, dt = 0.005)
-    MatrixXd M(8, 8);
-    M << A, -kB4 * p.K, p.L * kC4, A - kB4 * p.K - p.L * kC4;
-    VectorXd z0 = VectorXd::Zero(8);
-    z0.head(4) = kX0;
-    const auto zs = trajectory(M, z0, 30.0, 0.005);
-    double peak_y = 0.0, peak_u = 0.0;
-    for (const VectorXd& z : zs) {
-      peak_y = std::max(peak_y, std::abs(z(0)));
-      peak_u = std::max(peak_u, std::abs((p.K * z.tail(4))(0)));
-    }
-    const std::string key = std::string("ex9_2_") + p.key;
-    EXPECT_NEAR(num(j()[key + "_peak_y"]), peak_y, 1e-9 * peak_y) << key;
-    EXPECT_NEAR(num(j()[key + "_peak_u"]), peak_u, 1e-9 * peak_u) << key;
-    const double ts = num(j()[key + "_settling_time"]);
-    EXPECT_LT(ts, 30.0) << key;
-    EXPECT_NEAR(((M * ts).exp() * z0).head(4).norm(), 0.02 * kX0.norm(), 1e-4) << key;
-  }
-  // the faster observer recovers from x̂(0) = 0 sooner
-  EXPECT_LT(num(j()["ex9_2_K1_L3_peak_y"]), num(j()["ex9_2_K1_L1_peak_y"]));
-  EXPECT_LT(num(j()["ex9_2_K1_L3_settling_time"]), num(j()["ex9_2_K1_L1_settling_time"]));
-  // C(s) = K(sI - A + bK + Lc)⁻¹L: the same for (K1, L3) and (K3, L1), the printed ratio of polynomials
+  // (9-16): |sI - (9-15)| = |sI - (A + BK)||sI - (A + LC)| = (s + 1)²(s + 4)²
+  const std::vector<double> want = conv(repeated_root(-1.0, 2), repeated_root(kObserverPole, 2));
+  expect_poly(charpoly(M), want, 1e-10, "|sI - (9-15)|");
+  expect_poly(vec(j()["eq9_16_charpoly"]), want, 1e-10, "printed |sI - (9-15)|");
+  expect_poly(vec(j()["eq9_16_charpoly_product"]), want, 1e-12, "printed product");
+  EXPECT_LT(num(j()["eq9_16_difference"]), 1e-10);
+  // the responses from x(0) = (1, 1), x̂(0) = 0 on the program's grid (0 .. 10 s, dt = 0.005)
+  double sf = 0.0, ob = 0.0;
+  for (const VectorXd& x : trajectory(A - kB * K, kX0, 10.0, 0.005)) sf = std::max(sf, std::abs(x(0)));
+  VectorXd z0 = VectorXd::Zero(4);
+  z0.head(2) = kX0;
+  for (const VectorXd& z : trajectory(M, z0, 10.0, 0.005)) ob = std::max(ob, std::abs(z(0)));
+  EXPECT_NEAR(num(j()["eq9_15_peak_y_state_feedback"]), sf, 1e-9 * sf);
+  EXPECT_NEAR(num(j()["eq9_15_peak_y_observer"]), ob, 1e-9 * ob);
+  EXPECT_GT(ob, sf);  // the wrong start x̂(0) = 0 costs overshoot
+  // C(s) = K(sI - A + bK + Lc)⁻¹L is the same with the poles of K and L swapped (-1 and -4)
+  const MatrixXd K4 = ackermann(A, kB, {kObserverPole, kObserverPole});
+  const MatrixXd L1 = ackermann(A.transpose(), kC.transpose(), {-1, -1}).transpose();
   for (cd s : {cd(0.3, 0.8), cd(-0.7, 1.9), cd(2.2, -0.5)}) {
-    const auto C_of = [&](const MatrixXd& K, const MatrixXd& L) {
-      const Eigen::MatrixXcd Ms = s * Eigen::MatrixXcd::Identity(4, 4) - (A - kB4 * K - L * kC4).cast<cd>();
-      return (K.cast<cd>() * Ms.partialPivLu().solve(L.cast<cd>()))(0, 0);
+    const auto C_of = [&](const MatrixXd& Kc, const MatrixXd& Lc) {
+      const Eigen::MatrixXcd Ms = s * Eigen::MatrixXcd::Identity(2, 2) - (A - kB * Kc - Lc * kC).cast<cd>();
+      return (Kc.cast<cd>() * Ms.partialPivLu().solve(Lc.cast<cd>()))(0, 0);
     };
-    const cd c13 = C_of(K1, L3), c31 = C_of(K3, L1);
-    EXPECT_NEAR(std::abs(c13 - c31), 0.0, 1e-9 * std::abs(c13));
-    for (const char* key : {"ex9_2_controller_K1_L3", "ex9_2_controller_K3_L1"}) {
+    const cd c14 = C_of(K, L), c41 = C_of(K4, L1);
+    EXPECT_NEAR(std::abs(c14 - c41), 0.0, 1e-9 * std::abs(c14));
+    for (const char* key : {"eq9_14_controller_K1_L4", "eq9_14_controller_K4_L1"}) {
       const json& G = j()[key];
-      EXPECT_NEAR(std::abs(polyval(vec(G["num"]), s) / polyval(vec(G["den"]), s) - c13), 0.0, 1e-9 * std::abs(c13)) << key;
+      EXPECT_NEAR(std::abs(polyval(vec(G["num"]), s) / polyval(vec(G["den"]), s) - c14), 0.0, 1e-9 * std::abs(c14)) << key;
     }
   }
-  EXPECT_NEAR(num(j()["ex9_2_K1_L3_peak_y"]), num(j()["ex9_2_K3_L1_peak_y"]), 1e-9);
 }
 
 TEST_F(Chapter9, KalmanFilter) {
@@ -575,14 +332,6 @@ TEST_F(Chapter9, KalmanFilter) {
   const double l1 = p1 / r, l2 = p2 / r, disc = l1 * l1 - 4 * l2;
   ASSERT_LT(disc, 0.0);
   expect_same_set(cvec(j()["eq9_19_poles"]), {cd(-l1 / 2, std::sqrt(-disc) / 2), cd(-l1 / 2, -std::sqrt(-disc) / 2)}, 1e-12);
-  // the plant of 演習8-2 with G = I, Q = I, R = 1
-  const MatrixXd A4 = plant4_A(), P4 = mat(j()["eq9_20_plant4_P"]), L4 = mat(j()["eq9_19_plant4_L"]);
-  const MatrixXd res4 = P4 * A4.transpose() + A4 * P4 - P4 * kC4.transpose() * kC4 * P4 + MatrixXd::Identity(4, 4);
-  EXPECT_LT(res4.norm() / (1.0 + 2.0 * A4.norm() * P4.norm() + P4.norm() * P4.norm()), 1e-13);
-  EXPECT_EQ(Eigen::LLT<MatrixXd>(P4).info(), Eigen::Success);
-  EXPECT_LT(max_abs(L4 - P4 * kC4.transpose()), 1e-12 * std::max(1.0, max_abs(L4)));
-  for (const cd& z : cvec(j()["eq9_19_plant4_poles"])) EXPECT_LT(z.real(), 0.0);
-  EXPECT_LT(num(j()["eq9_20_plant4_residual"]), 1e-13);
 
   // The sampled run: Φ = e^{A Ts}, discrete Riccati equation of the a-priori covariance
   const double Ts = num(j()["kalman_Ts"]);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "answer_checks.hpp"
 #include "json_values.hpp"
 #include "run_program.hpp"
 #include "test_paths.hpp"
@@ -24,9 +25,11 @@ namespace {
 using nlohmann::json;
 using cd = std::complex<double>;
 using ctl_test::cvec;
+using ctl_test::krylov;
 using ctl_test::mat;
 using ctl_test::num;
 using ctl_test::polyval;
+using ctl_test::ss_value;
 using ctl_test::vec;
 const double kPi = std::acos(-1.0);
 
@@ -45,13 +48,6 @@ void expect_tf(const json& G, const std::vector<double>& n, const std::vector<do
   }
 }
 
-// c (sI - A)⁻¹ b + d by a dense solve.
-cd tf_of(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C, double d, cd s) {
-  const Eigen::Index n = A.rows();
-  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - A.cast<cd>();
-  return (C.cast<cd>() * M.partialPivLu().solve(B.cast<cd>()))(0, 0) + d;
-}
-
 // Multiset comparison of complex values (order-free): each expected value is matched once.
 void expect_same_set(std::vector<cd> got, std::vector<cd> want, double tol) {
   ASSERT_EQ(got.size(), want.size());
@@ -66,20 +62,6 @@ void expect_same_set(std::vector<cd> got, std::vector<cd> want, double tol) {
     EXPECT_LE(dist, tol) << "expected value " << w << " not found";
     got.erase(got.begin() + static_cast<std::ptrdiff_t>(best));
   }
-}
-
-// Exact rank of a matrix with small integer entries (full pivoting on exact integers is exact in
-// floating point for these sizes).
-int int_rank(const Eigen::MatrixXd& M) { return static_cast<int>(Eigen::FullPivLU<Eigen::MatrixXd>(M).rank()); }
-
-Eigen::MatrixXd krylov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b) {
-  Eigen::MatrixXd K(A.rows(), A.rows());
-  Eigen::MatrixXd x = b;
-  for (Eigen::Index k = 0; k < A.rows(); ++k) {
-    K.col(k) = x;
-    x = A * x;
-  }
-  return K;
 }
 
 // --- every program runs ---------------------------------------------------------------------------
@@ -242,111 +224,62 @@ TEST(Chapter5, FirstOrderAndEigenvalues) {
 
 // --- chapter 6 ------------------------------------------------------------------------------------
 
-TEST(Chapter6, FeedbackAndSteadyStateErrors) {
+TEST(Chapter6, FeedbackAndSteadyStateError) {
   const json j = ctl_test::run_json("ch06_output_feedback");
-  const std::vector<double> K = vec(j["ex6_1_K"]), p = vec(j["ex6_1_poles"]);
-  ASSERT_EQ(K.size(), p.size());
-  for (std::size_t k = 0; k < K.size(); ++k) EXPECT_NEAR(p[k], 0.5 - K[k], 1e-14);  // (6-3)
-  const std::vector<double> K2 = vec(j["ex6_2_K"]);
-  for (std::size_t k = 0; k < K2.size(); ++k) {
-    const double e = (K2[k] - 1.5) / (K2[k] - 0.5);  // (6-4)
-    EXPECT_NEAR(vec(j["ex6_2_error_formula"])[k], e, 1e-14);
-    EXPECT_NEAR(vec(j["ex6_2_error_dcgain"])[k], e, 1e-12);
-    EXPECT_NEAR(vec(j["ex6_2_error_simulated"])[k], e, 1e-6);
-    if (K2[k] == 1.5) {
-      EXPECT_EQ(vec(j["ex6_2_error_simulated"])[k], 0.0);
-    }
-  }
-  expect_tf(j["ex6_3_plant"], {1}, {1, 1});
-  // (6-8) P: 1/(1 + Kp) for Kp = 1, 4; (6-9) I: 0; (6-10) D: r
-  const std::vector<double> want{0.5, 0.2, 0.0, 1.0};
-  for (const char* key : {"ex6_3_error_formula", "ex6_3_error_dcgain", "ex6_3_error_simulated"}) {
-    const std::vector<double> e = vec(j[key]);
-    ASSERT_EQ(e.size(), 4u);
-    for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(e[k], want[k], 1e-6) << key << " " << k;
-  }
+  expect_tf(j["eq6_1_G"], {1}, {1, -0.5});  // (6-1)
+  expect_same_set(cvec(j["eq6_1_poles"]), {0.5}, 1e-15);
+  const double K = num(j["eq6_2_K"]);
+  EXPECT_EQ(K, 1.5);
+  expect_tf(j["eq6_3_T"], {1}, {1, -0.5 + K});  // (6-3)
+  expect_same_set(cvec(j["eq6_3_poles"]), {0.5 - K}, 1e-14);
+  // (6-4): (K - 1.5)/(K - 0.5) = 0 for the lecture's K, by the formula, T(0) and a simulation
+  EXPECT_EQ(num(j["eq6_4_K"]), K);
+  EXPECT_NEAR(num(j["eq6_4_error_formula"]), (K - 1.5) / (K - 0.5), 1e-15);
+  EXPECT_NEAR(num(j["eq6_4_error_dcgain"]), 0.0, 1e-12);
+  EXPECT_NEAR(num(j["eq6_4_error_simulated"]), 0.0, 1e-9);  // e^{-40} of the transient left
 }
 
-TEST(Chapter6, TunedPid) {
+TEST(Chapter6, PIDControlErrors) {
   const json j = ctl_test::run_json("ch06_output_feedback");
-  const std::vector<double> g = vec(j["ex6_3_pid_gains"]);
+  expect_tf(j["eq6_3_plant"], {1}, {1, 1});
+  const std::vector<double> g = vec(j["eq6_5_7_gains"]);
   ASSERT_EQ(g.size(), 3u);
-  const double Kp = g[0], Ki = g[1], Kd = g[2];
-  // Y/R = (Kd s² + Kp s + Ki)/((1 + Kd) s² + (1 + Kp) s + Ki) for P = 1/(s + 1)
-  expect_tf(j["ex6_3_pid_T"], {Kd, Kp, Ki}, {1 + Kd, 1 + Kp, Ki});
-  ASSERT_EQ(Kp, Ki);  // the tuning of the program: the PI zero cancels the plant pole
-  ASSERT_EQ(Kd, 0.0);
-  expect_tf(j["ex6_3_pid_T_minreal"], {Kp}, {1, Kp});
-  EXPECT_EQ(vec(j["ex6_3_pid_T_minreal"]["den"]).size(), 2u);
-  expect_same_set(cvec(j["ex6_3_pid_poles"]), {-1.0, -Kp}, 1e-9);
-  // first order Kp/(s + Kp): rise ln 9/Kp, settling ln 50/Kp, no overshoot
-  EXPECT_NEAR(num(j["ex6_3_pid_rise_time"]), std::log(9.0) / Kp, 2e-3 * std::log(9.0) / Kp);
-  EXPECT_NEAR(num(j["ex6_3_pid_settling_time"]), std::log(50.0) / Kp, 2e-3 * std::log(50.0) / Kp);
-  EXPECT_NEAR(num(j["ex6_3_pid_overshoot"]), 0.0, 1e-6);
-  EXPECT_NEAR(num(j["ex6_3_pid_error"]), 0.0, 1e-12);
-}
-
-TEST(Chapter6, BodeValues) {
-  const json j = ctl_test::run_json("ch06_output_feedback");
-  const std::vector<double> w{0.1, 1.0, 10.0};
-  const double deg = 180.0 / kPi;
-  struct Item {
-    const char* key;
-    std::function<cd(cd)> G;
-  };
-  const std::vector<Item> items{{"int", [](cd s) { return 1.0 / s; }},
-                                {"diff", [](cd s) { return s; }},
-                                {"lag1", [](cd s) { return 1.0 / (s + 1.0); }},
-                                {"lead1", [](cd s) { return s + 1.0; }},
-                                {"second", [](cd s) { return 1.0 / (s * s + s + 1.0); }},
-                                {"second_zero", [](cd s) { return (s + 1.0) / (s * s + s + 1.0); }},
-                                {"third", [](cd s) { return 1.0 / (s * s * s + s * s + s + 2.0); }}};
-  for (const Item& it : items) {
-    const std::vector<double> mag = vec(j[std::string("ex6_4_") + it.key + "_gain_db"]);
-    const std::vector<double> ph = vec(j[std::string("ex6_4_") + it.key + "_phase_deg"]);
-    for (std::size_t k = 0; k < w.size(); ++k) {
-      const cd g = it.G(cd(0.0, w[k]));
-      EXPECT_NEAR(mag[k], 20.0 * std::log10(std::abs(g)), 1e-9) << it.key << " ω = " << w[k];
-      // the continuous phase of these at 0.1, 1, 10 rad/s stays within (-180°, 180°]
-      EXPECT_NEAR(ph[k], std::arg(g) * deg, 1e-9) << it.key << " ω = " << w[k];
-    }
+  // (6-8) P: 1/(1 + K_P); (6-9) I: 0; (6-10) D: r
+  const std::vector<double> want{1.0 / (1.0 + g[0]), 0.0, 1.0};
+  for (const char* key : {"eq6_8_10_error_formula", "eq6_8_10_error_dcgain", "eq6_8_10_error_simulated"}) {
+    const std::vector<double> e = vec(j[key]);
+    ASSERT_EQ(e.size(), 3u) << key;
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(e[k], want[k], 1e-8) << key << " " << k;
   }
 }
 
-TEST(Chapter6, Margins) {
+// 6-4, 6-5 on L = 2/(s - 0.5): |L(jω)| = 2/√(ω² + 1/4), ∠L = -180° + atan(2ω); |L| = 1 at ω = √3.75,
+// pm = atan(2√3.75); the phase is -180° only at ω = 0, gm = 1/|L(0)| = 1/4; the closed loop s + 1.5 is stable.
+TEST(Chapter6, BodeAndMarginsOfTheLoop61) {
   const json j = ctl_test::run_json("ch06_output_feedback");
-  EXPECT_FALSE(j["ex6_5_diff_proper"].get<bool>());
-  EXPECT_FALSE(j["ex6_5_lead1_proper"].get<bool>());
-  // 1/s: |L| = 1 at ω = 1, phase -90°: pm = 90°, never -180°: gm = ∞
-  EXPECT_NEAR(num(j["ex6_5_int_pm"]), 90.0, 1e-9);
-  EXPECT_NEAR(num(j["ex6_5_int_wcp"]), 1.0, 1e-12);
-  EXPECT_TRUE(std::isinf(num(j["ex6_5_int_gm"])));
-  EXPECT_TRUE(j["ex6_5_int_closed_loop_stable"].get<bool>());
-  // 1/(s+1): |L| < 1 for every ω > 0, phase above -90°: both margins infinite
-  EXPECT_TRUE(std::isinf(num(j["ex6_5_lag1_pm"])));
-  EXPECT_TRUE(std::isinf(num(j["ex6_5_lag1_gm"])));
-  // 1/(s²+s+1): (1-ω²)² + ω² = 1 at ω = 1, phase -90°
-  EXPECT_NEAR(num(j["ex6_5_second_pm"]), 90.0, 1e-9);
-  EXPECT_NEAR(num(j["ex6_5_second_wcp"]), 1.0, 1e-12);
-  EXPECT_TRUE(std::isinf(num(j["ex6_5_second_gm"])));
-  // (s+1)/(s²+s+1): |L| = 1 at ω = √2, pm = 2·atan(√2)
-  EXPECT_NEAR(num(j["ex6_5_second_zero_wcp"]), std::sqrt(2.0), 1e-12);
-  EXPECT_NEAR(num(j["ex6_5_second_zero_pm"]), 2.0 * std::atan(std::sqrt(2.0)) * 180.0 / kPi, 1e-9);
-  // 1/(s³+s²+s+2): |L| = 1 ⟺ (ω² - 1)(ω⁴ - 3) = 0; L(j) = 1 (pm 180°) and at ω = 3^(1/4)
-  const std::vector<double> wcp = vec(j["ex6_5_third_all_wcp"]), pm = vec(j["ex6_5_third_all_pm"]);
-  ASSERT_EQ(wcp.size(), 2u);
-  EXPECT_NEAR(wcp[0], 1.0, 1e-12);
-  EXPECT_NEAR(wcp[1], std::pow(3.0, 0.25), 1e-12);
-  const cd L2 = 1.0 / polyval({1, 1, 1, 2}, cd(0.0, wcp[1]));
-  double pm2 = 180.0 + std::arg(L2) * 180.0 / kPi;
-  if (pm2 > 180.0) pm2 -= 360.0;
-  EXPECT_NEAR(std::abs(pm[0]), 180.0, 1e-9);
-  EXPECT_NEAR(pm[1], pm2, 1e-9);
-  EXPECT_TRUE(vec(j["ex6_5_third_all_wcg"]).empty());  // L(jω) real only at ω = 0, 1, where it is positive
-  EXPECT_NEAR(num(j["ex6_5_third_margin_pm"]), pm2, 1e-9);  // the crossover nearest 0°
-  EXPECT_NEAR(num(j["ex6_5_third_margin_wcp"]), std::pow(3.0, 0.25), 1e-12);
-  EXPECT_FALSE(j["ex6_5_third_closed_loop_stable"].get<bool>());
-  EXPECT_EQ(j["ex6_5_third_closed_loop_rhp"].get<int>(), 2);  // s³ + s² + s + 3: 1·1 < 3
+  expect_tf(j["bode_L"], {2}, {1, -0.5});
+  const std::vector<double> w = vec(j["bode_w"]), mag = vec(j["bode_gain_db"]), ph = vec(j["bode_phase_deg"]);
+  ASSERT_EQ(w.size(), 3u);
+  ASSERT_EQ(mag.size(), 3u);
+  ASSERT_EQ(ph.size(), 3u);
+  const double deg = 180.0 / kPi;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    EXPECT_NEAR(mag[k], 20.0 * std::log10(2.0 / std::sqrt(w[k] * w[k] + 0.25)), 1e-9) << w[k];
+    EXPECT_NEAR(ph[k], -180.0 + std::atan(2.0 * w[k]) * deg, 1e-9) << w[k];
+  }
+  EXPECT_NEAR(num(j["margin_wcp"]), std::sqrt(3.75), 1e-12);
+  EXPECT_NEAR(num(j["margin_pm"]), std::atan(2.0 * std::sqrt(3.75)) * deg, 1e-9);
+  EXPECT_EQ(num(j["margin_wcg"]), 0.0);
+  EXPECT_NEAR(num(j["margin_gm"]), 0.25, 1e-14);
+  EXPECT_NEAR(num(j["margin_gm_db"]), 20.0 * std::log10(0.25), 1e-12);
+  EXPECT_EQ(vec(j["margin_all_wcg"]), std::vector<double>{0.0});
+  ASSERT_EQ(vec(j["margin_all_gm"]).size(), 1u);
+  EXPECT_NEAR(vec(j["margin_all_gm"])[0], 0.25, 1e-14);
+  ASSERT_EQ(vec(j["margin_all_wcp"]).size(), 1u);
+  EXPECT_NEAR(vec(j["margin_all_wcp"])[0], std::sqrt(3.75), 1e-12);
+  EXPECT_NEAR(vec(j["margin_all_pm"])[0], std::atan(2.0 * std::sqrt(3.75)) * deg, 1e-9);
+  EXPECT_TRUE(j["margin_closed_loop_stable"].get<bool>());
+  EXPECT_EQ(j["margin_open_loop_rhp_poles"].get<int>(), 1);
 }
 
 // --- chapter 7 ------------------------------------------------------------------------------------
@@ -388,9 +321,9 @@ TEST(Chapter7, CanonicalFormsAndDual) {
   // same transfer function (7-9), also for the observable form (7-14)
   const Eigen::MatrixXd Ao = mat(j["eq7_14"]["A"]), Bo = mat(j["eq7_14"]["B"]), Co = mat(j["eq7_14"]["C"]);
   for (cd s : {cd(0.4, 1.3), cd(-2.2, 0.5)}) {
-    const cd g = tf_of(A, B, C, 0.0, s);
-    EXPECT_NEAR(std::abs(tf_of(Ac, Bc, Cc, 0.0, s) - g), 0.0, 1e-9 * std::max(1.0, std::abs(g)));
-    EXPECT_NEAR(std::abs(tf_of(Ao, Bo, Co, 0.0, s) - g), 0.0, 1e-9 * std::max(1.0, std::abs(g)));
+    const cd g = ss_value(A, B, C, 0.0, s);
+    EXPECT_NEAR(std::abs(ss_value(Ac, Bc, Cc, 0.0, s) - g), 0.0, 1e-9 * std::max(1.0, std::abs(g)));
+    EXPECT_NEAR(std::abs(ss_value(Ao, Bo, Co, 0.0, s) - g), 0.0, 1e-9 * std::max(1.0, std::abs(g)));
     EXPECT_NEAR(std::abs(tf_at(j["eq7_9_G"], s) - g), 0.0, 1e-9 * std::max(1.0, std::abs(g)));
   }
   EXPECT_LT((Co - Eigen::RowVector3d(0, 0, 1)).cwiseAbs().maxCoeff(), 1e-12);
@@ -417,45 +350,6 @@ TEST(Chapter7, Stabilisable) {
   EXPECT_TRUE(j["eq7_15_stabilizable"].get<bool>());
   EXPECT_EQ(mat(j["eq7_18_A"]), (Eigen::MatrixXd(2, 2) << -1, 0, 0, -1).finished());  // 1 - k1 = -1
   expect_same_set(cvec(j["eq7_18_poles"]), {-1.0, -1.0}, 1e-14);
-}
-
-TEST(Chapter7, Exercise7) {
-  const json j = ctl_test::run_json("ch07_controllability_observability");
-  Eigen::Matrix4d A;
-  A << 0, 1, 3, -1, 0, -1, -2, 2, -1, 0, -2, -1, -1, 0, -3, 0;
-  const Eigen::Matrix4d I = Eigen::Matrix4d::Identity();
-  const std::vector<Eigen::MatrixXd> b{I.col(0), I.col(2)}, c{I.row(1), I.row(0)};
-  // 1., 2.: ranks of the integer Krylov matrices, exactly
-  for (int k = 0; k < 2; ++k) {
-    const int rc = int_rank(krylov(A, b[static_cast<std::size_t>(k)]));
-    const int ro = int_rank(krylov(A.transpose(), c[static_cast<std::size_t>(k)].transpose()));
-    const std::string bk = "ex7_1_b" + std::to_string(k + 1), ck = "ex7_2_c" + std::to_string(k + 1);
-    EXPECT_EQ(j[bk + "_rank"].get<int>(), rc) << bk;
-    EXPECT_EQ(j[bk + "_controllable"].get<bool>(), rc == 4) << bk;
-    EXPECT_EQ(j[ck + "_rank"].get<int>(), ro) << ck;
-    EXPECT_EQ(j[ck + "_observable"].get<bool>(), ro == 4) << ck;
-  }
-  // 3.: each transfer function against c (sI - A)⁻¹ b; its order after minreal is the rank of the
-  // Hankel matrix obsv·ctrb (the dimension of the controllable and observable part).
-  for (int i = 0; i < 2; ++i)
-    for (int k = 0; k < 2; ++k) {
-      const std::string key = "ex7_3_c" + std::to_string(i + 1) + "b" + std::to_string(k + 1);
-      const Eigen::MatrixXd& bb = b[static_cast<std::size_t>(k)];
-      const Eigen::MatrixXd& cc = c[static_cast<std::size_t>(i)];
-      for (cd s : {cd(0.3, 0.9), cd(-1.4, 2.2), cd(3.0, 0.1)}) {
-        const cd g = tf_of(A, bb, cc, 0.0, s);
-        EXPECT_NEAR(std::abs(tf_at(j[key], s) - g), 0.0, 1e-9 * std::max(1.0, std::abs(g))) << key;
-        EXPECT_NEAR(std::abs(tf_at(j[key + "_minreal"], s) - g), 0.0, 1e-7 * std::max(1.0, std::abs(g))) << key;
-      }
-      const Eigen::MatrixXd hankel = krylov(A.transpose(), cc.transpose()).transpose() * krylov(A, bb);
-      const int order = int_rank(hankel);
-      EXPECT_EQ(j[key + "_order"].get<int>(), order) << key;
-      EXPECT_EQ(vec(j[key + "_minreal"]["den"]).size(), static_cast<std::size_t>(order + 1)) << key;
-    }
-  // 4.: |sI - A| = (s - 1)(s + 1)²(s + 2)
-  for (double s : {-3.0, 0.5, 2.0})
-    EXPECT_NEAR(polyval(vec(j["ex7_4_charpoly"]), s).real(), (s * I - A).determinant(), 1e-9);
-  expect_same_set(cvec(j["ex7_4_poles"]), {1.0, -1.0, -1.0, -2.0}, 1e-10);
 }
 
 }  // namespace
