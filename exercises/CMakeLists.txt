@@ -9,6 +9,14 @@
 # exNN = main (generated from exercise_main.cpp.in) + items + skeleton; solutions/CMakeLists.txt
 # adds exNN_solution = main + items + solution.
 set(CTL_EXERCISES ex01 ex02 ex03 ex04 ex05 ex06 ex07 ex08 ex09 ex10)
+
+# A student's source: Eigen's size and index checks on, each failure thrown (student_checks.hpp),
+# libstdc++'s assertions (std::vector indexes) and debug information; no precompiled header (it
+# was built without them). The solutions, the items, the library and the grader are unchanged.
+function(ctl_student_source file)
+  set_source_files_properties(${file} PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+                              COMPILE_OPTIONS "-include;${PROJECT_SOURCE_DIR}/exercises/student_checks.hpp;-UNDEBUG;-D_GLIBCXX_ASSERTIONS;-g;-O1")
+endfunction()
 set(CTL_EXERCISES ${CTL_EXERCISES} PARENT_SCOPE)
 
 foreach(ex ${CTL_EXERCISES})
@@ -25,5 +33,6 @@ foreach(ex ${CTL_EXERCISES})
   set(EXERCISE ${ex})
   configure_file(exercise_main.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/${ex}_main.cpp @ONLY)
   ctl_add_program(${ex} ${ex}.cpp ${CMAKE_CURRENT_BINARY_DIR}/${ex}_main.cpp)
+  ctl_student_source(${ex}.cpp)
   target_link_libraries(${ex} PRIVATE ${ex}_items)
 endforeach()

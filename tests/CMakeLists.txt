@@ -92,6 +92,17 @@ if(CTL_BUILD_PROGRAMS)
   endif()
 endif()
 
+# A student's size mistake (tests/exercises/student_mistake/ex08.cpp, built as exercises/exNN.cpp
+# are): item 2 stops with "size mismatch", the program runs to the end.
+if(CTL_BUILD_PROGRAMS AND TARGET ex08_items)
+  add_executable(ex08_student_mistake exercises/student_mistake/ex08.cpp ${PROJECT_BINARY_DIR}/exercises/ex08_main.cpp)
+  target_link_libraries(ex08_student_mistake PRIVATE ex08_items ctl_program ctl_warnings)
+  ctl_student_source(exercises/student_mistake/ex08.cpp)
+  add_test(NAME exercise.student_size_mismatch COMMAND ex08_student_mistake --item 2)
+  set_tests_properties(exercise.student_size_mismatch PROPERTIES LABELS exercise
+                       PASS_REGULAR_EXPRESSION "error: size mismatch or index out of range: Eigen checked `[^`]*rows")
+endif()
+
 # The fuzz targets' corpus and reproducers replayed (the fuzzing itself: ./workbench fuzz, tests/fuzz).
 if(CTL_BUILD_PROGRAMS AND TARGET ex01_solution)
   ctl_add_suite(ctl_fuzz_replay fuzz fuzz/replay)
