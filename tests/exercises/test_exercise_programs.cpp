@@ -26,31 +26,6 @@ using nlohmann::json;
 
 namespace {
 
-bool have(const std::string& program) { return std::filesystem::exists(ctl_test::program_path(program)); }
-
-double max_abs(const MatrixXd& M) { return M.cwiseAbs().maxCoeff(); }
-
-// The transfer function {num, den} of a program's JSON at s.
-std::complex<double> tf_at(const json& G, std::complex<double> s) {
-  auto pv = [&](const std::vector<double>& p) {
-    std::complex<double> v = 0.0;
-    for (double c : p) v = v * s + c;
-    return v;
-  };
-  return pv(vec(G["num"])) / pv(vec(G["den"]));
-}
-
-// Every value of `want` within tol of one of `got` (as many values in each).
-bool near_set(const std::vector<std::complex<double>>& got, const std::vector<std::complex<double>>& want, double tol) {
-  if (got.size() != want.size()) return false;
-  for (const auto& z : want) {
-    double best = INFINITY;
-    for (const auto& g : got) best = std::min(best, std::abs(g - z));
-    if (best > tol) return false;
-  }
-  return true;
-}
-
 class Skeleton : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Skeleton, EveryItemOpenWithAHint) {
@@ -93,8 +68,33 @@ TEST_P(Skeleton, OptionsOfTheDriver) {
 INSTANTIATE_TEST_SUITE_P(Exercises, Skeleton, ::testing::Values("ex01", "ex02", "ex03", "ex04", "ex05", "ex06", "ex07", "ex08", "ex09", "ex10"));
 
 // An item whose data is wrong reports an error; the other items still answer.
+// The reference solutions (compiled only with solutions/, which a course may delete).
+#ifdef CTL_WITH_SOLUTIONS
+
+double max_abs(const MatrixXd& M) { return M.cwiseAbs().maxCoeff(); }
+
+// The transfer function {num, den} of a program's JSON at s.
+std::complex<double> tf_at(const json& G, std::complex<double> s) {
+  auto pv = [&](const std::vector<double>& p) {
+    std::complex<double> v = 0.0;
+    for (double c : p) v = v * s + c;
+    return v;
+  };
+  return pv(vec(G["num"])) / pv(vec(G["den"]));
+}
+
+// Every value of `want` within tol of one of `got` (as many values in each).
+bool near_set(const std::vector<std::complex<double>>& got, const std::vector<std::complex<double>>& want, double tol) {
+  if (got.size() != want.size()) return false;
+  for (const auto& z : want) {
+    double best = INFINITY;
+    for (const auto& g : got) best = std::min(best, std::abs(g - z));
+    if (best > tol) return false;
+  }
+  return true;
+}
+
 TEST(Ex08Solution, AnErrorStaysInItsItem) {
-  if (!have("ex08_solution")) GTEST_SKIP() << "no solutions/ in this course";
   json data = ctl_test::lecture_input("ex08");  // --input gives every key
   data["weights"] = json::parse("[[1, -1]]");
   const std::string file = ctl_test::temp_file("ex08_bad_weights.json", data.dump());
@@ -122,7 +122,6 @@ int right_half_plane(const std::vector<std::complex<double>>& z) {
 // Re > 0) and s⁵ + s⁴ + s³ + s² + s + 1 = (s + 1)(s⁴ + s² + 1) (roots -1, ±1/2 ± j√3/2); 演習5-3:
 // |sI - A| against a determinant, = (s - 1)(s + 1)²(s + 2).
 TEST(Ex05Solution, ClosedFormsOfTheLecturesData) {
-  if (!have("ex05_solution")) GTEST_SKIP() << "no solutions/ in this course";
   const json ex = ctl_test::run_json("ex05_solution")["items"];
   for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
   const json& sys = ex["1"]["systems"];
@@ -188,7 +187,6 @@ double bisect(const std::function<double(double)>& f, double a, double b) {
 // partial sums of the closed form, relative Frobenius and largest entry, with the smallest order
 // n = 1 within 5 %; the identities (4-5), (4-7), (4-6).
 TEST(Ex04Solution, Exercise41ClosedForms) {
-  if (!have("ex04_solution")) GTEST_SKIP() << "no solutions/ in this course";
   const json ex = ctl_test::run_json("ex04_solution")["items"];
   for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
   const json& E = ex["1"]["exponentials"];
@@ -233,7 +231,6 @@ TEST(Ex04Solution, Exercise41ClosedForms) {
 // rise and settling times of the monotone responses by bisection, the overshoot e^{-π/√3} (ζ = 1/2)
 // at π/ω_d.
 TEST(Ex04Solution, Exercise42And43ClosedForms) {
-  if (!have("ex04_solution")) GTEST_SKIP() << "no solutions/ in this course";
   const json ex = ctl_test::run_json("ex04_solution")["items"];
   const double r3 = std::sqrt(3.0), pi = std::acos(-1.0);
   for (std::complex<double> s : {std::complex<double>(0.3, 0.7), std::complex<double>(-1.7, 2.1)})
@@ -286,7 +283,6 @@ TEST(Ex04Solution, Exercise42And43ClosedForms) {
 // Cardano's formula, computed here, among them) and x⁵ + x² + 1 satisfy their polynomials; the
 // RK4 solution of x' + x = 1 against x = 1 - e^{-t}.
 TEST(Ex01Solution, ClosedFormsOfTheLecturesData) {
-  if (!have("ex01_solution")) GTEST_SKIP() << "no solutions/ in this course";
   const json ex = ctl_test::run_json("ex01_solution")["items"];
   for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
   using cd = std::complex<double>;
@@ -323,7 +319,6 @@ TEST(Ex01Solution, ClosedFormsOfTheLecturesData) {
 // Lagrange at every state; the derivatives 2t, eᵗ, 1/t, -1/(t + 1)², cos t and m v v̇ of item 3,
 // and ∂L/∂ẋ = ∂L/∂ẏ = m(ẋ + ẏ), d/dt of both m(ẍ + ÿ) along the polynomial motions of item 4.
 TEST(Ex02Solution, ClosedFormsOfTheLecturesData) {
-  if (!have("ex02_solution")) GTEST_SKIP() << "no solutions/ in this course";
   const json data = ctl_test::lecture_input("ex02");
   const json ex = ctl_test::run_json("ex02_solution")["items"];
   for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
@@ -379,7 +374,6 @@ std::complex<double> ss_at(const json& sys, std::complex<double> s) {
 // each state equation realizes its G(s) with deg den states; 3-4 (3-17) for a = 3, b = 2, c = 2 and
 // C(sI - A)⁻¹B = 2/(s² + 3s + 2).
 TEST(Ex03Solution, ClosedFormsOfTheLecturesData) {
-  if (!have("ex03_solution")) GTEST_SKIP() << "no solutions/ in this course";
   const json ex = ctl_test::run_json("ex03_solution")["items"];
   for (const auto& [id, item] : ex.items()) EXPECT_EQ(item["status"], "answered") << id;
   const std::vector<double> s = vec(ex["1"]["s"]);
@@ -419,5 +413,7 @@ TEST(Ex03Solution, ClosedFormsOfTheLecturesData) {
   for (std::complex<double> z : {std::complex<double>(0.3, 0.9), std::complex<double>(-1.4, 2.2)})
     EXPECT_LT(std::abs(tf_at(back["G"], z) - 2.0 / (z * z + 3.0 * z + 2.0)), 1e-12) << z;
 }
+
+#endif  // CTL_WITH_SOLUTIONS
 
 }  // namespace
