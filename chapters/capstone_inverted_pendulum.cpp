@@ -17,7 +17,6 @@
 #include "chapter_tools.hpp"
 
 using program::time_axes;
-using chapter::sig;
 using chapter::to_vector;
 using ctl::vec;
 using program::Report;

@@ -14,7 +14,6 @@
 #include "chapter_tools.hpp"
 
 using chapter::chop;
-using chapter::sig;
 using ctl::vec;
 using program::Report;
 using program::Text;
@@ -112,7 +111,7 @@ void controllable_canonical_section(Report& r) {
           "乱数による例 (-3 から 3 の整数、シード 2024)。可制御かつ可観測:"});
   r.state_space("eq7_7_example", {"(A, b, c)", "(A, b, c)"}, sys);
   const MatrixXd Cc = ctl::ctrb(sys.A, sys.B);
-  r.value("eq7_5_det", {"det ctrb(A, b)", "det 可制御性行列"}, sig(Cc.determinant(), 12));
+  r.value("eq7_5_det", {"det ctrb(A, b)", "det 可制御性行列"}, Cc.determinant());
   const ctl::CanonicalForm cf = ctl::controllable_canonical(sys);
   r.state_space("eq7_7", {"controllable canonical form (7-7)", "可制御正準形 (7-7)"},
                 ctl::ss(chop(cf.sys.A), chop(cf.sys.B), chop(cf.sys.C), cf.sys.D));
@@ -129,7 +128,7 @@ void controllable_canonical_section(Report& r) {
   const MatrixXd Cc_canon = ctl::ctrb(cf.sys.A, cf.sys.B);
   r.matrix("eq7_11_ctrb", {"(7-10), (7-11) ctrb(Ã, b̃)", "(7-10), (7-11) 正準形の可制御性行列"}, chop(Cc_canon));
   const double det = Cc_canon.determinant();
-  r.value("eq7_11_det", {"its determinant", "その行列式"}, sig(det, 12));
+  r.value("eq7_11_det", {"its determinant", "その行列式"}, det);
   r.text({"Ones on the anti-diagonal and zeros above it: det = (-1)^(n(n-1)/2) = -1 for n = 3 (the lecture's "
           "\"determinant 1\" holds in absolute value), so the rank is n.",
           "反対角成分が 1、その上が 0: det = (-1)^(n(n-1)/2)、n = 3 では -1 (講義の「行列式が 1」は絶対値で成り立つ)。よってランク n。"});
@@ -142,7 +141,7 @@ void observable_canonical_section(Report& r) {
   r.section("7-3", {"Observability and the observable canonical form (7-12)-(7-14)", "可観測性と可観測正準形"});
   const ctl::StateSpace sys = random_example();
   r.value("eq7_12_det", {"det obsv(A, c) of the example of 7-2", "7-2 の例の可観測性行列の行列式"},
-          sig(ctl::obsv(sys.A, sys.C).determinant(), 12));
+          ctl::obsv(sys.A, sys.C).determinant());
   const ctl::CanonicalForm of = ctl::observable_canonical(sys);
   r.state_space("eq7_14", {"observable canonical form (7-14)", "可観測正準形 (7-14)"},
                 ctl::ss(chop(of.sys.A), chop(of.sys.B), chop(of.sys.C), of.sys.D));

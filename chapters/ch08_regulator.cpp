@@ -145,7 +145,7 @@ void pole_placement(Report& r) {
            clustered(ctl::pole(ctl::ss(A - b * K_acker, b, MatrixXd::Zero(1, 2), zero11()))));
   r.json("eq8_11_closed_loop_poles", chapter::expand(chapter::cluster_roots(placed.poles)));
   r.value("eq8_11_place_charpoly_error", {"place: characteristic-polynomial error", "place: 特性多項式の誤差"},
-          sig(placed.charpoly_error));
+          placed.charpoly_error);
   r.text({"The double pole -1 is checked through the polynomial: an eigenvalue solver returns a double root as two "
           "values about 1e-8 apart, the coefficients stay exact.",
           "重根 -1 は特性多項式で確かめる: 固有値計算では重根が約 1e-8 離れた 2 つの値になるが、係数は正確。"});
@@ -248,7 +248,7 @@ void lqr_summary(Report& r) {
   r.json("eq8_19_J_simulated", J_sim);
   r.value("eq8_19_relative_difference",
           {"max |∫(qx² + ru²)dt - x(0)Px(0)| / J (8-19)", "max |∫(qx² + ru²)dt - x(0)Px(0)| / J (8-19)"},
-          sig(((J_sim - J_formula).array() / J_formula.array()).abs().maxCoeff()));
+          ((J_sim - J_formula).array() / J_formula.array()).abs().maxCoeff());
   r.conclusion({"q = r = 1 gives k = 1 + √2 = 2.414, the minimum of the table above; a larger r (input costs more) "
                 "gives a smaller k, a larger q a larger k; the simulated cost equals x(0)Px(0) (8-19)",
                 "q = r = 1 で k = 1 + √2 = 2.414 (上の表の最小値)。r を大きくすると (入力を重視) k は小さく、q を大きくすると k は大きい。"

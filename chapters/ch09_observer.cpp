@@ -331,12 +331,12 @@ void kalman(Report& r) {
   MatrixXd P_formula(2, 2);
   P_formula << p1, p2, p2, p1 * p2 / rr;
   r.value("eq9_20_closed_form_difference", {"max |P - closed form|", "max |P - 解析解|"},
-          sig((kf.P - P_formula).cwiseAbs().maxCoeff()));
+          (kf.P - P_formula).cwiseAbs().maxCoeff());
   r.matrix("eq9_19_L", {"L = lqe(A, G, C, Q, R) (9-19)", "L = lqe(A, G, C, Q, R) (9-19)"}, kf.L);
   r.value("eq9_19_L_difference", {"max |L - PC'R⁻¹|", "max |L - PC'R⁻¹|"},
-          sig((kf.L - kf.P * C.transpose() / rr).cwiseAbs().maxCoeff()));
+          (kf.L - kf.P * C.transpose() / rr).cwiseAbs().maxCoeff());
   r.value("eq9_20_residual", {"relative residual of (9-20)", "(9-20) の相対残差"},
-          sig(ctl::care_residual(A.transpose(), C.transpose(), G * Q * G.transpose(), R, kf.P)));
+          ctl::care_residual(A.transpose(), C.transpose(), G * Q * G.transpose(), R, kf.P));
   r.complex_vector("eq9_19_poles", {"eig(A - LC) (the lecture's A + LC)", "eig(A - LC) (講義の A + LC)"}, chop(kf.poles));
   // The sampled run: x[k+1] = Φx[k] + v[k], y[k] = Cx[k] + w[k] with Cov v = qTs·I, Cov w = r/Ts (the
   // sampled equivalents of the white noises, to first order in Ts).
@@ -389,12 +389,12 @@ void kalman(Report& r) {
     r.json("kalman_measured_innovation_variance", Se);
   }
   r.value("kalman_max_relative_deviation", {"largest relative deviation measured vs predicted", "実測と理論値の最大相対差"},
-          sig(worst, 2));
+          worst);
   const double mse_filter = (sim.x - sim.xfilt).row(0).tail(opt.steps - opt.burn_in).squaredNorm() / (opt.steps - opt.burn_in);
   const double mse_raw = (sim.y.row(0) - sim.x.row(0)).tail(opt.steps - opt.burn_in).squaredNorm() / (opt.steps - opt.burn_in);
-  r.value("kalman_position_mse_filter", {"mean (x₁ - x̂₁[k|k])²", "(x₁ - x̂₁[k|k])² の平均"}, sig(mse_filter, 4));
+  r.value("kalman_position_mse_filter", {"mean (x₁ - x̂₁[k|k])²", "(x₁ - x̂₁[k|k])² の平均"}, mse_filter);
   r.value("kalman_position_mse_measurement", {"mean (x₁ - y)² (the raw measurement)", "(x₁ - y)² の平均 (測定値そのもの)"},
-          sig(mse_raw, 4));
+          mse_raw);
 
   const Eigen::Index shown = 300;
   VectorXd tk(shown);

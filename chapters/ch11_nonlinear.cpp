@@ -12,7 +12,6 @@
 #include "chapter_tools.hpp"
 
 using program::time_axes;
-using chapter::sig;
 using chapter::to_vector;
 using ctl::vec;
 using program::Report;
@@ -123,7 +122,7 @@ void exact_linearization(Report& r) {
   r.json("eq11_5_nearest_n_pi", to_vector(limits));
   r.value("eq11_5_closed_form_error",
           {"max |sin x(t) - sin x(0) e^{(1-k)t}| (simulation vs the exact solution of (11-4))", "max |sin x(t) - sin x(0) e^{(1-k)t}| (シミュレーションと (11-4) の厳密解の差)"},
-          sig(closed_form_error));
+          closed_form_error);
   r.figure(program::Figure{"fig11_exact_linearization", r.tr({"11-2 exact linearization: u = -k sin x", "11-2 厳密な線形化: u = -k sin x"}), {ax}});
   r.conclusion({"every start converges, to 0 from |x(0)| < π/2 and to ±π from π/2 < |x(0)| < 3π/2, as the note on (11-5) says",
                 "すべての初期値で収束する。|x(0)| < π/2 からは 0、π/2 < |x(0)| < 3π/2 からは ±π に収束し、(11-5) の注意のとおり"});
@@ -181,8 +180,8 @@ void lyapunov_linear(Report& r) {
   r.value("eq11_12_x0", {"x(0)", "x(0)"}, x0);
   r.value("eq11_12_max_Vdot", {"max V̇ along the motion", "軌道上の V̇ の最大値"}, L.max_Vdot());
   r.value("eq11_12_Vdot_error", {"max |V̇ + x²| (V̇ = -x² (11-12))", "max |V̇ + x²| (V̇ = -x² (11-12))"},
-          sig(vdot_error));
-  r.value("eq11_12_V_error", {"max |V(t) - ½x(0)² e^{-2t}|", "max |V(t) - ½x(0)² e^{-2t}|"}, sig(v_error));
+          vdot_error);
+  r.value("eq11_12_V_error", {"max |V(t) - ½x(0)² e^{-2t}|", "max |V(t) - ½x(0)² e^{-2t}|"}, v_error);
   program::Axes xa = time_axes(r.tr({"x(t), ẋ = -x", "x(t)、ẋ = -x"}), "x");
   xa.plot("x", tr_.t, tr_.x.col(0));
   program::Axes va = time_axes(r.tr({"V(x(t)) = ½x² and V̇", "V(x(t)) = ½x² と V̇"}), "V, V̇");
@@ -225,7 +224,7 @@ void lyapunov_nonlinear(Report& r) {
   r.json("eq11_15_x0", to_vector(initial_states()));
   r.json("eq11_15_x_final", to_vector(finals));
   r.value("eq11_15_max_Vdot", {"max V̇ over every run", "全軌道での V̇ の最大値"}, max_vdot);
-  r.value("eq11_15_Vdot_error", {"max |V̇ + sin²x| (11-15)", "max |V̇ + sin²x| (11-15)"}, sig(vdot_error));
+  r.value("eq11_15_Vdot_error", {"max |V̇ + sin²x| (11-15)", "max |V̇ + sin²x| (11-15)"}, vdot_error);
   const VectorXd xs = VectorXd::LinSpaced(401, -2 * kPi, 2 * kPi);
   VectorXd Vs(xs.size());
   for (Eigen::Index i = 0; i < xs.size(); ++i) Vs[i] = V(vec({xs[i]}));

@@ -13,7 +13,6 @@
 #include "wheeled_robot/lecture_sections.hpp"
 #include "wheeled_robot/robot.hpp"
 
-using chapter::sig;
 using program::Report;
 using robot::mm;
 
@@ -38,7 +37,7 @@ void model_section(Report& r) {
   r.vector("arc_pose", {"(x, y, θ) at 10 s, closed form", "10 s 後の (x, y, θ) 閉じた式"},
            ctl::vec({arc.x, arc.y, arc.theta}));
   r.value("arc_rk4_difference", {"largest difference from RK4", "RK4 との差の最大"},
-          sig(std::max({std::abs(rk.x(n, 0) - arc.x), std::abs(rk.x(n, 1) - arc.y), std::abs(rk.x(n, 2) - arc.theta)})));
+          std::max({std::abs(rk.x(n, 0) - arc.x), std::abs(rk.x(n, 1) - arc.y), std::abs(rk.x(n, 2) - arc.theta)}));
   const robot::WheelSpeeds w = robot::wheel_speeds(v1, v2, 0.118);
   r.text({"Left and right wheel speeds (d = 0.118 m): v_r = v1 + v2 d/2, v_l = v1 - v2 d/2 (from (D-11), (D-13)):",
           "左右の車輪速度 (d = 0.118 m): v_r = v1 + v2 d/2、v_l = v1 - v2 d/2 ((D-11), (D-13) より):"});
@@ -61,8 +60,8 @@ void control_section(Report& r) {
     max_derivative_error = std::max(max_derivative_error, std::abs(p.ed - (-0.1 * std::exp(-t))));
   }
   const double integral_error = std::abs(p.ei - 0.1 * (1.0 - std::exp(-t)));
-  r.value("derivative_error", {"largest |ed - de/dt|", "|ed - de/dt| の最大"}, sig(max_derivative_error), "m/s");
-  r.value("integral_error", {"|ei - ∫e dt| at 5 s", "5 s での |ei - ∫e dt|"}, sig(integral_error), "m s");
+  r.value("derivative_error", {"largest |ed - de/dt|", "|ed - de/dt| の最大"}, max_derivative_error, "m/s");
+  r.value("integral_error", {"|ei - ∫e dt| at 5 s", "5 s での |ei - ∫e dt|"}, integral_error, "m s");
   r.conclusion({"Both are first order in dt: the backward difference lags by dt/2, the sum (taken at the end of each pass) by dt/2.",
                 "どちらも dt の 1 次の誤差: 後退差分も和も dt/2 の遅れに相当する。"});
 }
