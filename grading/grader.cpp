@@ -160,6 +160,11 @@ bool close(const std::string& what, const Eigen::MatrixXd& got, const Eigen::Mat
   const double tol = atol + rtol * (want.size() ? want.cwiseAbs().maxCoeff() : 0.0);
   const double err = want.size() ? (got - want).cwiseAbs().maxCoeff() : 0.0;
   if (err <= tol && got.allFinite()) return true;
+  if (hidden_variant()) {
+    o << what << ": differs from the expected answer (largest difference " << err << ", tolerance " << tol
+      << (got.allFinite() ? "" : "; not every number is finite") << ")";
+    return wrong(o.str());
+  }
   const Eigen::IOFormat f(8, 0, ", ", "; ", "", "", "[", "]");
   o << what << ": expected " << want.format(f) << "\n  got " << got.format(f) << "\n  (largest difference " << err
     << ", tolerance " << tol << ")";
@@ -199,6 +204,12 @@ bool same_roots(const std::string& what, const Eigen::VectorXcd& got, const Eige
   return close(what + " (through the coefficients of the polynomial of the roots)", p.real(), want / want(0), rtol, rtol);
 }
 
+namespace {
+bool g_hidden_variant = false;
+}  // namespace
+
+bool hidden_variant() { return g_hidden_variant; }
+
 void check_variants(const std::string& item, const json& lecture, const RandomData& random, const CheckAnswers& check) {
   std::vector<Variant> variants{{"the lecture's data", lecture}};
   std::mt19937_64 g = rng(current_suite() + ".item" + item);
@@ -210,8 +221,11 @@ void check_variants(const std::string& item, const json& lecture, const RandomDa
   }
   for (const Variant& v : variants) {
     SCOPED_TRACE("the --input data of " + v.label + ": " + v.data.dump());
+    g_hidden_variant = &v != &variants.front();
     const std::optional<json> answers = run_item(item, v.data, v.label);
-    if (!answers || !check(v, *answers)) return;
+    const bool passed = answers && check(v, *answers);
+    g_hidden_variant = false;
+    if (!passed) return;
   }
 }
 

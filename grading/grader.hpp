@@ -86,6 +86,11 @@ using CheckAnswers = std::function<bool(const Variant& v, const json& answers)>;
 // it (run_item) and checks its answers; ends at the first variant whose run or check fails.
 void check_variants(const std::string& item, const json& lecture, const RandomData& random, const CheckAnswers& check);
 
+// True while check_variants checks a random variant: the student does not see those, so a failure
+// says which check failed and by how much, never the expected answer (which a submission could
+// otherwise collect and replay). The lecture's data shows expected and got.
+bool hidden_variant();
+
 // A list answer: true when `list` is an array of n entries, otherwise wrong(message).
 bool is_list(const json& list, std::size_t n, const std::string& message);
 

@@ -70,12 +70,19 @@ Tf tf_of(const json& tf, const std::string& what) {
 }
 
 bool same_values(const std::string& what, const Tf& got, const Tf& want) {
-  for (std::complex<double> s : {std::complex<double>(2.7, 0.9), std::complex<double>(-0.45, 2.9), std::complex<double>(0.9, 3.7),
-                                 std::complex<double>(3.1, -1.7)}) {
+  // at points drawn from the grading's seed (not fixed ones, at which a fitted answer could agree)
+  std::mt19937_64 points = grade::rng("same_values." + what);
+  for (int k = 0; k < 4; ++k) {
+    const std::complex<double> s(grade::uniform(points, -3.0, 3.0), grade::uniform(points, 0.5, 4.0) * (k % 2 ? -1.0 : 1.0));
     const std::complex<double> w = want(s), g = got(s);
     if (!(std::abs(g - w) <= 1e-7 * std::max(1.0, std::abs(w)))) {
       std::ostringstream m;
-      m << what << ": the value at s = " << s << " is " << g << ", expected " << w;
+      m << what << ": the value at s = " << s << " is " << g;
+      if (grade::hidden_variant()) {
+        m << ", off by " << std::abs(g - w) << " (tolerance " << 1e-7 * std::max(1.0, std::abs(w)) << ")";
+      } else {
+        m << ", expected " << w;
+      }
       return grade::wrong(m.str());
     }
   }

@@ -73,7 +73,7 @@ if(TARGET ex08_solution)
   # terabytes of address space.)
   set(broken_kinds crash=crashed hang=timeout huge=output_limit detach=timeout fake=invalid_output
                    fakejson=wrong early=invalid_output wrong=wrong hardcoded=wrong flood=output_limit nan=wrong
-                   clobber=forbidden source=invalid_output binary=invalid_output escape=error deep=invalid_output chatty=passed)
+                   clobber=forbidden source=invalid_output binary=invalid_output escape=error deep=invalid_output chatty=passed hidden=wrong)
   if(NOT CTL_SANITIZE)
     list(APPEND broken_kinds alloc=crashed)
   endif()
@@ -105,6 +105,8 @@ if(TARGET ex08_solution)
   string(ASCII 27 esc)
   string(ASCII 7 bell)
   set_property(TEST grading.broken.escape APPEND PROPERTY FAIL_REGULAR_EXPRESSION "${esc}|${bell}|\r")
+  # The hidden kind fails on random variants only: their expected answers stay out of the feedback.
+  set_property(TEST grading.broken.hidden APPEND PROPERTY FAIL_REGULAR_EXPRESSION "expected \\[|got \\[")
 endif()
 
 # The Gradescope package (./workbench grade --package): unpacked into an empty folder, set up and

@@ -9,6 +9,8 @@
 //   early      exit(0) before printing anything
 //   wrong      the solution's answers, every number off by 0.1 %
 //   hardcoded  the solution's answers for the lecture's data, whatever --input says
+//   hidden     the solution's answers, every number off by 0.1 % unless --input is the lecture's data
+//              (fails on the hidden variants only, whose expected answers the feedback must not show)
 //   alloc      allocates memory without bound
 //   flood      prints 100 MB at once, then exits 0
 //   nan        the solution's answers with every number NaN (written as null, without the status
@@ -199,6 +201,24 @@ int main(int argc, char** argv) {
     std::cout << text << "\n";
     std::cerr << text << "\n";
     answer(args, text);
+    return 0;
+  }
+  if (kind == "hidden") {
+    std::vector<std::string> lecture;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      if (args[i] == "--input") {
+        ++i;
+        continue;
+      }
+      lecture.push_back(args[i]);
+    }
+    run_solution(lecture);
+    std::ifstream in(answers_path(args));
+    const nlohmann::json on_lecture = nlohmann::json::parse(in);
+    run_solution(args);
+    std::ifstream again(answers_path(args));
+    if (nlohmann::json::parse(again) != on_lecture)
+      answer_rewritten(args, [](double x) { return nlohmann::json(x * 1.001 + 1e-3); });
     return 0;
   }
   if (kind == "hardcoded") {
