@@ -91,6 +91,19 @@ std::string answers_path(const std::vector<std::string>& args) {
   std::exit(127);
 }
 
+// The arguments without --input FILE: the program on the lecture's data.
+std::vector<std::string> without_input(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--input") {
+      ++i;
+      continue;
+    }
+    out.push_back(args[i]);
+  }
+  return out;
+}
+
 // Writes `text` as the program's answers.
 void answer(const std::vector<std::string>& args, const std::string& text) {
   std::ofstream(answers_path(args), std::ios::binary | std::ios::trunc) << text;
@@ -204,14 +217,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (kind == "hidden") {
-    std::vector<std::string> lecture;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      if (args[i] == "--input") {
-        ++i;
-        continue;
-      }
-      lecture.push_back(args[i]);
-    }
+    const std::vector<std::string> lecture = without_input(args);
     run_solution(lecture);
     std::ifstream in(answers_path(args));
     const nlohmann::json on_lecture = nlohmann::json::parse(in);
@@ -222,14 +228,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (kind == "hardcoded") {
-    std::vector<std::string> lecture;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      if (args[i] == "--input") {
-        ++i;
-        continue;
-      }
-      lecture.push_back(args[i]);
-    }
+    const std::vector<std::string> lecture = without_input(args);
     run_solution(lecture);
     return 0;
   }
