@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <random>
 #include <sstream>
 #include <utility>
 
@@ -218,9 +219,15 @@ json results_json() {
                      {"status", r.status == "passed" ? "passed" : "failed"},
                      {"output", output}});
   }
+  // The seed is for instructors only (Gradescope shows students neither extra_data nor, with
+  // stdout_visibility hidden, the grader's own output): with it a grading is reproduced, without
+  // it the hidden variants cannot be replayed.
   return {{"score", points_json(total)},
-          {"output", "graded with seed " + std::to_string(g_config.seed)},
+          {"output", "graded on the lecture's data and on random variants drawn for this grading"},
           {"visibility", "visible"},
+          {"stdout_visibility", "hidden"},
+          {"extra_data", {{"seed", std::to_string(g_config.seed)},
+                          {"reproduce", "CTL_GRADE_SEED=" + std::to_string(g_config.seed) + " ./workbench grade"}}},
           {"tests", tests}};
 }
 
@@ -281,6 +288,9 @@ int main(int argc, char** argv) {
   if (const char* e = std::getenv("CTL_GRADE_PROGRAM")) g_config.single_program = e;
   if (const char* e = std::getenv("CTL_GRADE_PROGRAM_DIR")) g_config.program_dir = e;
   if (const char* e = std::getenv("CTL_GRADE_SUFFIX")) g_config.suffix = e;
+  // A seed nobody can know in advance, unless one is asked for (to reproduce a grading).
+  std::random_device entropy;
+  g_config.seed = (static_cast<unsigned long long>(entropy()) << 32) ^ entropy();
   if (const char* e = std::getenv("CTL_GRADE_SEED")) g_config.seed = std::strtoull(e, nullptr, 10);
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

@@ -19,7 +19,7 @@ struct Config {
   std::string results_file;
   std::string expect;
   double timeout = 0.0;  // 0: each test's own limit
-  unsigned long long seed = 20240501ULL;
+  unsigned long long seed = 0;  // drawn per run (grader_main.cpp) unless CTL_GRADE_SEED / --seed
   bool quiet = false;
   bool brief_table = false;  // --brief: the first line of each failed item's messages only
   std::filesystem::path temp_dir;

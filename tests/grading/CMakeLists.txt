@@ -43,13 +43,27 @@ if(NOT solutions)
   return()  # a course without published solutions: the grader and the skeleton checks only
 endif()
 
+# A grading without CTL_GRADE_SEED draws its seed: two gradings of the skeletons name two seeds
+# in their results.json (extra_data, for instructors).
+if(skeletons)
+  add_test(NAME grading.drawn_seed
+           COMMAND ${CMAKE_COMMAND} -DGRADER=$<TARGET_FILE:ctl_grading> -DBIN=${bin} -DEXERCISES=${skeleton_list} -DWORK=${work}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_drawn_seed.cmake)
+  set_tests_properties(grading.drawn_seed PROPERTIES LABELS grading-skeleton TIMEOUT ${CTL_TEST_TIMEOUT})
+endif()
+
 # The solutions: one CTest test per graded item, all must pass.
+# A real grading draws its seed (grading/grader_main.cpp); the tests fix one, so that CI is
+# repeatable (the solutions pass under any seed: checked by hand over 25 drawn ones).
+set(test_seed CTL_GRADE_SEED=20240501)
 gtest_discover_tests(ctl_grading EXTRA_ARGS --program-dir=${bin} --suffix=_solution TEST_PREFIX "solution."
-                     DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS grading TIMEOUT ${CTL_TEST_TIMEOUT})
+                     DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS grading TIMEOUT ${CTL_TEST_TIMEOUT} ENVIRONMENT ${test_seed})
 add_test(NAME grading.solution_results
          COMMAND ctl_grading --program-dir=${bin} --suffix=_solution --exercises=${solution_list} --expect=*=passed --quiet
                  --results=${work}/solution_results.json)
-set_tests_properties(grading.solution_results PROPERTIES LABELS grading TIMEOUT ${CTL_TEST_TIMEOUT} FIXTURES_SETUP grading_solution_results)
+set_tests_properties(grading.solution_results PROPERTIES LABELS grading TIMEOUT ${CTL_TEST_TIMEOUT} FIXTURES_SETUP grading_solution_results
+                     ENVIRONMENT ${test_seed})
 add_test(NAME grading.solution_results_json
          COMMAND ${CMAKE_COMMAND} -DRESULTS=${work}/solution_results.json -DEXPECT_SCORE=full
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_results.cmake)
@@ -82,7 +96,7 @@ if(TARGET ex08_solution)
     list(GET kv 0 kind)
     list(GET kv 1 status)
     # What ex08_broken reads from its environment (its header says what each is).
-    set(broken_env CTL_BROKEN_KIND=${kind} CTL_BROKEN_TARGET=${work}/broken_${kind}.json
+    set(broken_env CTL_GRADE_SEED=20240501 CTL_BROKEN_KIND=${kind} CTL_BROKEN_TARGET=${work}/broken_${kind}.json
                    CTL_SOLUTION_PROGRAM=$<TARGET_FILE:ex08_solution> CTL_SOLUTION_SOURCE=${PROJECT_SOURCE_DIR}/solutions/ex08.cpp)
     # Each run also writes results.json (the clobber kind writes over it first); its shape is checked after.
     add_test(NAME grading.broken.${kind}

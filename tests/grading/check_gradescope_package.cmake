@@ -73,9 +73,9 @@ function(grade name expect)
   run(${name}_results_json ${CMAKE_COMMAND} -DRESULTS=${json} -DEXPECT_SCORE=${expect}
       -P ${CMAKE_CURRENT_LIST_DIR}/check_results.cmake)
   file(READ ${json} text)
-  string(JSON output GET "${text}" output)
-  if(NOT output STREQUAL "graded with seed ${seed}")
-    message(FATAL_ERROR "gradescope package: ${name}: results.json says '${output}', expected 'graded with seed ${seed}' (CTL_GRADE_SEED)")
+  string(JSON given_seed GET "${text}" extra_data seed)
+  if(NOT given_seed STREQUAL "${seed}")
+    message(FATAL_ERROR "gradescope package: ${name}: results.json's extra_data.seed is '${given_seed}', expected ${seed} (CTL_GRADE_SEED)")
   endif()
   # Each exercise's items and its subtotal line, in the course's order.
   set(rest "${table}")

@@ -1,0 +1,28 @@
+# Two gradings without CTL_GRADE_SEED (ctest -P script; GRADER, BIN, EXERCISES, WORK): each
+# results.json names its seed in extra_data, and the two differ (the seed is drawn per grading).
+set(seeds "")
+foreach(run 1 2)
+  set(results ${WORK}/drawn_seed_${run}.json)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=CTL_GRADE_SEED ${GRADER} --program-dir=${BIN} --suffix=
+                          --exercises=${EXERCISES} --expect=*=open --quiet --results=${results}
+                  RESULT_VARIABLE rc OUTPUT_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "drawn seed: grading ${run} of the skeletons failed (${rc})")
+  endif()
+  file(READ ${results} text)
+  string(JSON seed ERROR_VARIABLE err GET "${text}" extra_data seed)
+  if(err OR NOT seed MATCHES "^[0-9]+$")
+    message(FATAL_ERROR "drawn seed: ${results} has no extra_data.seed (${err})")
+  endif()
+  string(JSON output GET "${text}" output)
+  if(output MATCHES "${seed}")
+    message(FATAL_ERROR "drawn seed: the seed is in the output students see: ${output}")
+  endif()
+  list(APPEND seeds ${seed})
+endforeach()
+list(GET seeds 0 first)
+list(GET seeds 1 second)
+if(first STREQUAL second)
+  message(FATAL_ERROR "drawn seed: two gradings used the same seed ${first}")
+endif()
+message(STATUS "drawn seeds ${first} and ${second}")
