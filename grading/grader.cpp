@@ -109,6 +109,8 @@ std::optional<json> run_item(const std::string& item, const json& data, const st
     return fail("crashed", "crashed with signal " + std::to_string(r.signal) + " (" + strsignal(r.signal) +
                                "): look for an index out of range or a matrix of the wrong size");
   if (r.exit_code != 0) return fail("crashed", "exited with code " + std::to_string(r.exit_code));
+  if (r.left_running)
+    return fail("forbidden", "left a process running after it ended (killed): a graded program runs alone and ends with its answers");
   if (!written.empty())
     return fail("forbidden", "wrote files into its working folder (" + clip(written.front(), 80) + (written.size() > 1 ? ", ..." : "") +
                                  "): a graded program prints its answers and writes nothing");

@@ -87,7 +87,7 @@ if(TARGET ex08_solution)
   # terabytes of address space.)
   set(broken_kinds crash=crashed hang=timeout huge=output_limit detach=timeout fake=invalid_output
                    fakejson=wrong early=invalid_output wrong=wrong hardcoded=wrong flood=output_limit nan=wrong
-                   clobber=forbidden source=invalid_output binary=invalid_output escape=error deep=invalid_output chatty=passed hidden=wrong)
+                   clobber=forbidden source=invalid_output binary=invalid_output escape=error deep=invalid_output chatty=passed hidden=wrong linger=forbidden)
   if(NOT CTL_SANITIZE)
     list(APPEND broken_kinds alloc=crashed)
   endif()
@@ -119,6 +119,12 @@ if(TARGET ex08_solution)
   string(ASCII 27 esc)
   string(ASCII 7 bell)
   set_property(TEST grading.broken.escape APPEND PROPERTY FAIL_REGULAR_EXPRESSION "${esc}|${bell}|\r")
+  # The linger kind's process is gone when grading ends (and results.json stays the grader's).
+  add_test(NAME grading.broken.linger_process_gone
+           COMMAND bash -c "sleep 1; pid=$(cat '${work}/broken_linger.json.pid') && test -n \"$pid\" &&
+                            { [ ! -e /proc/$pid ] || grep -q '^State:.*Z' /proc/$pid/status; }")
+  set_tests_properties(grading.broken.linger_process_gone PROPERTIES LABELS grading-broken FIXTURES_REQUIRED grading_broken_linger
+                       TIMEOUT 60)
   # The hidden kind fails on random variants only: their expected answers stay out of the feedback.
   set_property(TEST grading.broken.hidden APPEND PROPERTY FAIL_REGULAR_EXPRESSION "expected \\[|got \\[")
 endif()

@@ -39,7 +39,9 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
     return result;
   }
   if (pid == 0) {
-    setpgid(0, 0);  // its own process group: a timeout kills whatever it started too
+    // A session of its own: its own process group (killed whole), and no controlling terminal, so
+    // it cannot push input into the terminal it was started from (TIOCSTI) or read from it.
+    setsid();
     const rlimit no_core{0, 0};
     setrlimit(RLIMIT_CORE, &no_core);
     if (limits.max_memory_bytes > 0) {
@@ -50,12 +52,11 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
       std::fprintf(stderr, "run_program: cannot enter %s: %s\n", limits.working_dir.c_str(), std::strerror(errno));
       _exit(126);
     }
+    const int null_in = open("/dev/null", O_RDONLY);
+    dup2(null_in, STDIN_FILENO);
     dup2(out_pipe[1], STDOUT_FILENO);
     dup2(err_pipe[1], STDERR_FILENO);
-    close(out_pipe[0]);
-    close(err_pipe[0]);
-    close(out_pipe[1]);
-    close(err_pipe[1]);
+    for (int fd = STDERR_FILENO + 1, last = static_cast<int>(sysconf(_SC_OPEN_MAX)); fd < last && fd < 65536; ++fd) close(fd);
     std::vector<char*> argv;
     argv.push_back(const_cast<char*>(program.c_str()));
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -64,7 +65,7 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
     std::fprintf(stderr, "run_program: cannot execute %s: %s\n", program.c_str(), std::strerror(errno));
     _exit(127);
   }
-  setpgid(pid, pid);  // also from the parent: no race with the kill below
+
   close(out_pipe[1]);
   close(err_pipe[1]);
   auto kill_child = [pid] {
@@ -115,6 +116,11 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
       break;
     }
     usleep(2000);
+  }
+  // Whatever it started and left behind in its group goes with it.
+  if (kill(-pid, 0) == 0) {
+    result.left_running = true;
+    kill(-pid, SIGKILL);
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (WIFEXITED(status) && !result.timed_out && !result.output_exceeded) result.exit_code = WEXITSTATUS(status);

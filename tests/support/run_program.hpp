@@ -14,6 +14,7 @@ struct ProgramResult {
   int signal = 0;           // the signal that ended it (0 if none)
   bool timed_out = false;
   bool output_exceeded = false;  // killed because stdout + stderr exceeded the cap
+  bool left_running = false;     // a process it started was still running when it ended (killed)
   double seconds = 0.0;          // wall time until the child ended (or was killed)
   std::string out, err;     // captured stdout and stderr (at most the cap)
 };
@@ -36,7 +37,9 @@ struct RunLimits {
   std::string working_dir;           // the child's current directory (empty: the caller's)
 };
 
-// Runs `program` (a path) with `args` in its own process group; kills it after `timeout_seconds`.
+// Runs `program` (a path) with `args` in a session and process group of its own (no controlling
+// terminal, stdin from /dev/null, no descriptor of ours but stdout and stderr); kills it after
+// `timeout_seconds`, and when it ends kills every process of its group that is left.
 ProgramResult run_program(const std::string& program, const std::vector<std::string>& args,
                           double timeout_seconds = 60.0);
 ProgramResult run_program(const std::string& program, const std::vector<std::string>& args, const RunLimits& limits);

@@ -9,6 +9,8 @@
 //   early      exit(0) before printing anything
 //   wrong      the solution's answers, every number off by 0.1 %
 //   hardcoded  the solution's answers for the lecture's data, whatever --input says
+//   linger     the solution's answers, and a process left behind that would rewrite results.json
+//              (CTL_BROKEN_TARGET) after 30 s; it writes its pid to CTL_BROKEN_TARGET.pid first
 //   hidden     the solution's answers, every number off by 0.1 % unless --input is the lecture's data
 //              (fails on the hidden variants only, whose expected answers the feedback must not show)
 //   alloc      allocates memory without bound
@@ -214,6 +216,19 @@ int main(int argc, char** argv) {
     std::cout << text << "\n";
     std::cerr << text << "\n";
     answer(args, text);
+    return 0;
+  }
+  if (kind == "linger") {
+    const std::string target = env_path("CTL_BROKEN_TARGET");
+    if (fork() == 0) {
+      close(STDOUT_FILENO);  // detached: the grader's pipes are not held open
+      close(STDERR_FILENO);
+      std::ofstream(target + ".pid") << getpid() << "\n";
+      sleep(30);
+      std::ofstream(target) << "{\"score\": 1000, \"tests\": []}\n";
+      _exit(0);
+    }
+    run_solution(args);
     return 0;
   }
   if (kind == "hidden") {
