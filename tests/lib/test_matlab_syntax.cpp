@@ -29,6 +29,14 @@ TEST(MatlabSyntax, BracedListsAreTheVectorsAndMatrices) {
   EXPECT_NEAR(std::abs(r(0) - cd(0, -1)), 0.0, 1e-15);
   EXPECT_NEAR(std::abs(r(1) - cd(0, 1)), 0.0, 1e-15);
   EXPECT_EQ(ctl::poly({-1, -2}), ctl::vec({1, 3, 2}));
+  // a number is the polynomial of degree 0: tf(1, [1 a b]), tf(K, 1), as the exercises' hints write them
+  const Eigen::VectorXd ode = ctl::vec({1, 1, 1});
+  const double K = 2.5;
+  expect_same(ctl::tf(1, ode), ctl::tf({1}, {1, 1, 1}));
+  expect_same(ctl::tf(1, {1, a, b}), G);
+  EXPECT_EQ(ctl::tf(K, 1).num, ctl::vec({2.5}));
+  EXPECT_EQ(ctl::tf(K, 1).den, ctl::vec({1}));
+  EXPECT_THROW(ctl::tf(1, 0), ctl::ValueError);  // tf()'s own check: a zero denominator
   const ctl::StateSpace sys = ctl::ss({{0, 1}, {-2, -3}}, {{0}, {1}}, {{1, 0}}, {{0}});
   Eigen::Matrix2d A;
   A << 0, 1, -2, -3;
@@ -67,6 +75,13 @@ TEST(MatlabSyntax, FeedbackWithoutHIsUnityNegativeFeedback) {
   expect_same(ctl::feedback(L), ctl::tf({2}, {1, 3, 4}));
   expect_same(ctl::feedback(L), ctl::feedback(L, ctl::tf({1}, {1})));
   expect_same(ctl::feedback(L), L / (1 + L));
+  expect_same(ctl::feedback(L, 1), ctl::feedback(L));
+  expect_same(ctl::feedback(L, 2), ctl::tf({2}, {1, 3, 6}));   // L/(1 + 2L)
+  expect_same(ctl::feedback(L, 1, +1), ctl::tf({2}, {1, 3, 0}));  // positive feedback: L/(1 - L)
+  // the PID loop of the 演習6-3 hint, written as its formula: T = feedback(C P, 1), C = K_P + K_I/s + K_D s
+  const double K_P = 2, K_I = 1, K_D = 0.5;
+  const ctl::TransferFunction C = K_P + K_I / s + K_D * s, P = 1 / (s + 1);
+  expect_same(ctl::feedback(ctl::series(C, P), 1), ctl::tf({0.5, 2, 1}, {1.5, 3, 1}));
 }
 
 }  // namespace

@@ -39,6 +39,9 @@ TransferFunction tf(Coefficients num, Coefficients den) { return tf(coefficients
 TransferFunction tf(Coefficients num, Coefficients den, double Ts) { return tf(coefficients(num), coefficients(den), Ts); }
 TransferFunction tf(const Eigen::VectorXd& num, Coefficients den) { return tf(num, coefficients(den)); }
 TransferFunction tf(Coefficients num, const Eigen::VectorXd& den) { return tf(coefficients(num), den); }
+TransferFunction tf(double num, const Eigen::VectorXd& den) { return tf(Eigen::VectorXd::Constant(1, num), den); }
+TransferFunction tf(double num, Coefficients den) { return tf(num, coefficients(den)); }
+TransferFunction tf(double num, double den) { return tf(num, Eigen::VectorXd::Constant(1, den)); }
 Eigen::VectorXcd roots(Coefficients p) { return roots(coefficients(p)); }
 Eigen::VectorXd poly(std::initializer_list<std::complex<double>> r) {
   Eigen::VectorXcd v(static_cast<Eigen::Index>(r.size()));
@@ -67,6 +70,7 @@ TransferFunction operator*(double k, const TransferFunction& G) { return constan
 TransferFunction operator/(const TransferFunction& G, double k) { return G / constant(k, G.Ts); }
 TransferFunction operator/(double k, const TransferFunction& G) { return constant(k, G.Ts) / G; }
 
-TransferFunction feedback(const TransferFunction& L) { return feedback(L, constant(1.0, L.Ts)); }
+TransferFunction feedback(const TransferFunction& L) { return feedback(L, 1.0); }
+TransferFunction feedback(const TransferFunction& G, double H, int sign) { return feedback(G, constant(H, G.Ts), sign); }
 
 }  // namespace ctl

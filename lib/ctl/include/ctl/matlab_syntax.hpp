@@ -3,7 +3,7 @@
 /// Writing models as in MATLAB: braced lists for coefficients and matrices, the Laplace variable
 /// s with + - * / on transfer functions and numbers, and feedback(L) with H = 1.
 ///
-///   auto G = ctl::tf({1}, {1, a, b});                 // tf(1, [1 a b])
+///   auto G = ctl::tf(1, {1, a, b});                   // tf(1, [1 a b])
 ///   auto s = ctl::tf_s();  auto H = 1 / (s * s + a * s + b);
 ///   auto T = ctl::feedback(K * G);                     // K G / (1 + K G)
 ///   auto r = ctl::roots({1, 0, 1});                    // roots([1 0 1])
@@ -25,6 +25,10 @@ using Rows = std::initializer_list<std::initializer_list<double>>;
 
 TransferFunction tf(Coefficients num, Coefficients den);
 TransferFunction tf(Coefficients num, Coefficients den, double Ts);
+/// A number as a polynomial of degree 0, as MATLAB's tf(1, [1 a b]) and tf(K, 1).
+TransferFunction tf(double num, const Eigen::VectorXd& den);
+TransferFunction tf(double num, Coefficients den);
+TransferFunction tf(double num, double den);
 TransferFunction tf(const Eigen::VectorXd& num, Coefficients den);
 TransferFunction tf(Coefficients num, const Eigen::VectorXd& den);
 Eigen::VectorXcd roots(Coefficients p);
@@ -52,5 +56,7 @@ TransferFunction operator/(const TransferFunction& G, double k);
 TransferFunction operator/(double k, const TransferFunction& G);
 /// The unity negative feedback loop of (3-11) with H = 1: L/(1 + L), MATLAB's feedback(L, 1).
 TransferFunction feedback(const TransferFunction& L);
+/// A static gain H in the feedback path, MATLAB's feedback(G, 1) or feedback(G, 2): G/(1 + HG).
+TransferFunction feedback(const TransferFunction& G, double H, int sign = -1);
 
 }  // namespace ctl
