@@ -119,6 +119,15 @@ add_test(NAME workbench.list
                           grep -q 'ch01_intro ex01 ch02_equations_of_motion ex02 .* ch10_servo ex10 ch11_nonlinear'")
 set_tests_properties(workbench.list PROPERTIES LABELS program)
 
+# ./workbench run exNN runs under the grader's time limit and says when it stops the program.
+if(TARGET ex09_solution)
+  add_test(NAME workbench.exercise_time_limit
+           COMMAND ${CMAKE_COMMAND} -E env CTL_BUILD_DIR=${CMAKE_BINARY_DIR} CTL_ITEM_SECONDS=0.0005
+                   ${PROJECT_SOURCE_DIR}/workbench run ex09_solution)
+  set_tests_properties(workbench.exercise_time_limit PROPERTIES LABELS program
+                       PASS_REGULAR_EXPRESSION "ex09_solution stopped after [0-9.]+ s, the grader's limit \\(0.0005 s per item\\)")
+endif()
+
 # Packaging: install into a scratch prefix and build an outside project with find_package(ctl).
 add_test(NAME packaging.find_package
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
