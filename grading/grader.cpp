@@ -87,6 +87,8 @@ std::optional<json> run_item(const std::string& item, const json& data, const st
   std::error_code ec;
   std::filesystem::create_directory(scratch, ec);
   limits.working_dir = scratch.string();
+  limits.still_running = "ctl_grading: " + exercise + " --item " + item + " on " + variant + " is still running after " +
+                         points_text(limits.timeout_seconds / 2.0) + " s (stopped at " + points_text(limits.timeout_seconds) + " s)";
   // The answers come on a channel of their own (--answers FILE, outside the working folder);
   // stdout and stderr are the student's, shown in the feedback, and cost nothing.
   const std::filesystem::path answers = g_config.temp_dir / ("answers_" + std::to_string(g_file_counter) + ".json");

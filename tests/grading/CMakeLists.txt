@@ -119,6 +119,14 @@ if(TARGET ex08_solution)
   string(ASCII 27 esc)
   string(ASCII 7 bell)
   set_property(TEST grading.broken.escape APPEND PROPERTY FAIL_REGULAR_EXPRESSION "${esc}|${bell}|\r")
+  # An item past half its time limit is reported as still running.
+  add_test(NAME grading.still_running
+           COMMAND ${CMAKE_COMMAND} -E env CTL_GRADE_SEED=20240501 CTL_BROKEN_KIND=hang
+                   CTL_SOLUTION_PROGRAM=$<TARGET_FILE:ex08_solution> CTL_SOLUTION_SOURCE=${PROJECT_SOURCE_DIR}/solutions/ex08.cpp
+                   $<TARGET_FILE:ctl_grading> --program=ex08=$<TARGET_FILE:ex08_broken> --timeout=2 --quiet
+                   --gtest_filter=ex08.item2_* --results=${work}/still_running.json)
+  set_tests_properties(grading.still_running PROPERTIES LABELS grading-broken TIMEOUT 60
+                       PASS_REGULAR_EXPRESSION "ex08 --item 2 on the lecture's data is still running after 1 s \\(stopped at 2 s\\)")
   # The linger kind's process is gone when grading ends (and results.json stays the grader's).
   add_test(NAME grading.broken.linger_process_gone
            COMMAND bash -c "sleep 1; pid=$(cat '${work}/broken_linger.json.pid') && test -n \"$pid\" &&

@@ -10,7 +10,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <iostream>
 #include <cstring>
 
 #include "test_paths.hpp"
@@ -73,6 +75,8 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
     kill(pid, SIGKILL);
   };
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_seconds);
+  const auto halfway = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_seconds / 2.0);
+  bool noted = limits.still_running.empty();
   pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
   int open_fds = 2;
   char buffer[65536];
@@ -83,7 +87,13 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
       kill_child();
       break;
     }
-    if (poll(fds, 2, static_cast<int>(left.count())) < 0) break;
+    const auto to_half = std::chrono::duration_cast<std::chrono::milliseconds>(halfway - std::chrono::steady_clock::now());
+    if (!noted && to_half.count() <= 0) {
+      std::cerr << limits.still_running << std::endl;
+      noted = true;
+    }
+    const auto wait = noted ? left : std::min(left, to_half + std::chrono::milliseconds(1));
+    if (poll(fds, 2, static_cast<int>(wait.count())) < 0) break;
     for (int i = 0; i < 2; ++i) {
       if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
       const ssize_t n = read(fds[i].fd, buffer, sizeof buffer);

@@ -35,6 +35,7 @@ struct RunLimits {
   std::size_t max_output_bytes = std::size_t(64) << 20;
   std::size_t max_memory_bytes = 0;  // address space of the child (RLIMIT_AS); 0: no limit
   std::string working_dir;           // the child's current directory (empty: the caller's)
+  std::string still_running;         // printed on std::cerr once half the time limit has passed
 };
 
 // Runs `program` (a path) with `args` in a session and process group of its own (no controlling
