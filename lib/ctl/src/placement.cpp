@@ -263,13 +263,6 @@ Eigen::RowVectorXd hessenberg_ackermann_gain(const ControllerHessenberg& ch, con
 // ---------------------------------------------------------------------------------------------
 // Verification.
 
-VectorXcd sorted_poles(VectorXcd v) {
-  std::sort(v.data(), v.data() + v.size(), [](const cd& a, const cd& b) {
-    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
-  });
-  return v;
-}
-
 // Backward error of the desired poles as eigenvalues of F (placement.hpp, PlaceResult): for each
 // distinct pole λ, inverse iteration on F - λI (LU with partial pivoting; as in LAPACK's dlaein,
 // pivots below eps·‖F‖ raised to it and the first step U x = (1, ..., 1)ᵀ; at most 4 steps) gives x and
@@ -317,7 +310,7 @@ void verify(PlaceResult& res, const MatrixXd& A, const MatrixXd& B, const Vector
   Eigen::EigenSolver<MatrixXd> es(F, true);
   if (es.info() != Eigen::Success) throw ConvergenceError("place: the verification eigenvalue iteration failed");
   const VectorXcd got = es.eigenvalues();
-  res.poles = sorted_poles(got);
+  res.poles = sort_roots(got);
   // Greedy nearest matching of the desired poles to the computed ones.
   std::vector<bool> used(static_cast<size_t>(n), false);
   res.pole_error = 0.0;

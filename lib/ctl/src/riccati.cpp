@@ -10,6 +10,7 @@
 
 #include "checks.hpp"
 #include "ctl/errors.hpp"
+#include "ctl/polynomial.hpp"
 #include "ctl/lyapunov.hpp"
 #include "ctl/riccati.hpp"
 #include "lapack_svd.hpp"
@@ -36,13 +37,6 @@ constexpr double kRetryRcond = 1e-8;
 constexpr int kNewtonSteps = 6;
 
 double pow2_near(double x) { return std::ldexp(1.0, static_cast<int>(std::lround(std::log2(x)))); }
-
-VectorXcd sorted_by_real(VectorXcd v) {
-  std::sort(v.data(), v.data() + v.size(), [](const std::complex<double>& a, const std::complex<double>& b) {
-    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
-  });
-  return v;
-}
 
 // PBH test (7-6) on the eigenvalues of A outside the stability region: returns the first
 // uncontrollable one, if any (rank of [A - λI, B] below n with the rank tolerance of linalg.hpp).
@@ -565,7 +559,7 @@ CareResult care_full(const char* fn, const MatrixXd& A, const MatrixXd& B, const
   MatrixXd BXN = B.transpose() * sol.X;
   if (N) BXN += N->transpose();
   r.K = c.du.asDiagonal() * c.llt.solve(c.du.asDiagonal() * BXN);
-  r.poles = sorted_by_real(sol.closed_loop.size() == A.rows()
+  r.poles = sort_roots(sol.closed_loop.size() == A.rows()
                                ? sol.closed_loop
                                : VectorXcd(Eigen::EigenSolver<MatrixXd>(MatrixXd(A - B * r.K), false).eigenvalues()));
   r.residual = sol.residual;
@@ -734,7 +728,7 @@ DareResult dare_full(const char* fn, const MatrixXd& A, const MatrixXd& B, const
   }
   out.K = res.K;
   out.residual = res.rel;
-  out.poles = sorted_by_real(Eigen::EigenSolver<MatrixXd>(MatrixXd(A - B * out.K), false).eigenvalues());
+  out.poles = sort_roots(Eigen::EigenSolver<MatrixXd>(MatrixXd(A - B * out.K), false).eigenvalues());
   if (!(out.poles.cwiseAbs().maxCoeff() < 1))
     fail_structure(fn, A, B, true, "the computed closed loop A - BK is not stable");
   return out;
