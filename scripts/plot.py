@@ -1,6 +1,11 @@
 """Renders Control Workbench figure files (JSON written by the C++ programs) to PNG.
 
 Usage: plot.py DIR_OR_FILE...   (each *.json figure becomes a .png next to it)
+       plot.py --compare REFERENCE_DIR DIR
+           each figure of DIR that REFERENCE_DIR has too (the same file name, written by the
+           reference solution exNN_solution) becomes DIR/<name>_compare.json and .png: the
+           student's series with the reference's drawn over them, dashed in the same colours,
+           labelled "reference: ..." (a series may carry "color", as these do)
 
 The figure format is documented in lib/program/include/program/figure.hpp. This script only draws: every
 number in a figure was computed in C++.
@@ -22,6 +27,7 @@ STYLES = {
     "markers": dict(linestyle="none", marker="o", fillstyle="none", markersize=8),
     "x": dict(linestyle="none", marker="x", markersize=9, markeredgewidth=2),
     "step": dict(linestyle="-", marker=None, drawstyle="steps-post"),
+    "reference": dict(linestyle=(0, (4, 2)), marker=None, linewidth=1.4, alpha=0.75),
 }
 
 # Japanese labels: use a CJK font when one is installed, otherwise matplotlib's default. A font
@@ -61,7 +67,9 @@ def render(path: pathlib.Path) -> pathlib.Path:
     fig, axes = plt.subplots(n, 1, figsize=(7.5, 3.2 * n + 0.6), squeeze=False)
     for ax, a in zip(axes[:, 0], axes_data):
         for s in a.get("series", []):
-            ax.plot(values(s["x"]), values(s["y"]), label=s.get("label") or None, **STYLES.get(s.get("style"), {}))
+            colour = {"color": s["color"]} if "color" in s else {}
+            ax.plot(values(s["x"]), values(s["y"]), label=s.get("label") or None, **STYLES.get(s.get("style"), {}),
+                    **colour)
         for h in a.get("hlines", []):
             ax.axhline(h["y"], color="gray", linewidth=0.8, linestyle=":")
             if h.get("label"):
@@ -94,7 +102,37 @@ def render(path: pathlib.Path) -> pathlib.Path:
     return out
 
 
+def compare(reference_dir: pathlib.Path, student_dir: pathlib.Path) -> int:
+    """Writes and renders <name>_compare.json for every figure both folders have (see the usage)."""
+    written = 0
+    for ref_path in sorted(reference_dir.glob("*.json")):
+        mine_path = student_dir / ref_path.name
+        if not mine_path.exists():
+            print(f"plot: {ref_path.stem}: your program wrote no such figure (the item is open or failed); "
+                  f"the reference's alone: {ref_path.with_suffix('.png')}", file=sys.stderr)
+            continue
+        mine = json.loads(mine_path.read_text(encoding="utf-8"))
+        ref = json.loads(ref_path.read_text(encoding="utf-8"))
+        for a, r in zip(mine.get("axes", []), ref.get("axes", [])):
+            for k, series in enumerate(r.get("series", [])):
+                label = series.get("label") or ""
+                # The colour of the student's k-th series (matplotlib's cycle C0, C1, ...).
+                a.setdefault("series", []).append(dict(series, style="reference", color=f"C{k % 10}",
+                                                       label=f"reference: {label}" if label else "reference"))
+        mine["title"] = (mine.get("title", "") + " (dashed: the reference solution)").strip()
+        out = student_dir / f"{ref_path.stem}_compare.json"
+        out.write_text(json.dumps(mine, ensure_ascii=False), encoding="utf-8")
+        print(f"plot: {render(out)}")
+        written += 1
+    return 0 if written else 1
+
+
 def main(argv):
+    if argv[:1] == ["--compare"]:
+        if len(argv) != 3:
+            print("usage: plot.py --compare REFERENCE_DIR DIR", file=sys.stderr)
+            return 2
+        return compare(pathlib.Path(argv[1]), pathlib.Path(argv[2]))
     files = []
     for arg in argv:
         p = pathlib.Path(arg)

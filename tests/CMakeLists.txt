@@ -92,6 +92,31 @@ if(CTL_BUILD_PROGRAMS)
   endif()
 endif()
 
+# The hints (tests/hints): every skeleton exercises/exNN.cpp with the code of each hint inserted
+# before its throw, built as the student's file is (ctl_student_source) into build/hint_check/exNN;
+# tests/exercises/test_hints.cpp runs them on the lecture's data (every item must stay "open").
+if(CTL_BUILD_PROGRAMS AND TARGET ctl_exercise_tests)
+  add_library(ctl_hint_code STATIC hints/hint_code.cpp)
+  target_include_directories(ctl_hint_code PUBLIC hints)
+  target_link_libraries(ctl_hint_code PRIVATE ctl_warnings)
+  add_executable(write_hint_check hints/write_hint_check.cpp)
+  target_link_libraries(write_hint_check PRIVATE ctl_hint_code ctl_warnings)
+  set_target_properties(write_hint_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  target_link_libraries(ctl_exercise_tests PRIVATE ctl_hint_code)
+  foreach(ex ${CTL_EXERCISES})
+    set(skeleton ${PROJECT_SOURCE_DIR}/exercises/${ex}.cpp)
+    set(checked ${CMAKE_CURRENT_BINARY_DIR}/${ex}_hints.cpp)
+    add_custom_command(OUTPUT ${checked} COMMAND write_hint_check ${skeleton} ${checked} exercises/${ex}.cpp
+                       DEPENDS write_hint_check ${skeleton} COMMENT "The hints of exercises/${ex}.cpp as code")
+    add_executable(${ex}_hint_check ${checked} ${PROJECT_BINARY_DIR}/exercises/${ex}_main.cpp)
+    target_link_libraries(${ex}_hint_check PRIVATE ${ex}_items ctl_program)
+    ctl_student_source(${checked})
+    set_property(SOURCE ${checked} APPEND PROPERTY COMPILE_OPTIONS -Wno-unused-variable -Wno-unused-but-set-variable)
+    set_target_properties(${ex}_hint_check PROPERTIES OUTPUT_NAME ${ex} RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/hint_check)
+    add_dependencies(ctl_exercise_tests ${ex}_hint_check)
+  endforeach()
+endif()
+
 # A student's size mistake (tests/exercises/student_mistake/ex08.cpp, built as exercises/exNN.cpp
 # are): item 2 stops with "size mismatch", the program runs to the end.
 if(CTL_BUILD_PROGRAMS AND TARGET ex08_items)
@@ -118,6 +143,22 @@ add_test(NAME workbench.list
          COMMAND bash -c "set -o pipefail; ${PROJECT_SOURCE_DIR}/workbench list | awk '{print $1}' | tr '\\n' ' ' |
                           grep -q 'ch01_intro ex01 ch02_equations_of_motion ex02 .* ch10_servo ex10 ch11_nonlinear'")
 set_tests_properties(workbench.list PROPERTIES LABELS program)
+
+# The compiler's messages on a MATLAB user's mistakes get one line of advice (scripts/compiler_advice).
+get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+add_test(NAME workbench.compiler_advice
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
+                 -DEIGEN_INCLUDE=${eigen_include} -DWORK_DIR=${CMAKE_BINARY_DIR}/compiler-advice-test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_compiler_advice.cmake)
+set_tests_properties(workbench.compiler_advice PROPERTIES LABELS program)
+
+# ./workbench run exNN --plot DIR --compare: the reference's curves over the student's.
+if(TARGET ex04_solution)
+  add_test(NAME workbench.plot_compare
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                   -DWORK_DIR=${CMAKE_BINARY_DIR}/plot-compare-test -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_plot_compare.cmake)
+  set_tests_properties(workbench.plot_compare PROPERTIES LABELS program)
+endif()
 
 # ./workbench run exNN runs under the grader's time limit and says when it stops the program.
 if(TARGET ex09_solution)

@@ -14,6 +14,8 @@ const std::string& source_dir();
 const std::string& bin_dir();
 // The chapters 1-10 linked without the reference solutions (chapters/CMakeLists.txt), same names.
 const std::string& without_solutions_dir();
+// The skeletons run with their hints' code (tests/hints/hint_code.hpp), named exNN.
+const std::string& hint_check_dir();
 // Every program of bin_dir() (chapters, case studies, exercises and solutions), as CMake lists them.
 const std::vector<std::string>& programs();
 

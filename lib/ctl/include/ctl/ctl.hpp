@@ -1,6 +1,11 @@
 #pragma once
 /// \file ctl.hpp
 /// Umbrella header of the Control Workbench library: `#include <ctl/ctl.hpp>` and use `ctl::`.
+/// It brings Eigen's whole dense module: members such as A.inverse(), A.eigenvalues() and
+/// A.determinant() are declared by <Eigen/Core> but defined in the other modules, so a file with
+/// only the Core would compile them and then fail to link.
+#include <Eigen/Dense>
+
 #include "ctl/errors.hpp"
 #include "ctl/linalg.hpp"
 #include "ctl/polynomial.hpp"

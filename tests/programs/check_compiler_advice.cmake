@@ -1,0 +1,30 @@
+# Each file of tests/programs/compiler_advice makes one mistake a MATLAB user makes in C++; its
+# second line says which advice scripts/compiler_advice must give ("// expect advice: <start>").
+# Compiles each (syntax only) and checks that exactly that one advice line comes out.
+# -DSOURCE_DIR=<checkout> -DCXX=<compiler> -DEIGEN_INCLUDE=<dir> -DWORK_DIR=<scratch>
+file(GLOB cases ${SOURCE_DIR}/tests/programs/compiler_advice/*.cpp)
+file(MAKE_DIRECTORY ${WORK_DIR})
+set(failures "")
+foreach(case ${cases})
+  get_filename_component(name ${case} NAME_WE)
+  file(STRINGS ${case} expect REGEX "^// expect advice: ")
+  string(REPLACE "// expect advice: " "advice: " expect "${expect}")
+  execute_process(COMMAND ${CXX} -std=c++17 -fsyntax-only -I${EIGEN_INCLUDE} ${case}
+                  RESULT_VARIABLE compiled OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  file(WRITE ${WORK_DIR}/${name}.log "${out}")
+  execute_process(COMMAND ${SOURCE_DIR}/scripts/compiler_advice ${WORK_DIR}/${name}.log OUTPUT_VARIABLE advice)
+  string(STRIP "${advice}" advice)
+  string(FIND "${advice}" "${expect}" at)
+  string(FIND "${advice}" "\n" newline)
+  if(compiled EQUAL 0 OR NOT at EQUAL 0 OR NOT newline EQUAL -1)
+    string(APPEND failures "\n${name}: expected one line starting '${expect}', got '${advice}' (compiler exit ${compiled})")
+  endif()
+endforeach()
+list(LENGTH cases n)
+if(n LESS 6)
+  message(FATAL_ERROR "only ${n} cases in tests/programs/compiler_advice")
+endif()
+if(failures)
+  message(FATAL_ERROR "compiler advice:${failures}")
+endif()
+message(STATUS "compiler advice: ${n} cases, each with its one line")
