@@ -1,5 +1,7 @@
 #include "program/exercise_driver.hpp"
 
+#include "item_crash_report.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -221,6 +223,7 @@ void run_items(const Exercise& ex, const json& data, program::Report& report, co
     program::Report out = report.under(at);
     out.json("title", title);
     try {
+      const ItemCrashReport crash(ex.info.name, it.id, it.section);
       it.run(data, out);
       out.json("status", "answered");
     } catch (const ctl::NotImplemented& e) {
