@@ -338,6 +338,11 @@ TEST(Response, StartTimeNeedNotBeZero) {
 // Automatic time vector
 
 double tfinal_of(const Eigen::VectorXd& t) { return t(t.size() - 1); }
+
+// 0, Ts, ..., K·Ts.
+Eigen::VectorXd time_grid_of(double Ts, Eigen::Index K) {
+  return Eigen::VectorXd::LinSpaced(K + 1, 0.0, static_cast<double>(K)).array() * Ts;
+}
 double dt_of(const Eigen::VectorXd& t) { return t(1) - t(0); }
 
 TEST(Response, DefaultTimeVectorFirstOrder) {
@@ -430,9 +435,14 @@ TEST(Response, StepinfoFirstOrderFromSamples) {
   EXPECT_DOUBLE_EQ(s.peak_time, 8.0);
   EXPECT_DOUBLE_EQ(s.final_value, 3.0);
   EXPECT_GE(s.settling_min, 0.9 * 3.0 - 1e-3);
-  EXPECT_DOUBLE_EQ(s.settling_max, y.maxCoeff());
-  // Negative final value: the same times, peak is max |y|.
+  // From below, never reaching 3: the supremum of y over t >= t90 is the final value itself,
+  // not the last sample (issue 21).
+  EXPECT_LT(y.maxCoeff(), 3.0);
+  EXPECT_DOUBLE_EQ(s.settling_max, 3.0);
+  // Negative final value: the same times, peak is max |y|, the infimum is the final value.
   const ctl::StepInfo n = ctl::stepinfo(-y, t, -3.0);
+  EXPECT_DOUBLE_EQ(n.settling_min, -3.0);
+  EXPECT_DOUBLE_EQ(n.settling_max, -s.settling_min);
   EXPECT_NEAR(n.rise_time, s.rise_time, 1e-12);
   EXPECT_NEAR(n.settling_time, s.settling_time, 1e-12);
   EXPECT_NEAR(n.peak, s.peak, 1e-15);
@@ -469,6 +479,41 @@ TEST(Response, StepinfoSecondOrderMatchesClosedForms) {
     EXPECT_LE(s.settling_min, K);
     EXPECT_NEAR(s.settling_max, s.peak, 1e-4);
   }
+}
+
+TEST(Response, StepinfoSettlingMaxOfAMonotoneModelIsItsDcGain) {
+  // 2/((s + 1)(s + 2)): y = 1 - 2e^{-t} + e^{-2t} rises monotonically to 1 (= dcgain).
+  const ctl::StepInfo s = ctl::stepinfo(ctl::tf(vec({2}), vec({1, 3, 2})));
+  EXPECT_DOUBLE_EQ(s.settling_max, 1.0);
+  EXPECT_NEAR(s.overshoot, 0.0, 1e-12);
+  // settling_min is the response at the 90 % crossing, which is the smallest value after it.
+  EXPECT_NEAR(s.settling_min, 0.9, 1e-3);
+  EXPECT_GE(s.settling_min, 0.9);
+}
+
+TEST(Response, StepinfoNearlyCancelledSlowPairKeepsTheFastTimes) {
+  // python-control issue 440: a slow pole-zero pair that nearly cancels made the automatic grid
+  // span its 7 time constants (7000 s) in at most 10000 samples, a step of 0.7 s against the
+  // fast mode's time constant of 1 s. G0 = 4/(s² + 2s + 4) (ζ = 0.5, ωn = 2) times the unit-DC
+  // pair (p/z)(s + z)/(s + p), p = 1e-3, z = p(1 + 1e-4): its tail is 1e-4 of the step, far
+  // inside the 2 % band, so the times must be those of G0 (within 1 %).
+  const ctl::TransferFunction G0 = ctl::tf(vec({4}), vec({1, 2, 4}));
+  const double p = 1e-3, z = p * (1 + 1e-4);
+  const ctl::TransferFunction pair = ctl::tf(vec({p / z, p}), vec({1, p}));
+  const ctl::TransferFunction G = ctl::series(pair, G0);
+  const ctl::StepInfo s0 = ctl::stepinfo(G0), s = ctl::stepinfo(G);
+  EXPECT_NEAR(s.rise_time, s0.rise_time, 0.01 * s0.rise_time);
+  EXPECT_NEAR(s.settling_time, s0.settling_time, 0.01 * s0.settling_time);
+  EXPECT_NEAR(s.peak_time, s0.peak_time, 0.01 * s0.peak_time);
+  EXPECT_NEAR(s.overshoot, s0.overshoot, 0.01 * s0.overshoot);
+  // G0's own times against its closed form y = 1 - e^{-t} sin(√3 t + π/3)/(√3/2).
+  const auto y0 = [](double t) { return 1 - std::exp(-t) * std::sin(std::sqrt(3.0) * t + kPi / 3) / (std::sqrt(3.0) / 2); };
+  EXPECT_NEAR(s0.rise_time, first_crossing(y0, 0.9, 0, 10) - first_crossing(y0, 0.1, 0, 10), 1e-4);
+  EXPECT_NEAR(s0.peak_time, kPi / std::sqrt(3.0), 1e-4);
+  // The automatic grid of step() resolves the fast mode: at least 20 samples per time constant.
+  const Eigen::VectorXd t = ctl::default_time_vector(ctl::tf2ss(G));
+  EXPECT_LE(t(1) - t(0), 1.0 / 20 + 1e-12);
+  EXPECT_NEAR(tfinal_of(t), tfinal_of(ctl::default_time_vector(ctl::tf2ss(G0))), 1e-9);
 }
 
 TEST(Response, StepinfoUndershootOfNonMinimumPhase) {
@@ -539,7 +584,8 @@ TEST(Response, ArgumentErrorsNameTheFunction) {
   EXPECT_THROW_MESSAGE(ctl::c2d(sys, -1.0), ctl::ValueError, "c2d: Ts");
   const ctl::StateSpace d = ctl::c2d(sys, 0.1);
   EXPECT_THROW_MESSAGE(ctl::c2d(d, 0.1), ctl::ValueError, "c2d: sys must be continuous");
-  EXPECT_THROW_MESSAGE(ctl::step(d), ctl::ValueError, "step: sys must be continuous");
+  EXPECT_THROW_MESSAGE(ctl::step(d, Eigen::VectorXd::LinSpaced(11, 0.0, 0.5)), ctl::ValueError,
+                       "step: t must advance by the sample time");
   EXPECT_THROW_MESSAGE(ctl::step(sys, t, 1), ctl::DimensionError, "step: input");
   EXPECT_THROW_MESSAGE(ctl::impulse(sys, t, -1), ctl::DimensionError, "impulse: input");
   EXPECT_THROW_MESSAGE(ctl::initial(sys, vec({1})), ctl::DimensionError, "initial: x0");
@@ -575,6 +621,110 @@ TEST(Response, LsimMatchesTheModalClosedFormSmallAndLarge) {
     }
     EXPECT_LT(worst, 1e-13) << "n = " << n;
   }
+}
+
+}  // namespace
+
+// ----------------------------------------------------------------------------------------------
+// Discrete models: x[k+1] = Ax[k] + Bu[k] on t = k·Ts
+
+namespace {
+
+// y[k] of x[k+1] = Ax[k] + Bu[k], y[k] = Cx[k] + Du[k] by the plain loop (u row k at sample k).
+Eigen::MatrixXd recursion(const ctl::StateSpace& d, const Eigen::MatrixXd& u, Eigen::VectorXd x) {
+  Eigen::MatrixXd y(u.rows(), d.outputs());
+  for (Eigen::Index k = 0; k < u.rows(); ++k) {
+    y.row(k) = (d.C * x + d.D * u.row(k).transpose()).transpose();
+    x = d.A * x + d.B * u.row(k).transpose();
+  }
+  return y;
+}
+
+TEST(DiscreteResponse, ZohStepIsTheContinuousStepSampled) {
+  // Two inputs, two outputs, a lightly damped pair and a real pole: with a step held by the ZOH
+  // the sampled model is exact at t = kTs.
+  const ctl::StateSpace sys = ctl::ss(mat(3, 3, {0, 1, 0, -4, -0.6, 1, 0, 0, -2}), mat(3, 2, {0, 0, 1, 0, 0.5, 1}),
+                                      mat(2, 3, {1, 0, 0, 0, 1, 1}), mat(2, 2, {0, 0, 0.3, 0}));
+  const double Ts = 0.1;
+  const ctl::StateSpace d = ctl::c2d(sys, Ts);
+  const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(301, 0.0, 30.0);
+  for (int input = 0; input < 2; ++input) {
+    const ctl::Response rd = ctl::step(d, t, input), rc = ctl::step(sys, t, input);
+    EXPECT_LT((rd.y - rc.y).cwiseAbs().maxCoeff(), 1e-12) << "input " << input;
+    EXPECT_LT((rd.x - rc.x).cwiseAbs().maxCoeff(), 1e-12) << "input " << input;
+  }
+  // The automatic time vector is k·Ts and covers the settling of the slowest mode (σ = -0.3).
+  const ctl::Response ra = ctl::step(d);
+  for (Eigen::Index k = 0; k < ra.t.size(); ++k) EXPECT_DOUBLE_EQ(ra.t(k), k * Ts);
+  EXPECT_GE(tfinal_of(ra.t), 7.0 / 0.3 - Ts);
+  // First order, closed form: y[k] = (1 - e^{-akTs})/a.
+  const ctl::Response r1 = ctl::step(ctl::c2d(first_order(2.0), 0.25), time_grid_of(0.25, 40));
+  for (Eigen::Index k = 0; k < r1.t.size(); ++k) EXPECT_NEAR(r1.y(k, 0), (1 - std::exp(-2.0 * 0.25 * k)) / 2, 1e-15);
+}
+
+TEST(DiscreteResponse, LsimAndInitialRunTheRecursion) {
+  const ctl::StateSpace d = ctl::ss(mat(2, 2, {0.9, 0.2, -0.1, 0.7}), mat(2, 1, {1, 0.5}), mat(1, 2, {1, -1}),
+                                    mat(1, 1, {0.25}), 0.01);
+  const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(200, 0.0, 1.99);
+  const Eigen::MatrixXd u = t.array().sin().matrix() * 3.0;
+  const Eigen::VectorXd x0 = vec({1, -2});
+  const ctl::Response r = ctl::lsim(d, u, t, x0);
+  EXPECT_LT((r.y - recursion(d, u, x0)).cwiseAbs().maxCoeff(), 1e-13);
+  const ctl::Response f = ctl::initial(d, x0, t);
+  EXPECT_LT((f.y - recursion(d, Eigen::MatrixXd::Zero(t.size(), 1), x0)).cwiseAbs().maxCoeff(), 1e-14);
+  // Starting at another multiple of Ts is the same sequence.
+  const Eigen::VectorXd later = t.array() + 0.5;
+  EXPECT_LT((ctl::lsim(d, u, later, x0).y - r.y).cwiseAbs().maxCoeff(), 0.0 + 1e-15);
+  // t must be k·Ts; an FOH makes no sense for a sequence.
+  EXPECT_THROW_MESSAGE(ctl::lsim(d, u, Eigen::VectorXd(t * 1.5), x0), ctl::ValueError, "lsim: t must advance by the sample time");
+  EXPECT_THROW_MESSAGE(ctl::lsim(d, u, Eigen::VectorXd(t.array() + 0.005), x0), ctl::ValueError,
+                       "lsim: t must start at a multiple");
+  EXPECT_THROW_MESSAGE(ctl::lsim(d, u, t, x0, ctl::Hold::FOH), ctl::ValueError, "lsim: hold must be ZOH");
+}
+
+TEST(DiscreteResponse, ImpulseIsTheUnitAreaPulse) {
+  // MATLAB's discrete impulse: u[0] = 1/Ts. Of the impulse-invariant model it is the continuous
+  // impulse response sampled: h(kTs) = C e^{AkTs} B.
+  const ctl::StateSpace sys = second_order(0.8, 5.0, 2.0);
+  const double Ts = 0.05;
+  const ctl::StateSpace d = ctl::c2d(sys, Ts, ctl::C2dMethod::Impulse);
+  const Eigen::VectorXd t = time_grid_of(Ts, 200);
+  const ctl::Response rd = ctl::impulse(d, t);
+  EXPECT_DOUBLE_EQ(rd.u(0, 0), 1.0 / Ts);
+  EXPECT_EQ(rd.u.bottomRows(t.size() - 1).cwiseAbs().maxCoeff(), 0.0);
+  // 2/(s² + 0.8s + 5): h(t) = (2/ωd)e^{-0.4t} sin(ωd t), ωd = √(5 - 0.16).
+  const double wd = std::sqrt(5.0 - 0.16);
+  for (Eigen::Index k = 0; k < t.size(); ++k)
+    EXPECT_NEAR(rd.y(k, 0), 2 / wd * std::exp(-0.4 * t(k)) * std::sin(wd * t(k)), 1e-12) << "k = " << k;
+}
+
+TEST(DiscreteResponse, StepinfoOfASampledSecondOrder) {
+  // ZOH at Ts = 0.01 of 4/(s² + 2s + 4): the samples are exact, so the characteristics are the
+  // continuous closed forms up to the interpolation between samples (and the peak's parabola).
+  const ctl::TransferFunction G = ctl::tf(vec({4}), vec({1, 2, 4}));
+  const double Ts = 0.01;
+  const ctl::TransferFunction Gd = ctl::c2d(G, Ts);
+  EXPECT_DOUBLE_EQ(Gd.Ts, Ts);
+  const ctl::StepInfo sd = ctl::stepinfo(Gd), sc = ctl::stepinfo(G);
+  const double zeta = 0.5;
+  EXPECT_NEAR(sd.overshoot, 100 * std::exp(-zeta * kPi / std::sqrt(1 - zeta * zeta)), 1e-3);
+  EXPECT_NEAR(sd.peak_time, kPi / std::sqrt(3.0), 1e-3);
+  EXPECT_NEAR(sd.rise_time, sc.rise_time, 1e-4);
+  EXPECT_NEAR(sd.settling_time, sc.settling_time, 1e-4);
+  EXPECT_NEAR(sd.final_value, 1.0, 1e-12);
+  // An unstable discrete model has no final value.
+  EXPECT_THROW_MESSAGE(ctl::stepinfo(ctl::tf(vec({1}), vec({1, -1.1}), 0.1)), ctl::StructureError, "stepinfo");
+}
+
+TEST(DiscreteResponse, DeadbeatModelsSettleInNSamples) {
+  // A = shift (nilpotent): every mode at z = 0, the step is final after n = 3 samples.
+  const ctl::StateSpace d = ctl::ss(mat(3, 3, {0, 1, 0, 0, 0, 1, 0, 0, 0}), mat(3, 1, {0, 0, 1}), mat(1, 3, {1, 1, 1}),
+                                    mat(1, 1, {0}), 0.5);
+  const ctl::Response r = ctl::step(d);
+  EXPECT_GE(r.t.size(), 20);
+  EXPECT_DOUBLE_EQ(r.t(1), 0.5);
+  // y = 0, 1, 2, 3, 3, 3, ...
+  for (Eigen::Index k = 0; k < r.t.size(); ++k) EXPECT_DOUBLE_EQ(r.y(k, 0), static_cast<double>(std::min<Eigen::Index>(k, 3)));
 }
 
 }  // namespace

@@ -31,11 +31,16 @@ using detail::num;
 
 std::string fn_arg(const char* function, const char* what) { return std::string(function) + ": " + what; }
 
-// A hand-built StateSpace is checked as ss() would (sizes, finiteness) and must be continuous.
+// A hand-built StateSpace is checked as ss() would (sizes, finiteness), with inputs and outputs.
 void validate(const char* function, const StateSpace& sys) {
   check::model(function, sys);
   if (sys.B.cols() == 0) throw DimensionError(fn_arg(function, "sys must have at least one input (B is ") + check::shape(sys.B) + ")");
   if (sys.C.rows() == 0) throw DimensionError(fn_arg(function, "sys must have at least one output (C is ") + check::shape(sys.C) + ")");
+}
+
+// As validate, and sys must be continuous.
+void validate_continuous(const char* function, const StateSpace& sys) {
+  validate(function, sys);
   if (sys.is_discrete())
     throw ValueError(fn_arg(function, "sys must be continuous (got Ts = ") + num(sys.Ts) + ")");
 }
@@ -59,6 +64,21 @@ double uniform_step(const char* function, const Eigen::VectorXd& t) {
       throw ValueError(fn_arg(function, "t must be uniformly spaced (step ") + num(d) + " at index " + std::to_string(k) +
                        ", mean step " + num(dt) + ")");
   }
+  return dt;
+}
+
+// The step of a time vector for sys: any uniform step for a continuous model; for a discrete
+// one the sample time itself, from a multiple of it (relative 1e-6).
+double simulation_step(const char* function, const StateSpace& sys, const Eigen::VectorXd& t) {
+  const double dt = uniform_step(function, t);
+  if (!sys.is_discrete()) return dt;
+  if (std::abs(dt - sys.Ts) > 1e-6 * sys.Ts)
+    throw ValueError(fn_arg(function, "t must advance by the sample time of the discrete sys (Ts = ") + num(sys.Ts) +
+                     ", got step " + num(dt) + ")");
+  const double k0 = t(0) / sys.Ts;
+  if (std::abs(k0 - std::round(k0)) > 1e-6 * std::max(1.0, std::abs(k0)))
+    throw ValueError(fn_arg(function, "t must start at a multiple of the sample time Ts = ") + num(sys.Ts) + " (got t(0) = " +
+                     num(t(0)) + ")");
   return dt;
 }
 
@@ -128,10 +148,11 @@ void recurse(const Eigen::MatrixXd& Phi, Eigen::MatrixXd& X) {
 // temporaries besides the outputs. The N-row products are coefficient-based (lazyProduct): their
 // inner dimension (inputs, states) is small, and the blocked product would first zero-fill the
 // N-row result.
+// A discrete sys is its own one-step map (Φ, Γ0) = (A, B), its input a sequence (hold ZOH).
 Response simulate(const StateSpace& sys, Eigen::MatrixXd u, const Eigen::VectorXd& t, const Eigen::VectorXd& x0,
                   double dt, Hold hold) {
   const Eigen::Index N = t.size(), n = sys.states();
-  const HoldMaps maps = hold_maps(sys.A, sys.B, dt, hold);
+  const HoldMaps maps = sys.is_discrete() ? HoldMaps{sys.A, sys.B, {}} : hold_maps(sys.A, sys.B, dt, hold);
   Response r;
   r.x.resize(N, n);
   r.x.row(0) = x0.transpose();
@@ -152,44 +173,27 @@ Response simulate(const StateSpace& sys, Eigen::MatrixXd u, const Eigen::VectorX
 // Eigenvalues of A grouped into clusters (a computed k-fold eigenvalue is spread by about
 // eps^(1/k)·‖A‖; the mean of the cluster is well conditioned), each marked relevant when one of
 // its members is seen by the input-output map.
+// Each cluster also carries its weight: the largest share of a member in the response (its
+// residue relative to the largest, in the impulse or in the step measure), 1 when the residues
+// are not reliable. Discrete A: the clusters are formed on the continuous equivalents
+// log(λ)/Ts; a dead-beat mode (λ = 0, no logarithm) is reported by `deadbeat`.
 struct Cluster {
   std::complex<double> mean;
   int multiplicity = 0;
   bool relevant = false;
+  double weight = 1.0;
 };
 
-std::vector<Cluster> mode_clusters(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C) {
+struct Modes {
+  std::vector<Cluster> clusters;
+  bool deadbeat = false;
+};
+
+std::vector<Cluster> clusters_of(const Eigen::VectorXcd& lambda, const std::vector<bool>& relevant,
+                                 const std::vector<double>& weight, double spread) {
   using cd = std::complex<double>;
-  const Eigen::Index n = A.rows();
-  if (n == 0) return {};
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, true);
-  if (es.info() != Eigen::Success)
-    throw ConvergenceError("default_time_vector: the eigenvalue iteration on sys.A did not converge");
-  const Eigen::VectorXcd lambda = es.eigenvalues();
-  const Eigen::MatrixXcd V = es.eigenvectors();
-
-  // Modal residues: with A = VΛV⁻¹ the impulse response is Σ (Cvᵢ)(wᵢᵀB) e^{λᵢt}; a mode whose
-  // residue is negligible in the impulse and in the step (residue/|λ|) measure is not seen.
-  // A (nearly) defective V gives no reliable residues: every mode then counts.
-  std::vector<bool> relevant(static_cast<size_t>(n), true);
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(V);
-  if (lu.rcond() > static_cast<double>(n) * kEps) {
-    const Eigen::MatrixXcd WB = lu.solve(B.cast<cd>());
-    const Eigen::MatrixXcd CV = C.cast<cd>() * V;
-    Eigen::VectorXd r(n), s(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      r(i) = CV.col(i).norm() * WB.row(i).norm();
-      s(i) = std::abs(lambda(i)) > 0 ? r(i) / std::abs(lambda(i)) : 0.0;
-    }
-    const double rmax = r.maxCoeff(), smax = s.maxCoeff();
-    if (r.allFinite() && s.allFinite() && rmax > 0) {
-      for (Eigen::Index i = 0; i < n; ++i)
-        relevant[static_cast<size_t>(i)] = r(i) > 1e-8 * rmax || s(i) > 1e-8 * smax;
-    }
-  }
-
-  // Single-linkage clusters: within 1 % of each other or within eps^(1/4)·‖A‖₁.
-  const double spread = std::pow(kEps, 0.25) * norm1(A);
+  const Eigen::Index n = lambda.size();
+  // Single-linkage clusters: within 1 % of each other or within `spread` (eps^(1/4)·‖A‖₁).
   std::vector<int> label(static_cast<size_t>(n), -1);
   std::vector<Cluster> clusters;
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -209,9 +213,11 @@ std::vector<Cluster> mode_clusters(const Eigen::MatrixXd& A, const Eigen::Matrix
       }
     }
     Cluster c;
+    c.weight = 0.0;
     for (const Eigen::Index j : members) {
       c.mean += lambda(j);
       c.relevant = c.relevant || relevant[static_cast<size_t>(j)];
+      c.weight = std::max(c.weight, weight[static_cast<size_t>(j)]);
     }
     c.multiplicity = static_cast<int>(members.size());
     c.mean /= static_cast<double>(members.size());
@@ -220,13 +226,84 @@ std::vector<Cluster> mode_clusters(const Eigen::MatrixXd& A, const Eigen::Matrix
   return clusters;
 }
 
-Eigen::VectorXd time_vector_for(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C) {
-  const double a_scale = A.size() > 0 ? norm1(A) : 0.0;
-  double t_settle = 0.0;     // stable modes: 7 time constants (+2 per extra multiplicity)
+Modes mode_clusters(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C, double Ts) {
+  using cd = std::complex<double>;
+  const Eigen::Index n = A.rows();
+  if (n == 0) return {};
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, true);
+  if (es.info() != Eigen::Success)
+    throw ConvergenceError("default_time_vector: the eigenvalue iteration on sys.A did not converge");
+  const Eigen::VectorXcd eigenvalues = es.eigenvalues();
+  const Eigen::MatrixXcd V = es.eigenvectors();
+
+  // Modal residues: with A = VΛV⁻¹ the impulse response is Σ (Cvᵢ)(wᵢᵀB) e^{λᵢt} (discrete:
+  // λᵢᵏ); a mode whose residue is negligible in the impulse and in the step (residue/|λ|,
+  // discrete residue/|1 - λ|) measure is not seen. A (nearly) defective V gives no reliable
+  // residues: every mode then counts, with weight 1.
+  std::vector<bool> relevant(static_cast<size_t>(n), true);
+  std::vector<double> weight(static_cast<size_t>(n), 1.0);
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(V);
+  if (lu.rcond() > static_cast<double>(n) * kEps) {
+    const Eigen::MatrixXcd WB = lu.solve(B.cast<cd>());
+    const Eigen::MatrixXcd CV = C.cast<cd>() * V;
+    Eigen::VectorXd r(n), s(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      r(i) = CV.col(i).norm() * WB.row(i).norm();
+      const double distance = Ts > 0.0 ? std::abs(1.0 - eigenvalues(i)) : std::abs(eigenvalues(i));
+      s(i) = distance > 0 ? r(i) / distance : 0.0;
+    }
+    const double rmax = r.maxCoeff(), smax = s.maxCoeff();
+    if (r.allFinite() && s.allFinite() && rmax > 0) {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const auto k = static_cast<size_t>(i);
+        relevant[k] = r(i) > 1e-8 * rmax || s(i) > 1e-8 * smax;
+        weight[k] = std::max(r(i) / rmax, smax > 0 ? s(i) / smax : 0.0);
+      }
+    }
+  }
+
+  Modes modes;
+  Eigen::VectorXcd lambda = eigenvalues;
+  if (Ts > 0.0) {
+    std::vector<Eigen::Index> kept;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (eigenvalues(i) == 0.0) {
+        modes.deadbeat = modes.deadbeat || relevant[static_cast<size_t>(i)];
+        continue;
+      }
+      kept.push_back(i);
+    }
+    lambda.resize(static_cast<Eigen::Index>(kept.size()));
+    std::vector<bool> kept_relevant;
+    std::vector<double> kept_weight;
+    for (size_t j = 0; j < kept.size(); ++j) {
+      lambda(static_cast<Eigen::Index>(j)) = std::log(eigenvalues(kept[j])) / Ts;
+      kept_relevant.push_back(relevant[static_cast<size_t>(kept[j])]);
+      kept_weight.push_back(weight[static_cast<size_t>(kept[j])]);
+    }
+    relevant = kept_relevant;
+    weight = kept_weight;
+  }
+  modes.clusters = clusters_of(lambda, relevant, weight, std::pow(kEps, 0.25) * norm1(A) / (Ts > 0.0 ? Ts : 1.0));
+  return modes;
+}
+
+// The window and the finest step the modes that matter ask for (continuous: 40 samples per
+// period, 20 per time constant; discrete: dt = Ts). tfinal = 0 when nothing sets a time scale.
+struct TimeScale {
+  double tfinal = 0.0, dt = kInf;
+};
+
+TimeScale time_scale(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C, double Ts) {
+  const bool discrete = Ts > 0.0;
+  const double a_scale = A.size() > 0 ? norm1(A) / (discrete ? Ts : 1.0) : 0.0;  // in rad/s
+  double t_settle = 0.0;     // stable modes: 7 time constants (+2 per extra multiplicity), weighted
   double t_marginal = 0.0;   // undamped modes: 5 periods
   double t_unstable = kInf;  // unstable modes: growth by e³ of the fastest one
   double dt = kInf;          // 40 samples per period, 20 per time constant
-  for (const Cluster& c : mode_clusters(A, B, C)) {
+  const Modes modes = mode_clusters(A, B, C, Ts);
+  if (modes.deadbeat) t_settle = static_cast<double>(A.rows()) * Ts;  // λ = 0: gone after n samples
+  for (const Cluster& c : modes.clusters) {
     if (!c.relevant) continue;
     const double mag = std::abs(c.mean), sigma = c.mean.real(), omega = std::abs(c.mean.imag());
     if (mag <= 1e-10 * a_scale) continue;  // integrator: no time scale of its own
@@ -239,15 +316,32 @@ Eigen::VectorXd time_vector_for(const Eigen::MatrixXd& A, const Eigen::MatrixXd&
     }
     dt = std::min(dt, 1.0 / (20 * std::abs(sigma)));
     if (sigma < 0) {
-      const double t = (7.0 + 2.0 * (c.multiplicity - 1)) / -sigma;  // e^{-7} ≈ 0.1 %
-      t_settle = std::max(t_settle, std::min(t, 50 * period));       // lightly damped: ≤ 50 periods
+      // Below 0.1 % of the largest share: e^{-7} ≈ 0.1 % for the largest, sooner for a mode
+      // whose share is smaller (a nearly cancelled pole-zero pair: none at all).
+      const double decades = 7.0 + std::log(c.weight) + 2.0 * (c.multiplicity - 1);
+      t_settle = std::max(t_settle, std::min(std::max(decades, 0.0) / -sigma, 50 * period));  // ≤ 50 periods
     } else {
       t_unstable = std::min(t_unstable, std::min(3.0 / sigma, 50 * period));
     }
   }
-  double tfinal = std::isfinite(t_unstable) ? t_unstable : std::max(t_settle, t_marginal);
-  if (!(tfinal > 0.0)) tfinal = 10.0;  // no time scale: static gain or pure integrators
-  const double wanted = std::isfinite(dt) ? std::ceil(tfinal / dt) + 1 : 100.0;
+  TimeScale scale;
+  scale.tfinal = std::isfinite(t_unstable) ? t_unstable : std::max(t_settle, t_marginal);
+  scale.dt = discrete ? Ts : dt;
+  return scale;
+}
+
+// The sample times 0, Ts, ..., K·Ts of a discrete model with K >= k_min covering tfinal, at most
+// k_max steps.
+Eigen::VectorXd sample_times(double Ts, double tfinal, double k_min, double k_max) {
+  const double K = std::clamp(std::ceil(tfinal / Ts * (1.0 - 1e-12)), k_min, k_max);
+  return Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(K) + 1, 0.0, K).array() * Ts;
+}
+
+Eigen::VectorXd time_vector_for(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C, double Ts) {
+  const TimeScale scale = time_scale(A, B, C, Ts);
+  if (Ts > 0.0) return sample_times(Ts, scale.tfinal > 0.0 ? scale.tfinal : 100.0 * Ts, 19.0, 99999.0);
+  const double tfinal = scale.tfinal > 0.0 ? scale.tfinal : 10.0;  // no time scale: static gain or integrators
+  const double wanted = std::isfinite(scale.dt) ? std::ceil(tfinal / scale.dt) + 1 : 100.0;
   const Eigen::Index N = static_cast<Eigen::Index>(std::clamp(wanted, 100.0, 10000.0));
   return Eigen::VectorXd::LinSpaced(N, 0.0, tfinal);
 }
@@ -255,7 +349,7 @@ Eigen::VectorXd time_vector_for(const Eigen::MatrixXd& A, const Eigen::MatrixXd&
 }  // namespace
 
 StateSpace c2d(const StateSpace& sys, double Ts, Hold hold) {
-  validate("c2d", sys);
+  validate_continuous("c2d", sys);
   if (!(Ts > 0.0) || !std::isfinite(Ts)) throw ValueError("c2d: Ts must be positive and finite (got " + num(Ts) + ")");
   const HoldMaps maps = hold_maps(sys.A, sys.B, Ts, hold);
   if (hold == Hold::ZOH) return StateSpace{maps.Phi, maps.Gamma0, sys.C, sys.D, Ts};
@@ -279,13 +373,15 @@ Eigen::VectorXd time_grid(double t_end, double dt) {
 
 Eigen::VectorXd default_time_vector(const StateSpace& sys) {
   validate("default_time_vector", sys);
-  return time_vector_for(sys.A, sys.B, sys.C);
+  return time_vector_for(sys.A, sys.B, sys.C, sys.Ts);
 }
 
 Response lsim(const StateSpace& sys, const Eigen::MatrixXd& u, const Eigen::VectorXd& t, const Eigen::VectorXd& x0,
               Hold hold) {
   validate("lsim", sys);
-  const double dt = uniform_step("lsim", t);
+  const double dt = simulation_step("lsim", sys, t);
+  if (sys.is_discrete() && hold != Hold::ZOH)
+    throw ValueError("lsim: hold must be ZOH for a discrete sys (its input is the sequence u[k])");
   check::size("lsim", "u", u, t.size(), sys.inputs());
   check::finite("lsim", "u", u);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(sys.states());
@@ -306,16 +402,16 @@ Response initial(const StateSpace& sys, const Eigen::VectorXd& x0, const Eigen::
   check::size("initial", "x0", x0, sys.states(), 1);
   check::finite("initial", "x0", x0);
   // The free response C e^{At} x0 is the impulse response of (A, x0, C): its modes set the time.
-  const Eigen::VectorXd tt = t.size() == 0 ? time_vector_for(sys.A, x0, sys.C) : t;
-  const double dt = uniform_step("initial", tt);
+  const Eigen::VectorXd tt = t.size() == 0 ? time_vector_for(sys.A, x0, sys.C, sys.Ts) : t;
+  const double dt = simulation_step("initial", sys, tt);
   return simulate(sys, Eigen::MatrixXd::Zero(tt.size(), sys.inputs()), tt, x0, dt, Hold::ZOH);
 }
 
 Response step(const StateSpace& sys, const Eigen::VectorXd& t, int input) {
   validate("step", sys);
   check_input_index("step", sys, input);
-  const Eigen::VectorXd tt = t.size() == 0 ? time_vector_for(sys.A, sys.B.col(input), sys.C) : t;
-  const double dt = uniform_step("step", tt);
+  const Eigen::VectorXd tt = t.size() == 0 ? time_vector_for(sys.A, sys.B.col(input), sys.C, sys.Ts) : t;
+  const double dt = simulation_step("step", sys, tt);
   Eigen::MatrixXd u = Eigen::MatrixXd::Zero(tt.size(), sys.inputs());
   u.col(input).setOnes();  // ZOH is exact for a constant input
   return simulate(sys, std::move(u), tt, Eigen::VectorXd::Zero(sys.states()), dt, Hold::ZOH);
@@ -328,10 +424,15 @@ Response step(const TransferFunction& G, const Eigen::VectorXd& t) {
 Response impulse(const StateSpace& sys, const Eigen::VectorXd& t, int input) {
   validate("impulse", sys);
   check_input_index("impulse", sys, input);
-  const Eigen::VectorXd tt = t.size() == 0 ? time_vector_for(sys.A, sys.B.col(input), sys.C) : t;
-  const double dt = uniform_step("impulse", tt);
+  const Eigen::VectorXd tt = t.size() == 0 ? time_vector_for(sys.A, sys.B.col(input), sys.C, sys.Ts) : t;
+  const double dt = simulation_step("impulse", sys, tt);
+  Eigen::MatrixXd u = Eigen::MatrixXd::Zero(tt.size(), sys.inputs());
+  if (sys.is_discrete()) {  // MATLAB's unit-area pulse: u[0] = 1/Ts
+    u(0, input) = 1.0 / sys.Ts;
+    return simulate(sys, std::move(u), tt, Eigen::VectorXd::Zero(sys.states()), dt, Hold::ZOH);
+  }
   // x(0⁺) = B e_input; for t > 0 the input is zero (the Dirac part Dδ(t) is not a sample).
-  return simulate(sys, Eigen::MatrixXd::Zero(tt.size(), sys.inputs()), tt, sys.B.col(input), dt, Hold::ZOH);
+  return simulate(sys, std::move(u), tt, sys.B.col(input), dt, Hold::ZOH);
 }
 
 Response impulse(const TransferFunction& G, const Eigen::VectorXd& t) {
@@ -393,8 +494,9 @@ StepInfo stepinfo(const Eigen::VectorXd& y, const Eigen::VectorXd& t, double yfi
     const double t10 = i10 == 0 ? t(0) : crossing(t(i10 - 1), z(i10 - 1), t(i10), z(i10), 0.1);
     const double t90 = i90 == 0 ? t(0) : crossing(t(i90 - 1), z(i90 - 1), t(i90), z(i90), 0.9);
     s.rise_time = t90 - t10;
-    s.settling_min = y.tail(N - i90).minCoeff();
-    s.settling_max = y.tail(N - i90).maxCoeff();
+    // The infimum and supremum over t >= t90 of a response that tends to yfinal include yfinal.
+    s.settling_min = std::min(y.tail(N - i90).minCoeff(), yfinal);
+    s.settling_max = std::max(y.tail(N - i90).maxCoeff(), yfinal);
   } else {
     s.rise_time = s.settling_min = s.settling_max = kNaN;
   }
@@ -438,16 +540,20 @@ StepInfo stepinfo(const TransferFunction& G) {
   const double yfinal = dcgain(G);
   if (yfinal == 0.0)
     throw ValueError("stepinfo: dcgain(G) must be nonzero (the step percentages are relative to the final value 0)");
-  // The automatic time vector, refined to at least 2000 steps, and extended until the response
-  // has settled into the 2 % band (lightly damped modes are cut at 50 periods there).
-  const Eigen::VectorXd t0 = default_time_vector(sys);
-  double tfinal = t0(t0.size() - 1);
-  const double dt = t0(1) - t0(0);
+  // The window of the modes that matter on the finest step they ask for (at least 2000 steps;
+  // discrete: the samples), extended until the response has settled into the 2 % band (lightly
+  // damped modes are cut at 50 periods there).
+  const TimeScale scale = time_scale(sys.A, sys.B, sys.C, sys.Ts);
+  double tfinal = scale.tfinal > 0.0 ? scale.tfinal : (sys.is_discrete() ? 100.0 * sys.Ts : 10.0);
   StepInfo info;
   for (int attempt = 0; attempt < 8; ++attempt, tfinal *= 2) {
-    const double wanted = std::ceil(tfinal / dt) + 1;
-    const Eigen::Index N = static_cast<Eigen::Index>(std::clamp(wanted, 2001.0, 200001.0));
-    const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(N, 0.0, tfinal);
+    Eigen::VectorXd t;
+    if (sys.is_discrete()) {
+      t = sample_times(sys.Ts, tfinal, 20.0, 200000.0);
+    } else {
+      const double wanted = std::isfinite(scale.dt) ? std::ceil(tfinal / scale.dt) + 1 : 2001.0;
+      t = Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(std::clamp(wanted, 2001.0, 200001.0)), 0.0, tfinal);
+    }
     const Response r = step(sys, t, 0);
     info = stepinfo(Eigen::VectorXd(r.y.col(0)), t, yfinal);
     if (std::isfinite(info.settling_time)) return info;

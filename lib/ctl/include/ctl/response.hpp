@@ -49,15 +49,25 @@ Eigen::VectorXd time_grid(double t_end, double dt);
 ///   (|λ| <= 1e-10‖A‖₁) set no time scale;
 /// - unstable modes: tfinal is the time the fastest of them grows by e³ (3/σ, at most 50 periods);
 /// - otherwise tfinal = the largest of the above; 10 s when nothing sets a time scale.
+/// - a mode's settling time is weighted by its share of the response: with cᵢ its step (or
+///   impulse) residue, it counts (ln(1000·|cᵢ|/max|c|) + 2(k-1))/|σ| (7/|σ| for the largest), so
+///   a nearly cancelled slow pole-zero pair whose tail is below 0.1 % of the response sets no
+///   tfinal (python-control issue 440: it made the grid coarser than the fast modes);
 /// dt gives 40 samples per period and 20 per time constant of every relevant mode; the number of
-/// samples is clamped to [100, 10000]. Continuous sys only (ValueError otherwise).
+/// samples is clamped to [100, 10000] (stepinfo is not: it keeps the fine step). Discrete sys
+/// (Ts > 0): the same from the modes s = log(λ)/Ts of the eigenvalues λ of A (λ = 0, a dead-beat
+/// mode, sets n samples), on the grid k·Ts, k = 0..K with 19 <= K <= 99999 (100 samples when
+/// nothing sets a time scale). Throws DimensionError for inconsistent sizes.
 Eigen::VectorXd default_time_vector(const StateSpace& sys);
 
 /// For initial, step, impulse and lsim: t must be uniform and increasing (relative 1e-6) with at
 /// least 2 samples; t(0) is the instant of the initial state / step / impulse (it need not be 0).
 /// Simulation is the exact discretization over dt = t(1) - t(0) (c2d) followed by the recursion
-/// x[k+1] = Φx[k] + w[k] (ZOH is exact for a step). Continuous models only (ValueError
-/// otherwise); DimensionError for inconsistent sizes or an input index out of range.
+/// x[k+1] = Φx[k] + w[k] (ZOH is exact for a step). A discrete model (Ts > 0) runs its own
+/// recursion x[k+1] = Ax[k] + Bu[k], y[k] = Cx[k] + Du[k] on t(k) = k·Ts (MATLAB's discrete
+/// step, impulse, initial, lsim); a t given for it must be uniform with step Ts and start at a
+/// multiple of Ts (relative 1e-6), ValueError otherwise. DimensionError for inconsistent sizes
+/// or an input index out of range.
 
 /// Free response y = Ce^{At}x0 from x0 (the first term of (4-2)), MATLAB `initial`. t empty:
 /// default_time_vector of (A, x0, C), the modes that x0 excites.
@@ -68,6 +78,8 @@ Response step(const StateSpace& sys, const Eigen::VectorXd& t = {}, int input = 
 Response step(const TransferFunction& G, const Eigen::VectorXd& t = {});
 /// Unit-impulse response: the free response from x(0⁺) = B e_input, MATLAB `impulse`. The Dirac
 /// part Dδ(t) of a biproper model is not a sample and is omitted (u is reported as zeros).
+/// Discrete sys: MATLAB's unit-area pulse u[0] = 1/Ts (u reports it), so the impulse response
+/// of c2d(sys, Ts, C2dMethod::Impulse) is the continuous one sampled at kTs.
 Response impulse(const StateSpace& sys, const Eigen::VectorXd& t = {}, int input = 0);
 Response impulse(const TransferFunction& G, const Eigen::VectorXd& t = {});
 
@@ -76,8 +88,10 @@ Response impulse(const TransferFunction& G, const Eigen::VectorXd& t = {});
 /// linearly (exact for piecewise-linear inputs, second order in dt for smooth ones; the triangle-
 /// hold recursion of c2d's doc, x reported unshifted). x0 empty means zero. Cost: one (n+m or
 /// n+2m)-square expm, two products for the input terms, then one n x n product per sample
-/// without allocation. Throws DimensionError when sizes disagree, ValueError when t is not
-/// increasing and uniform (relative 1e-6) or data are not finite.
+/// without allocation. Discrete sys: u[k] is the input sequence, hold must be ZOH. Throws
+/// DimensionError when sizes disagree, ValueError when t is not increasing and uniform (relative
+/// 1e-6; discrete: step Ts from a multiple of Ts), data are not finite or hold is FOH for a
+/// discrete sys.
 Response lsim(const StateSpace& sys, const Eigen::MatrixXd& u, const Eigen::VectorXd& t,
               const Eigen::VectorXd& x0 = {}, Hold hold = Hold::ZOH);
 Response lsim(const TransferFunction& G, const Eigen::VectorXd& u, const Eigen::VectorXd& t,
@@ -87,7 +101,9 @@ Response lsim(const TransferFunction& G, const Eigen::VectorXd& u, const Eigen::
 /// yfinal): rise time from the first 10 % to the first following 90 % crossing of yfinal;
 /// settling time = the last exit from the band |y - yfinal| <= 2 %·|yfinal| (NaN when the last
 /// sample is still outside, t(0) when no sample ever is); settling_min/max = min/max of y from
-/// the 90 % crossing on (NaN when never reached); overshoot = 100·max(0, max y/yfinal - 1),
+/// the 90 % crossing on, extended by yfinal itself (the infimum and supremum of a response that
+/// tends to yfinal: one approaching it from below has settling_max = yfinal, not its last
+/// sample; NaN when never reached); overshoot = 100·max(0, max y/yfinal - 1),
 /// undershoot = 100·max(0, -min y/yfinal); peak = max |y| at peak_time. Crossing times are
 /// linearly interpolated between samples. One refinement over MATLAB (which reports the sample):
 /// the peak, and the extremes behind overshoot/undershoot, are the vertex of the parabola
@@ -102,8 +118,9 @@ struct StepInfo {
 StepInfo stepinfo(const Eigen::VectorXd& y, const Eigen::VectorXd& t, double yfinal);
 /// From a stable model: simulates step() on default_time_vector refined to at least 2000 steps
 /// (and doubled, up to 8 times, until the response has settled into the 2 % band) and takes
-/// yfinal = dcgain. Throws StructureError when G is not stable (no final value), ValueError when
-/// G is improper or dcgain(G) = 0.
+/// yfinal = dcgain. A discrete G is simulated on its own samples k·Ts (not refined; crossing
+/// times are interpolated between samples as for data). Throws StructureError when G is not
+/// stable (no final value), ValueError when G is improper or dcgain(G) = 0.
 StepInfo stepinfo(const TransferFunction& G);
 
 }  // namespace ctl
