@@ -10,6 +10,7 @@
 #include "ctl/matlab_syntax.hpp"
 #include "ctl/analysis.hpp"
 #include "ctl/response.hpp"
+#include "ctl/discretization.hpp"
 #include "ctl/ode.hpp"
 #include "ctl/autodiff.hpp"
 #include "ctl/mechanics.hpp"
