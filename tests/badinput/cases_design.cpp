@@ -87,6 +87,8 @@ std::vector<Case> design_cases() {
       {"lqr_cross_term_size", K::Dimension, {"lqr", "N"}, [=] { ctl::lqr(A, B, I2, R1, I2); }},
       {"lqr_sys_Q_size", K::Dimension, {"lqr", "Q"}, [=] { ctl::lqr(plant, R1, R1); }},
       {"dlqr_R_indefinite", K::Value, {"dlqr", "R"}, [=] { ctl::dlqr(A, B, I2, mat(1, 1, {-1})); }},
+      {"dlqr_sys_continuous", K::Value, {"dlqr", "sys", "discrete"}, [=] { ctl::dlqr(plant, I2, R1); }},
+      {"dlqr_sys_R_indefinite", K::Value, {"dlqr", "R"}, [=] { ctl::dlqr(dplant, I2, mat(1, 1, {-1})); }},
       {"dlqr_not_stabilizable", K::Structure, {"dlqr", "stabilizable"},
        [=] { ctl::dlqr(mat(2, 2, {2, 0, 0, 0.5}), bu, I2, R1); }},
       {"lqe_R_indefinite", K::Value, {"lqe", "R"}, [=] { ctl::lqe(A, I2, C, I2, mat(1, 1, {-1})); }},

@@ -137,6 +137,35 @@ TEST(Lqr, StateSpaceOverloadDispatchesOnSampleTime) {
 
 // ---------------------------------------------------------------- discrete LQR --------------------
 
+TEST(Dlqr, StateSpaceOverloadSolvesTheDare) {
+  // A sampled unstable plant (poles 0.5 ± 1.5j, continuous), ZOH at Ts = 0.05, two inputs.
+  MatrixXd A(3, 3), B(3, 2);
+  A << 0, 1, 0, -2.5, 1, 0.3, 0.2, 0, -4;
+  B << 0, 0, 1, 0, 0.5, 1;
+  const ctl::StateSpace sd = ctl::c2d(ctl::ss(A, B, MatrixXd::Identity(3, 3), MatrixXd::Zero(3, 2)), 0.05);
+  MatrixXd Q(3, 3), R(2, 2);
+  Q << 2, 0.5, 0, 0.5, 1, 0, 0, 0, 0.1;
+  R << 1, 0.2, 0.2, 0.5;
+  const ctl::LqrResult d = ctl::dlqr(sd, Q, R);
+  const MatrixXd& S = d.S;
+  const MatrixXd& F = sd.A;
+  const MatrixXd& G = sd.B;
+  // DARE residual S = F'SF - F'SG(R + G'SG)⁻¹G'SF + Q and the gain K = (R + G'SG)⁻¹G'SF.
+  const MatrixXd H = R + G.transpose() * S * G;
+  const MatrixXd GSF = G.transpose() * S * F;
+  const MatrixXd residual = F.transpose() * S * F - GSF.transpose() * H.ldlt().solve(GSF) + Q - S;
+  EXPECT_LT(residual.norm(), 1e-11 * S.norm());
+  EXPECT_LT((d.K - H.ldlt().solve(GSF)).norm(), 1e-11 * d.K.norm());
+  EXPECT_LT((S - S.transpose()).norm(), 1e-12 * S.norm());
+  // Closed loop inside the unit circle, and the same answer as the (A, B) form and lqr(sys).
+  for (Eigen::Index i = 0; i < d.poles.size(); ++i) EXPECT_LT(std::abs(d.poles(i)), 1.0);
+  EXPECT_LT((d.K - ctl::dlqr(F, G, Q, R).K).norm(), 1e-14 * d.K.norm());
+  EXPECT_LT((d.K - ctl::lqr(sd, Q, R).K).norm(), 1e-14 * d.K.norm());
+  // A continuous model is refused (lqr designs for it).
+  EXPECT_THROW_MESSAGE(ctl::dlqr(ctl::ss(A, B, MatrixXd::Identity(3, 3), MatrixXd::Zero(3, 2)), Q, R), ctl::ValueError,
+                       "dlqr: sys must be discrete");
+}
+
 TEST(Dlqr, ScalarClosedForm) {
   // S = a²S - a²b²S²/(r + b²S) + q ⇔ b²S² + (r(1 - a²) - qb²)S - qr = 0; k = abS/(r + b²S).
   for (double a : {-1.5, 0.5, 1.0, 2.0})

@@ -96,5 +96,11 @@ LqrResult dlqr(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const Ma
 LqrResult dlqr(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R, const MatrixXd& N) {
   return dlqr_impl("dlqr", A, B, Q, R, &N);
 }
+LqrResult dlqr(const StateSpace& sys, const MatrixXd& Q, const MatrixXd& R) {
+  if (!sys.is_discrete())
+    throw ValueError("dlqr: sys must be discrete (Ts > 0; got Ts = " + std::to_string(sys.Ts) +
+                     "): lqr(sys, Q, R) designs for a continuous sys");
+  return dlqr_impl("dlqr", sys.A, sys.B, Q, R, nullptr);
+}
 
 }  // namespace ctl

@@ -40,5 +40,8 @@ LqrResult dlqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::
                const Eigen::MatrixXd& R);
 LqrResult dlqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
                const Eigen::MatrixXd& N);
+/// dlqr on a discrete model's (A, B) (python-control's `dlqr(sys, Q, R)`; MATLAB's
+/// `lqr(sysd, Q, R)`). Throws ValueError when sys is continuous (Ts = 0: use lqr), and as dlqr.
+LqrResult dlqr(const StateSpace& sys, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
 
 }  // namespace ctl
