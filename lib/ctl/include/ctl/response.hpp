@@ -42,17 +42,17 @@ Eigen::VectorXd time_grid(double t_end, double dt);
 ///   the spread of a computed multiple eigenvalue); a cluster counts when the input-output map
 ///   sees it: its modal residue ‖Cvᵢ‖·‖wᵢᵀB‖ (or residue/|λ|, the step weight) exceeds 1e-8 of
 ///   the largest (all modes count when the eigenvectors are numerically dependent);
-/// - stable cluster at σ ± jω of multiplicity k: (7 + 2(k-1))/|σ| (settled to 0.1 %), at most
-///   50 periods for lightly damped modes;
+/// - stable cluster at σ ± jω of multiplicity k: (7 + ln wᵢ + 2(k-1))/|σ| (settled to 0.1 % of
+///   the largest mode), at most 50 periods for lightly damped modes; wᵢ <= 1 is its share, the
+///   larger of its impulse and step residues relative to the largest ones (1 when the
+///   eigenvectors are dependent), so the dominant mode counts 7/|σ| and a nearly cancelled slow
+///   pole-zero pair whose tail is below e^{-7} ≈ 0.1 % sets no tfinal (python-control issue 440:
+///   it made the grid coarser than the fast modes);
 /// - undamped modes (|σ| <= 1e-9|λ|): 5 periods — they never decay and must not set tfinal
 ///   through 1/|σ| (python-control issue #384, where tfinal became 3e15 s); integrators
 ///   (|λ| <= 1e-10‖A‖₁) set no time scale;
 /// - unstable modes: tfinal is the time the fastest of them grows by e³ (3/σ, at most 50 periods);
 /// - otherwise tfinal = the largest of the above; 10 s when nothing sets a time scale.
-/// - a mode's settling time is weighted by its share of the response: with cᵢ its step (or
-///   impulse) residue, it counts (ln(1000·|cᵢ|/max|c|) + 2(k-1))/|σ| (7/|σ| for the largest), so
-///   a nearly cancelled slow pole-zero pair whose tail is below 0.1 % of the response sets no
-///   tfinal (python-control issue 440: it made the grid coarser than the fast modes);
 /// dt gives 40 samples per period and 20 per time constant of every relevant mode; the number of
 /// samples is clamped to [100, 10000] (stepinfo is not: it keeps the fine step). Discrete sys
 /// (Ts > 0): the same from the modes s = log(λ)/Ts of the eigenvalues λ of A (λ = 0, a dead-beat
@@ -116,8 +116,9 @@ struct StepInfo {
 /// Throws ValueError when yfinal is 0 or not finite (the percentages are then undefined) or t is
 /// not increasing, DimensionError on size mismatch or fewer than 2 samples.
 StepInfo stepinfo(const Eigen::VectorXd& y, const Eigen::VectorXd& t, double yfinal);
-/// From a stable model: simulates step() on default_time_vector refined to at least 2000 steps
-/// (and doubled, up to 8 times, until the response has settled into the 2 % band) and takes
+/// From a stable model: simulates step() over the window of default_time_vector at the step its
+/// modes ask for, not capped at 10000 samples (at least 2000 steps, at most 200000), the window
+/// doubled, up to 8 times, until the response has settled into the 2 % band, and takes
 /// yfinal = dcgain. A discrete G is simulated on its own samples k·Ts (not refined; crossing
 /// times are interpolated between samples as for data). Throws StructureError when G is not
 /// stable (no final value), ValueError when G is improper or dcgain(G) = 0.
