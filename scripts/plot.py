@@ -1,6 +1,7 @@
 """Renders Control Workbench figure files (JSON written by the C++ programs) to PNG.
 
-Usage: plot.py DIR_OR_FILE...   (each *.json figure becomes a .png next to it)
+Usage: plot.py DIR_OR_FILE...   (each *.json figure becomes a .png next to it; a figure whose
+                                 .png is newer than its .json is left as it is)
        plot.py --compare REFERENCE_DIR DIR
            each figure of DIR that REFERENCE_DIR has too (the same file name, written by the
            reference solution exNN_solution) becomes DIR/<name>_compare.json and .png: the
@@ -12,9 +13,9 @@ number in a figure was computed in C++.
 """
 import json
 import os
-import math
 import pathlib
 import sys
+import unicodedata
 
 import matplotlib
 
@@ -24,6 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 STYLES = {
     "line": dict(linestyle="-", marker=None),
     "dashed": dict(linestyle="--", marker=None),
+    "dotted": dict(linestyle=":", marker=None, linewidth=2.5),
     "markers": dict(linestyle="none", marker="o", fillstyle="none", markersize=8),
     "x": dict(linestyle="none", marker="x", markersize=9, markeredgewidth=2),
     "step": dict(linestyle="-", marker=None, drawstyle="steps-post"),
@@ -54,48 +56,95 @@ def _use_cjk_font():
 
 
 _use_cjk_font()
+# Letters inside $...$ (the accents typeset below) in the labels' upright font, not math italic.
+plt.rcParams["mathtext.default"] = "regular"
+
+# Combining marks as mathtext accents. matplotlib lays out text one character at a time, without
+# the font's mark positioning: a combining mark lands at the height of a lowercase letter and
+# disappears into a tall one (θ̂, θ̇ showed as θ). Typeset as $\hat{\theta}$, the accent sits on
+# top of its letter.
+_ACCENTS = {"\u0300": "grave", "\u0301": "acute", "\u0302": "hat", "\u0303": "tilde", "\u0304": "bar",
+            "\u0305": "bar", "\u0306": "breve", "\u0307": "dot", "\u0308": "ddot", "\u20d7": "vec"}
+# Greek letters by their mathtext names (lowercase and the capitals mathtext has).
+_GREEK = dict(zip("αβγδεζηθικλμνξπρστυφχψωΓΔΘΛΞΠΣΥΦΨΩ",
+                  "alpha beta gamma delta epsilon zeta eta theta iota kappa lambda mu nu xi pi rho sigma tau upsilon "
+                  "phi chi psi omega Gamma Delta Theta Lambda Xi Pi Sigma Upsilon Phi Psi Omega".split()))
+
+
+def typeset(text):
+    r"""A label for matplotlib: each letter with combining marks (θ̂, θ̇, p̂, V̇; also stacked) as a
+    mathtext accent ($\hat{\theta}$), every other character as it is (a literal $ escaped when the
+    label has an accent: matplotlib reads $ as math only when there are pairs of them)."""
+    if not text or not any(c in _ACCENTS for c in text):
+        return text
+    out = []
+    i = 0
+    while i < len(text):
+        base = text[i]
+        j = i + 1
+        while j < len(text) and text[j] in _ACCENTS:
+            j += 1
+        if j > i + 1 and not unicodedata.combining(base):
+            math = "\\" + _GREEK[base] if base in _GREEK else base
+            if math == "$":
+                math = "\\$"
+            for mark in text[i + 1:j]:
+                math = "\\" + _ACCENTS[mark] + "{" + math + "}"
+            out.append("$" + math + "$")
+        else:
+            out.append(text[i:j].replace("$", "\\$"))
+        i = j
+    return "".join(out)
 
 
 def values(v):
     return [float("nan") if x is None else x for x in v]  # a non-finite value is null (json_codec.hpp): a gap
 
 
-def render(path: pathlib.Path) -> pathlib.Path:
-    fig_data = json.loads(path.read_text(encoding="utf-8"))
+def draw(fig_data):
+    """The matplotlib figure of one figure file's data (figure.hpp's format)."""
     axes_data = fig_data.get("axes", [])
     n = max(1, len(axes_data))
     fig, axes = plt.subplots(n, 1, figsize=(7.5, 3.2 * n + 0.6), squeeze=False)
     for ax, a in zip(axes[:, 0], axes_data):
         for s in a.get("series", []):
-            colour = {"color": s["color"]} if "color" in s else {}
-            ax.plot(values(s["x"]), values(s["y"]), label=s.get("label") or None, **STYLES.get(s.get("style"), {}),
-                    **colour)
+            style = dict(STYLES.get(s.get("style"), {}))
+            if s.get("color"):
+                style["color"] = s["color"]
+            ax.plot(values(s["x"]), values(s["y"]), label=typeset(s.get("label")) or None, **style)
         for h in a.get("hlines", []):
             ax.axhline(h["y"], color="gray", linewidth=0.8, linestyle=":")
             if h.get("label"):
-                ax.annotate(h["label"], xy=(0.995, h["y"]), xycoords=("axes fraction", "data"),
+                ax.annotate(typeset(h["label"]), xy=(0.995, h["y"]), xycoords=("axes fraction", "data"),
                             ha="right", va="bottom", fontsize=8, color="gray")
         for v in a.get("vlines", []):
             ax.axvline(v["x"], color="tab:red", linewidth=0.8, linestyle="--")
             if v.get("label"):
-                ax.annotate(v["label"], xy=(v["x"], 0.02), xycoords=("data", "axes fraction"),
+                ax.annotate(typeset(v["label"]), xy=(v["x"], 0.02), xycoords=("data", "axes fraction"),
                             rotation=90, ha="right", va="bottom", fontsize=8, color="tab:red")
         for t in a.get("annotations", []):
-            ax.annotate(t["text"], xy=(t["x"], t["y"]), fontsize=8)
+            ax.annotate(typeset(t["text"]), xy=(t["x"], t["y"]), fontsize=8)
         if a.get("xlog"):
             ax.set_xscale("log")
         if a.get("ylog"):
             ax.set_yscale("log")
         if a.get("equal"):
             ax.set_aspect("equal", adjustable="datalim")
-        ax.set_title(a.get("title", ""))
-        ax.set_xlabel(a.get("xlabel", ""))
-        ax.set_ylabel(a.get("ylabel", ""))
+        if a.get("ylim"):
+            ax.set_ylim(*a["ylim"])
+        ax.set_title(typeset(a.get("title", "")))
+        ax.set_xlabel(typeset(a.get("xlabel", "")))
+        ax.set_ylabel(typeset(a.get("ylabel", "")))
         ax.grid(True, which="both", linewidth=0.3)
         if any(s.get("label") for s in a.get("series", [])):
             ax.legend(fontsize=8)
-    fig.suptitle(fig_data.get("title", ""))
+    fig.suptitle(typeset(fig_data.get("title", "")))
     fig.tight_layout()
+    return fig
+
+
+def render(path: pathlib.Path) -> pathlib.Path:
+    fig = draw(json.loads(path.read_text(encoding="utf-8")))
     out = path.with_suffix(".png")
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -141,6 +190,10 @@ def main(argv):
         print(f"plot: no figure files in {' '.join(argv)}", file=sys.stderr)
         return 1
     for f in files:
+        png = f.with_suffix(".png")
+        # The tour's programs share one folder and each renders it: draw only what changed.
+        if png.exists() and png.stat().st_mtime >= f.stat().st_mtime:
+            continue
         print(f"plot: {render(f)}")
     return 0
 

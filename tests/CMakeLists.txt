@@ -141,10 +141,12 @@ if(CTL_BUILD_PROGRAMS AND TARGET ex01_solution)
   add_dependencies(ctl_fuzz_replay ${programs})
 endif()
 
-# The front door: ./workbench list shows every program, each chapter N followed by its exercise exNN.
+# The front door: ./workbench list shows every program the build makes, in the lecture's order
+# (each chapter N followed by its exercise exNN).
+get_property(listed_programs GLOBAL PROPERTY CTL_PROGRAMS)
 add_test(NAME workbench.list
-         COMMAND bash -c "set -o pipefail; ${PROJECT_SOURCE_DIR}/workbench list | awk '{print $1}' | tr '\\n' ' ' |
-                          grep -q 'ch01_intro ex01 ch02_equations_of_motion ex02 .* ch10_servo ex10 ch11_nonlinear'")
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/frontdoor/check_list.sh ${PROJECT_SOURCE_DIR}/workbench
+                 ${PROJECT_SOURCE_DIR}/scripts/course_map.tsv ${listed_programs})
 set_tests_properties(workbench.list PROPERTIES LABELS program)
 
 # The compiler's messages on a MATLAB user's mistakes get one line of advice (scripts/compiler_advice).
@@ -161,6 +163,20 @@ if(TARGET ex04_solution)
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
                    -DWORK_DIR=${CMAKE_BINARY_DIR}/plot-compare-test -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_plot_compare.cmake)
   set_tests_properties(workbench.plot_compare PROPERTIES LABELS program)
+endif()
+
+# The plot script's label handling (combining marks as accents), colours and y range, and the
+# index page's order, tested directly with Debian's Python and matplotlib (./workbench installs them).
+add_test(NAME plot.script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/frontdoor/test_plot_script.py)
+set_tests_properties(plot.script PROPERTIES LABELS program)
+
+# The page of the figures (./workbench plot DIR, as after the tour with --plot DIR) loads in headless
+# Chromium with every image found.
+if(TARGET ch04_time_response AND TARGET ch05_stability)
+  add_test(NAME workbench.index_page
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/frontdoor/check_index_page.sh ${PROJECT_SOURCE_DIR}/workbench
+                   ${CMAKE_BINARY_DIR}/bin ${CMAKE_CURRENT_BINARY_DIR}/index-page-test)
+  set_tests_properties(workbench.index_page PROPERTIES LABELS program TIMEOUT ${CTL_TEST_TIMEOUT})
 endif()
 
 # ./workbench run exNN runs under the grader's time limit and says when it stops the program.

@@ -105,8 +105,10 @@ void model_section(Report& r, Case& c) {
   r.json("Ix_consistent", body_cs.x);
   r.json("Iy_consistent", body_cs.y);
   r.json("Iz_consistent", body_cs.z);
-  r.conclusion({"the printed body inertias (6.10e-3, 6.53e-3, 1.16e-2) are not those of the geometry; the printed gains are",
-                "印刷された機体の慣性モーメント (6.10e-3, 6.53e-3, 1.16e-2) は形状からの値ではないが、印刷されたゲインは形状からの値に対応する"});
+  r.conclusion({"the printed body inertias (6.10e-3, 6.53e-3, 1.16e-2) are not those of the geometry, but the printed gains "
+                "(Kp = 10.3, Kq = 9.11, Kr = 2.15) follow from the geometry's inertias (section 2)",
+                "印刷された機体の慣性モーメント (6.10e-3, 6.53e-3, 1.16e-2) は形状からの値ではないが、印刷されたゲイン "
+                "(Kp = 10.3, Kq = 9.11, Kr = 2.15) は形状からの慣性モーメントに対応する (2 節)"});
   c.corrected.push_back("body inertias: computed " + fmt(p.inertia.x, 3) + ", " + fmt(p.inertia.y, 3) + ", " + fmt(p.inertia.z, 3) +
                         " instead of 6.10e-3, 6.53e-3, 1.16e-2");
   c.corrected.push_back("battery Iz: " + fmt(nb.battery.z, 3) + " instead of 5.24e-4");
@@ -217,29 +219,36 @@ void pi_section(Report& r, const Case& c) {
   const VectorXd K = ctl::logspace(-1, 1.5, 400);
   program::Axes fa{r.tr({"Figure A: crossover vs phase margin", "図A ゲイン交差周波数と位相余裕"}), "ωc [rad/s]", "PM [deg]", true, false, false, {}, {}, {}, {}};
   program::Axes fb{r.tr({"Figure B: gain vs phase margin", "図B 比例ゲインと位相余裕"}), "Kqp", "PM [deg]", true, false, false, {}, {}, {}, {}};
+  // The text draws the optimal line as a thick blue dotted line and P control as a thick red dotted
+  // one (太い青い点線, 太い赤い点線); the Ti curves take other colours, the same Ti the same in A and B.
+  const char* ti_colors[] = {"tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan"};
   std::vector<double> peak_w, peak_pm;
   double worst = 0.0;
-  for (double Ti : Tis) {
+  for (std::size_t i = 0; i < Tis.size(); ++i) {
+    const double Ti = Tis[i];
     const quad::PiCurve cv = quad::pi_curve(Kq, tau, Ti, K);
-    fa.add("Ti = " + fmt(Ti, 2), cv.wc, cv.pm_deg);
-    fb.add("Ti = " + fmt(Ti, 2), cv.K, cv.pm_deg);
+    fa.add("Ti = " + fmt(Ti, 2), cv.wc, cv.pm_deg, "line", ti_colors[i]);
+    fb.add("Ti = " + fmt(Ti, 2), cv.K, cv.pm_deg, "line", ti_colors[i]);
     peak_w.push_back(cv.wc(cv.peak));
     peak_pm.push_back(cv.pm_deg(cv.peak));
     const double pm_exact = (std::atan(std::sqrt(Ti / tau)) - std::atan(std::sqrt(tau / Ti))) * kDeg;
     worst = std::max(worst, std::abs(cv.pm_deg(cv.peak) - pm_exact));
   }
   const double sweep_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  fa.add(r.tr({"peaks (sweep)", "ピーク (掃引)"}), chapter::to_vector(peak_w), chapter::to_vector(peak_pm), "markers");
-  VectorXd pw(60), pp(60), ppw(60), ppp(60);
+  fa.add(r.tr({"peaks (sweep)", "ピーク (掃引)"}), chapter::to_vector(peak_w), chapter::to_vector(peak_pm), "markers", "black");
+  VectorXd pw(60), pK(60), pp(60), ppw(60), ppp(60);
   for (int i = 0; i < 60; ++i) {
     const quad::PiDesign d = quad::pi_optimal(Kq, tau, 15 + i);
     pw(i) = d.wc;
+    pK(i) = d.Kp;
     pp(i) = d.pm_deg;
     ppw(i) = std::pow(10.0, 0.3 + 2.2 * i / 59.0);
     ppp(i) = 90 - std::atan(ppw(i) * tau) * kDeg;
   }
-  fa.add(r.tr({"optimal line", "位相余裕の最適線"}), pw, pp, "dashed");
-  fa.add(r.tr({"P control", "比例制御"}), ppw, ppp, "dashed");
+  const std::string optimal_line = r.tr({"optimal line (blue dotted)", "位相余裕の最適線 (青い点線)"});
+  fa.add(optimal_line, pw, pp, "dotted", "blue");
+  fa.add(r.tr({"P control (red dotted)", "比例制御 (赤い点線)"}), ppw, ppp, "dotted", "red");
+  fb.add(optimal_line, pK, pp, "dotted", "blue");
   r.figure(program::Figure{"figure_A_B", r.tr({"PI: Figures A and B", "PI制御: 図A・図B"}), {fa, fb}});
   r.value("pi_sweep_seconds", {"sweep time (7 Ti × 400 Kqp margins)", "掃引時間 (7 Ti × 400 Kqp)"}, sweep_seconds, "s");
   r.value("pi_sweep_peak_error", {"largest |PM peak (sweep) - closed form|", "|掃引のピーク - 解析解| の最大値"}, worst, "deg");
@@ -270,6 +279,33 @@ void pi_section(Report& r, const Case& c) {
                 "最適線は √(Ti/τ) = tan(45° + PM/2)、ωc = 1/√(Ti τ)。掃引・解析解・Ipopt は一致する"});
 }
 
+// The impulse responses of the PID loops W = L/(1 + L) on one axes. L has relative degree 1, so
+// each response jumps at t = 0+ to h(0+) = lim s W(s) = Kqp Kq Td/τ (initial value theorem) and
+// falls from it within about τ/(1 + Kqp Kq Td): 2000 for Ti = 0.001 against responses of size 20,
+// which one linear axis would flatten. The y range fits each response after its initial fall (from
+// its first rise on); a response whose jump lies above it says so, with the jump's value, in its label.
+void impulse_panel(const Report& r, program::Axes& ax, const std::vector<ctl::Response>& runs,
+                   const std::vector<double>& jumps, const std::vector<double>& Tis) {
+  double lo = 0.0, hi = 0.0;
+  for (const ctl::Response& run : runs) {
+    const VectorXd y = run.y.col(0);
+    Eigen::Index k = 0;
+    while (k + 1 < y.size() && y(k + 1) < y(k)) ++k;
+    lo = std::min(lo, y.tail(y.size() - k).minCoeff());
+    hi = std::max(hi, y.tail(y.size() - k).maxCoeff());
+  }
+  const double pad = 0.05 * (hi - lo);
+  ax.ymin = lo - pad;
+  ax.ymax = hi + pad;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    std::string label = "Ti = " + fmt(Tis[i], 3);
+    if (runs[i].y(0, 0) > ax.ymax)
+      label += r.tr({", h(0+) = Kqp Kq Td/τ = " + fmt(jumps[i], 4) + " off scale",
+                     "、h(0+) = Kqp Kq Td/τ = " + fmt(jumps[i], 4) + " (範囲外)"});
+    ax.plot(label, runs[i].t, runs[i].y.col(0));
+  }
+}
+
 void pid_section(Report& r, Case& c) {
   r.section("5", {"PID from phase margin and crossover", "位相余裕とゲイン交差周波数を使ったPID制御系設計"});
   const double Kq = c.k.Kq, tau = c.k.tau;
@@ -289,7 +325,10 @@ void pid_section(Report& r, Case& c) {
   int multi = 0;
   const VectorXd t = VectorXd::LinSpaced(1501, 0.0, 1.5);
   program::Axes sa = time_axes(r.tr({"Step response (PM 60°, ωc 30 rad/s)", "ステップ応答 (PM 60°, ωc 30 rad/s)"}), "q");
-  program::Axes ia = time_axes(r.tr({"Impulse response", "インパルス応答"}), "q");
+  program::Axes ia = time_axes(r.tr({"Impulse response (y range fitted after the jump h(0+))",
+                                     "インパルス応答 (縦軸は h(0+) の跳びの後に合わせる)"}), "q");
+  std::vector<ctl::Response> impulses;
+  std::vector<double> jumps;
   program::Axes da = time_axes(r.tr({"Disturbance step response", "外乱ステップ応答"}), "q");
   for (std::size_t f = 0; f < families.size(); ++f) {
     const Family& fam = families[f];
@@ -311,7 +350,8 @@ void pid_section(Report& r, Case& c) {
       if (f == 0) {
         const std::string lab = "Ti = " + fmt(d.Ti, 3);
         sa.plot(lab, t, ctl::step(ctl::feedback(L, one), t).y.col(0));
-        ia.plot(lab, t, ctl::impulse(ctl::feedback(L, one), t).y.col(0));
+        impulses.push_back(ctl::impulse(ctl::feedback(L, one), t));
+        jumps.push_back(d.Kqp * Kq * d.Td / tau);
         da.plot(lab, t, ctl::step(quad::pid_disturbance(Kq, tau, d.Kqp, 1 / d.Ti, d.Td), t).y.col(0));
       }
     }
@@ -325,6 +365,7 @@ void pid_section(Report& r, Case& c) {
   r.value("pid_recipe_error",
           {"largest relative difference, closed forms vs P(jωc) recipe", "本文の式と P(jωc) からの一般解の相対差の最大値"}, recipe_diff);
   r.integer("pid_multiple_crossings", {"designs whose |L| crosses 0 dB more than once", "0 dB を複数回横切る設計の数"}, multi);
+  impulse_panel(r, ia, impulses, jumps, families[0].Ti);
   r.figure(program::Figure{"pid_responses", r.tr({"PID (PM 60°, ωc 30 rad/s) for Ti = 0.001..1", "PID制御の過渡応答 (微分時間変化時)"}), {sa, ia, da}});
   c.rate_pid = quad::pid_closed_form(Kq, tau, 60, 30, 0.1);
   const ctl::TransferFunction L = quad::pid_loop(Kq, tau, c.rate_pid.Kqp, c.rate_pid.Ti, c.rate_pid.Td);

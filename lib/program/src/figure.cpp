@@ -32,23 +32,25 @@ nlohmann::json lines(const std::vector<RefLine>& ls, const char* coord) {
 
 }  // namespace
 
-Axes& Axes::add(std::string label, const Eigen::VectorXd& x, const Eigen::VectorXd& y, std::string style) {
+Axes& Axes::add(std::string label, const Eigen::VectorXd& x, const Eigen::VectorXd& y, std::string style,
+                std::string color) {
   if (x.size() != y.size())
     throw DimensionError("Axes::add: x and y must have the same length (got " + std::to_string(x.size()) + " and " +
                          std::to_string(y.size()) + ")");
-  series.push_back({std::move(label), to_std(x), to_std(y), std::move(style)});
+  series.push_back({std::move(label), to_std(x), to_std(y), std::move(style), std::move(color)});
   return *this;
 }
 
-Axes& Axes::plot(std::string label, const Eigen::VectorXd& t, const Eigen::VectorXd& y, std::string style) {
-  if (t.size() != y.size() || t.size() == 0) return add(std::move(label), t, y, std::move(style));
+Axes& Axes::plot(std::string label, const Eigen::VectorXd& t, const Eigen::VectorXd& y, std::string style,
+                 std::string color) {
+  if (t.size() != y.size() || t.size() == 0) return add(std::move(label), t, y, std::move(style), std::move(color));
   const Eigen::Index stride = std::max<Eigen::Index>(1, (t.size() - 1) / 1000), m = (t.size() - 1) / stride + 1;
   Eigen::VectorXd ts(m), ys(m);
   for (Eigen::Index k = 0; k < m; ++k) {
     ts(k) = t(k * stride);
     ys(k) = y(k * stride);
   }
-  return add(std::move(label), ts, ys, std::move(style));
+  return add(std::move(label), ts, ys, std::move(style), std::move(color));
 }
 
 Axes time_axes(const std::string& title, const std::string& ylabel) {
@@ -62,11 +64,19 @@ std::string Figure::to_json() const {
                       {"ylog", a.ylog},   {"equal", a.equal},   {"series", nlohmann::json::array()},
                       {"hlines", lines(a.hlines, "y")}, {"vlines", lines(a.vlines, "x")},
                       {"annotations", nlohmann::json::array()}};
-    for (const Series& s : a.series)
+    if (std::isfinite(a.ymin) && std::isfinite(a.ymax)) ja["ylim"] = {a.ymin, a.ymax};
+    for (const Series& s : a.series) {
       ja["series"].push_back({{"label", s.label}, {"x", numbers(s.x)}, {"y", numbers(s.y)}, {"style", s.style}});
+      if (!s.color.empty()) ja["series"].back()["color"] = s.color;
+    }
     for (const Annotation& n : a.annotations) ja["annotations"].push_back({{"x", n.x}, {"y", n.y}, {"text", n.text}});
     j["axes"].push_back(ja);
   }
+  if (!place.program.empty())
+    j["place"] = {{"program", place.program},
+                  {"section", place.section},
+                  {"section_title", {{"en", place.section_title.en}, {"ja", place.section_title.ja}}},
+                  {"order", place.order}};
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);  // labels need not be valid UTF-8
 }
 

@@ -15,6 +15,9 @@ struct Report::Impl {
   Options options;
   program::json json = program::json::object();
   int figures = 0;
+  // The section being reported, for the place of the figures (FigurePlace).
+  std::string section;
+  Text section_title;
 
   bool text_mode() const { return !options.json; }
   /// A value with an empty label goes to --json only.
@@ -84,6 +87,8 @@ void Report::chapter(const std::string& number, const Text& title) {
 }
 
 void Report::section(const std::string& number, const Text& title) {
+  impl_->section = number;
+  impl_->section_title = title;
   if (!impl_->text_mode()) return;
   std::string line = number + "  " + title.in(impl_->options.lang);
   if (impl_->options.lang == Lang::En && title.ja != title.en) line += "  (" + title.ja + ")";
@@ -203,7 +208,9 @@ void Report::table(const std::vector<std::string>& header, const std::vector<std
 
 void Report::figure(const Figure& fig) {
   if (!impl_->options.plot) return;
-  fig.write(impl_->options.plot_dir);
+  Figure placed = fig;
+  placed.place = {impl_->info.name, impl_->section, impl_->section_title, impl_->figures + 1};
+  placed.write(impl_->options.plot_dir);
   ++impl_->figures;
 }
 

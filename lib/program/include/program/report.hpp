@@ -73,7 +73,8 @@ class Report {
     put(key, to_json(x));
   }
 
-  /// Writes the figure file (only with --plot): <plot_dir>/<figure.name>.json.
+  /// Writes the figure file (only with --plot): <plot_dir>/<figure.name>.json, with its place
+  /// (FigurePlace: this program, the section last begun, the figure's number in the program).
   void figure(const Figure& fig);
 
   /// Prints the JSON object (under --json) and renders the figures written (under --plot, when
