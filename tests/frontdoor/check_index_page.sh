@@ -26,9 +26,10 @@ for link in "${links[@]}"; do
   [[ "$link" != /* && "$link" != *:* ]] || fail "not a relative link: $link"
   [ -s "$dir/$link" ] || fail "the page links $link, which is not in $dir"
 done
-# The lecture's order: chapter 4's figures, then chapter 5's; 図 4-1 under its section 4-1.
-order=$(grep -o -E 'ch04_time_response|ch05_stability|<h3>4-1 |<b>図 4-1</b>|<b>図 5-1</b>' "$page" | tr '\n' ' ')
-[ "$order" = "ch04_time_response <h3>4-1 <b>図 4-1</b> ch05_stability <b>図 5-1</b> " ] || fail "order on the page: $order"
+# The lecture's order: chapter 4 and its 図 4-1, then chapter 5 and its 図 5-1 (the grouping by
+# section: tests/frontdoor/test_plot_script.py).
+order=$(grep -o -E 'ch04_time_response|ch05_stability|<b>図 4-1</b>|<b>図 5-1</b>' "$page" | tr '\n' ' ')
+[ "$order" = "ch04_time_response <b>図 4-1</b> ch05_stability <b>図 5-1</b> " ] || fail "order on the page: $order"
 
 # In the browser: the page loads and every image is found.
 command -v chromium > /dev/null || fail "chromium is not installed (./workbench test installs it; apt-get install chromium)"
