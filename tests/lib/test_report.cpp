@@ -4,6 +4,9 @@
 #include <program/program.hpp>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <fstream>
+
 namespace {
 
 TEST(Report, FormatsNumbersAsStudentsWriteThem) {
@@ -48,6 +51,66 @@ TEST(Report, FigureJsonRoundTrips) {
   EXPECT_EQ(j["axes"][0]["series"][0]["y"][2], 4.0);
   EXPECT_TRUE(j["axes"][0]["series"][0]["y"][1].is_null());  // json_codec.hpp: NaN as null, a gap
   EXPECT_THROW(ax.add("bad", x, Eigen::VectorXd(2)), ctl::DimensionError);
+}
+
+// A series' colour and the axes' y range reach the file only when set (matplotlib's colour cycle
+// and a range fitted to the data otherwise).
+TEST(Report, FigureJsonHasColoursAndYRangeWhenSet) {
+  program::Axes ax;
+  Eigen::VectorXd x(2), y(2);
+  x << 0, 1;
+  y << 0, 100;
+  ax.add("optimal line", x, y, "dotted", "blue").add("other", x, y);
+  ax.ymin = -1;
+  ax.ymax = 20;
+  program::Axes fitted;
+  fitted.add("y", x, y);
+  fitted.ymin = 0;  // one bound only: fitted
+  const nlohmann::json j = nlohmann::json::parse(program::Figure{"f", "t", {ax, fitted}}.to_json());
+  EXPECT_EQ(j["axes"][0]["series"][0]["style"], "dotted");
+  EXPECT_EQ(j["axes"][0]["series"][0]["color"], "blue");
+  EXPECT_FALSE(j["axes"][0]["series"][1].contains("color"));
+  EXPECT_EQ(j["axes"][0]["ylim"], nlohmann::json::array({-1.0, 20.0}));
+  EXPECT_FALSE(j["axes"][1].contains("ylim"));
+  EXPECT_FALSE(j.contains("place"));  // not written by a Report
+}
+
+// Report::figure writes each figure with its place: the program, the section begun last (also
+// under --json, which prints no heading) and its number among the program's figures.
+TEST(Report, FiguresCarryTheirPlace) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ctl_report_place_test";
+  std::filesystem::remove_all(dir);
+  program::ProgramInfo info;
+  info.name = "ch99_test";
+  program::Options options;
+  options.json = true;
+  options.plot = true;
+  options.plot_dir = dir.string();
+  program::Report r(info, options);
+  program::Axes ax;
+  Eigen::VectorXd x(2);
+  x << 0, 1;
+  ax.add("y", x, x);
+  r.section("9-1", {"First", "第一"});
+  r.figure(program::Figure{"fig9-1_a", "a", {ax}});
+  r.figure(program::Figure{"fig9-2_b", "b", {ax}});
+  r.section("9-3", {"Third", "第三"});
+  r.under("/items/1").figure(program::Figure{"ex9-1_c", "c", {ax}});
+  auto place = [&](const std::string& name) {
+    std::ifstream f(dir / (name + ".json"));
+    return nlohmann::json::parse(f)["place"];
+  };
+  const nlohmann::json a = place("fig9-1_a"), b = place("fig9-2_b"), c = place("ex9-1_c");
+  EXPECT_EQ(a["program"], "ch99_test");
+  EXPECT_EQ(a["section"], "9-1");
+  EXPECT_EQ(a["section_title"]["ja"], "第一");
+  EXPECT_EQ(a["order"], 1);
+  EXPECT_EQ(b["section"], "9-1");
+  EXPECT_EQ(b["order"], 2);
+  EXPECT_EQ(c["section"], "9-3");
+  EXPECT_EQ(c["section_title"]["en"], "Third");
+  EXPECT_EQ(c["order"], 3);
+  std::filesystem::remove_all(dir);
 }
 
 // Labels are UTF-8 by convention only: bytes that are not (a label cut inside a character, say)
