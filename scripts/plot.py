@@ -1,12 +1,13 @@
 """Renders Control Workbench figure files (JSON written by the C++ programs) to PNG.
 
-Usage: plot.py DIR_OR_FILE...   (each *.json figure becomes a .png next to it; a figure whose
-                                 .png is newer than its .json is left as it is)
+Usage: plot.py [--only-changed] DIR_OR_FILE...
+  each *.json figure becomes a .png next to it; with --only-changed (the programs' --plot) a figure
+  whose .png is newer than its .json is left as it is.
        plot.py --compare REFERENCE_DIR DIR
-           each figure of DIR that REFERENCE_DIR has too (the same file name, written by the
-           reference solution exNN_solution) becomes DIR/<name>_compare.json and .png: the
-           student's series with the reference's drawn over them, dashed in the same colours,
-           labelled "reference: ..." (a series may carry "color", as these do)
+  each figure of DIR that REFERENCE_DIR has too (the same file name, written by the reference
+  solution exNN_solution) becomes DIR/<name>_compare.json and .png: the student's series with the
+  reference's drawn over them, dashed in the same colours, labelled "reference: ..." (a series may
+  carry "color", as these do)
 
 The figure format is documented in lib/program/include/program/figure.hpp. This script only draws: every
 number in a figure was computed in C++.
@@ -182,6 +183,8 @@ def main(argv):
             print("usage: plot.py --compare REFERENCE_DIR DIR", file=sys.stderr)
             return 2
         return compare(pathlib.Path(argv[1]), pathlib.Path(argv[2]))
+    only_changed = "--only-changed" in argv
+    argv = [a for a in argv if a != "--only-changed"]
     files = []
     for arg in argv:
         p = pathlib.Path(arg)
@@ -192,7 +195,7 @@ def main(argv):
     for f in files:
         png = f.with_suffix(".png")
         # The tour's programs share one folder and each renders it: draw only what changed.
-        if png.exists() and png.stat().st_mtime >= f.stat().st_mtime:
+        if only_changed and png.exists() and png.stat().st_mtime >= f.stat().st_mtime:
             continue
         print(f"plot: {render(f)}")
     return 0

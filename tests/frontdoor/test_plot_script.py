@@ -6,6 +6,7 @@ y range of the figure file are the drawing's, and the index page puts each figur
 program and section in the lecture's order.
 """
 import json
+import os
 import pathlib
 import sys
 import tempfile
@@ -81,6 +82,24 @@ class Draw(unittest.TestCase):
         self.assertEqual(dotted.get_linestyle(), ":")
         self.assertGreater(dotted.get_linewidth(), line.get_linewidth())
         self.assertEqual(self.ax.get_ylim(), (-1.0, 2.0))  # the spike to 50 clipped, as the file says
+
+
+class OnlyChanged(unittest.TestCase):
+    def test_only_figures_newer_than_their_image_are_drawn_again(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            fig = pathlib.Path(tmp) / "fig1-1_a.json"
+            fig.write_text(json.dumps(Draw.FIGURE), encoding="utf-8")
+            png = fig.with_suffix(".png")
+            self.assertEqual(plot.main([tmp]), 0)
+            os.utime(png, (1e9, 1e9))  # an image older than its figure file: drawn again
+            os.utime(fig, (1e9 + 10, 1e9 + 10))
+            self.assertEqual(plot.main(["--only-changed", tmp]), 0)
+            self.assertGreater(png.stat().st_mtime, 1e9 + 10)
+            os.utime(png, (1e9 + 20, 1e9 + 20))  # newer than its figure file: left as it is
+            self.assertEqual(plot.main(["--only-changed", tmp]), 0)
+            self.assertEqual(png.stat().st_mtime, 1e9 + 20)
+            self.assertEqual(plot.main([tmp]), 0)  # without the option: every figure
+            self.assertGreater(png.stat().st_mtime, 1e9 + 20)
 
 
 class Index(unittest.TestCase):

@@ -23,9 +23,11 @@ std::string plot_script() {
 bool render_figures(const std::string& program, const std::string& dir, bool quiet_stdout) {
   std::cout.flush();
   const std::string script = plot_script();
-  // The renderer prints one line (or says why it cannot); its failure never fails the program.
-  const bool rendered = !script.empty() &&
-                        std::system(("\"" + script + "\" \"" + dir + "\"" + (quiet_stdout ? " 1>&2" : "")).c_str()) == 0;
+  // The renderer prints one line (or says why it cannot); its failure never fails the program. Only
+  // the figures written since the last rendering: the tour's programs share one folder.
+  const bool rendered =
+      !script.empty() &&
+      std::system(("\"" + script + "\" --only-changed \"" + dir + "\"" + (quiet_stdout ? " 1>&2" : "")).c_str()) == 0;
   if (!rendered)
     std::cerr << program << ": figure files are in " << dir << " (not rendered"
               << (script.empty() ? "; render them with ./workbench plot " + dir : "; see the message above") << ")\n";
