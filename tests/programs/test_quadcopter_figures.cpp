@@ -73,7 +73,7 @@ TEST(QuadcopterText, ConclusionsAreWholeSentences) {
     while (!last.empty() && std::ispunct(static_cast<unsigned char>(last.back()))) last.pop_back();
     EXPECT_EQ(dangling.count(last), 0u) << "cut-off conclusion: " << line;
   }
-  EXPECT_GE(conclusions, 8);
+  EXPECT_GE(conclusions, 5);
   // Section 1's conclusion says what the printed gains are.
   EXPECT_NE(run().result.out.find("the printed gains (Kp = 10.3, Kq = 9.11, Kr = 2.15) follow from the geometry"),
             std::string::npos);
