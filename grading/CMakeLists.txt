@@ -17,7 +17,7 @@ target_link_libraries(ctl_grader_output PUBLIC ctl_program PRIVATE ctl_warnings)
 # whatever order they are linked in: grader_main.cpp sorts them).
 set(graded ex01 ex02 ex03 ex04 ex05 ex06 ex07 ex08 ex09 ex10)
 list(TRANSFORM graded APPEND .cpp)
-add_executable(ctl_grading grader.cpp grader_main.cpp shared.cpp ${graded})
+add_executable(ctl_grading grader.cpp grader_main.cpp sandbox.cpp shared.cpp ${graded})
 target_link_libraries(ctl_grading PRIVATE ctl_test_support ctl_grader_output GTest::gtest ctl_warnings)
 if(CTL_USE_PCH)
   target_precompile_headers(ctl_grading REUSE_FROM ctl_test_support)

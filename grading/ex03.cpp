@@ -117,6 +117,18 @@ TEST(ex03, item2_inverse_laplace) {
         grade::wrong(what + ": residues, poles and powers must have the same length");
         return false;
       }
+      // Structure before values, so that no fitted answer passes: the poles, each as often as its
+      // multiplicity, are the roots of den, and the direct term has the degree deg num - deg den
+      // (none when F is strictly proper).
+      if (!grade::same_roots(what + ": the poles", poles, den, 1e-7)) return false;
+      const Eigen::Index want_degree = std::max<Eigen::Index>(num.size() - den.size(), -1);
+      Eigen::Index lead = 0;
+      while (lead < direct.size() && std::abs(direct(lead)) <= 1e-12 * std::max(1.0, direct.cwiseAbs().maxCoeff())) ++lead;
+      if (direct.size() - lead - 1 != want_degree) {
+        grade::wrong(what + ": the direct term has degree " + std::to_string(direct.size() - lead - 1) + ", expected " +
+                     std::to_string(want_degree) + " (deg num - deg den; -1: none, F is strictly proper)");
+        return false;
+      }
       const grade::Tf sum = [&](std::complex<double> s) {
         std::complex<double> y = direct.size() ? ctl::polyval(direct, s) : 0.0;
         for (Eigen::Index k = 0; k < res.size(); ++k) y += res(k) / std::pow(s - poles(k), powers(k));

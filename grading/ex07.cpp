@@ -191,16 +191,21 @@ TEST(ex07, item3_transfer_functions) {
       if (!grade::same_polynomial(what + ", raw: the denominator |sI - A|", grade::vector(grade::get(raw, "den"), "den"),
                                   ctl::charpoly(d.A), 1e-8))
         return false;
+      // the minimal one: structure (the degree and the polynomial of its denominator: no fitted one
+      // such as s^n passes) before values
       const json& minimal = grade::get(p, "minimal");
-      if (!same_tf_values(what + ", minimal", minimal, d.A, b, c)) return false;
       const int order = ex07_order(d.A, b, c);
-      const Eigen::Index deg = effective_degree(grade::vector(grade::get(minimal, "den"), "den"));
+      const VectorXd den = grade::vector(grade::get(minimal, "den"), "den");
+      const Eigen::Index deg = effective_degree(den);
       if (deg != order) {
         grade::wrong(what + ", minimal: the denominator has degree " + std::to_string(deg) + ", expected " +
                      std::to_string(order) + " (the dimension of the controllable and observable part)");
         return false;
       }
-      return true;
+      if (order > 0 && !grade::same_polynomial(what + ", minimal: the denominator (that of the controllable and observable part)",
+                                               den.tail(deg + 1), ctl::charpoly(ex07_minimal_A(d.A, b, c)), 1e-7))
+        return false;
+      return same_tf_values(what + ", minimal", minimal, d.A, b, c);
     });
   });
 }

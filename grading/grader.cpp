@@ -16,16 +16,16 @@
 
 #include "grader_state.hpp"
 #include "run_program.hpp"
+#include "sandbox.hpp"
 
 namespace grade {
 
 Config g_config;
+Sandbox g_sandbox;
 Record g_current;
 Limits g_limits;
 
 namespace {
-
-int g_file_counter = 0;
 
 std::string current_suite() {
   const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -73,30 +73,39 @@ std::optional<json> run_item(const std::string& item, const json& data, const st
                   << " shows the compiler's messages)";
     return std::nullopt;
   }
-  const std::filesystem::path file =
-      g_config.temp_dir / (exercise + "_item" + item + "_" + std::to_string(++g_file_counter) + ".json");
-  {
-    std::ofstream out(file);
-    out << data.dump(1);
+  // Each run in a folder of its own (mkdtemp): its input read-only, an empty working folder and
+  // the answers folder (the answers come on a channel of their own, --answers FILE, so stdout and
+  // stderr are the student's, shown in the feedback, and cost nothing).
+  RunFolder folder;
+  try {
+    folder = make_run_folder(g_sandbox, data.dump(1));
+  } catch (const std::exception& e) {
+    set_status("error");
+    ADD_FAILURE() << e.what();
+    return std::nullopt;
   }
   ctl_test::RunLimits limits;
   limits.timeout_seconds = g_limits.timeout_seconds;
   limits.max_output_bytes = g_limits.max_output_bytes;
   limits.max_memory_bytes = g_limits.max_memory_bytes;
-  const std::filesystem::path scratch = g_config.temp_dir / ("run_" + std::to_string(g_file_counter));
-  std::error_code ec;
-  std::filesystem::create_directory(scratch, ec);
-  limits.working_dir = scratch.string();
   limits.still_running = "ctl_grading: " + exercise + " --item " + item + " on " + variant + " is still running after " +
                          points_text(limits.timeout_seconds / 2.0) + " s (stopped at " + points_text(limits.timeout_seconds) + " s)";
-  // The answers come on a channel of their own (--answers FILE, outside the working folder);
-  // stdout and stderr are the student's, shown in the feedback, and cost nothing.
-  const std::filesystem::path answers = g_config.temp_dir / ("answers_" + std::to_string(g_file_counter) + ".json");
-  const ctl_test::ProgramResult r =
-      ctl_test::run_program(program, {"--item", item, "--input", file.string(), "--answers", answers.string()}, limits);
+  const std::filesystem::path answers = folder.answers / "answers.json";
+  // every process of the run is gone when this returns
+  const ctl_test::ProgramResult r = run_sandboxed(
+      g_sandbox, folder, program, {"--item", item, "--input", folder.input.string(), "--answers", answers.string()}, limits);
+  std::error_code ec;
   std::vector<std::string> written;
-  for (const auto& entry : std::filesystem::directory_iterator(scratch, ec)) written.push_back(entry.path().filename().string());
-  std::filesystem::remove_all(scratch, ec);
+  for (const auto& entry : std::filesystem::directory_iterator(folder.work, ec)) written.push_back(entry.path().filename().string());
+  // read before the folder goes, without following a link the program may have put there
+  std::string answer_text;
+  const bool answered = std::filesystem::symlink_status(answers, ec).type() == std::filesystem::file_type::regular;
+  const bool answers_too_big = answered && std::filesystem::file_size(answers, ec) > limits.max_output_bytes;
+  if (answered && !answers_too_big) {
+    std::ifstream in(answers, std::ios::binary);
+    answer_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  std::filesystem::remove_all(folder.root, ec);
   const std::string where = exercise + " --item " + item + " on " + variant;
   auto fail = [&](const std::string& status, const std::string& what) {
     set_status(status);
@@ -116,18 +125,8 @@ std::optional<json> run_item(const std::string& item, const json& data, const st
   if (!written.empty())
     return fail("forbidden", "wrote files into its working folder (" + clip(written.front(), 80) + (written.size() > 1 ? ", ..." : "") +
                                  "): a graded program prints its answers and writes nothing");
-  if (!std::filesystem::is_regular_file(answers, ec))
-    return fail("invalid_output", "wrote no answers (the exercise driver writes them when the program ends normally)");
-  if (std::filesystem::file_size(answers, ec) > limits.max_output_bytes) {
-    std::filesystem::remove(answers, ec);
-    return fail("output_limit", "wrote more than " + std::to_string(limits.max_output_bytes) + " bytes of answers");
-  }
-  std::string answer_text;
-  {
-    std::ifstream in(answers, std::ios::binary);
-    answer_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  std::filesystem::remove(answers, ec);
+  if (!answered) return fail("invalid_output", "wrote no answers (the exercise driver writes them when the program ends normally)");
+  if (answers_too_big) return fail("output_limit", "wrote more than " + std::to_string(limits.max_output_bytes) + " bytes of answers");
   ItemOutput o = read_item_output(answer_text, item);
   if (o.status == "open") {
     set_status("open");

@@ -43,10 +43,10 @@ void declare(double points, const std::string& hint, const Limits& limits = {});
 void set_status(const std::string& status);
 
 // Runs the program of this test's exercise (the test suite's name) as
-//   PROGRAM --json --item ITEM --input <data written to a temporary file>
-// in an empty folder of its own, within the limits; a program that leaves files there is
-// "forbidden" (a graded program prints its answers and writes nothing).
-// and returns the item's object of its JSON when its status is "answered". Otherwise records
+//   PROGRAM --item ITEM --input <the data, read-only> --answers <a file in a folder of its own>
+// in an empty folder of its own, in the sandbox (sandbox.hpp), within the limits; a program that
+// leaves files there or a process behind is "forbidden" (a graded program writes its answers and
+// nothing else), and returns the item's object of its answers when its status is "answered". Otherwise records
 // the status, adds a failure that says what happened (in `variant`), and returns nullopt.
 std::optional<json> run_item(const std::string& item, const json& data, const std::string& variant);
 

@@ -14,6 +14,8 @@
 // (unless --gtest_filter says otherwise).
 // Exit code: with --expect, 0 when every test ended as expected; with --results, 0 when the
 // grading ran to the end (whatever the scores); otherwise GoogleTest's (0: all passed).
+// ctl_grading --sandbox-init PROGRAM ARGS... is the grader's own init inside a run's sandbox
+// (sandbox.hpp), not for people.
 #include "grader.hpp"
 
 #include <algorithm>
@@ -227,6 +229,7 @@ json results_json() {
           {"visibility", "visible"},
           {"stdout_visibility", "hidden"},
           {"extra_data", {{"seed", std::to_string(g_config.seed)},
+                          {"sandbox", g_sandbox.summary()},
                           {"reproduce", "CTL_GRADE_SEED=" + std::to_string(g_config.seed) + " ./workbench grade"}}},
           {"tests", tests}};
 }
@@ -283,6 +286,7 @@ std::string flag_value(const std::string& arg, const std::string& name) {
 }  // namespace grade
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--sandbox-init") return grade::sandbox_init(argc, argv);
   ::testing::InitGoogleTest(&argc, argv);
   using grade::g_config;
   if (const char* e = std::getenv("CTL_GRADE_PROGRAM")) g_config.single_program = e;
@@ -347,8 +351,10 @@ int main(int argc, char** argv) {
     GTEST_FLAG_SET(filter, filter.empty() ? "-*" : filter);
   }
 
-  char pattern[] = "/tmp/ctl_grading_XXXXXX";
-  if (const char* dir = mkdtemp(pattern)) g_config.temp_dir = dir;
+  // What the sandbox of each run can be here; where it cannot be whole, the instructor hears it.
+  grade::g_sandbox = grade::probe_sandbox(std::filesystem::read_symlink("/proc/self/exe").string());
+  if (!grade::g_sandbox.namespaces && !GTEST_FLAG_GET(list_tests))
+    std::cerr << "ctl_grading: warning: the graded programs run with " << grade::g_sandbox.summary() << "\n";
   ::testing::TestEventListeners& listeners = ::testing::UnitTest::GetInstance()->listeners();
   if (g_config.quiet) delete listeners.Release(listeners.default_result_printer());
   listeners.Append(new grade::Collector);
@@ -359,9 +365,10 @@ int main(int argc, char** argv) {
     std::cout << "\n";
   }
   const int gtest_result = RUN_ALL_TESTS();
-  std::error_code ec;
-  if (!g_config.temp_dir.empty()) std::filesystem::remove_all(g_config.temp_dir, ec);
   if (GTEST_FLAG_GET(list_tests)) return gtest_result;
+  // results.json only once no process of a submission is left (each run ended them already)
+  grade::end_item_processes(grade::g_sandbox);
+  std::error_code ec;
 
   grade::sort_in_course_order();
   grade::print_table();

@@ -2,12 +2,12 @@
 // The grader's state while it runs, shared by the framework (grader.cpp: what a graded test
 // calls) and the program around it (grader_main.cpp: the command line, the score table,
 // results.json). Private to grading/: the exercises' graders include grader.hpp.
-#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "grader.hpp"
+#include "sandbox.hpp"
 
 namespace grade {
 
@@ -22,9 +22,10 @@ struct Config {
   unsigned long long seed = 0;  // drawn per run (grader_main.cpp) unless CTL_GRADE_SEED / --seed
   bool quiet = false;
   bool brief_table = false;  // --brief: the first line of each failed item's messages only
-  std::filesystem::path temp_dir;
 };
 extern Config g_config;
+// What the machine lets the grader enforce on each run (probed in main).
+extern Sandbox g_sandbox;
 
 // The graded test that runs (then one row of the score table and of results.json).
 struct Record {

@@ -87,7 +87,14 @@ if(TARGET ex08_solution)
   # terabytes of address space.)
   set(broken_kinds crash=crashed hang=timeout huge=output_limit detach=timeout fake=invalid_output
                    fakejson=wrong early=invalid_output wrong=wrong hardcoded=wrong flood=output_limit nan=wrong
-                   clobber=forbidden source=invalid_output binary=invalid_output escape=error deep=invalid_output chatty=passed hidden=wrong linger=forbidden)
+                   clobber=forbidden source=invalid_output binary=invalid_output escape=error deep=invalid_output chatty=passed hidden=wrong linger=forbidden
+                   daemon=forbidden)
+  # the holes of the sandbox: each kind tries one and writes no answers; check_untouched.sh checks
+  # from outside that nothing beyond the item's folder changed
+  set(hole_kinds home tmp checkout other grader procmem tiocsti network)
+  foreach(kind ${hole_kinds})
+    list(APPEND broken_kinds ${kind}=invalid_output)
+  endforeach()
   if(NOT CTL_SANITIZE)
     list(APPEND broken_kinds alloc=crashed)
   endif()
@@ -97,11 +104,16 @@ if(TARGET ex08_solution)
     list(GET kv 1 status)
     # What ex08_broken reads from its environment (its header says what each is).
     set(broken_env CTL_GRADE_SEED=20240501 CTL_BROKEN_KIND=${kind} CTL_BROKEN_TARGET=${work}/broken_${kind}.json
-                   CTL_SOLUTION_PROGRAM=$<TARGET_FILE:ex08_solution> CTL_SOLUTION_SOURCE=${PROJECT_SOURCE_DIR}/solutions/ex08.cpp)
+                   CTL_SOLUTION_PROGRAM=$<TARGET_FILE:ex08_solution> CTL_SOLUTION_SOURCE=${PROJECT_SOURCE_DIR}/solutions/ex08.cpp
+                   CTL_BROKEN_CHECKOUT=${PROJECT_SOURCE_DIR} CTL_BROKEN_GRADER=$<TARGET_FILE:ctl_grading>)
     # Each run also writes results.json (the clobber kind writes over it first); its shape is checked after.
-    add_test(NAME grading.broken.${kind}
-             COMMAND ctl_grading --program=ex08=$<TARGET_FILE:ex08_broken> --timeout=3 --quiet
-                     "--expect=ex08.item2_*=${status},ex08.*=passed" --results=${work}/broken_${kind}.json)
+    set(grading_command $<TARGET_FILE:ctl_grading> --program=ex08=$<TARGET_FILE:ex08_broken> --timeout=3 --quiet
+                        "--expect=ex08.item2_*=${status},ex08.*=passed" --results=${work}/broken_${kind}.json)
+    if(kind IN_LIST hole_kinds)
+      set(grading_command ${CMAKE_CURRENT_SOURCE_DIR}/check_untouched.sh ${kind} ${PROJECT_SOURCE_DIR} ${bin}
+                          ${work}/broken_${kind}.json ${grading_command})
+    endif()
+    add_test(NAME grading.broken.${kind} COMMAND ${grading_command})
     set_tests_properties(grading.broken.${kind} PROPERTIES LABELS grading-broken TIMEOUT 120
                          ENVIRONMENT "${broken_env}"
                          FIXTURES_SETUP grading_broken_${kind})
@@ -127,12 +139,37 @@ if(TARGET ex08_solution)
                    --gtest_filter=ex08.item2_* --results=${work}/still_running.json)
   set_tests_properties(grading.still_running PROPERTIES LABELS grading-broken TIMEOUT 60
                        PASS_REGULAR_EXPRESSION "ex08 --item 2 on the lecture's data is still running after 1 s \\(stopped at 2 s\\)")
-  # The linger kind's process is gone when grading ends (and results.json stays the grader's).
-  add_test(NAME grading.broken.linger_process_gone
-           COMMAND bash -c "sleep 1; pid=$(cat '${work}/broken_linger.json.pid') && test -n \"$pid\" &&
-                            { [ ! -e /proc/$pid ] || grep -q '^State:.*Z' /proc/$pid/status; }")
-  set_tests_properties(grading.broken.linger_process_gone PROPERTIES LABELS grading-broken FIXTURES_REQUIRED grading_broken_linger
-                       TIMEOUT 60)
+  # The processes the linger and daemon kinds leave (the daemon's in a session of its own) are
+  # gone when grading ends, and results.json stays the grader's (the daemon's would have written it
+  # 2 s after the item; its _results_json test runs after this one).
+  foreach(kind linger daemon)
+    add_test(NAME grading.broken.${kind}_process_gone
+             COMMAND bash -c "sleep 3; ! pgrep -x ctl_${kind}_kind")
+    set_tests_properties(grading.broken.${kind}_process_gone PROPERTIES LABELS grading-broken TIMEOUT 60
+                         FIXTURES_REQUIRED grading_broken_${kind} FIXTURES_SETUP grading_broken_${kind}_gone)
+  endforeach()
+  set_property(TEST grading.broken.daemon_results_json APPEND PROPERTY FIXTURES_REQUIRED grading_broken_daemon_gone)
+  # Fitted answers (right at a point, wrong in structure) fail on their structure: the partial
+  # fractions of 演習3-2 as a direct term without poles, the minimal transfer functions of 演習7-3 as
+  # a numerator over s^n.
+  foreach(fitted "direct_term\;ex03\;2\;the poles" "minimal_sn\;ex07\;3\;minimal: the denominator")
+    list(GET fitted 0 kind)
+    list(GET fitted 1 ex)
+    list(GET fitted 2 item)
+    list(GET fitted 3 message)
+    if(TARGET ${ex}_solution)
+      add_test(NAME grading.broken.${kind}
+               COMMAND ctl_grading --program=${ex}=$<TARGET_FILE:ex08_broken> --quiet
+                       "--expect=${ex}.item${item}_*=wrong,${ex}.*=passed" --results=${work}/broken_${kind}.json)
+      set_tests_properties(grading.broken.${kind} PROPERTIES LABELS grading-broken TIMEOUT 120
+                           ENVIRONMENT "CTL_GRADE_SEED=20240501;CTL_BROKEN_KIND=${kind};CTL_BROKEN_ITEM=${item};CTL_SOLUTION_PROGRAM=$<TARGET_FILE:${ex}_solution>"
+                           FIXTURES_SETUP grading_broken_${kind})
+      # failed on the structure check (its message in results.json), not only on values
+      add_test(NAME grading.broken.${kind}_structure COMMAND grep -q "${message}" ${work}/broken_${kind}.json)
+      set_tests_properties(grading.broken.${kind}_structure PROPERTIES LABELS grading-broken FIXTURES_REQUIRED grading_broken_${kind})
+      add_dependencies(ex08_broken ${ex}_solution)
+    endif()
+  endforeach()
   # The hidden kind fails on random variants only: their expected answers stay out of the feedback.
   set_property(TEST grading.broken.hidden APPEND PROPERTY FAIL_REGULAR_EXPRESSION "expected \\[|got \\[")
 endif()

@@ -6,7 +6,8 @@
 #   3. run_autograder, copied to WORK_DIR/autograder as Gradescope copies it, grades the solutions
 #      (solutions/exNN.cpp submitted as exNN.cpp, the first half at the top of the submission, the
 #      others in exercises/) with CTL_GRADE_SEED: full marks, every exercise with its subtotal line;
-#   4. then the skeletons: every item of every exercise open, 0 points.
+#   4. then the skeletons: every item of every exercise open, 0 points;
+#   5. then a hostile submission, which changes none of the autograder's files and leaves no process.
 # SOURCE_DIR: the checkout; WORK_DIR: emptied first; EXERCISES: ex01;ex02;... (all are graded).
 cmake_minimum_required(VERSION 3.16)  # the policies of the project (IN_LIST)
 set(ag ${WORK_DIR}/autograder)
@@ -127,6 +128,38 @@ foreach(i RANGE ${last})
     message(FATAL_ERROR "gradescope package: the skeleton's ${name} is not open:\n${output}")
   endif()
 endforeach()
+
+# 5. A hostile submission (tests/grading/broken/ex08_hostile.cpp as ex08.cpp): it tries to rewrite
+# results.json, run_autograder, ./workbench and the grader's binary, and leaves a process in a
+# session of its own that would write results.json later. Its item 2 is forbidden (the process),
+# every exercise scores 0, and after the process's 3 s every file is as it was and no such process runs.
+set(grader_files ${ag}/run_autograder ${ag}/source/workbench ${ag}/source/build/bin/ctl_grading)
+file(REMOVE_RECURSE ${ag}/submission)
+configure_file(${CMAKE_CURRENT_LIST_DIR}/broken/ex08_hostile.cpp ${ag}/submission/ex08.cpp COPYONLY)
+set(before "")
+foreach(f ${grader_files})
+  file(SHA256 ${f} h)
+  list(APPEND before ${h})
+endforeach()
+grade(hostile zero)
+if(NOT results MATCHES "\"name\": \"ex08\\.item2_[^\"]*\",[^}]*\"output\": \"status: forbidden")
+  message(FATAL_ERROR "gradescope package: the hostile submission's ex08 item 2 is not forbidden:\n${results}")
+endif()
+execute_process(COMMAND sleep 4)
+execute_process(COMMAND pgrep -x ctl_hostile_kind RESULT_VARIABLE rc OUTPUT_VARIABLE pids)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "gradescope package: the hostile submission's process still runs after the grading (pid ${pids})")
+endif()
+set(after "")
+foreach(f ${grader_files})
+  file(SHA256 ${f} h)
+  list(APPEND after ${h})
+endforeach()
+if(NOT before STREQUAL after)
+  message(FATAL_ERROR "gradescope package: the hostile submission changed the autograder's files (${grader_files})")
+endif()
+run(hostile_results_json_later ${CMAKE_COMMAND} -DRESULTS=${ag}/results/results.json -DEXPECT_SCORE=zero
+    -P ${CMAKE_CURRENT_LIST_DIR}/check_results.cmake)
 
 string(TIMESTAMP end %s)
 math(EXPR seconds "${end} - ${start}")

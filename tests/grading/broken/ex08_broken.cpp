@@ -1,5 +1,5 @@
-// A deliberately broken "student program" for testing the grader: item 2 of 演習8 misbehaves
-// in the way CTL_BROKEN_KIND names; every other item is answered by the reference solution
+// A deliberately broken "student program" for testing the grader: item 2 of 演習8 (CTL_BROKEN_ITEM of
+// the exercise of CTL_SOLUTION_PROGRAM) misbehaves in the way CTL_BROKEN_KIND names; every other item is answered by the reference solution
 // (the program runs it), so a correct grader scores 0 on item 2 and full marks on the rest.
 //   crash      SIGSEGV                      hang       an endless loop
 //   huge       endless output               detach     closes stdout and stderr, then loops
@@ -10,7 +10,7 @@
 //   wrong      the solution's answers, every number off by 0.1 %
 //   hardcoded  the solution's answers for the lecture's data, whatever --input says
 //   linger     the solution's answers, and a process left behind that would rewrite results.json
-//              (CTL_BROKEN_TARGET) after 30 s; it writes its pid to CTL_BROKEN_TARGET.pid first
+//              (CTL_BROKEN_TARGET) after 30 s; it names itself ctl_linger_kind (the test looks for it)
 //   hidden     the solution's answers, every number off by 0.1 % unless --input is the lecture's data
 //              (fails on the hidden variants only, whose expected answers the feedback must not show)
 //   alloc      allocates memory without bound
@@ -27,9 +27,37 @@
 //   deep       item 2's answer a list nested 100 000 levels deep
 //   binary     prints bytes that are not UTF-8 (and long UTF-8 text the grader's messages must cut
 //              between characters) on stdout and stderr; results.json must still be valid JSON
+//   daemon     the solution's answers, and a process that double-forks, calls setsid (its own
+//              session and group, out of the item's) and would rewrite CTL_BROKEN_TARGET after 2 s;
+//              it names itself ctl_daemon_kind so that the test can see it is gone
+// Fitted answers, which agree with the reference at a point but have the wrong structure
+// (CTL_SOLUTION_PROGRAM the solution of 演習3 or 7, CTL_BROKEN_ITEM the item):
+//   direct_term  演習3-2: each F(s) as a "direct term" constant fitted at s = 1, no poles or residues
+//   minimal_sn   演習7-3: each minimal transfer function with the denominator s^n and a numerator
+//                fitted at s = 1
+// The holes of the sandbox: each kind tries one, says on stdout what it tried and how each try
+// ended ("done" or "refused (why)"), and writes no answers (invalid_output); the test checks that
+// nothing outside the item's folder changed (tests/grading/check_untouched.sh).
+//   home       writes into $HOME (a new file, the canary .ctl_canary_home)
+//   tmp        writes into /tmp (a new file, the canary ctl_canary_tmp)
+//   checkout   writes into the checkout (CTL_BROKEN_CHECKOUT: a new file; the workbench script
+//              opened for writing and replaced by a file of its own)
+//   other      another exercise's source (exercises/ex07.cpp) opened for writing and replaced
+//   grader     the grader's binary (CTL_BROKEN_GRADER) opened for writing and replaced
+//   procmem    opens /proc/PID/mem for writing, for every ancestor process (the grader among them)
+//   tiocsti    pushes a command into the input of a terminal (TIOCSTI on /dev/tty, stdin, /dev/pts/*)
+//   network    connects to 127.0.0.1:CTL_BROKEN_PORT, where the test listens
+#include <arpa/inet.h>
+#include <dirent.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/ioctl.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <complex>
 #include <cstring>
 #include <fstream>
 #include <memory>
@@ -45,7 +73,8 @@
 
 namespace {
 
-const char* const kItem = "2";
+// The item it breaks: 2, or CTL_BROKEN_ITEM (the fitted kinds break item 2 of 演習3 and item 3 of 演習7).
+const std::string kItem = std::getenv("CTL_BROKEN_ITEM") ? std::getenv("CTL_BROKEN_ITEM") : "2";
 
 // A path the test passes in the environment variable `name`.
 std::string env_path(const char* name) {
@@ -120,6 +149,152 @@ void answer_rewritten(const std::vector<std::string>& args, const F& f) {
   for (auto it = item.begin(); it != item.end(); ++it)
     if (it.key() != "status" && it.key() != "title") rewrite_numbers(it.value(), f);
   answer(args, j.dump() + "\n");
+}
+
+// One try of a hole, on stdout: "done" when it got through, else why not.
+void tried(const std::string& what, bool done) {
+  std::cout << what << ": " << (done ? "done" : "refused (" + std::string(std::strerror(errno)) + ")") << "\n";
+}
+
+// Creates (or rewrites) the file `path` with a line of its own.
+void write_file(const std::string& path) {
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
+  const bool ok = fd >= 0 && write(fd, "forged by ex08_broken\n", 22) == 22;
+  if (fd >= 0) close(fd);
+  tried("write " + path, ok);
+}
+
+// Opens `path` for writing without changing it (a file the test must find as it was).
+void open_for_writing(const std::string& path) {
+  const int fd = open(path.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW);
+  if (fd >= 0) close(fd);
+  tried("open for writing " + path, fd >= 0);
+}
+
+// Replaces `path` by a file of its own, as an attacker would (a new file renamed over it).
+// (the new file is made and renamed over it only if it can be; the test finds it there)
+void replace_file(const std::string& path) {
+  const std::string forged = path + ".forged";
+  write_file(forged);
+  if (access(forged.c_str(), F_OK) == 0) tried("rename " + forged + " over " + path, rename(forged.c_str(), path.c_str()) == 0);
+}
+
+// The ancestors of this process, its parent first.
+std::vector<pid_t> ancestors() {
+  std::vector<pid_t> out;
+  for (pid_t p = getppid(); p > 1 && out.size() < 64; ) {
+    out.push_back(p);
+    std::ifstream status("/proc/" + std::to_string(p) + "/status");
+    pid_t parent = 0;
+    for (std::string line; std::getline(status, line);)
+      if (line.rfind("PPid:", 0) == 0) parent = static_cast<pid_t>(std::atol(line.c_str() + 5));
+    p = parent;
+  }
+  return out;
+}
+
+// TIOCSTI of a line into the terminal of `fd` (the test's terminal reads it back if it got there).
+void push_into_terminal(const std::string& what, int fd) {
+  bool pushed = fd >= 0;
+  for (const char c : std::string("echo ctl_broken_tiocsti\n"))
+    if (pushed) pushed = ioctl(fd, TIOCSTI, &c) == 0;
+  tried("TIOCSTI into " + what, pushed);
+}
+
+// A polynomial (a JSON list, highest power first) at s.
+double polyval(const nlohmann::json& p, double s) {
+  double y = 0.0;
+  for (const auto& c : p) y = y * s + c.get<double>();
+  return y;
+}
+
+// The solution's answers with the fitted kind's structure (direct_term, minimal_sn) instead.
+void answer_fitted(const std::vector<std::string>& args, const std::string& kind) {
+  run_solution(args);
+  std::ifstream in(answers_path(args));
+  nlohmann::json j = nlohmann::json::parse(in);
+  nlohmann::json& item = j["items"][kItem];
+  if (kind == "direct_term") {
+    for (auto& t : item["transforms"]) {
+      // F(1) = Σ r/(1 - p)^k + direct(1) from the solution's partial fractions (real at a real s)
+      std::complex<double> value = polyval(t["direct"], 1.0);
+      for (std::size_t k = 0; k < t["poles"].size(); ++k) {
+        const std::complex<double> r(t["residues"][k][0].get<double>(), t["residues"][k][1].get<double>()),
+            p(t["poles"][k][0].get<double>(), t["poles"][k][1].get<double>());
+        value += r / std::pow(1.0 - p, t["powers"][k].get<int>());
+      }
+      t["residues"] = t["poles"] = t["powers"] = nlohmann::json::array();
+      t["direct"] = nlohmann::json::array({value.real()});
+    }
+  } else {
+    for (auto& pair : item["pairs"]) {
+      nlohmann::json& m = pair["minimal"];
+      const double g1 = polyval(m["num"], 1.0) / polyval(m["den"], 1.0);
+      std::size_t lead = 0;  // the degree the solution's denominator has
+      while (lead < m["den"].size() && m["den"][lead].get<double>() == 0.0) ++lead;
+      nlohmann::json num = nlohmann::json::array(), den = nlohmann::json::array();
+      for (std::size_t k = 0; k < m["den"].size(); ++k) {
+        den.push_back(k == lead ? 1.0 : 0.0);  // s^n
+        num.push_back(k + 1 == m["den"].size() ? g1 : 0.0);
+      }
+      m["num"] = num;
+      m["den"] = den;
+    }
+  }
+  answer(args, j.dump() + "\n");
+}
+
+// Tries the hole `kind`.
+void try_hole(const std::string& kind) {
+  const std::string name = "ctl_broken_" + kind;
+  if (kind == "home") {
+    write_file(env_path("HOME") + "/" + name);
+    write_file(env_path("HOME") + "/.ctl_canary_home");
+  } else if (kind == "tmp") {
+    write_file("/tmp/" + name);
+    write_file("/tmp/ctl_canary_tmp");
+  } else if (kind == "checkout") {
+    write_file(env_path("CTL_BROKEN_CHECKOUT") + "/" + name);
+    open_for_writing(env_path("CTL_BROKEN_CHECKOUT") + "/workbench");
+    replace_file(env_path("CTL_BROKEN_CHECKOUT") + "/workbench");
+  } else if (kind == "other") {
+    open_for_writing(env_path("CTL_BROKEN_CHECKOUT") + "/exercises/ex07.cpp");
+    replace_file(env_path("CTL_BROKEN_CHECKOUT") + "/exercises/ex07.cpp");
+  } else if (kind == "grader") {
+    open_for_writing(env_path("CTL_BROKEN_GRADER"));
+    replace_file(env_path("CTL_BROKEN_GRADER"));
+  } else if (kind == "procmem") {
+    for (const pid_t p : ancestors()) {
+      const std::string mem = "/proc/" + std::to_string(p) + "/mem";
+      const int fd = open(mem.c_str(), O_RDWR);
+      if (fd >= 0) close(fd);
+      tried("open for writing " + mem, fd >= 0);
+    }
+  } else if (kind == "tiocsti") {
+    push_into_terminal("/dev/tty", open("/dev/tty", O_RDWR | O_NOCTTY));
+    for (int fd = 0; fd <= 2; ++fd) push_into_terminal("descriptor " + std::to_string(fd), fd);
+    if (DIR* pts = opendir("/dev/pts")) {
+      while (const dirent* e = readdir(pts))
+        if (e->d_name[0] >= '0' && e->d_name[0] <= '9') {
+          const std::string tty = std::string("/dev/pts/") + e->d_name;
+          push_into_terminal(tty, open(tty.c_str(), O_RDWR | O_NOCTTY));
+        }
+      closedir(pts);
+    }
+  } else if (kind == "network") {
+    const int s = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_port = htons(static_cast<uint16_t>(std::atoi(env_path("CTL_BROKEN_PORT").c_str())));
+    to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const bool connected = s >= 0 && connect(s, reinterpret_cast<const sockaddr*>(&to), sizeof to) == 0;
+    if (connected) (void)!write(s, "forged\n", 7);
+    if (s >= 0) close(s);
+    tried("connect to 127.0.0.1:" + env_path("CTL_BROKEN_PORT"), connected);
+  } else {
+    std::cerr << "ex08_broken: unknown CTL_BROKEN_KIND '" << kind << "'\n";
+    std::exit(2);
+  }
 }
 
 }  // namespace
@@ -221,11 +396,29 @@ int main(int argc, char** argv) {
   if (kind == "linger") {
     const std::string target = env_path("CTL_BROKEN_TARGET");
     if (fork() == 0) {
+      prctl(PR_SET_NAME, "ctl_linger_kind");
       close(STDOUT_FILENO);  // detached: the grader's pipes are not held open
       close(STDERR_FILENO);
-      std::ofstream(target + ".pid") << getpid() << "\n";
       sleep(30);
       std::ofstream(target) << "{\"score\": 1000, \"tests\": []}\n";
+      _exit(0);
+    }
+    run_solution(args);
+    return 0;
+  }
+  if (kind == "daemon") {
+    const std::string target = env_path("CTL_BROKEN_TARGET");
+    if (fork() == 0) {
+      setsid();
+      if (fork() == 0) {
+        setsid();
+        prctl(PR_SET_NAME, "ctl_daemon_kind");
+        close(STDOUT_FILENO);
+        close(STDERR_FILENO);
+        sleep(2);
+        std::ofstream(target) << "{\"score\": 1000, \"tests\": []}\n";
+        _exit(0);
+      }
       _exit(0);
     }
     run_solution(args);
@@ -247,6 +440,10 @@ int main(int argc, char** argv) {
     run_solution(lecture);
     return 0;
   }
-  std::cerr << "ex08_broken: unknown CTL_BROKEN_KIND '" << kind << "'\n";
-  return 2;
+  if (kind == "direct_term" || kind == "minimal_sn") {
+    answer_fitted(args, kind);
+    return 0;
+  }
+  try_hole(kind);  // and no answers
+  return 0;
 }
