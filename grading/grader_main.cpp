@@ -3,7 +3,7 @@
 //
 //   ctl_grading [--program=PATH | --program=exNN=PATH]... [--program-dir=DIR [--suffix=S]]
 //               [--exercises=ex01,ex08] [--results=FILE] [--expect=PATTERN=STATUS,...]
-//               [--timeout=SECONDS] [--seed=N] [--quiet] [--brief] [gtest flags]
+//               [--timeout=SECONDS] [--seed=N] [--quiet] [--brief] [--no-namespaces] [gtest flags]
 // --quiet: no GoogleTest progress, only the score table; each failed item shows its messages in
 // full under its row (wrapped, control characters as '?'), --brief only their first line, cut.
 // The full hints and messages are in results.json.
@@ -14,6 +14,7 @@
 // (unless --gtest_filter says otherwise).
 // Exit code: with --expect, 0 when every test ended as expected; with --results, 0 when the
 // grading ran to the end (whatever the scores); otherwise GoogleTest's (0: all passed).
+// --no-namespaces: the sandbox's fallback (sandbox.hpp) even where bubblewrap works.
 // ctl_grading --sandbox-init PROGRAM ARGS... is the grader's own init inside a run's sandbox
 // (sandbox.hpp), not for people.
 #include "grader.hpp"
@@ -323,6 +324,8 @@ int main(int argc, char** argv) {
       g_config.timeout = std::atof(v.c_str());
     } else if (!(v = grade::flag_value(a, "--seed")).empty()) {
       g_config.seed = std::strtoull(v.c_str(), nullptr, 10);
+    } else if (a == "--no-namespaces") {
+      g_config.namespaces = false;
     } else if (a == "--brief") {
       g_config.brief_table = true;
     } else if (a == "--quiet") {
@@ -352,7 +355,7 @@ int main(int argc, char** argv) {
   }
 
   // What the sandbox of each run can be here; where it cannot be whole, the instructor hears it.
-  grade::g_sandbox = grade::probe_sandbox(std::filesystem::read_symlink("/proc/self/exe").string());
+  grade::g_sandbox = grade::probe_sandbox(std::filesystem::read_symlink("/proc/self/exe").string(), g_config.namespaces);
   if (!grade::g_sandbox.namespaces && !GTEST_FLAG_GET(list_tests))
     std::cerr << "ctl_grading: warning: the graded programs run with " << grade::g_sandbox.summary() << "\n";
   ::testing::TestEventListeners& listeners = ::testing::UnitTest::GetInstance()->listeners();

@@ -21,6 +21,7 @@ struct Config {
   double timeout = 0.0;  // 0: each test's own limit
   unsigned long long seed = 0;  // drawn per run (grader_main.cpp) unless CTL_GRADE_SEED / --seed
   bool quiet = false;
+  bool namespaces = true;    // false: --no-namespaces
   bool brief_table = false;  // --brief: the first line of each failed item's messages only
 };
 extern Config g_config;

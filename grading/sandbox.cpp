@@ -114,13 +114,15 @@ std::string Sandbox::summary() const {
          (namespaces ? ", pid namespace)" : ")");
 }
 
-Sandbox probe_sandbox(const std::string& self) {
+Sandbox probe_sandbox(const std::string& self, bool namespaces) {
   prctl(PR_SET_CHILD_SUBREAPER, 1);
+  // not dumpable: a process of the same uid can neither ptrace the grader nor open its /proc/PID/mem
+  prctl(PR_SET_DUMPABLE, 0);
   Sandbox sandbox;
   sandbox.init = self;
   sandbox.other_uid = geteuid() == 0 && !on_path("setpriv").empty();
   sandbox.uid = kItemUidBase + static_cast<uid_t>(getpid());
-  if (on_path("bwrap").empty()) return sandbox;
+  if (!namespaces || on_path("bwrap").empty()) return sandbox;
   std::vector<std::string> command = uid_prefix(sandbox);
   for (const std::string& a : bwrap_prefix()) command.push_back(a);
   command.push_back(on_path("true"));
@@ -161,7 +163,7 @@ std::vector<std::string> sandboxed_command(const Sandbox& sandbox, const RunFold
   std::vector<std::string> command = uid_prefix(sandbox);
   if (sandbox.namespaces) {
     for (const std::string& a : bwrap_prefix()) command.push_back(a);
-    for (const std::string& a : {"--ro-bind", folder.input.c_str(), folder.input.c_str(), "--bind", folder.work.c_str(),
+    for (const char* a : {"--ro-bind", folder.input.c_str(), folder.input.c_str(), "--bind", folder.work.c_str(),
                                  folder.work.c_str(), "--bind", folder.answers.c_str(), folder.answers.c_str(), "--ro-bind",
                                  sandbox.init.c_str(), sandbox.init.c_str(), "--chdir", folder.work.c_str(), "--",
                                  sandbox.init.c_str(), "--sandbox-init"})
@@ -179,7 +181,10 @@ ctl_test::ProgramResult run_sandboxed(const Sandbox& sandbox, const RunFolder& f
   in_folder.working_dir = folder.work.string();
   ctl_test::ProgramResult r =
       ctl_test::run_program(command.front(), std::vector<std::string>(command.begin() + 1, command.end()), in_folder);
-  if (end_item_processes(sandbox)) r.left_running = true;
+  // In namespaces, the init says whether the program left a process (what is found here is bwrap's
+  // own pid 1 on its way out, and the namespace's processes the kernel is ending); without them,
+  // every process found here is the program's.
+  if (end_item_processes(sandbox) && !sandbox.namespaces) r.left_running = true;
   if (sandbox.namespaces && r.exit_code == kLeftRunningExit) {
     r.left_running = true;
     r.exit_code = 0;
@@ -193,12 +198,14 @@ ctl_test::ProgramResult run_sandboxed(const Sandbox& sandbox, const RunFolder& f
 bool end_item_processes(const Sandbox& sandbox) {
   bool found = false;
   for (int round = 0; round < 100; ++round) {
-    if (sandbox.other_uid) kill_uid(sandbox.uid);
+    // seen first, then killed (by the uid at once, and one by one)
     const std::map<pid_t, ProcessInfo> all = processes();
     std::vector<pid_t> left = live_descendants(all, getpid());
-    if (sandbox.other_uid)
+    if (sandbox.other_uid) {
       for (const auto& [pid, info] : all)
         if (info.uid == sandbox.uid && !info.zombie) left.push_back(pid);
+      kill_uid(sandbox.uid);
+    }
     for (pid_t pid : left) kill(pid, SIGKILL);
     while (waitpid(-1, nullptr, WNOHANG) > 0) {
     }
@@ -211,6 +218,7 @@ bool end_item_processes(const Sandbox& sandbox) {
 
 int sandbox_init(int argc, char** argv) {
   if (argc < 3) return 127;
+  prctl(PR_SET_DUMPABLE, 0);  // out of the program's reach (same uid), as the grader (probe_sandbox)
   const pid_t child = fork();
   if (child == 0) {
     execv(argv[2], argv + 2);

@@ -45,8 +45,10 @@ struct Sandbox {
 };
 
 // Probes the machine (a run of bwrap with the sandbox's options, as the items' uid when root) and makes
-// the grader a child subreaper. `self`: the grader's executable.
-Sandbox probe_sandbox(const std::string& self);
+// the grader a child subreaper, and not dumpable (no process of its uid can ptrace it or write its
+// memory through /proc/PID/mem). `self`: the grader's executable; `namespaces` false: the fallback
+// even where bubblewrap works (ctl_grading --no-namespaces, which the tests of the fallback use).
+Sandbox probe_sandbox(const std::string& self, bool namespaces);
 
 // The folders of one run, in a folder of its own made by mkdtemp (0711, the grader's): the input
 // (read-only, the grader's), the working folder and the answers folder (the item's, 0700).

@@ -2,6 +2,7 @@
 #   label grading           every graded item against exNN_solution: all must pass (one test per item)
 #   label grading-skeleton  the untouched skeletons exNN: every item open, 0 points, grader unharmed
 #   label grading-broken    deliberately broken programs: 0 on the broken item, full marks elsewhere
+#   label grading-hostile   (also grading-broken) the kinds that try a hole of the sandbox, checked from outside
 #   label grading-package   the Gradescope package, unpacked and run as Gradescope runs it (a fresh build)
 # check_results.cmake checks each run's results.json, check_gradescope_package.cmake the package;
 # broken/ holds the broken programs. Added from the top-level CMakeLists.txt after grading/, which
@@ -109,12 +110,14 @@ if(TARGET ex08_solution)
     # Each run also writes results.json (the clobber kind writes over it first); its shape is checked after.
     set(grading_command $<TARGET_FILE:ctl_grading> --program=ex08=$<TARGET_FILE:ex08_broken> --timeout=3 --quiet
                         "--expect=ex08.item2_*=${status},ex08.*=passed" --results=${work}/broken_${kind}.json)
+    set(labels grading-broken)
     if(kind IN_LIST hole_kinds)
       set(grading_command ${CMAKE_CURRENT_SOURCE_DIR}/check_untouched.sh ${kind} ${PROJECT_SOURCE_DIR} ${bin}
                           ${work}/broken_${kind}.json ${grading_command})
+      set(labels "grading-broken;grading-hostile")
     endif()
     add_test(NAME grading.broken.${kind} COMMAND ${grading_command})
-    set_tests_properties(grading.broken.${kind} PROPERTIES LABELS grading-broken TIMEOUT 120
+    set_tests_properties(grading.broken.${kind} PROPERTIES LABELS "${labels}" TIMEOUT 120
                          ENVIRONMENT "${broken_env}"
                          FIXTURES_SETUP grading_broken_${kind})
     set(score partial)
@@ -152,7 +155,8 @@ if(TARGET ex08_solution)
   # Fitted answers (right at a point, wrong in structure) fail on their structure: the partial
   # fractions of 演習3-2 as a direct term without poles, the minimal transfer functions of 演習7-3 as
   # a numerator over s^n.
-  foreach(fitted "direct_term\;ex03\;2\;the poles" "minimal_sn\;ex07\;3\;minimal: the denominator")
+  foreach(case "direct_term|ex03|2|the poles" "minimal_sn|ex07|3|minimal: the denominator")
+    string(REPLACE "|" ";" fitted "${case}")
     list(GET fitted 0 kind)
     list(GET fitted 1 ex)
     list(GET fitted 2 item)
@@ -169,6 +173,16 @@ if(TARGET ex08_solution)
       set_tests_properties(grading.broken.${kind}_structure PROPERTIES LABELS grading-broken FIXTURES_REQUIRED grading_broken_${kind})
       add_dependencies(ex08_broken ${ex}_solution)
     endif()
+  endforeach()
+  # The fallback where namespaces cannot be made (--no-namespaces): the processes of the linger and
+  # daemon kinds (the daemon in a session of its own) are still found and gone after the item.
+  foreach(kind linger daemon)
+    add_test(NAME grading.fallback.${kind}
+             COMMAND bash -c "$0 \"$@\" && sleep 3 && ! pgrep -x ctl_${kind}_kind" $<TARGET_FILE:ctl_grading>
+                     --program=ex08=$<TARGET_FILE:ex08_broken> --timeout=3 --quiet --no-namespaces
+                     "--expect=ex08.item2_*=forbidden,ex08.*=passed" --results=${work}/fallback_${kind}.json)
+    set_tests_properties(grading.fallback.${kind} PROPERTIES LABELS "grading-broken;grading-hostile" TIMEOUT 120
+                         ENVIRONMENT "CTL_GRADE_SEED=20240501;CTL_BROKEN_KIND=${kind};CTL_BROKEN_TARGET=${work}/fallback_${kind}.json;CTL_SOLUTION_PROGRAM=$<TARGET_FILE:ex08_solution>")
   endforeach()
   # The hidden kind fails on random variants only: their expected answers stay out of the feedback.
   set_property(TEST grading.broken.hidden APPEND PROPERTY FAIL_REGULAR_EXPRESSION "expected \\[|got \\[")
