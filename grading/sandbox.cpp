@@ -107,7 +107,7 @@ void kill_uid(uid_t uid) {
 std::string Sandbox::summary() const {
   std::string s = namespaces ? "bubblewrap sandbox (new user, pid, network, ipc, uts and cgroup namespaces; read-only root; "
                                "fresh /proc, /dev, /tmp; only the item's folder and its answers writable; no network)"
-                             : "NO namespaces (bubblewrap cannot create them here): a session of its own, stdin /dev/null, "
+                             : "NO namespaces (bubblewrap cannot create them here, or --no-namespaces): a session of its own, stdin /dev/null, "
                                "rlimits; the filesystem and the network are NOT isolated";
   s += other_uid ? "; as uid " + std::to_string(uid) + " (not the grader's root)" : "; as the grader's own uid";
   return s + "; every process of an item killed after it (child subreaper" + (other_uid ? ", the item's uid" : "") +
