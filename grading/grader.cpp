@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <iomanip>
+#include <set>
 #include <sstream>
 
 #include "grader_state.hpp"
@@ -58,6 +59,18 @@ void declare(double points, const std::string& hint, const Limits& limits) {
   ::testing::Test::RecordProperty("hint", hint);
 }
 
+// The compiler's messages of an exercise that did not compile (--compiler-messages), for the first
+// of its items to fail on it ("\nthe compiler said:\n..."); later items point to that one.
+std::string compiler_messages(const std::string& exercise) {
+  static std::set<std::string> shown;
+  if (g_config.compiler_messages_dir.empty()) return {};
+  std::ifstream in(g_config.compiler_messages_dir + "/" + exercise + ".txt", std::ios::binary);
+  if (!in) return {};
+  if (!shown.insert(exercise).second) return " (the compiler's messages are under the first item of " + exercise + ")";
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return "; the compiler said:\n" + clip(text, 4000);
+}
+
 void set_status(const std::string& status) {
   if (g_current.status.empty()) g_current.status = status;  // the first cause counts
 }
@@ -68,9 +81,14 @@ std::optional<json> run_item(const std::string& item, const json& data, const st
   const std::string program = std::filesystem::absolute(program_for(exercise)).string();
   if (!executable(program)) {
     set_status("missing");
-    ADD_FAILURE() << "no program to grade for " << exercise << ": '" << program
-                  << "' does not exist (did exercises/" << exercise << ".cpp compile? ./workbench grade " << exercise
-                  << " shows the compiler's messages)";
+    const std::string messages = compiler_messages(exercise);
+    if (!messages.empty()) {
+      ADD_FAILURE() << "exercises/" << exercise << ".cpp does not compile, so none of its items can run" << messages;
+    } else {
+      ADD_FAILURE() << "no program to grade for " << exercise << ": '" << program
+                    << "' does not exist (did exercises/" << exercise << ".cpp compile? ./workbench grade " << exercise
+                    << " shows the compiler's messages)";
+    }
     return std::nullopt;
   }
   // Each run in a folder of its own (mkdtemp): its input read-only, an empty working folder and

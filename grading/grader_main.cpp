@@ -3,7 +3,8 @@
 //
 //   ctl_grading [--program=PATH | --program=exNN=PATH]... [--program-dir=DIR [--suffix=S]]
 //               [--exercises=ex01,ex08] [--results=FILE] [--expect=PATTERN=STATUS,...]
-//               [--timeout=SECONDS] [--seed=N] [--quiet] [--brief] [--no-namespaces] [gtest flags]
+//               [--timeout=SECONDS] [--seed=N] [--quiet] [--brief] [--no-namespaces]
+//               [--compiler-messages=DIR] [gtest flags]
 // --quiet: no GoogleTest progress, only the score table; each failed item shows its messages in
 // full under its row (wrapped, control characters as '?'), --brief only their first line, cut.
 // The full hints and messages are in results.json.
@@ -15,6 +16,9 @@
 // Exit code: with --expect, 0 when every test ended as expected; with --results, 0 when the
 // grading ran to the end (whatever the scores); otherwise GoogleTest's (0: all passed).
 // --no-namespaces: the sandbox's fallback (sandbox.hpp) even where bubblewrap works.
+// --compiler-messages=DIR: an exercise without a program whose DIR/exNN.txt exists did not compile;
+// the first of its items shows that file (the compiler's messages and advice, ./workbench grade
+// writes it) in its feedback, so that a student on Gradescope sees why.
 // ctl_grading --sandbox-init PROGRAM ARGS... is the grader's own init inside a run's sandbox
 // (sandbox.hpp), not for people.
 #include "grader.hpp"
@@ -310,6 +314,8 @@ int main(int argc, char** argv) {
         g_config.single_program = v;
     } else if (!(v = grade::flag_value(a, "--program-dir")).empty()) {
       g_config.program_dir = v;
+    } else if (!(v = grade::flag_value(a, "--compiler-messages")).empty()) {
+      g_config.compiler_messages_dir = v;
     } else if (a.rfind("--suffix=", 0) == 0) {
       g_config.suffix = a.substr(9);
     } else if (!(v = grade::flag_value(a, "--exercises")).empty()) {

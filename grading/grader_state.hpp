@@ -15,6 +15,7 @@ namespace grade {
 struct Config {
   std::map<std::string, std::string> programs;  // exercise -> path
   std::string program_dir, suffix, single_program;
+  std::string compiler_messages_dir;  // --compiler-messages=DIR: DIR/exNN.txt of an exercise that did not compile
   std::vector<std::string> exercises;
   std::string results_file;
   std::string expect;

@@ -7,7 +7,9 @@
 #      (solutions/exNN.cpp submitted as exNN.cpp, the first half at the top of the submission, the
 #      others in exercises/) with CTL_GRADE_SEED: full marks, every exercise with its subtotal line;
 #   4. then the skeletons: every item of every exercise open, 0 points;
-#   5. then a hostile submission, which changes none of the autograder's files and leaves no process.
+#   5. then a hostile submission, which changes none of the autograder's files and leaves no process;
+#   6. then an ex05.cpp that does not compile (a MATLAB habit, 1 - y with a vector y): the first
+#      item's feedback in results.json carries the compiler's message and its line of advice.
 # SOURCE_DIR: the checkout; WORK_DIR: emptied first; EXERCISES: ex01;ex02;... (all are graded).
 cmake_minimum_required(VERSION 3.16)  # the policies of the project (IN_LIST)
 set(ag ${WORK_DIR}/autograder)
@@ -160,6 +162,26 @@ if(NOT before STREQUAL after)
 endif()
 run(hostile_results_json_later ${CMAKE_COMMAND} -DRESULTS=${ag}/results/results.json -DEXPECT_SCORE=zero
     -P ${CMAKE_CURRENT_LIST_DIR}/check_results.cmake)
+
+# 6. A submission that does not compile: what the student sees is results.json, so the compiler's
+# messages and the advice (scripts/compiler_advice) are in the feedback of ex05's first item.
+file(REMOVE_RECURSE ${ag}/submission)
+file(READ ${SOURCE_DIR}/exercises/ex05.cpp skeleton)
+file(WRITE ${ag}/submission/ex05.cpp "${skeleton}\nEigen::VectorXd one_minus(const Eigen::VectorXd& y) { return 1 - y; }\n")
+grade(not_compiling zero)
+string(JSON items LENGTH "${results}" tests)
+math(EXPR last "${items} - 1")
+set(first_ex05 "")
+foreach(i RANGE ${last})
+  string(JSON name GET "${results}" tests ${i} name)
+  if(name MATCHES "^ex05\\." AND first_ex05 STREQUAL "")
+    string(JSON first_ex05 GET "${results}" tests ${i} output)
+  endif()
+endforeach()
+if(NOT first_ex05 MATCHES "exercises/ex05.cpp does not compile" OR NOT first_ex05 MATCHES "the compiler said:"
+   OR NOT first_ex05 MATCHES "operator-" OR NOT first_ex05 MATCHES "advice: a matrix or vector and a number")
+  message(FATAL_ERROR "gradescope package: the feedback of a submission that does not compile:\n${first_ex05}")
+endif()
 
 string(TIMESTAMP end %s)
 math(EXPR seconds "${end} - ${start}")
