@@ -18,7 +18,12 @@
 //                     observable_rank, is_stabilizable, is_detectable
 //   response.hpp      c2d, default_time_vector, initial, step, impulse, lsim (model and G), stepinfo
 //                     (samples and G)
-//   frequency.hpp     freqresp, bode, logspace, allmargin, margin
+//   frequency.hpp     freqresp, bode, logspace, allmargin, margin (loop and data), bandwidth (G and model)
+//   damp.hpp          damp (model and G)
+//   pade.hpp          pade
+//   norms.hpp         h2norm, hinfnorm (model and G), sigma
+//   model_reduction.hpp  minreal (model), hsvd, balreal, modred, balred
+//   modal_form.hpp    modal_form
 //   ode.hpp           rk4, dopri45, close_loop
 //   lyapunov_function.hpp  lyapunov_trace
 //   placement.hpp     acker, place, place_checked, placement_errors
@@ -82,7 +87,8 @@ void expect_row(const Case& c) {
 
 std::vector<Case> all_cases() {
   std::vector<Case> all;
-  for (auto group : {linalg_polynomial_expm_cases, model_cases, response_cases, design_cases, nonlinear_cases}) {
+  for (auto group : {linalg_polynomial_expm_cases, model_cases, response_cases, design_cases, nonlinear_cases,
+                     analysis_function_cases}) {
     std::vector<Case> g = group();
     all.insert(all.end(), g.begin(), g.end());
   }

@@ -5,6 +5,8 @@
 #include <Eigen/Dense>
 #include <random>
 
+#include "ctl/state_space.hpp"
+
 namespace ctl_test {
 
 /// The 1 x 1 matrix [x].
@@ -22,6 +24,16 @@ inline Eigen::MatrixXd randn(Eigen::Index rows, Eigen::Index cols, std::mt19937&
   Eigen::MatrixXd M(rows, cols);
   for (Eigen::Index i = 0; i < M.size(); ++i) M(i) = nd(gen);
   return M;
+}
+
+/// A random stable model: A = randn(n, n) shifted left so that its spectral abscissa is -0.3, then
+/// B, C and (with_d) D standard normal, drawn in that order; D = 0 otherwise.
+inline ctl::StateSpace random_stable_model(Eigen::Index n, Eigen::Index m, Eigen::Index p, std::mt19937& gen,
+                                           bool with_d = true) {
+  Eigen::MatrixXd A = randn(n, n, gen);
+  A -= (A.eigenvalues().real().maxCoeff() + 0.3) * Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd B = randn(n, m, gen), C = randn(p, n, gen);
+  return ctl::ss(A, B, C, with_d ? randn(p, m, gen) : Eigen::MatrixXd(Eigen::MatrixXd::Zero(p, m)));
 }
 
 }  // namespace ctl_test

@@ -182,6 +182,28 @@ Eigen::VectorXd to_vector(const std::vector<double>& v) {
   return out;
 }
 
+/// L's numerator and denominator as polynomials whose imaginary axis is L's stability boundary:
+/// L's own (continuous), or their images under the bilinear map z = (1 + w)/(1 - w) (discrete),
+/// which sends w = jν onto z = e^{jθ}, θ = 2·atan ν; omega() maps a root x = ν² back to ω.
+struct AxisForm {
+  Eigen::VectorXd num, den;
+  double Ts;
+  double omega(double x) const { return Ts == 0.0 ? std::sqrt(x) : 2.0 * std::atan(std::sqrt(x)) / Ts; }
+  /// The largest frequency of the boundary: ∞, or the Nyquist frequency π/Ts.
+  double wmax() const { return Ts == 0.0 ? kInf : kPi / Ts; }
+};
+AxisForm axis_form(const TransferFunction& L) {
+  if (L.Ts == 0.0) return {L.num, L.den, 0.0};
+  const Eigen::Index n = std::max(L.num.size(), L.den.size()) - 1;
+  return {bilinear(L.num, n), bilinear(L.den, n), L.Ts};
+}
+
+/// |p(jν)|² as a polynomial in x = ν² (rounding-level coefficients set to zero).
+Eigen::VectorXd squared_modulus(const Eigen::VectorXd& p) {
+  const Eigen::VectorXd a = p.cwiseAbs();
+  return in_omega_squared(conv(p, mirror(p)), conv(a, a), 0);
+}
+
 /// Phase margin of a gain crossover, MATLAB's range: 180° + ∠L wrapped into (-180°, 180°].
 double phase_margin_deg(cd L) {
   double pm = 180.0 + std::arg(L) * 180.0 / kPi;  // arg in (-180°, 180°] → pm in (0°, 360°]
@@ -349,23 +371,64 @@ double Margins::gm_db() const { return 20.0 * std::log10(gm); }
 
 namespace {
 
+/// The smallest |1 + L| on the boundary and where it is attained (see allmargin's comment).
+struct StabilityMargin {
+  double sm, wms;
+};
+StabilityMargin stability_margin(const TransferFunction& L, const AxisForm& axis) {
+  const TransferFunction return_difference{polyadd(L.den, L.num), L.den, L.Ts};  // 1 + L
+  StabilityMargin best{kInf, kNaN};
+  auto consider = [&](double w, double distance) {
+    if (std::isfinite(distance) && distance < best.sm) best = {distance, w};
+  };
+  // The ends: ω = 0 where L(0) is finite; ω → ∞ (the limit 1 + L(∞)) or z = -1.
+  consider(0.0, std::abs(eval_tf(return_difference, 0.0)));
+  if (L.Ts == 0.0) {
+    const double l_inf = L.num.size() == L.den.size() ? L.num(0) / L.den(0) : 0.0;
+    consider(kInf, std::abs(1.0 + l_inf));
+  } else {
+    consider(axis.wmax(), std::abs(eval_tf(return_difference, axis.wmax())));
+  }
+  // Stationary points of P/Q = |D + N|²/|D|² in x = ω²: the roots of P'Q - PQ'.
+  const Eigen::VectorXd P = squared_modulus(polyadd(axis.den, axis.num)), Q = squared_modulus(axis.den);
+  const Eigen::VectorXd stationary = polyadd(conv(polyder(P), Q), -conv(P, polyder(Q)));
+  for (double x : positive_real_roots(stationary)) {
+    double w = axis.omega(x);
+    if (!(w < axis.wmax())) continue;
+    // Secant steps on d log|1 + L|/dω from the root-finding estimate (kept only if no worse).
+    auto slope = [&](double v) { return static_cast<double>(loop_value(return_difference, v).dlog.real()); };
+    double w0 = w * (1.0 - 1e-6), g0 = slope(w0), g1 = slope(w);
+    for (int it = 0; it < 30 && std::isfinite(g1) && g1 != g0; ++it) {
+      const double next = w - g1 * (w - w0) / (g1 - g0);
+      if (!(next > 0.0 && next < axis.wmax())) break;
+      w0 = w;
+      g0 = g1;
+      w = next;
+      g1 = slope(w);
+      if (std::abs(w - w0) <= 4.0 * kEps * w) break;
+    }
+    const double refined = std::abs(eval_tf(return_difference, w));
+    const double estimate = std::abs(eval_tf(return_difference, axis.omega(x)));
+    if (refined <= estimate) {
+      consider(w, refined);
+    } else {
+      consider(axis.omega(x), estimate);
+    }
+  }
+  return best;
+}
+
 AllMargins all_margins(const char* function, const TransferFunction& L_in) {
   const TransferFunction L = checked(function, "L", L_in);
   if (L.num.size() > L.den.size())
     throw ValueError(std::string(function) + ": L must be proper (deg num = " + std::to_string(L.num.size() - 1) +
                      " > deg den = " + std::to_string(L.den.size() - 1) + ")");
   const double Ts = L.Ts;
-  const double wmax = (Ts == 0.0) ? kInf : kPi / Ts;
-
-  // Root finding on the imaginary axis: continuous N, D directly; discrete through the bilinear
-  // map z = (1 + w)/(1 - w), which sends w = jν onto z = e^{jθ} with θ = 2·atan ν.
-  Eigen::VectorXd N = L.num, D = L.den;
-  if (Ts > 0.0) {
-    const Eigen::Index n = D.size() - 1;
-    N = bilinear(L.num, n);
-    D = bilinear(L.den, n);
-  }
-  auto to_omega = [&](double x) { return Ts == 0.0 ? std::sqrt(x) : 2.0 * std::atan(std::sqrt(x)) / Ts; };
+  // Root finding on the imaginary axis (continuous) or its bilinear image (discrete).
+  const AxisForm axis = axis_form(L);
+  const double wmax = axis.wmax();
+  const Eigen::VectorXd &N = axis.num, &D = axis.den;
+  auto to_omega = [&](double x) { return axis.omega(x); };
   const Eigen::VectorXd Na = N.cwiseAbs(), Da = D.cwiseAbs();
 
   // Gain crossovers: |N(jν)|² - |D(jν)|² = [N(s)N(-s) - D(s)D(-s)] at s = jν, even in ν.
@@ -402,6 +465,9 @@ AllMargins all_margins(const char* function, const TransferFunction& L_in) {
   if (Ts > 0.0) real_end(wmax, -1.0L);
 
   AllMargins m;
+  const StabilityMargin sm = stability_margin(L, axis);
+  m.sm = sm.sm;
+  m.wms = sm.wms;
   wc = sorted_unique(wc);
   wp = sorted_unique(wp);
   m.pm_frequencies = to_vector(wc);
@@ -435,10 +501,12 @@ AllMargins all_margins(const char* function, const TransferFunction& L_in) {
 
 AllMargins allmargin(const TransferFunction& L) { return all_margins("allmargin", L); }
 
-Margins margin(const TransferFunction& L) {
-  const AllMargins a = all_margins("margin", L);
+namespace {
+
+/// MATLAB's choice among all crossovers: the gain margin closest to 0 dB, the phase margin
+/// closest to 0° (the first on ties); the stability margin as it is.
+Margins select_margins(const AllMargins& a) {
   Margins m{kInf, kInf, kNaN, kNaN};
-  // MATLAB: the gain margin closest to 0 dB, the phase margin closest to 0° (first on ties).
   double best = kInf;
   for (Eigen::Index k = 0; k < a.gain_margins.size(); ++k) {
     const double d = std::abs(std::log(a.gain_margins(k)));
@@ -456,7 +524,128 @@ Margins margin(const TransferFunction& L) {
       m.wcp = a.pm_frequencies(k);
     }
   }
+  m.sm = a.sm;
+  m.wms = a.wms;
   return m;
+}
+
+void check_response_data(const Eigen::VectorXd& mag, const Eigen::VectorXd& phase, const Eigen::VectorXd& w) {
+  const char* f = "margin";
+  if (mag.size() != w.size() || phase.size() != w.size())
+    throw DimensionError(std::string(f) + ": mag, phase and w must have the same length (got " +
+                         std::to_string(mag.size()) + ", " + std::to_string(phase.size()) + ", " +
+                         std::to_string(w.size()) + ")");
+  if (w.size() < 2)
+    throw DimensionError(std::string(f) + ": w must have at least 2 frequencies (got " + std::to_string(w.size()) + ")");
+  check::finite(f, "mag", mag);
+  check::finite(f, "phase", phase);
+  check::finite(f, "w", w);
+  for (Eigen::Index k = 0; k < w.size(); ++k) {
+    if (!(mag(k) > 0.0))
+      throw ValueError(std::string(f) + ": mag must be > 0 (absolute gain; got mag(" + std::to_string(k) +
+                       ") = " + std::to_string(mag(k)) + ")");
+    if (w(k) < 0.0)
+      throw ValueError(std::string(f) + ": w must be >= 0 (got w(" + std::to_string(k) + ") = " + std::to_string(w(k)) + ")");
+    if (k > 0 && !(w(k) > w(k - 1)))
+      throw ValueError(std::string(f) + ": w must be strictly increasing (w(" + std::to_string(k) + ") = " +
+                       std::to_string(w(k)) + " after " + std::to_string(w(k - 1)) + ")");
+  }
+}
+
+/// The frequency at the fraction t of the interval [a, b]: linear in log ω, or in ω when a = 0.
+double interpolated_frequency(double a, double b, double t) {
+  if (a == 0.0) return t * b;
+  return std::exp(std::log(a) + t * (std::log(b) - std::log(a)));
+}
+
+}  // namespace
+
+Margins margin(const TransferFunction& L) { return select_margins(all_margins("margin", L)); }
+
+Margins margin(const Eigen::VectorXd& mag, const Eigen::VectorXd& phase, const Eigen::VectorXd& w) {
+  check_response_data(mag, phase, w);
+  const Eigen::VectorXd g = mag.array().log().matrix();
+  std::vector<double> wc, pm, wp, gm;
+  auto gain_crossover = [&](Eigen::Index k, double t) {
+    wc.push_back(interpolated_frequency(w(k), w(k + 1), t));
+    double margin_deg = 180.0 + phase(k) + t * (phase(k + 1) - phase(k));
+    margin_deg -= 360.0 * std::ceil((margin_deg - 180.0) / 360.0);  // into (-180°, 180°]
+    pm.push_back(margin_deg);
+  };
+  auto phase_crossover = [&](Eigen::Index k, double t) {
+    wp.push_back(interpolated_frequency(w(k), w(k + 1), t));
+    gm.push_back(std::exp(-(g(k) + t * (g(k + 1) - g(k)))));
+  };
+  const Eigen::Index last = w.size() - 1;
+  for (Eigen::Index k = 0; k < last; ++k) {
+    // A crossing at sample k counts there (t = 0); inside the interval only strictly between.
+    if (g(k) == 0.0) gain_crossover(k, 0.0);
+    if (g(k) * g(k + 1) < 0.0) gain_crossover(k, g(k) / (g(k) - g(k + 1)));
+    const double lo = std::min(phase(k), phase(k + 1)), hi = std::max(phase(k), phase(k + 1));
+    for (double c = -180.0 + 360.0 * std::ceil((lo + 180.0) / 360.0); c <= hi; c += 360.0) {
+      if (c == phase(k)) {
+        phase_crossover(k, 0.0);
+      } else if (c != phase(k + 1)) {
+        phase_crossover(k, (c - phase(k)) / (phase(k + 1) - phase(k)));
+      }
+    }
+  }
+  // The last sample, as a crossing at the end of the last interval.
+  if (g(last) == 0.0) gain_crossover(last - 1, 1.0);
+  if (std::remainder(phase(last) + 180.0, 360.0) == 0.0) phase_crossover(last - 1, 1.0);
+
+  AllMargins a;
+  a.pm_frequencies = to_vector(wc);
+  a.phase_margins = to_vector(pm);
+  a.gm_frequencies = to_vector(wp);
+  a.gain_margins = to_vector(gm);
+  a.sm = kInf;
+  for (Eigen::Index k = 0; k <= last; ++k) {
+    const double distance = std::abs(1.0 + std::polar(mag(k), phase(k) * kPi / 180.0));
+    if (distance < a.sm) {
+      a.sm = distance;
+      a.wms = w(k);
+    }
+  }
+  return select_margins(a);
+}
+
+double bandwidth(const TransferFunction& G_in, double dbdrop) {
+  const TransferFunction G = checked("bandwidth", "G", G_in);
+  if (!std::isfinite(dbdrop) || !(dbdrop < 0.0))
+    throw ValueError("bandwidth: dbdrop must be a negative number of dB (got " + std::to_string(dbdrop) + ")");
+  if (G.num.size() > G.den.size())
+    throw ValueError("bandwidth: G must be proper (deg num = " + std::to_string(G.num.size() - 1) +
+                     " > deg den = " + std::to_string(G.den.size() - 1) + ")");
+  const double dc = dcgain(G);
+  if (!std::isfinite(dc)) return kNaN;
+  if (dc == 0.0) return kInf;
+  const double level = std::pow(10.0, dbdrop / 20.0) * std::abs(dc);
+  const AxisForm axis = axis_form(G);
+  const Eigen::VectorXd crossing =
+      polyadd(squared_modulus(axis.num), -level * level * squared_modulus(axis.den));
+  const auto residual = [level](const LoopValue& v, double& e, double& de) {
+    e = static_cast<double>(std::log(std::abs(v.L))) - std::log(level);
+    de = static_cast<double>(v.dlog.real());
+  };
+  double first = kInf;
+  for (double x : positive_real_roots(crossing)) {
+    const double w = newton(G, axis.omega(x), axis.wmax(), residual);
+    if (!(w > 0.0 && w < axis.wmax())) continue;
+    const LoopValue v = loop_value(G, w);
+    // A crossing downwards, not a touch: |G| = level to rounding, and falling.
+    if (v.finite && std::abs(std::log(std::abs(v.L)) - std::log(level)) <= 1e-9L && v.dlog.real() < 0.0L)
+      first = std::min(first, w);
+  }
+  return first;
+}
+
+double bandwidth(const StateSpace& sys, double dbdrop) {
+  check::model("bandwidth", sys);
+  if (sys.inputs() != 1 || sys.outputs() != 1)
+    throw DimensionError("bandwidth: sys must have one input and one output (got " + std::to_string(sys.outputs()) +
+                         " outputs, " + std::to_string(sys.inputs()) + " inputs)");
+  return bandwidth(ss2tf(sys), dbdrop);
 }
 
 }  // namespace ctl

@@ -35,13 +35,14 @@ Svd svd(const char* function, const Eigen::MatrixXd& M, SingularVectors vectors)
   Svd out;
   out.s.resize(k);
   if (k == 0) {
-    if (vectors == SingularVectors::full_u) out.U = Eigen::MatrixXd::Identity(m, m);
+    if (vectors == SingularVectors::full_u || vectors == SingularVectors::full_uv) out.U = Eigen::MatrixXd::Identity(m, m);
     if (vectors == SingularVectors::thin_u) out.U.resize(m, 0);
-    if (vectors == SingularVectors::full_v) out.V = Eigen::MatrixXd::Identity(n, n);
+    if (vectors == SingularVectors::full_v || vectors == SingularVectors::full_uv) out.V = Eigen::MatrixXd::Identity(n, n);
     return out;
   }
-  const char jobu = vectors == SingularVectors::full_u ? 'A' : vectors == SingularVectors::thin_u ? 'S' : 'N';
-  const char jobvt = vectors == SingularVectors::full_v ? 'A' : 'N';
+  const bool both = vectors == SingularVectors::full_uv;
+  const char jobu = (vectors == SingularVectors::full_u || both) ? 'A' : vectors == SingularVectors::thin_u ? 'S' : 'N';
+  const char jobvt = (vectors == SingularVectors::full_v || both) ? 'A' : 'N';
   if (jobu != 'N') out.U.resize(m, jobu == 'A' ? m : k);
   Eigen::MatrixXd Vt(jobvt == 'A' ? n : 0, jobvt == 'A' ? n : 0);
   Eigen::MatrixXd a = M;

@@ -11,12 +11,12 @@
 namespace ctl::detail {
 
 /// Which singular vectors to compute besides the values.
-enum class SingularVectors { none, thin_u, full_u, full_v };
+enum class SingularVectors { none, thin_u, full_u, full_v, full_uv };
 
 struct Svd {
   Eigen::VectorXd s;  ///< singular values, decreasing (min(rows, cols) of them)
-  Eigen::MatrixXd U;  ///< left singular vectors (thin_u: rows x min; full_u: rows x rows), else empty
-  Eigen::MatrixXd V;  ///< right singular vectors (full_v: cols x cols), else empty
+  Eigen::MatrixXd U;  ///< left singular vectors (thin_u: rows x min; full_u, full_uv: rows x rows), else empty
+  Eigen::MatrixXd V;  ///< right singular vectors (full_v, full_uv: cols x cols), else empty
 };
 
 /// The SVD of a finite M (any shape, empty included). Throws ConvergenceError (naming

@@ -1,7 +1,9 @@
 #pragma once
 /// \file frequency.hpp
-/// Frequency response G(jω), Bode data (lecture section 6-4) and stability margins (section 6-5).
+/// Frequency response G(jω), Bode data (lecture section 6-4), stability margins (section 6-5)
+/// and the bandwidth.
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "ctl/transfer_function.hpp"
@@ -58,8 +60,14 @@ Eigen::VectorXd logspace(double lo, double hi, int n);
 /// 1/(s³+s²+s+2): no phase crossover (Im L = 0 at ω = 1 but L(j1) = +1), so gm = Inf; gain
 /// crossovers at ω = 1 (pm = ±180°) and ω = 3^(1/4) (pm = atan(3^(1/4)(1+√3)) - 180° ≈
 /// -105.54°); margin() reports pm ≈ -105.54° at 3^(1/4); the closed loop is unstable.
+///
+/// sm, wms (python-control's `stability_margins`; MATLAB has no such output): the stability
+/// margin, the smallest distance min |1 + L(jω)| of the Nyquist curve to -1 over ω in [0, ∞]
+/// (discrete: [0, π/Ts]), and the frequency where it is attained (Inf when only as ω → ∞).
+/// 1/sm is the peak of the sensitivity |S(jω)| = 1/|1 + L(jω)|.
 struct Margins {
   double gm, pm, wcg, wcp;
+  double sm = std::numeric_limits<double>::quiet_NaN(), wms = std::numeric_limits<double>::quiet_NaN();
   /// 20·log10(gm): +Inf for gm = Inf, negative when the loop tolerates only a gain decrease.
   double gm_db() const;
 };
@@ -67,10 +75,13 @@ struct Margins {
 /// Every crossover (MATLAB `allmargin`): all phase crossovers with their gain margins, all gain
 /// crossovers with their phase margins (both sorted by frequency), and whether the closed loop
 /// 1/(1 + L) (unit negative feedback) is stable: all roots of D + N (ctl::roots) in the open
-/// left half plane (discrete: inside the unit circle).
+/// left half plane (discrete: inside the unit circle). gm_frequencies are all the phase-crossover
+/// frequencies (∠L = -180° mod 360°, L real and negative), including ω = 0 and, discrete, π/Ts;
+/// sm and wms the stability margin as in Margins.
 struct AllMargins {
   Eigen::VectorXd gain_margins, gm_frequencies;
   Eigen::VectorXd phase_margins, pm_frequencies;
+  double sm = std::numeric_limits<double>::quiet_NaN(), wms = std::numeric_limits<double>::quiet_NaN();
   bool stable = false;
 };
 
@@ -89,9 +100,39 @@ struct AllMargins {
 /// crossover when L(-1) is finite and negative. Tangential touches of |L| = 1 at ω = 0 or π/Ts
 /// are not crossings. A loop with |L| ≡ 1 (or L real) on the whole axis has no isolated
 /// crossovers of that kind and reports none.
+/// Stability margin: the stationary points of |1 + L|² = |D + N|²/|D|² on the axis are the
+/// positive roots x = ω² of P'Q - PQ' (P = |D + N|², Q = |D|², even polynomials in ω; discrete:
+/// through the same bilinear map), each refined by the secant method on d log|1 + L|/dω; the
+/// smallest |1 + L| among them and the ends ω = 0 and ω = ∞ (discrete: π/Ts) is sm.
 /// Throws ValueError for improper L (and as freqresp for malformed L).
 AllMargins allmargin(const TransferFunction& L);
 /// The margins MATLAB's `margin` reports (see Margins). Throws as allmargin.
 Margins margin(const TransferFunction& L);
+
+/// Margins from frequency-response data (MATLAB `margin(mag, phase, w)`): mag the gain |L(jω)|
+/// (absolute, not dB), phase the phase in degrees (unwrapped, as bode gives it), at the
+/// strictly increasing frequencies w (> 0 or starting at 0). Method: between adjacent samples,
+/// log|L| and the phase are interpolated linearly in log ω (linearly in ω on an interval that
+/// starts at ω = 0); a gain crossover is where the interpolated log|L| changes sign (or is 0 at
+/// a sample), a phase crossover where the interpolated phase passes -180° + k·360°; pm and gm are
+/// read from the interpolants there, and the choice among several is margin(L)'s. sm, wms: the
+/// smallest |1 + L| at the samples (no interpolation). The accuracy is the grid's: on a grid of
+/// ρ points a decade the interpolation error of a smooth loop is O((ln 10/ρ)²) relative.
+/// Throws DimensionError when mag, phase and w differ in length or have fewer than 2 points,
+/// ValueError for NaN/Inf, mag <= 0, w < 0 or w not strictly increasing.
+Margins margin(const Eigen::VectorXd& mag, const Eigen::VectorXd& phase, const Eigen::VectorXd& w);
+
+/// Bandwidth (MATLAB `bandwidth(sys, dbdrop)`): the first frequency where the gain |G(jω)| falls
+/// below its DC gain by dbdrop dB (default -3 dB: 10^(-3/20) ≈ 70.79 % of |dcgain|). NaN when
+/// the DC gain is infinite (a pole at s = 0, z = 1), Inf when the gain never drops so far
+/// (DC gain 0 included; discrete: not before π/Ts). Method: the crossings of
+/// |N(jω)|² - c²|D(jω)|² = 0, c = 10^(dbdrop/20)·|G(0)|, a polynomial in x = ω² (discrete: through
+/// the bilinear map), each positive root refined by Newton on log|G(jω)| - log c; the smallest
+/// where the gain actually passes below c. Throws ValueError for dbdrop >= 0 or not finite, an
+/// improper G (and as freqresp for malformed G).
+double bandwidth(const TransferFunction& G, double dbdrop = -3.0);
+/// bandwidth of a SISO model (through ss2tf). Throws DimensionError unless sys has one input and
+/// one output, otherwise as bandwidth(G).
+double bandwidth(const StateSpace& sys, double dbdrop = -3.0);
 
 }  // namespace ctl
