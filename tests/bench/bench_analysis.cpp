@@ -20,7 +20,11 @@ ctl::TransferFunction order20_loop() {
 // margin: gain and phase crossovers by polynomial roots, the stability margin, the closed loop.
 void BM_margin_order20(benchmark::State& state) {
   const ctl::TransferFunction L = order20_loop();
-  for (auto _ : state) benchmark::DoNotOptimize(ctl::margin(L));
+  ctl::Margins m{};
+  for (auto _ : state) benchmark::DoNotOptimize(m = ctl::margin(L));
+  state.counters["gm"] = m.gm;
+  state.counters["pm"] = m.pm;
+  state.counters["sm"] = m.sm;
 }
 BENCHMARK(BM_margin_order20);
 
@@ -33,18 +37,30 @@ void BM_margin_from_data_order20(benchmark::State& state) {
 }
 BENCHMARK(BM_margin_from_data_order20);
 
-// H∞ norm of the 20-state realization of the loop's sensitivity 1/(1 + L) (two-step Hamiltonian).
+// A well-conditioned 20-state model with the loop's poles: A = diag(-k/2) plus ones on the
+// superdiagonal, B and C' all ones (the companion realization of a 20th-order polynomial is too
+// ill-conditioned for its poles to be computed to any accuracy).
+ctl::StateSpace order20_model() {
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(20, 20);
+  for (int k = 0; k < 20; ++k) A(k, k) = -(k + 1.0) / 2.0;
+  for (int k = 0; k + 1 < 20; ++k) A(k, k + 1) = 1.0;
+  return ctl::ss(A, Eigen::MatrixXd::Ones(20, 1), Eigen::MatrixXd::Ones(1, 20), Eigen::MatrixXd::Zero(1, 1));
+}
+
+// H∞ norm of the 20-state model (two-step Hamiltonian iteration).
 void BM_hinfnorm_order20(benchmark::State& state) {
-  const ctl::TransferFunction L = order20_loop();
-  const ctl::StateSpace S = ctl::tf2ss(ctl::tf(L.den, ctl::polyadd(L.den, L.num)));
-  for (auto _ : state) benchmark::DoNotOptimize(ctl::hinfnorm(S));
+  const ctl::StateSpace G = order20_model();
+  ctl::HinfNorm h{};
+  for (auto _ : state) benchmark::DoNotOptimize(h = ctl::hinfnorm(G));
+  state.counters["value"] = h.value;
+  state.counters["fpeak"] = h.fpeak;
 }
 BENCHMARK(BM_hinfnorm_order20);
 
-// Balanced truncation of the 20-state loop to 6 states (Gramians, square-root balancing; its
-// trailing Hankel singular values are at rounding level, so MatchDC, which needs all 20, would refuse).
+// Balanced truncation of the 20-state model to 6 states (Gramians, square-root balancing; its
+// last Hankel singular values are at rounding level, where MatchDC, which needs all 20, refuses).
 void BM_balred_order20(benchmark::State& state) {
-  const ctl::StateSpace G = ctl::tf2ss(order20_loop());
+  const ctl::StateSpace G = order20_model();
   for (auto _ : state) benchmark::DoNotOptimize(ctl::balred(G, 6, ctl::StateElimination::Truncate));
 }
 BENCHMARK(BM_balred_order20);

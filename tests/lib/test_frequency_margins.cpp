@@ -97,6 +97,22 @@ TEST(StabilityMargin, DiscreteLoopAgainstDenseGrid) {
   EXPECT_NEAR(m.wms, w(k), 2 * (w(1) - w(0)));
 }
 
+TEST(StabilityMargin, TwentiethOrderLoopAgainstDenseGrid) {
+  // The benchmark's loop K·∏(s + i)/∏(s + k/2), i = 1..5, k = 1..20, L(0) = 10: the roots of the
+  // stationarity polynomial alone miss the minimum here (a peer's NumPy roots give 0.9161).
+  Eigen::VectorXcd zeros(5), poles(20);
+  for (int i = 0; i < 5; ++i) zeros(i) = -(i + 1.0);
+  for (int k = 0; k < 20; ++k) poles(k) = -(k + 1.0) / 2.0;
+  const VectorXd num = ctl::poly(zeros), den = ctl::poly(poles);
+  const ctl::TransferFunction L = ctl::tf(10.0 * den(20) / num(5) * num, den);
+  const ctl::Margins m = ctl::margin(L);
+  const double grid = grid_distance_to_minus_one(L, -3, 3);
+  EXPECT_LE(m.sm, grid + 1e-12);
+  EXPECT_NEAR(m.sm, grid, 1e-6);
+  EXPECT_NEAR(m.sm, 0.9161, 1e-4);
+  EXPECT_NEAR(std::abs(1.0 + ctl::freqresp(L, vec({m.wms}))(0)), m.sm, 1e-12);
+}
+
 // ---------------------------------------------------------------- all phase crossovers ------------
 
 TEST(PhaseCrossovers, TenfoldLagHasTwo) {

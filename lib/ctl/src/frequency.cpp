@@ -371,6 +371,36 @@ double Margins::gm_db() const { return 20.0 * std::log10(gm); }
 
 namespace {
 
+/// The local minima of |R(jω)| (R = 1 + L) on a logarithmic grid of 20 points a decade over the
+/// decades of the roots of the axis form's polynomials (their frequencies ω), widened by 2 decades
+/// each way and cut at the Nyquist frequency.
+std::vector<double> grid_minima(const TransferFunction& R, const AxisForm& axis) {
+  double lo = kInf, hi = 0.0;
+  for (const Eigen::VectorXd* p : {&axis.num, &axis.den}) {
+    const Eigen::VectorXd q = trim_leading_zeros(*p);
+    if (q.size() < 2) continue;
+    const Eigen::VectorXcd r = roots(q);
+    for (Eigen::Index k = 0; k < r.size(); ++k) {
+      const double nu = std::abs(r(k));
+      if (nu > 0.0 && std::isfinite(nu)) {
+        const double w = axis.omega(nu * nu);
+        lo = std::min(lo, w);
+        hi = std::max(hi, w);
+      }
+    }
+  }
+  if (!(hi > 0.0)) return {};
+  const double top = std::min(std::log10(hi) + 2.0, std::log10(axis.wmax()));
+  const double bottom = std::min(std::log10(lo) - 2.0, top - 1.0);
+  const Eigen::VectorXd w = logspace(bottom, top, static_cast<int>(20.0 * (top - bottom)) + 2);
+  Eigen::VectorXd d(w.size());
+  for (Eigen::Index k = 0; k < w.size(); ++k) d(k) = std::abs(eval_tf(R, w(k)));
+  std::vector<double> minima;
+  for (Eigen::Index k = 1; k + 1 < w.size(); ++k)
+    if (d(k) <= d(k - 1) && d(k) <= d(k + 1)) minima.push_back(w(k));
+  return minima;
+}
+
 /// The smallest |1 + L| on the boundary and where it is attained (see allmargin's comment).
 struct StabilityMargin {
   double sm, wms;
@@ -389,11 +419,16 @@ StabilityMargin stability_margin(const TransferFunction& L, const AxisForm& axis
   } else {
     consider(axis.wmax(), std::abs(eval_tf(return_difference, axis.wmax())));
   }
-  // Stationary points of P/Q = |D + N|²/|D|² in x = ω²: the roots of P'Q - PQ'.
+  // Stationary points of P/Q = |D + N|²/|D|² in x = ω²: the roots of P'Q - PQ'. For high orders
+  // these roots lose their accuracy (the coefficients span many decades), so the local minima of
+  // |1 + L| on a logarithmic grid (20 points a decade over the decades of the poles and zeros of
+  // the axis form, ±2 decades) are starting points as well.
   const Eigen::VectorXd P = squared_modulus(polyadd(axis.den, axis.num)), Q = squared_modulus(axis.den);
   const Eigen::VectorXd stationary = polyadd(conv(polyder(P), Q), -conv(P, polyder(Q)));
-  for (double x : positive_real_roots(stationary)) {
-    double w = axis.omega(x);
+  std::vector<double> starts = grid_minima(return_difference, axis);
+  for (double x : positive_real_roots(stationary)) starts.push_back(axis.omega(x));
+  for (double start : starts) {
+    double w = start;
     if (!(w < axis.wmax())) continue;
     // Secant steps on d log|1 + L|/dω from the root-finding estimate (kept only if no worse).
     auto slope = [&](double v) { return static_cast<double>(loop_value(return_difference, v).dlog.real()); };
@@ -408,11 +443,11 @@ StabilityMargin stability_margin(const TransferFunction& L, const AxisForm& axis
       if (std::abs(w - w0) <= 4.0 * kEps * w) break;
     }
     const double refined = std::abs(eval_tf(return_difference, w));
-    const double estimate = std::abs(eval_tf(return_difference, axis.omega(x)));
+    const double estimate = std::abs(eval_tf(return_difference, start));
     if (refined <= estimate) {
       consider(w, refined);
     } else {
-      consider(axis.omega(x), estimate);
+      consider(start, estimate);
     }
   }
   return best;

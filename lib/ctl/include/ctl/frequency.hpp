@@ -102,8 +102,10 @@ struct AllMargins {
 /// crossovers of that kind and reports none.
 /// Stability margin: the stationary points of |1 + L|² = |D + N|²/|D|² on the axis are the
 /// positive roots x = ω² of P'Q - PQ' (P = |D + N|², Q = |D|², even polynomials in ω; discrete:
-/// through the same bilinear map), each refined by the secant method on d log|1 + L|/dω; the
-/// smallest |1 + L| among them and the ends ω = 0 and ω = ∞ (discrete: π/Ts) is sm.
+/// through the same bilinear map), and, since those roots lose accuracy at high orders, the local
+/// minima of |1 + L| on a grid of 20 points a decade over the poles' and zeros' decades ±2; each is
+/// refined by the secant method on d log|1 + L|/dω, and the smallest |1 + L| among them and the
+/// ends ω = 0 and ω = ∞ (discrete: π/Ts) is sm.
 /// Throws ValueError for improper L (and as freqresp for malformed L).
 AllMargins allmargin(const TransferFunction& L);
 /// The margins MATLAB's `margin` reports (see Margins). Throws as allmargin.
