@@ -29,6 +29,7 @@ std::vector<Case> model_cases();     // state_space.hpp, transfer_function.hpp, 
 std::vector<Case> response_cases();  // response.hpp, frequency.hpp, ode.hpp, lyapunov_function.hpp
 std::vector<Case> design_cases();    // placement, riccati, regulator, kalman, observer, servo
 std::vector<Case> nonlinear_cases(); // mechanics, optimize, collocation, figure
+std::vector<Case> interconnect_cases();  // interconnect, transfer_matrix, model_frequency, zpk
 
 /// Row-major matrix from a list of values (rows x cols).
 Eigen::MatrixXd mat(Eigen::Index rows, Eigen::Index cols, std::initializer_list<double> values);

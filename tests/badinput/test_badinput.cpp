@@ -82,7 +82,7 @@ void expect_row(const Case& c) {
 
 std::vector<Case> all_cases() {
   std::vector<Case> all;
-  for (auto group : {linalg_polynomial_expm_cases, model_cases, response_cases, design_cases, nonlinear_cases}) {
+  for (auto group : {linalg_polynomial_expm_cases, model_cases, response_cases, design_cases, nonlinear_cases, interconnect_cases}) {
     std::vector<Case> g = group();
     all.insert(all.end(), g.begin(), g.end());
   }

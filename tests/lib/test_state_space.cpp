@@ -30,7 +30,8 @@ TEST(StateSpace, RejectsBadSizesAndValues) {
   C.setOnes();
   EXPECT_THROW(ctl::ss(A, B, C, D), ctl::DimensionError);
   EXPECT_THROW(ctl::ss(Eigen::MatrixXd(2, 3), Eigen::MatrixXd(2, 1), C, D), ctl::DimensionError);
-  EXPECT_THROW(ctl::ss(Eigen::MatrixXd(0, 0), Eigen::MatrixXd(0, 1), Eigen::MatrixXd(1, 0), D), ctl::DimensionError);
+  // No states (a static gain) is a model, but B must then have 0 rows.
+  EXPECT_THROW(ctl::ss(Eigen::MatrixXd(0, 0), Eigen::MatrixXd(1, 1), Eigen::MatrixXd(1, 0), D), ctl::DimensionError);
   Eigen::MatrixXd Bn(2, 1);
   Bn << 1, std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW_MESSAGE(ctl::ss(A, Bn, C, D), ctl::ValueError, "ss: B");

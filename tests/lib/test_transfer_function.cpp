@@ -470,7 +470,7 @@ TEST(Realisation, Ss2tfMimoPicksOneChannel) {
   EXPECT_THROW_MESSAGE(ctl::ss2tf(bad), ctl::ValueError, "ss2tf: sys.A must be finite");
   bad = sys;
   bad.A = Eigen::MatrixXd(0, 0);
-  EXPECT_THROW_MESSAGE(ctl::ss2tf(bad), ctl::DimensionError, "ss2tf: sys.A must not be empty");
+  EXPECT_THROW_MESSAGE(ctl::ss2tf(bad), ctl::DimensionError, "ss2tf: sys.B must have 0 rows");
 }
 
 TEST(Realisation, Ss2tfBadlyScaledInput) {

@@ -78,17 +78,21 @@ void nonnegative(const char* function, const char* argument, double x) {
     throw ValueError(prefix(function, argument) + "must be finite and >= 0 (got " + number(x) + ")");
 }
 
-void model(const char* function, const StateSpace& sys) {
+void model(const char* function, const StateSpace& sys) { model(function, "sys", sys); }
+
+void model(const char* function, const std::string& argument, const StateSpace& sys) {
+  const std::string A = argument + ".A", B = argument + ".B", C = argument + ".C", D = argument + ".D",
+                    Ts = argument + ".Ts";
   const Eigen::Index n = sys.A.rows();
-  if (sys.A.cols() != n) throw DimensionError(prefix(function, "sys.A") + "must be square (got " + shape(sys.A) + ")");
-  rows(function, "sys.B", sys.B, n);
-  cols(function, "sys.C", sys.C, n);
-  size(function, "sys.D", sys.D, sys.C.rows(), sys.B.cols());
-  finite(function, "sys.A", sys.A);
-  finite(function, "sys.B", sys.B);
-  finite(function, "sys.C", sys.C);
-  finite(function, "sys.D", sys.D);
-  nonnegative(function, "sys.Ts", sys.Ts);
+  if (sys.A.cols() != n) throw DimensionError(prefix(function, A.c_str()) + "must be square (got " + shape(sys.A) + ")");
+  rows(function, B.c_str(), sys.B, n);
+  cols(function, C.c_str(), sys.C, n);
+  size(function, D.c_str(), sys.D, sys.C.rows(), sys.B.cols());
+  finite(function, A.c_str(), sys.A);
+  finite(function, B.c_str(), sys.B);
+  finite(function, C.c_str(), sys.C);
+  finite(function, D.c_str(), sys.D);
+  nonnegative(function, Ts.c_str(), sys.Ts);
 }
 
 void transfer_function(const char* function, const char* argument, const TransferFunction& G) {
@@ -102,6 +106,12 @@ void transfer_function(const char* function, const char* argument, const Transfe
     throw ValueError(prefix(function, den.c_str()) + "must not be the zero polynomial (all " +
                      std::to_string(G.den.size()) + " coefficients are 0)");
   nonnegative(function, Ts.c_str(), G.Ts);
+}
+
+void same_sample_time(const char* function, double Ts1, double Ts2) {
+  if (Ts1 != Ts2)
+    throw ValueError(std::string(function) + ": the two systems must have the same sample time (got Ts = " + number(Ts1) +
+                     " and " + number(Ts2) + ")");
 }
 
 void symmetric(const char* function, const char* argument, const Eigen::MatrixXd& M) {

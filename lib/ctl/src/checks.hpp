@@ -40,10 +40,15 @@ void nonnegative(const char* function, const char* argument, double x);
 /// C p x n, D p x m (DimensionError naming sys.A ... sys.D), finite entries and Ts >= 0
 /// (ValueError).
 void model(const char* function, const StateSpace& sys);
+/// The same for a model argument of another name: messages name <argument>.A ... <argument>.Ts.
+void model(const char* function, const std::string& argument, const StateSpace& sys);
 /// Checks a transfer function that may have been filled by hand: num and den non-empty
 /// (DimensionError naming <argument>.num / <argument>.den), finite, den not the zero polynomial
 /// and Ts >= 0 (ValueError).
 void transfer_function(const char* function, const char* argument, const TransferFunction& G);
+/// Throws ValueError unless the two models' sample times Ts1 and Ts2 are equal (a block diagram
+/// joins continuous with continuous, or discrete models of one sample time).
+void same_sample_time(const char* function, double Ts1, double Ts2);
 /// "r x c", for messages.
 std::string shape(const Eigen::MatrixXd& M);
 

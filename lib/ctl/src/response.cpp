@@ -34,13 +34,14 @@ std::string fn_arg(const char* function, const char* what) { return std::string(
 // A hand-built StateSpace is checked as ss() would (sizes, finiteness) and must be continuous.
 void validate(const char* function, const StateSpace& sys) {
   check::model(function, sys);
-  if (sys.B.cols() == 0) throw DimensionError(fn_arg(function, "sys must have at least one input (B is ") + check::shape(sys.B) + ")");
-  if (sys.C.rows() == 0) throw DimensionError(fn_arg(function, "sys must have at least one output (C is ") + check::shape(sys.C) + ")");
   if (sys.is_discrete())
     throw ValueError(fn_arg(function, "sys must be continuous (got Ts = ") + num(sys.Ts) + ")");
 }
 
 void check_input_index(const char* function, const StateSpace& sys, int input) {
+  if (sys.inputs() == 0)
+    throw DimensionError(fn_arg(function, "sys has no inputs (B is ") + check::shape(sys.B) + "): input " +
+                         std::to_string(input) + " does not exist");
   if (input < 0 || input >= sys.inputs())
     throw DimensionError(fn_arg(function, "input must be in 0..") + std::to_string(sys.inputs() - 1) + " (got " +
                          std::to_string(input) + ")");
@@ -77,7 +78,7 @@ HoldMaps hold_maps(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double h,
   M.topLeftCorner(n, n) = A * h;
   M.block(0, n, n, m) = B * h;
   if (hold == Hold::FOH) M.block(n, n + m, m, m).setIdentity();  // (I/h)·h
-  const Eigen::MatrixXd F = expm(M);
+  const Eigen::MatrixXd F = size > 0 ? expm(M) : M;  // a model with no states and no inputs: nothing to map
   HoldMaps maps;
   maps.Phi = F.topLeftCorner(n, n);
   maps.Gamma0 = F.block(0, n, n, m);

@@ -15,22 +15,23 @@ StateSpace ss(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::M
 
 StateSpace ss(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
               const Eigen::MatrixXd& D, double Ts) {
-  check::square("ss", "A", A);
+  if (A.rows() != A.cols()) throw DimensionError("ss: A must be square (got " + check::shape(A) + ")");
   const Eigen::Index n = A.rows();
-  check::rows("ss", "B", B, n);
-  check::cols("ss", "C", C, n);
-  if (B.cols() == 0) throw DimensionError("ss: B must have at least one column (got " + check::shape(B) + ")");
-  if (C.rows() == 0) throw DimensionError("ss: C must have at least one row (got " + check::shape(C) + ")");
+  // A static gain ss([], [], [], D): B and C given 0x0 take their sizes from D (MATLAB).
+  const bool static_gain = n == 0 && D.size() > 0;
+  const Eigen::MatrixXd Bfull = static_gain && B.rows() == 0 && B.cols() == 0 ? Eigen::MatrixXd(0, D.cols()) : B;
+  const Eigen::MatrixXd Cfull = static_gain && C.rows() == 0 && C.cols() == 0 ? Eigen::MatrixXd(D.rows(), 0) : C;
+  check::rows("ss", "B", Bfull, n);
+  check::cols("ss", "C", Cfull, n);
   check::finite("ss", "A", A);
-  check::finite("ss", "B", B);
-  check::finite("ss", "C", C);
+  check::finite("ss", "B", Bfull);
+  check::finite("ss", "C", Cfull);
   check::finite("ss", "D", D);
   if (!(Ts >= 0.0) || !std::isfinite(Ts)) throw ValueError("ss: Ts must be 0 (continuous) or positive");
   Eigen::MatrixXd Dfull = D;
-  if (D.size() == 1 && D(0, 0) == 0.0) Dfull = Eigen::MatrixXd::Zero(C.rows(), B.cols());
-  if (D.size() == 0) Dfull = Eigen::MatrixXd::Zero(C.rows(), B.cols());
-  check::size("ss", "D", Dfull, C.rows(), B.cols());
-  return StateSpace{A, B, C, Dfull, Ts};
+  if ((D.size() == 1 && D(0, 0) == 0.0) || D.size() == 0) Dfull = Eigen::MatrixXd::Zero(Cfull.rows(), Bfull.cols());
+  check::size("ss", "D", Dfull, Cfull.rows(), Bfull.cols());
+  return StateSpace{A, Bfull, Cfull, Dfull, Ts};
 }
 
 StateSpace ss2ss(const StateSpace& sys, const Eigen::MatrixXd& T) {

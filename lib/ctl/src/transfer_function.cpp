@@ -48,12 +48,6 @@ TransferFunction checked(const char* fn, const char* arg, const TransferFunction
   return normalize(fn, a + ".num", a + ".den", G.num, G.den, G.Ts);
 }
 
-void same_sample_time(const char* fn, const TransferFunction& G1, const TransferFunction& G2) {
-  if (G1.Ts != G2.Ts)
-    throw ValueError(std::string(fn) + ": the two systems must have the same sample time (got Ts = " +
-                     num_str(G1.Ts) + " and " + num_str(G2.Ts) + ")");
-}
-
 // a + b aligned at the constant term, with leading coefficients that cancel to rounding level
 // (|cₖ| <= 64·eps·(|aₖ| + |bₖ|)) set to exact zeros and trimmed.
 Eigen::VectorXd add_trim(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -127,13 +121,13 @@ TransferFunction tf(const Eigen::VectorXd& num, const Eigen::VectorXd& den, doub
 
 TransferFunction series(const TransferFunction& G1_in, const TransferFunction& G2_in) {
   const TransferFunction G1 = checked("series", "G1", G1_in), G2 = checked("series", "G2", G2_in);
-  same_sample_time("series", G1, G2);
+  check::same_sample_time("series", G1.Ts, G2.Ts);
   return normalize("series", "num", "den", conv(G2.num, G1.num), conv(G2.den, G1.den), G1.Ts);
 }
 
 TransferFunction parallel(const TransferFunction& G1_in, const TransferFunction& G2_in) {
   const TransferFunction G1 = checked("parallel", "G1", G1_in), G2 = checked("parallel", "G2", G2_in);
-  same_sample_time("parallel", G1, G2);
+  check::same_sample_time("parallel", G1.Ts, G2.Ts);
   // n1/d1 + n2/d2 = (n1·d2 + n2·d1)/(d1·d2)
   return normalize("parallel", "num", "den", add_trim(conv(G1.num, G2.den), conv(G2.num, G1.den)),
                    conv(G1.den, G2.den), G1.Ts);
@@ -143,7 +137,7 @@ TransferFunction feedback(const TransferFunction& G_in, const TransferFunction& 
   if (sign != -1 && sign != 1)
     throw ValueError("feedback: sign must be -1 (negative feedback) or +1 (got " + std::to_string(sign) + ")");
   const TransferFunction G = checked("feedback", "G", G_in), H = checked("feedback", "H", H_in);
-  same_sample_time("feedback", G, H);
+  check::same_sample_time("feedback", G.Ts, H.Ts);
   // (3-11): Y/R = G/(1 - sign·HG) = nG·dH / (dG·dH - sign·nG·nH).
   const Eigen::VectorXd open_den = conv(G.den, H.den);
   const Eigen::VectorXd loop_num = conv(G.num, H.num);
@@ -377,7 +371,6 @@ StateSpace tf2ss(const TransferFunction& G_in) {
 }
 
 TransferFunction ss2tf(const StateSpace& sys, int input, int output) {
-  check::nonempty("ss2tf", "sys.A", sys.A);
   check::model("ss2tf", sys);
   const Eigen::Index n = sys.A.rows();
   if (input < 0 || input >= sys.B.cols())
@@ -389,6 +382,7 @@ TransferFunction ss2tf(const StateSpace& sys, int input, int output) {
   const Eigen::VectorXd b = sys.B.col(input);
   const Eigen::RowVectorXd c = sys.C.row(output);
   const double d = sys.D(output, input);
+  if (n == 0) return normalize("ss2tf", "num", "den", Eigen::VectorXd::Constant(1, d), Eigen::VectorXd::Ones(1), sys.Ts);
   // det(sI - A) from the eigenvalues (balanced QR), and the "magnitude polynomial" ∏(s + |λᵢ|)
   // whose k-th coefficient is the natural size of the k-th coefficient (for the rounding test).
   auto eig = [](const Eigen::MatrixXd& M) {

@@ -57,7 +57,10 @@ Eigen::VectorXd default_time_vector(const StateSpace& sys);
 /// least 2 samples; t(0) is the instant of the initial state / step / impulse (it need not be 0).
 /// Simulation is the exact discretization over dt = t(1) - t(0) (c2d) followed by the recursion
 /// x[k+1] = Φx[k] + w[k] (ZOH is exact for a step). Continuous models only (ValueError
-/// otherwise); DimensionError for inconsistent sizes or an input index out of range.
+/// otherwise); DimensionError for inconsistent sizes or an input index out of range. A static
+/// gain (no states), a model with no outputs (y is N x 0) and, for initial and lsim (u N x 0), a
+/// model with no inputs are simulated as any other; step and impulse of a model with no inputs
+/// throw DimensionError (there is no input to apply).
 
 /// Free response y = Ce^{At}x0 from x0 (the first term of (4-2)), MATLAB `initial`. t empty:
 /// default_time_vector of (A, x0, C), the modes that x0 excites.

@@ -18,8 +18,11 @@ struct StateSpace {
 };
 
 /// Builds and validates a model, MATLAB's `ss(A, B, C, D)` (3-18). D may be given as a 1x1 zero
-/// (MATLAB's `ss(A,b,c,0)`) and is then widened to outputs x inputs. Throws DimensionError when
-/// the sizes do not fit (A n x n, B n x m, C p x n, D p x m), ValueError for NaN/Inf or Ts < 0.
+/// (MATLAB's `ss(A,b,c,0)`) or empty and is then widened to outputs x inputs. Every size may be
+/// zero: a static gain y = Du has no states (MATLAB's `ss([], [], [], D)`: A 0x0, and B, C given
+/// empty take their sizes 0 x m, p x 0 from D), a model may have no inputs (B n x 0, D p x 0) or
+/// no outputs (C 0 x n, D 0 x m). Throws DimensionError when the sizes do not fit (A n x n,
+/// B n x m, C p x n, D p x m), ValueError for NaN/Inf or Ts < 0.
 StateSpace ss(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
               const Eigen::MatrixXd& D);
 StateSpace ss(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,

@@ -109,8 +109,9 @@ StateSpace tf2ss(const TransferFunction& G);
 /// the rounding of the larger one when B or C is badly scaled. Leading numerator coefficients
 /// below 100·n·eps times their natural size (from ∏(s + |λᵢ|)) are set to zero, so (3-17) gives
 /// c/(s² + as + b) exactly (演習3-4). Not minimal: uncontrollable/unobservable modes stay as
-/// common factors (use minreal). Throws DimensionError for an index out of range or
-/// inconsistent sizes, ValueError for NaN/Inf.
+/// common factors (use minreal). A model with no states (a static gain) gives the constant
+/// D(output, input). Throws DimensionError for an index out of range (a model with no inputs or
+/// no outputs has no channel) or inconsistent sizes, ValueError for NaN/Inf.
 TransferFunction ss2tf(const StateSpace& sys, int input = 0, int output = 0);
 
 }  // namespace ctl
