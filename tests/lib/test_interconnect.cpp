@@ -100,7 +100,7 @@ TEST(Feedback, IllPosedAlgebraicLoopThrows) {
 
 TEST(Feedback, Ss2tfOfStateSpaceLoopEqualsFeedbackOfTransferFunctions) {
   const ctl::TransferFunction G = ctl::tf({1, 2}, {1, 3, 2, 1}), H = ctl::tf({3}, {1, 4});
-  const ctl::TransferFunction Gb = ctl::tf({2, 1, 5}, {1, 2, 3}), Hb = ctl::tf({0.5, 1}, {1, 1});  // biproper
+  const ctl::TransferFunction Gb = ctl::tf({2, 1, 5}, {1, 2, 3}), Hb = ctl::tf({0.25, 1}, {1, 1});  // biproper, 1 ± Hb(∞)Gb(∞) ≠ 0
   for (int sign : {-1, 1}) {
     expect_same_tf(ctl::ss2tf(ctl::feedback(ctl::tf2ss(G), ctl::tf2ss(H), sign)), ctl::feedback(G, H, sign), 1e-11);
     expect_same_tf(ctl::ss2tf(ctl::feedback(ctl::tf2ss(Gb), ctl::tf2ss(Hb), sign)), ctl::feedback(Gb, Hb, sign), 1e-11);
