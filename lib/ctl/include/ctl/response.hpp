@@ -67,7 +67,9 @@ Eigen::VectorXd default_time_vector(const StateSpace& sys);
 /// recursion x[k+1] = Ax[k] + Bu[k], y[k] = Cx[k] + Du[k] on t(k) = k·Ts (MATLAB's discrete
 /// step, impulse, initial, lsim); a t given for it must be uniform with step Ts and start at a
 /// multiple of Ts (relative 1e-6), ValueError otherwise. DimensionError for inconsistent sizes
-/// or an input index out of range.
+/// or an input index out of range. A static gain (no states), a model with no outputs (y is
+/// N x 0) and, for initial and lsim (u N x 0), a model with no inputs are simulated as any other;
+/// step and impulse of a model with no inputs throw DimensionError (there is no input to apply).
 
 /// Free response y = Ce^{At}x0 from x0 (the first term of (4-2)), MATLAB `initial`. t empty:
 /// default_time_vector of (A, x0, C), the modes that x0 excites.
