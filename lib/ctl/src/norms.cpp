@@ -1,5 +1,7 @@
 #include "ctl/norms.hpp"
 
+#include "ctl/model_frequency.hpp"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -24,18 +26,6 @@ namespace {
 using cd = std::complex<double>;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// G(s) = C(sI - A)⁻¹B + D by one complex LU solve; +Inf entries when sI - A is singular.
-Eigen::MatrixXcd transfer_matrix(const StateSpace& sys, cd s) {
-  const Eigen::Index n = sys.states();
-  Eigen::MatrixXcd G = sys.D.cast<cd>();
-  if (n == 0) return G;
-  const Eigen::MatrixXcd M = s * Eigen::MatrixXcd::Identity(n, n) - sys.A.cast<cd>();
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(M);
-  G += sys.C.cast<cd>() * lu.solve(sys.B.cast<cd>());
-  if (!G.allFinite()) G.setConstant(cd(kInf, 0.0));
-  return G;
-}
 
 /// σ_max(G) (0 for a matrix with no rows or columns, Inf when G is not finite).
 double largest_singular_value(const char* function, const Eigen::MatrixXcd& G) {
@@ -99,7 +89,7 @@ std::vector<double> hamiltonian_crossings(const StateSpace& c, double gamma) {
 HinfNorm continuous_hinf(const StateSpace& c, double tol) {
   auto value_at = [&](double w) {
     return largest_singular_value("hinfnorm", std::isinf(w) ? Eigen::MatrixXcd(c.D.cast<cd>())
-                                                            : transfer_matrix(c, cd(0.0, w)));
+                                                            : freqresp(c, Eigen::VectorXd::Constant(1, w))[0]);
   };
   HinfNorm best{value_at(0.0), 0.0};
   auto try_frequency = [&](double w) {
@@ -163,11 +153,12 @@ SigmaData sigma(const StateSpace& sys, const Eigen::VectorXd& w) {
   check::finite("sigma", "w", w);
   const Eigen::Index k = std::min(sys.inputs(), sys.outputs());
   SigmaData out{w, Eigen::MatrixXd(k, w.size())};
-  for (Eigen::Index i = 0; i < w.size(); ++i) {
+  for (Eigen::Index i = 0; i < w.size(); ++i)
     if (w(i) < 0.0)
       throw ValueError("sigma: w must be >= 0 (got w(" + std::to_string(i) + ") = " + std::to_string(w(i)) + ")");
-    const cd s = sys.is_discrete() ? std::polar(1.0, w(i) * sys.Ts) : cd(0.0, w(i));
-    const Eigen::MatrixXcd G = transfer_matrix(sys, s);
+  const std::vector<Eigen::MatrixXcd> response = freqresp(sys, w);  // z = e^{jωTs} for a discrete sys
+  for (Eigen::Index i = 0; i < w.size(); ++i) {
+    const Eigen::MatrixXcd& G = response[static_cast<std::size_t>(i)];
     if (G.allFinite()) {
       out.sv.col(i) = detail::singular_values("sigma", G);
     } else {
