@@ -274,6 +274,28 @@ TEST(Expm, StiffLowerTriangularDoesNotOverflow) {
   EXPECT_LE(rel_err(E, ref), 4 * kEps);
 }
 
+// A badly scaled similarity D R D⁻¹ of a well-scaled R with a closed-form exponential,
+// R = aI + K with K skew-symmetric (Rodrigues: e^K = I + sin φ/φ K + (1 - cos φ)/φ² K², φ = ‖ω‖),
+// D = diag(1, 2^30, 2^-30): the entries span 1e-9 .. 1e18. The balancing inside expm undoes D
+// exactly (powers of 2), so D⁻¹ e^{DRD⁻¹} D comes out at the rounding level of e^R; without it
+// the extra squarings leave a relative error of 3.4e-12 (measured before the balancing was added).
+TEST(Expm, BalancingUndoesAnExactBadScaling) {
+  const double a = -0.3, w1 = 0.7, w2 = -1.1, w3 = 0.4;
+  MatrixXd K(3, 3);
+  K << 0.0, -w3, w2, w3, 0.0, -w1, -w2, w1, 0.0;
+  const double phi = std::sqrt(w1 * w1 + w2 * w2 + w3 * w3);
+  const MatrixXd ref = std::exp(a) * (MatrixXd::Identity(3, 3) + std::sin(phi) / phi * K +
+                                      (1 - std::cos(phi)) / (phi * phi) * (K * K));
+  const MatrixXd R = a * MatrixXd::Identity(3, 3) + K;
+  const Eigen::Vector3d d(1.0, std::ldexp(1.0, 30), std::ldexp(1.0, -30));
+  const MatrixXd A = d.asDiagonal() * R * d.cwiseInverse().asDiagonal();  // exact
+  const MatrixXd E = ctl::expm(A);
+  ASSERT_TRUE(E.allFinite());
+  const MatrixXd back = d.cwiseInverse().asDiagonal() * E * d.asDiagonal();  // exact
+  EXPECT_LE(rel_err(back, ref), 50 * kEps);
+  EXPECT_LE(rel_err(ctl::expm(R), ref), 50 * kEps);  // the well-scaled route, for comparison
+}
+
 // ---------------------------------------------------------------------------------------------
 // The benchmark collection (Burkardt, Moler-Van Loan, Ward, Al-Mohy-Higham, SciPy issues,
 // SLICOT), copied with its high-precision references into tests/data/expm_cases.json by

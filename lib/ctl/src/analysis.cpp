@@ -10,6 +10,7 @@
 #include "checks.hpp"
 #include "ctl/errors.hpp"
 #include "ctl/polynomial.hpp"
+#include "balancing.hpp"
 #include "lapack_svd.hpp"
 #include "riccati_detail.hpp"
 
@@ -30,51 +31,6 @@ bool all_stable(const Eigen::VectorXcd& p, bool discrete) {
   for (Eigen::Index i = 0; i < p.size(); ++i)
     if (!stable_point(p(i), discrete)) return false;
   return true;
-}
-
-// Exact diagonal balancing of the system matrix [A B; C 0] by powers of 2 acting on the states
-// only: A ← D⁻¹AD, B ← D⁻¹B, C ← CD (Osborne's iteration in the Parlett-Reinsch form of
-// LAPACK xGEBAL, extended to the system matrix as SLICOT TB01ID). Returns diag(D).
-// B or C may have no columns/rows (pure matrix or pair balancing).
-Eigen::VectorXd balance(Eigen::MatrixXd& A, Eigen::MatrixXd& B, Eigen::MatrixXd& C) {
-  const Eigen::Index n = A.rows();
-  Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
-  constexpr double radix = 2.0;
-  constexpr double big = 0x1p400, small = 0x1p-400;  // keep the scaling far from over/underflow
-  bool converged = false;
-  for (int sweep = 0; sweep < 200 && !converged; ++sweep) {
-    converged = true;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      // Off-diagonal 1-norms of column i (A and C) and of row i (A and B).
-      double c = A.col(i).cwiseAbs().sum() - std::abs(A(i, i)) + (C.rows() ? C.col(i).cwiseAbs().sum() : 0.0);
-      double r = A.row(i).cwiseAbs().sum() - std::abs(A(i, i)) + (B.cols() ? B.row(i).cwiseAbs().sum() : 0.0);
-      if (c == 0.0 || r == 0.0) continue;
-      const double s = c + r;
-      double f = 1.0;
-      double g = r / radix;
-      while (c < g && d(i) * f < big) {
-        f *= radix;
-        c *= radix;
-        r /= radix;
-        g /= radix;
-      }
-      g = c / radix;
-      while (g >= r && d(i) * f > small) {
-        f /= radix;
-        c /= radix;
-        g /= radix;
-        r *= radix;
-      }
-      if (c + r >= 0.95 * s) continue;  // no worthwhile reduction of the norm
-      converged = false;
-      d(i) *= f;
-      A.row(i) /= f;
-      A.col(i) *= f;
-      if (B.cols()) B.row(i) /= f;
-      if (C.rows()) C.col(i) *= f;
-    }
-  }
-  return d;
 }
 
 // Absolute rank threshold of the policy in linalg.hpp: max(rows, cols)·eps·σ₁(M).
@@ -130,7 +86,7 @@ double staircase_tolerance(const Eigen::MatrixXd& BA) {
 ControllabilityStaircase staircase(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B_in) {
   const Eigen::Index n = A_in.rows(), m = B_in.cols();
   Eigen::MatrixXd A = A_in, B = B_in, none(0, n);
-  const Eigen::VectorXd d = balance(A, B, none);
+  const Eigen::VectorXd d = detail::balance(A, B, none);
   Eigen::MatrixXd BA(n, m + n);
   BA << B, A;
   ControllabilityStaircase st;
@@ -236,7 +192,7 @@ Eigen::VectorXcd pole(const StateSpace& sys) {
   check::square("pole", "sys.A", sys.A);
   check::finite("pole", "sys.A", sys.A);
   Eigen::MatrixXd A = sys.A, B(A.rows(), 0), C(0, A.rows());
-  balance(A, B, C);
+  detail::balance(A, B, C);
   return sort_roots(detail::eigenvalues("pole", A));
 }
 
@@ -252,7 +208,7 @@ Eigen::VectorXcd zero(const StateSpace& sys) {
   check::model("zero", sys);
   const Eigen::Index n = sys.A.rows();
   Model s{sys.A, sys.B, sys.C, sys.D};
-  balance(s.A, s.B, s.C);
+  detail::balance(s.A, s.B, s.C);
   Eigen::MatrixXd S(n + s.C.rows(), n + s.B.cols());
   S << s.A, s.B, s.C, s.D;
   const double tol = policy_tolerance(S);

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "balancing.hpp"
 #include "checks.hpp"
 #include "ctl/errors.hpp"
 #include "ctl/linalg.hpp"
@@ -438,6 +439,21 @@ MatrixXd expm_al_mohy_higham(const MatrixXd& A, bool upper_triangular) {
   return X;
 }
 
+// e^A = D e^{D⁻¹AD} D⁻¹ with the exact power-of-2 balancing D⁻¹AD of xGEBAL, taken only when it
+// reduces ‖A‖₁ (Higham, Functions of Matrices, 2008, §10.4.3: balancing can raise the norm and
+// lower the accuracy, so the safeguard keeps the unbalanced A then). On entries of widely
+// different scales (Moler's badly scaled 3x3, 1e-8 to 2e10) it lowers the number of squarings
+// and the rounding they amplify. Triangular A stays triangular.
+MatrixXd expm_balanced(const MatrixXd& A, bool upper_triangular) {
+  MatrixXd Ab = A;
+  MatrixXd no_inputs(A.rows(), 0), no_outputs(0, A.cols());
+  const VectorXd d = detail::balance(Ab, no_inputs, no_outputs);
+  if (!(norm1(Ab) < norm1(A))) return expm_al_mohy_higham(A, upper_triangular);
+  MatrixXd E = expm_al_mohy_higham(Ab, upper_triangular);
+  E = d.asDiagonal() * E * d.cwiseInverse().asDiagonal();  // exact: powers of 2
+  return E;
+}
+
 template <typename Derived>
 bool is_upper_triangular(const Eigen::MatrixBase<Derived>& A) {
   for (Index j = 0; j < A.cols(); ++j)
@@ -458,11 +474,11 @@ MatrixXd expm(const MatrixXd& A) {
     E.diagonal() = A.diagonal().array().exp().matrix();
     return E;
   }
-  if (is_upper_triangular(A)) return expm_al_mohy_higham(A, true);
+  if (is_upper_triangular(A)) return expm_balanced(A, true);
   const MatrixXd At = A.transpose();
-  if (is_upper_triangular(At)) return expm_al_mohy_higham(At, true).transpose();  // e^{L} = (e^{Lᵀ})ᵀ
+  if (is_upper_triangular(At)) return expm_balanced(At, true).transpose();  // e^{L} = (e^{Lᵀ})ᵀ
   if (n == 2) return expm_2x2(A);
-  return expm_al_mohy_higham(A, false);
+  return expm_balanced(A, false);
 }
 
 MatrixXd expm_taylor(const MatrixXd& A, int order) {
