@@ -447,6 +447,53 @@ CareSolved refine(const char* fn, const CareSetup& c, const CareCore& core, Refi
   return out;
 }
 
+// Largest n for the refinement with an extended-precision residual (below): its long double
+// products and the extra Schur form of the closed loop cost O(n³) beside the 2n x 2n Schur form
+// of the solve; above this size it is not taken, so that BM_care/100 does not pay for it.
+constexpr Index kExtendedRefineMaxStates = 32;
+
+// Residual A'X + XA - (XBs + Ns) Rs⁻¹ (Bs'X + Ns') + Q of the unreduced equation (original states,
+// inputs scaled by the exact Du) evaluated in long double (64-bit significand on x86-64): its
+// rounding is 2^-11 of that of the double residual, and R enters without the rounded R^(-1/2).
+MatrixXd care_residual_extended(const CareSetup& c, const MatrixXd& A0, const MatrixXd& Q0, const MatrixXd& X) {
+  using MatrixXld = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+  const MatrixXld x = X.cast<long double>(), a = A0.cast<long double>();
+  const MatrixXld w = x * c.Bs.cast<long double>() + c.Ns.cast<long double>();  // XB + N
+  const MatrixXld z = c.Rs.cast<long double>().llt().solve(MatrixXld(w.transpose()));
+  const MatrixXld ax = a.transpose() * x;
+  const MatrixXld res = ax + ax.transpose() - w * z + Q0.cast<long double>();
+  return res.cast<double>();
+}
+
+// Newton refinement with the residual in extended precision (mixed-precision iterative
+// refinement, Higham, Accuracy and Stability of Numerical Algorithms, 2002, §12.1, applied to
+// the Newton-Kleinman correction Ac'Δ + ΔAc = -Res(X)): a double residual at its rounding level
+// says nothing more, a long double one still sees the forward error of X, which the double
+// Newton steps of refine() cannot reduce (CAREX 2.8 at eps = 1e-3: 2.9e-10 → 3e-15; CAREX 2.2
+// with its ill-conditioned R: 1.7e-12 → 3e-15). One step X1 = X + Δ1 is kept only when the next
+// correction, computed with the same Schur form of the closed loop, is at least 8x smaller
+// (‖Δ2‖ ≤ ‖Δ1‖/8: the iteration contracts); near the imaginary axis the correction is
+// rounding noise amplified by the Lyapunov operator (CAREX 2.4, 2.5) and X is left as it was.
+void refine_extended(const char* fn, const CareSetup& c, const MatrixXd& A0, const MatrixXd& Q0, CareSolved& sol) {
+  const CareData& s = c.s;
+  const auto scaled = [&c](const MatrixXd& M) { return MatrixXd(c.d.asDiagonal() * M * c.d.asDiagonal()); };
+  const MatrixXd Y0 = scaled(sol.X);
+  const detail::RealSchurForm closed_loop = detail::real_schur(fn, MatrixXd(s.A - s.Bl * (s.Bl.transpose() * Y0)));
+  if (!(closed_loop.eig.real().maxCoeff() < 0)) return;
+  const auto correction = [&](const MatrixXd& X) {
+    return unscale(c, detail::lyap_schur(fn, closed_loop, -scaled(care_residual_extended(c, A0, Q0, X)), true));
+  };
+  const MatrixXd D1 = correction(sol.X);
+  const MatrixXd X1 = 0.5 * (sol.X + D1 + (sol.X + D1).transpose());
+  const MatrixXd D2 = correction(X1);
+  if (!(D1.allFinite() && D2.norm() <= D1.norm() / 8)) return;
+  const MatrixXd Y1 = scaled(X1);
+  sol.X = X1;
+  sol.residual = unscaled_rel_residual(c, care_residual_matrix(s.A, s.Bl, s.Q, Y1), X1);
+  sol.closed_loop = VectorXcd();  // not known for X1
+  ++sol.steps;
+}
+
 // A sign-function solution is kept only when its closed loop keeps this relative distance
 // (to ‖H‖₁) from the imaginary axis: the forward error of the sign function grows like
 // eps / margin (CAREX 2.4: margin 5e-8 leaves 2e-10, the Schur method 5e-11), the iteration
@@ -510,6 +557,14 @@ CareSolved care_solve(const char* fn, const MatrixXd& A, const MatrixXd& B, cons
   return first;
 }
 
+// The solve of care_solve with the extended-precision refinement for n <= kExtendedRefineMaxStates.
+CareSolved care_solve_refined(const char* fn, const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, CareSetup& c) {
+  CareSolved sol = care_solve(fn, A, B, Q, c);
+  if (A.rows() <= kExtendedRefineMaxStates) refine_extended(fn, c, A, Q, sol);
+  return sol;
+}
+
+
 // Frobenius operator norm of a linear map T on n x n matrices by power iteration on T*T.
 template <typename Op, typename Adj>
 double operator_norm(Index n, Op&& T, Adj&& Tadj) {
@@ -552,7 +607,7 @@ double care_condition(const char* fn, const CareSetup& c, const MatrixXd& X) {
 CareResult care_full(const char* fn, const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
                      const MatrixXd* N) {
   CareSetup c = care_setup(fn, A, B, Q, R, N);
-  const CareSolved sol = care_solve(fn, A, B, Q, c);
+  const CareSolved sol = care_solve_refined(fn, A, B, Q, c);
   CareResult r;
   r.X = sol.X;
   // K = R⁻¹(B'X + N') = Du Rs⁻¹ Du (B'X + N').
@@ -576,7 +631,7 @@ namespace detail {
 Eigen::MatrixXd care_solution(const char* fn, const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q,
                               const MatrixXd& R, const MatrixXd* N, VectorXcd* closed_loop) {
   CareSetup c = care_setup(fn, A, B, Q, R, N);
-  CareSolved sol = care_solve(fn, A, B, Q, c);
+  CareSolved sol = care_solve_refined(fn, A, B, Q, c);
   if (closed_loop) *closed_loop = std::move(sol.closed_loop);
   return std::move(sol.X);
 }

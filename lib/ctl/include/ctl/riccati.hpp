@@ -50,7 +50,12 @@ struct CareResult {
 /// Up to six Newton-Kleinman steps (Kleinman 1968: one Lyapunov solve with the closed loop
 /// each) refine X; a step is taken only while the residual exceeds 4x its componentwise rounding
 /// level, kept only when it lowers the residual, and followed by another only while the residual
-/// drops at least 4x (the Schur solution of CAREX 2.6 at eps = 1e7, error 1e-3, takes four). (A, B) stabilizable is checked by the PBH
+/// drops at least 4x (the Schur solution of CAREX 2.6 at eps = 1e7, error 1e-3, takes four).
+/// For n <= 32, one more Newton step with the residual of the unreduced equation evaluated in
+/// long double (mixed-precision iterative refinement, Higham, Accuracy and Stability of
+/// Numerical Algorithms, 2002, §12.1), kept only when the correction after it is 8x smaller:
+/// it removes the forward error that a residual at double rounding level no longer shows
+/// (CAREX 2.8 at eps = 1e-3: 2.9e-10 → 3.4e-15; CAREX 2.2, κ(R) = 4e8: 1.7e-12 → 2.6e-15). (A, B) stabilizable is checked by the PBH
 /// test (7-6) when the solution fails (a stabilizing solution implies stabilizability).
 ///
 /// Throws DimensionError (sizes), ValueError (NaN/Inf, Q not symmetric, R not symmetric
