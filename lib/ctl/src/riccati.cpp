@@ -690,6 +690,38 @@ DareResidual dare_residual(const MatrixXd& A, const MatrixXd& B, const MatrixXd&
   return r;
 }
 
+// Residual A'XA - X - F'(R + B'XB)⁻¹F + Q, F = B'XA + N', evaluated in long double (as
+// care_residual_extended).
+MatrixXd dare_residual_extended(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
+                                const MatrixXd& N, const MatrixXd& X) {
+  using MatrixXld = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+  const MatrixXld a = A.cast<long double>(), b = B.cast<long double>(), x = X.cast<long double>();
+  const MatrixXld xb = x * b;
+  const MatrixXld f = xb.transpose() * a + N.transpose().cast<long double>();
+  const MatrixXld S = R.cast<long double>() + b.transpose() * xb;
+  const MatrixXld res = a.transpose() * x * a - x - f.transpose() * S.ldlt().solve(f) + Q.cast<long double>();
+  return res.cast<double>();
+}
+
+// The extended-precision Newton (Hewer) step of refine_extended for the DARE: Ac'ΔAc - Δ + Res = 0
+// with Res in long double, kept only when the next correction is 8x smaller (DAREX-style
+// scipy_dare_11_lu_lin: 2.6e-12 → 6.5e-16).
+void refine_extended_dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
+                          const MatrixXd& N, const MatrixXd& K, MatrixXd& X, int& steps) {
+  const MatrixXd Ac_t = (A - B * K).transpose();
+  MatrixXd D1, D2, X1;
+  try {
+    D1 = dlyap(Ac_t, dare_residual_extended(A, B, Q, R, N, X));
+    X1 = 0.5 * (X + D1 + (X + D1).transpose());
+    D2 = dlyap(Ac_t, dare_residual_extended(A, B, Q, R, N, X1));
+  } catch (const StructureError&) {
+    return;
+  }
+  if (!(D1.allFinite() && D2.norm() <= D1.norm() / 8)) return;
+  X = X1;
+  ++steps;
+}
+
 // Stabilising DARE solution from the ordered QZ form of the compressed extended symplectic
 // pencil (z = [x; p; u], p = Xx) in the state scaling x = D x̃ (Ã = D⁻¹AD, B̃ = D⁻¹B, Q̃ = DQD,
 // Ñ = DN, X̃ = DXD):
@@ -780,6 +812,11 @@ DareResult dare_full(const char* fn, const MatrixXd& A, const MatrixXd& B, const
     res = rn;
     ++out.refinement_steps;
     if (!converging) break;
+  }
+  if (n <= kExtendedRefineMaxStates) {
+    const int before = out.refinement_steps;
+    refine_extended_dare(A, B, Q, R, N, res.K, out.X, out.refinement_steps);
+    if (out.refinement_steps != before) res = dare_residual(A, B, Q, R, N, out.X);
   }
   out.K = res.K;
   out.residual = res.rel;

@@ -99,7 +99,9 @@ struct DareResult {
 /// Method: the compressed extended symplectic pencil [A 0 B; Q -I N; N' 0 R] - λ[I 0 0; 0 -A' 0;
 /// 0 -B' 0] (Van Dooren 1981), QZ ordered by LAPACK dgges with the eigenvalues inside the unit
 /// circle first, X = Z21 Z11⁻¹ (LU solve), symmetrized, then up to two Newton (Hewer 1971) steps
-/// with dlyap kept when they lower the residual. R may be singular (R ⪰ 0) as long as R + B'XB is
+/// with dlyap kept when they lower the residual, and for n <= 32 one with the residual in long
+/// double, kept when the correction after it is 8x smaller (as care; scipy_dare_11_lu_lin:
+/// 2.6e-12 → 6.5e-16). R may be singular (R ⪰ 0) as long as R + B'XB is
 /// positive definite. Throws DimensionError, ValueError (NaN/Inf, Q or R not symmetric, R not
 /// positive semidefinite), StructureError when (A, B) is not stabilizable or the pencil has
 /// eigenvalues on the unit circle ("dare: no stabilizing solution (...)").
