@@ -50,7 +50,12 @@ struct CareResult {
 /// Up to six Newton-Kleinman steps (Kleinman 1968: one Lyapunov solve with the closed loop
 /// each) refine X; a step is taken only while the residual exceeds 4x its componentwise rounding
 /// level, kept only when it lowers the residual, and followed by another only while the residual
-/// drops at least 4x (the Schur solution of CAREX 2.6 at eps = 1e7, error 1e-3, takes four). (A, B) stabilizable is checked by the PBH
+/// drops at least 4x (the Schur solution of CAREX 2.6 at eps = 1e7, error 1e-3, takes four).
+/// For n <= 32, one more Newton step with the residual of the unreduced equation evaluated in
+/// long double (mixed-precision iterative refinement, Higham, Accuracy and Stability of
+/// Numerical Algorithms, 2002, §12.1), kept only when the correction after it is 8x smaller:
+/// it removes the forward error that a residual at double rounding level no longer shows
+/// (CAREX 2.8 at eps = 1e-3: 2.9e-10 → 3.4e-15; CAREX 2.2, κ(R) = 4e8: 1.7e-12 → 2.6e-15). (A, B) stabilizable is checked by the PBH
 /// test (7-6) when the solution fails (a stabilizing solution implies stabilizability).
 ///
 /// Throws DimensionError (sizes), ValueError (NaN/Inf, Q not symmetric, R not symmetric
@@ -94,7 +99,9 @@ struct DareResult {
 /// Method: the compressed extended symplectic pencil [A 0 B; Q -I N; N' 0 R] - λ[I 0 0; 0 -A' 0;
 /// 0 -B' 0] (Van Dooren 1981), QZ ordered by LAPACK dgges with the eigenvalues inside the unit
 /// circle first, X = Z21 Z11⁻¹ (LU solve), symmetrized, then up to two Newton (Hewer 1971) steps
-/// with dlyap kept when they lower the residual. R may be singular (R ⪰ 0) as long as R + B'XB is
+/// with dlyap kept when they lower the residual, and for n <= 32 one with the residual in long
+/// double, kept when the correction after it is 8x smaller (as care; scipy_dare_11_lu_lin:
+/// 2.6e-12 → 6.5e-16). R may be singular (R ⪰ 0) as long as R + B'XB is
 /// positive definite. Throws DimensionError, ValueError (NaN/Inf, Q or R not symmetric, R not
 /// positive semidefinite), StructureError when (A, B) is not stabilizable or the pencil has
 /// eigenvalues on the unit circle ("dare: no stabilizing solution (...)").
