@@ -42,6 +42,7 @@ _CJK_FAMILIES = ("Noto Sans CJK JP", "IPAexGothic", "IPAGothic", "TakaoGothic")
 
 
 def _use_cjk_font():
+    """The CJK family found (None when there is none)."""
     manager = matplotlib.font_manager.fontManager
     for attempt in range(2):
         for family in _CJK_FAMILIES:
@@ -49,14 +50,14 @@ def _use_cjk_font():
                 # Latin text and digits in matplotlib's own font, Japanese glyphs from the CJK one
                 # (per-glyph fallback, matplotlib >= 3.6; older versions use the first family).
                 plt.rcParams["font.family"] = ["DejaVu Sans", family]
-                return
+                return family
         if attempt == 0:
             for path in _CJK_FILES:
                 if os.path.exists(path):
                     manager.addfont(path)
 
 
-_use_cjk_font()
+_CJK_FAMILY = _use_cjk_font()
 # Letters inside $...$ (the accents typeset below) in the labels' upright font, not math italic.
 plt.rcParams["mathtext.default"] = "regular"
 
@@ -96,6 +97,18 @@ def typeset(text):
             out.append(text[i:j].replace("$", "\\$"))
         i = j
     return "".join(out)
+
+
+def _cjk_first_around_math(fig):
+    """A text with a mathtext accent is drawn by mathtext, which renders the characters around the
+    math in the first font family alone (no per-glyph fallback): Japanese there became empty boxes.
+    Such a text that has Japanese in it takes the CJK family first."""
+    if not _CJK_FAMILY:
+        return
+    for t in fig.findobj(matplotlib.text.Text):
+        text = t.get_text()
+        if "$" in text and any(unicodedata.east_asian_width(c) in "WF" for c in text):
+            t.set_fontfamily([_CJK_FAMILY, "DejaVu Sans"])
 
 
 def values(v):
@@ -140,6 +153,7 @@ def draw(fig_data):
         if any(s.get("label") for s in a.get("series", [])):
             ax.legend(fontsize=8)
     fig.suptitle(typeset(fig_data.get("title", "")))
+    _cjk_first_around_math(fig)
     fig.tight_layout()
     return fig
 

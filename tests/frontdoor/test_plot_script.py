@@ -84,6 +84,22 @@ class Draw(unittest.TestCase):
         self.assertEqual(self.ax.get_ylim(), (-1.0, 2.0))  # the spike to 50 clipped, as the file says
 
 
+class JapaneseAroundMath(unittest.TestCase):
+    """A label with an accent and Japanese (--lang ja: "e = x - x̂、極 -1"): mathtext draws the text
+    around the math in the first font family only, so the label must take the CJK family first
+    (the Japanese otherwise became empty boxes); a label without Japanese keeps matplotlib's font."""
+
+    def test_cjk_family_first_only_where_needed(self):
+        if not plot._CJK_FAMILY:
+            self.fail("no CJK font installed: ./workbench installs fonts-ipafont-gothic")
+        fig = plot.draw({"title": "e = x - x̂、極 -1", "axes": [{"title": "x̂ (estimate)", "series": []}]})
+        try:
+            self.assertEqual(fig._suptitle.get_fontfamily()[0], plot._CJK_FAMILY)
+            self.assertEqual(fig.axes[0].title.get_fontfamily()[0], "DejaVu Sans")
+        finally:
+            plot.plt.close(fig)
+
+
 class OnlyChanged(unittest.TestCase):
     def test_only_figures_newer_than_their_image_are_drawn_again(self):
         with tempfile.TemporaryDirectory() as tmp:
