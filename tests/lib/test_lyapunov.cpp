@@ -120,6 +120,21 @@ TEST(DiscreteLyapunov, ClosedFormsAndResidual) {
   EXPECT_NEAR(ctl::gram(sd, ctl::GramType::Controllability)(0, 0), 4.0 / 3.0, 4 * kEps);
 }
 
+TEST(DiscreteLyapunov, ATinyEigenvaluePairOfALargeMatrixIsSolvable) {
+  // λ = 0.5 and 1e-30 with ‖A‖ = 1e9: no product λᵢλⱼ is near 1 (0.25, 5e-31, 1e-60), but a tolerance
+  // of eps·‖A‖² for every pair (22) refused it as "λμ = 1". X by the Kronecker form, exactly:
+  // x22 = 1/(1 - λ2²), x12 = (a12 λ2 x22)/(1 - λ1 λ2), x11 = (1 + a12² x22 + 2 λ1 a12 x12)/(1 - λ1²).
+  MatrixXd A(2, 2);
+  A << 0.5, 1e9, 0.0, 1e-30;
+  const MatrixXd Q = MatrixXd::Identity(2, 2);
+  const MatrixXd X = ctl::dlyap(A, Q);
+  const double x22 = 1.0 / (1.0 - 1e-60), x12 = 1e9 * 1e-30 * x22 / (1.0 - 0.5e-30),
+               x11 = (1.0 + 1e18 * x22 + 2 * 0.5 * 1e9 * x12) / (1.0 - 0.25);
+  EXPECT_NEAR(X(0, 0), x11, 1e-12 * x11);
+  EXPECT_NEAR(X(1, 1), x22, 1e-12);
+  EXPECT_LT((A * X * A.transpose() - X + Q).norm() / (X.norm() * (1 + A.squaredNorm())), 1e-15);
+}
+
 TEST(Lyapunov, ErrorPaths) {
   const MatrixXd I2 = MatrixXd::Identity(2, 2);
   MatrixXd A(2, 2);

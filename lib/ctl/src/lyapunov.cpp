@@ -186,15 +186,19 @@ Eigen::MatrixXd dlyap(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q) {
   const Eigen::MatrixXcd& T = schur.matrixT();
   const Eigen::MatrixXcd& U = schur.matrixU();
   const Eigen::VectorXcd lam = T.diagonal();
-  // Unique solvability: λᵢ λⱼ ≠ 1.
-  double gap = std::numeric_limits<double>::infinity();
+  // Unique solvability: λᵢ λⱼ ≠ 1, within what rounding leaves of the product: each computed
+  // eigenvalue is off by about eps·‖T‖, so λᵢλⱼ by eps·‖T‖·(|λᵢ| + |λⱼ|) (a tolerance of
+  // eps·‖T‖² for every pair refused a tiny pair, λμ ≈ 0, of a large A).
+  double worst = 0.0;  // the largest |λᵢλⱼ - 1|⁻¹·tolerance
   Eigen::Index gi = 0, gj = 0;
+  const double tnorm = T.norm();
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = 0; j < n; ++j) {
-      const double d = std::abs(lam(i) * lam(j) - 1.0);
-      if (d < gap) gap = d, gi = i, gj = j;
+      const double tol = 100 * kEps * std::max(1.0, tnorm * (std::abs(lam(i)) + std::abs(lam(j))));
+      const double ratio = tol / std::abs(lam(i) * lam(j) - 1.0);
+      if (ratio > worst) worst = ratio, gi = i, gj = j;
     }
-  if (gap <= 100 * kEps * std::max(1.0, T.norm() * T.norm()))
+  if (worst >= 1.0)
     throw StructureError("dlyap: A has eigenvalues λ, μ with λμ = 1 (λ = " + detail::complex_str(lam(gi)) +
                          ", μ = " + detail::complex_str(lam(gj)) + "): the solution is not unique");
   const Eigen::MatrixXcd C = U.adjoint() * Q.cast<std::complex<double>>() * U;
