@@ -126,9 +126,14 @@ if(CTL_BUILD_PROGRAMS AND TARGET ex08_items)
   add_test(NAME exercise.student_size_mismatch COMMAND ex08_student_mistake --item 2)
   set_tests_properties(exercise.student_size_mismatch PROPERTIES LABELS exercise
                        PASS_REGULAR_EXPRESSION "error: size mismatch or index out of range: Eigen checked `[^`]*rows")
+  # Under the sanitizers UBSan stops the null member access first, and names the line itself.
+  if(CTL_SANITIZE)
+    set(crash_report "student_mistake/ex08.cpp:[0-9]+:[0-9]+: runtime error: member access within null pointer")
+  else()
+    set(crash_report "ex08[_a-z]*: item 3 \\(演習8-3\\) crashed: [^\n]*\n  at [^\n]*student_mistake/ex08.cpp:[0-9]+")
+  endif()
   add_test(NAME exercise.student_crash COMMAND bash -c "$<TARGET_FILE:ex08_student_mistake> --item 3 2>&1; true")
-  set_tests_properties(exercise.student_crash PROPERTIES LABELS exercise
-                       PASS_REGULAR_EXPRESSION "ex08[_a-z]*: item 3 \\(演習8-3\\) crashed: [^\n]*\n  at [^\n]*student_mistake/ex08.cpp:[0-9]+")
+  set_tests_properties(exercise.student_crash PROPERTIES LABELS exercise PASS_REGULAR_EXPRESSION "${crash_report}")
 endif()
 
 # The fuzz targets' corpus and reproducers replayed (the fuzzing itself: ./workbench fuzz, tests/fuzz).

@@ -122,7 +122,9 @@ StateSpace feedback(const StateSpace& sys1, const StateSpace& sys2, int sign) {
   MatrixXd Cx(p, n1 + n2);
   Cx.leftCols(n1) = sys1.C;
   Cx.rightCols(n2) = s * sys1.D * sys2.C;
-  const MatrixXd Cy = lu.solve(Cx), Dy = lu.solve(sys1.D);
+  // (Eigen's triangular solve reads the data of an empty right-hand side: skip those.)
+  auto solve = [&lu](const MatrixXd& rhs) { return rhs.size() == 0 ? rhs : MatrixXd(lu.solve(rhs)); };
+  const MatrixXd Cy = solve(Cx), Dy = solve(sys1.D);
   // u1 = (s·D2·Cy + [0 s·C2])·x + (I + s·D2·Dy)·u.
   MatrixXd Cu = s * sys2.D * Cy;
   Cu.rightCols(n2) += s * sys2.C;

@@ -54,7 +54,7 @@ std::vector<Eigen::MatrixXcd> freqresp(const StateSpace& sys, const Eigen::Vecto
   check::model("freqresp", sys);
   check::finite("freqresp", "w", w);
   std::vector<Eigen::MatrixXcd> out(static_cast<std::size_t>(w.size()), sys.D.cast<cd>());
-  if (sys.states() == 0) return out;
+  if (sys.states() == 0 || sys.inputs() == 0) return out;  // D at every ω (no solve with an empty right-hand side)
   const Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(sys.A);
   const Eigen::MatrixXd H = hd.matrixH(), Q = hd.matrixQ();
   const Eigen::MatrixXcd QtB = (Q.transpose() * sys.B).cast<cd>(), CQ = (sys.C * Q).cast<cd>();
@@ -66,7 +66,7 @@ std::vector<Eigen::MatrixXcd> freqresp(const StateSpace& sys, const Eigen::Vecto
 Eigen::MatrixXd dcgain(const StateSpace& sys) {
   check::model("dcgain", sys);
   const Eigen::Index n = sys.states();
-  if (n == 0) return sys.D;
+  if (n == 0 || sys.inputs() == 0) return sys.D;  // no solve with an empty right-hand side
   // G(0) = D + C(0·I - A)⁻¹B; discrete G(1) = D + C(I - A)⁻¹B.
   Eigen::MatrixXd M = -sys.A;
   if (sys.is_discrete()) M.diagonal().array() += 1.0;
