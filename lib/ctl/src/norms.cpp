@@ -24,7 +24,6 @@ namespace ctl {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// σ_max(G) (0 for a matrix with no rows or columns, Inf when G is not finite).
