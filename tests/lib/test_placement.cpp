@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -129,6 +131,62 @@ TEST(Placement, IntegratorChains) {
       EXPECT_LE(std::abs(Ka(0, j) - K_exact(0, j)), n * kEps * K_exact(0, j)) << n << " " << j;
     }
     EXPECT_LT(r.charpoly_error, 1e-13) << n;
+  }
+}
+
+// A real pole repeated more often than rank B = r: the closed loop gets r Jordan chains of equal
+// length (the smallest blocks possible: at most r eigenvectors exist). For λ repeated k times
+// with r = 2 the Jordan structure is checked exactly: rank(F − λI) = n − 2 and (F − λI)^⌈k/2⌉
+// annihilates the generalised eigenspace (the product with the other poles' factors is 0).
+// Cases: the SLICOT SB01DD example (4-fold −1), and seeded random 5 x 5 pairs with −1 three
+// times beside −2, −3 (chains 2 + 1) and −2 four times beside −1 (chains 2 + 2).
+TEST(Placement, RepeatedBeyondRankGivesEqualJordanChains) {
+  struct Case {
+    MatrixXd A, B;
+    VectorXcd poles;
+    double lambda;
+    int longest;
+  };
+  std::vector<Case> cases;
+  MatrixXd A(4, 4), B(4, 2);
+  A << -1, 0, 2, -3, 1, -4, 3, -1, 0, 2, 4, -5, 0, 0, -1, -2;
+  B << 1, 0, 0, 0, 0, 0, 0, 1;
+  cases.push_back({A, B, VectorXcd::Constant(4, -1.0), -1.0, 2});
+  std::mt19937_64 rng(2026);
+  std::normal_distribution<double> normal;
+  auto random = [&](Eigen::Index r, Eigen::Index c) {
+    MatrixXd M(r, c);
+    for (Eigen::Index i = 0; i < M.size(); ++i) M(i) = normal(rng);
+    return M;
+  };
+  cases.push_back({random(5, 5), random(5, 2), real_poles({-1.0, -1.0, -1.0, -2.0, -3.0}), -1.0, 2});
+  cases.push_back({random(5, 5), random(5, 2), real_poles({-2.0, -2.0, -2.0, -2.0, -1.0}), -2.0, 2});
+  for (const Case& c : cases) {
+    const Eigen::Index n = c.A.rows();
+    const ctl::PlaceResult r = ctl::place_checked(c.A, c.B, c.poles);
+    EXPECT_EQ(r.method, "multi-input Jordan chains");
+    const MatrixXd F = c.A - c.B * r.K, I = MatrixXd::Identity(n, n);
+    const MatrixXd N = F - c.lambda * I;
+    const double scale = F.norm();
+    // Two chains: rank(F − λI) = n − 2 (two singular values at rounding level, the next not).
+    const VectorXd sv = N.jacobiSvd().singularValues();
+    EXPECT_LT(sv(n - 1), 1e-12 * scale);
+    EXPECT_LT(sv(n - 2), 1e-12 * scale);
+    EXPECT_GT(sv(n - 3), 1e-3 * scale);
+    // (F − λI)^longest times the other poles' factors vanishes (each factor scaled to norm 1;
+    // with a single chain for λ the product would be of order 1).
+    MatrixXd P = I;
+    for (int t = 0; t < c.longest; ++t) P = (P * N / N.norm()).eval();
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (c.poles(i).real() != c.lambda) {
+        const MatrixXd Fi = F - c.poles(i).real() * I;
+        P = (P * Fi / Fi.norm()).eval();
+      }
+    std::printf("Jordan chains: sv %.1e %.1e %.1e (x |F|), product %.1e, pole error %.1e\n", sv(n - 1) / scale,
+                sv(n - 2) / scale, sv(n - 3) / scale, P.norm(), ctl_test::pole_error_hp(c.A, c.B, r.K, c.poles));
+    EXPECT_LT(P.norm(), 1e-12);
+    // Blocks of size 2: the rounding moves the pole by ~√u, far less than u^(1/4) of one 4 x 4 block.
+    EXPECT_LT(ctl_test::pole_error_hp(c.A, c.B, r.K, c.poles), 1e-6);
   }
 }
 
@@ -304,6 +362,48 @@ TEST_P(PlaceBenchmark, AsAccurateAsTheBetterPeer) {
   } else {
     EXPECT_EQ((ctl::place(A, B, p) - r.K).norm(), 0.0) << name;
   }
+}
+
+// The pole errors of K with each entry moved by -1, 0 or +1 ulp (seeded), sorted: how far the
+// measure moves under rounding alone.
+std::vector<double> one_ulp_spread(const MatrixXd& A, const MatrixXd& B, const MatrixXd& K, const VectorXcd& p,
+                                   int samples, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<double> errors;
+  for (int s = 0; s < samples; ++s) {
+    MatrixXd Kp = K;
+    for (Eigen::Index i = 0; i < Kp.size(); ++i) {
+      const int step = static_cast<int>(rng() % 3) - 1;
+      if (step != 0) Kp(i) = std::nextafter(Kp(i), step > 0 ? INFINITY : -INFINITY);
+    }
+    errors.push_back(ctl_test::pole_error_hp(A, B, Kp, p));
+  }
+  std::sort(errors.begin(), errors.end());
+  return errors;
+}
+
+// Known limits at the rounding floor (status "inherent" with a rounding_spread): the peer's own
+// gain, moved by at most one ulp per entry, spreads its pole error over the stored range, and ours
+// lies inside it. The stored range is reproduced (same seed), so the table's figures stay true.
+TEST(PlaceRoundingFloor, OursIsWithinTheBetterPeersOwnRoundingSpread) {
+  int checked = 0;
+  for (const auto& l : ctl_test::known_limits()) {
+    if (l.at("family") != "place" || !l.contains("rounding_spread")) continue;
+    const std::string name = l.at("case");
+    const nlohmann::json& c = ctl_test::benchmark_case("place", name);
+    const nlohmann::json& spread = l.at("rounding_spread");
+    const MatrixXd A = ctl_test::mat(c["A"]), B = ctl_test::mat(c["B"]);
+    const VectorXcd p = case_poles(c);
+    const MatrixXd K_peer = ctl_test::mat(c[spread.at("gain").get<std::string>()]["K"]);
+    const std::vector<double> e =
+        one_ulp_spread(A, B, K_peer, p, spread.at("samples").get<int>(), spread.at("seed").get<unsigned>());
+    EXPECT_NEAR(e.front(), spread.at("min").get<double>(), 0.05 * spread.at("min").get<double>()) << name;
+    EXPECT_NEAR(e.back(), spread.at("max").get<double>(), 0.05 * spread.at("max").get<double>()) << name;
+    const double ours = ctl_test::pole_error_hp(A, B, ctl::place_checked(A, B, p).K, p);
+    EXPECT_LE(ours, e.back()) << name << ": outside the peer's rounding spread";
+    ++checked;
+  }
+  EXPECT_GE(checked, 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Collection, PlaceBenchmark, ::testing::ValuesIn(ctl_test::benchmark_case_names("place")),

@@ -302,6 +302,42 @@ double pole_backward_error(const MatrixXd& F, const VectorXcd& poles) {
   return worst;
 }
 
+// max over the desired poles p of |p_got - p| / max(|p|, 1), each desired pole in turn taking the
+// nearest unused computed one (greedy matching).
+template <class Vec>
+double matched_pole_error(const Vec& got, const VectorXcd& poles) {
+  const Index n = poles.size();
+  std::vector<bool> used(static_cast<size_t>(n), false);
+  double worst = 0.0;
+  for (Index i = 0; i < n; ++i) {
+    Index best = 0;
+    double dist = std::numeric_limits<double>::infinity();
+    for (Index j = 0; j < n; ++j) {
+      const double dj = static_cast<double>(std::abs(got(j) - std::complex<typename Vec::Scalar::value_type>(poles(i))));
+      if (!used[static_cast<size_t>(j)] && dj < dist) {
+        dist = dj;
+        best = j;
+      }
+    }
+    used[static_cast<size_t>(best)] = true;
+    worst = std::max(worst, dist / std::max(1.0, std::abs(poles(i))));
+  }
+  return worst;
+}
+
+// The pole error of the closed loop as a user forms it, fl(A - BK) in double, with its
+// eigenvalues computed in long double (64-bit mantissa, on the exactly balanced matrix): the
+// double eigenvalues of verify() carry an error of the size of the rounding of A - BK itself, so
+// they cannot tell two gains apart at that level.
+double pole_error_extended(const MatrixXd& A, const MatrixXd& B, const MatrixXd& K, const VectorXcd& poles) {
+  using MatrixXld = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+  MatrixXd F = A - B * K;
+  balance_matrix(F);
+  const Eigen::EigenSolver<MatrixXld> es(F.cast<long double>(), false);
+  if (es.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
+  return matched_pole_error(es.eigenvalues(), poles);
+}
+
 void verify(PlaceResult& res, const MatrixXd& A, const MatrixXd& B, const VectorXcd& poles) {
   const Index n = A.rows();
   MatrixXd F = A - B * res.K;
@@ -311,20 +347,7 @@ void verify(PlaceResult& res, const MatrixXd& A, const MatrixXd& B, const Vector
   if (es.info() != Eigen::Success) throw ConvergenceError("place: the verification eigenvalue iteration failed");
   const VectorXcd got = es.eigenvalues();
   res.poles = sort_roots(got);
-  // Greedy nearest matching of the desired poles to the computed ones.
-  std::vector<bool> used(static_cast<size_t>(n), false);
-  res.pole_error = 0.0;
-  for (Index i = 0; i < n; ++i) {
-    Index best = 0;
-    double dist = std::numeric_limits<double>::infinity();
-    for (Index j = 0; j < n; ++j)
-      if (!used[static_cast<size_t>(j)] && std::abs(got(j) - poles(i)) < dist) {
-        dist = std::abs(got(j) - poles(i));
-        best = j;
-      }
-    used[static_cast<size_t>(best)] = true;
-    res.pole_error = std::max(res.pole_error, dist / std::max(1.0, std::abs(poles(i))));
-  }
+  res.pole_error = matched_pole_error(got, poles);
   // Characteristic polynomial of A - BK against the desired one, coefficient by coefficient,
   // relative to the coefficients of ∏(s + max(|pᵢ|, 1)) (positive, they bound |c_k|; the floor 1
   // matches the relative pole error and keeps poles near 0 from dividing by ~0).
@@ -382,8 +405,8 @@ MatrixXcd admissible_subspace(const MatrixXd& A, const MatrixXd& U1, cd lambda, 
   return Q.rightCols(r);
 }
 
-// Unit vector orthogonal to all columns of X except column j.
-VectorXcd complement_vector(const MatrixXcd& X, Index j) {
+// Unit vector orthogonal to all columns of X except column j (by a QR of the others).
+VectorXcd complement_by_qr(const MatrixXcd& X, Index j) {
   const Index n = X.rows();
   MatrixXcd Y(n, n - 1);
   Y << X.leftCols(j), X.rightCols(n - 1 - j);
@@ -392,19 +415,71 @@ VectorXcd complement_vector(const MatrixXcd& X, Index j) {
   return Q.col(n - 1);
 }
 
-// Real orthonormal basis (n x 2) of the orthogonal complement of all columns of X except j and
-// j+1 (a conjugate pair): that span is conjugation invariant, so its complement is spanned by
-// the real and imaginary parts of any complex basis of it.
-MatrixXd real_complement_pair(const MatrixXcd& X, Index j) {
-  const Index n = X.rows();
-  MatrixXcd Y(n, n - 2);
-  Y << X.leftCols(j), X.rightCols(n - 2 - j);
-  Eigen::HouseholderQR<MatrixXcd> qr(Y);
-  const MatrixXcd Q = qr.householderQ();
-  MatrixXd W(n, 4);
-  W << Q.col(n - 2).real(), Q.col(n - 2).imag(), Q.col(n - 1).real(), Q.col(n - 1).imag();
-  return detail::svd("place", W, detail::SingularVectors::thin_u).U.leftCols(2);
-}
+// The sweeps need, for each column j, the complement of the other columns: row j of X⁻¹ is
+// orthogonal to every column but the j-th, so X⁻¹ is kept (inverted once per sweep, then
+// Sherman-Morrison updates, O(n²) per changed column instead of a QR of the other columns).
+// While X is nearly singular (reciprocal condition below 1e-10, e.g. a start whose columns
+// coincide), the complements come from QRs of the other columns instead.
+class EigenvectorMatrix {
+ public:
+  explicit EigenvectorMatrix(MatrixXcd X) : X_(std::move(X)) { refresh(); }
+  const MatrixXcd& X() const { return X_; }
+  double abs_det() const { return abs_det_; }
+
+  // Unit vector orthogonal to all columns but j.
+  VectorXcd complement(Index j) const {
+    return singular_ ? complement_by_qr(X_, j) : VectorXcd(Xinv_.row(j).adjoint().normalized());
+  }
+
+  // Real basis (n x 2) of the complement of all columns but the pair j, j+1: that span is
+  // conjugation invariant, so it is spanned by the real and imaginary parts of a complex basis
+  // (rows j and j+1 of X⁻¹ are conjugates, as the columns are: one of them suffices).
+  MatrixXd pair_complement(Index j) const {
+    const Index n = X_.rows();
+    if (!singular_) {
+      const VectorXcd y = complement(j);
+      MatrixXd Y(n, 2);
+      Y << y.real(), y.imag();
+      return Y;
+    }
+    MatrixXcd Y(n, n - 2);
+    Y << X_.leftCols(j), X_.rightCols(n - 2 - j);
+    Eigen::HouseholderQR<MatrixXcd> qr(Y);
+    const MatrixXcd Q = qr.householderQ();
+    MatrixXd W(n, 4);
+    W << Q.col(n - 2).real(), Q.col(n - 2).imag(), Q.col(n - 1).real(), Q.col(n - 1).imag();
+    return detail::svd("place", W, detail::SingularVectors::thin_u).U.leftCols(2);
+  }
+
+  void set_column(Index j, const VectorXcd& x) {
+    X_.col(j) = x;
+    if (singular_) return;
+    const VectorXcd v = Xinv_ * x;  // X⁻¹ x_new; (X⁻¹ x_old)_j = 1
+    if (!(std::abs(v(j)) > 1e-8)) {  // nearly singular update: invert afresh
+      refresh();
+      return;
+    }
+    VectorXcd u = v;
+    u(j) -= 1.0;
+    const Eigen::RowVectorXcd row = Xinv_.row(j) / v(j);
+    Xinv_.noalias() -= u * row;
+    if (!Xinv_.allFinite()) refresh();
+  }
+
+  // X⁻¹ and |det X| from a fresh LU (once per sweep, to stop the updates from drifting).
+  void refresh() {
+    const Eigen::PartialPivLU<MatrixXcd> lu(X_);
+    abs_det_ = std::abs(lu.determinant());
+    singular_ = !(lu.rcond() > 1e-10);
+    if (!singular_) Xinv_ = lu.inverse();
+    if (!Xinv_.allFinite()) singular_ = true;
+  }
+
+ private:
+  MatrixXcd X_, Xinv_;
+  double abs_det_ = 0.0;
+  bool singular_ = true;
+};
 
 // Best eigenvector x = Sw (unit w) for a conjugate pair given the other columns: with Y the real
 // basis above and a = YᵀSw, |det X| is proportional to |det[a, ā]| = 2|Im(a₁ā₂)| = 2|wᴴHw| with
@@ -420,66 +495,139 @@ VectorXcd best_pair_vector(const MatrixXcd& S, const MatrixXd& Y) {
   return S * es.eigenvectors().col(k);
 }
 
-double abs_det(const MatrixXcd& X) { return std::abs(X.partialPivLu().determinant()); }
+// Square B: any closed loop is reachable, X = I in real form (a pair takes (e_j ± i e_{j+1})/√2).
+MatrixXcd square_input_start(const VectorXcd& poles) {
+  const Index n = poles.size();
+  MatrixXcd X = MatrixXcd::Identity(n, n);
+  for (Index j = 0; j < n; ++j)
+    if (poles(j).imag() > 0.0) {
+      X.col(j) = (VectorXcd::Unit(n, j) + cd(0.0, 1.0) * VectorXcd::Unit(n, j + 1)) / std::sqrt(2.0);
+      X.col(j + 1) = X.col(j).conjugate();
+      ++j;
+    }
+  return X;
+}
 
-PlaceResult knv(const MatrixXd& A, const MatrixXd& U0, const MatrixXd& U1, const MatrixXd& Z,
-                const VectorXcd& poles) {
-  const Index n = A.rows(), r = U0.cols();
-  PlaceResult res;
-  res.method = "robust (KNV method 0)";
-  // Poles of the same value share Sⱼ and take different starting columns of it.
-  std::vector<MatrixXcd> S(static_cast<size_t>(n));
+// The unit vector of span(basis) (orthonormal columns) farthest from the columns chosen so far
+// (P the projector onto their orthogonal complement: basis·w with w the top eigenvector of
+// basisᴴ P basis). For a conjugate pair (pair = true), of w = v₁, v₂, (v₁ ± i v₂)/√2 (v₁, v₂ the
+// top two such eigenvectors) the one with the largest area ‖Px‖⁴ − |xᵀPx|² of [Px, Px̄]: x and x̄
+// must be independent too, which a nearly real x (the subspace of a pole near the real axis) is
+// not. A real vector is returned real.
+VectorXcd farthest_vector(const MatrixXcd& basis, const MatrixXcd& chosen, bool pair) {
+  const Index n = basis.rows(), d = basis.cols();
+  MatrixXcd P = MatrixXcd::Identity(n, n);
+  if (chosen.cols() > 0) {
+    const Eigen::HouseholderQR<MatrixXcd> qr(chosen);
+    const MatrixXcd Q = MatrixXcd(qr.householderQ()).leftCols(chosen.cols());
+    P -= Q * Q.adjoint();
+  }
+  const Eigen::SelfAdjointEigenSolver<MatrixXcd> es(basis.adjoint() * P * basis);
+  const VectorXcd v1 = es.eigenvectors().col(d - 1);
+  if (!pair) {
+    VectorXcd x = basis * v1;
+    Index im = 0;
+    x.cwiseAbs().maxCoeff(&im);
+    return (x * (std::conj(x(im)) / std::abs(x(im)))).real().normalized().cast<cd>();
+  }
+  std::vector<VectorXcd> candidates{v1};
+  if (d >= 2) {
+    const VectorXcd v2 = es.eigenvectors().col(d - 2);
+    candidates.push_back(v2);
+    candidates.push_back((v1 + cd(0.0, 1.0) * v2) / std::sqrt(2.0));
+    candidates.push_back((v1 - cd(0.0, 1.0) * v2) / std::sqrt(2.0));
+  }
+  VectorXcd best_x;
+  double best = -1.0;
+  for (const VectorXcd& w : candidates) {
+    const VectorXcd x = basis * w, px = P * x;
+    const double area = std::pow(px.squaredNorm(), 2) - std::norm((x.transpose() * px).value());
+    if (area > best) {
+      best = area;
+      best_x = x;
+    }
+  }
+  return best_x;
+}
+
+// Starting eigenvectors for the sweeps, column by column: each the farthest_vector of its Sⱼ from
+// the columns before. Starting from the first columns of the Sⱼ instead, many columns can
+// coincide (det X = 0) and the sweeps, which only raise |det X|, stall in a poor local maximum
+// (seen: cond 7e6 for poles ±1e-6 i, where x must also be far from x̄).
+MatrixXcd greedy_start(const std::vector<MatrixXcd>& S, const VectorXcd& poles) {
+  const Index n = poles.size();
   MatrixXcd X(n, n);
   for (Index j = 0; j < n; ++j) {
-    Index rep = 0;
-    for (Index i = 0; i < j; ++i)
-      if (poles(i) == poles(j)) ++rep;
-    if (rep > 0 && poles(j).imag() < 0) rep = 0;  // the conjugate of a pair is not a repetition
-    S[static_cast<size_t>(j)] = admissible_subspace(A, U1, poles(j), r);
+    const bool pair = poles(j).imag() != 0.0;
+    X.col(j) = farthest_vector(S[static_cast<size_t>(j)], X.leftCols(j), pair);
+    if (pair) {
+      X.col(j + 1) = X.col(j).conjugate();
+      ++j;
+    }
+  }
+  return X;
+}
+
+// KNV's own start: the first columns of the Sⱼ (poles of the same value take different columns).
+MatrixXcd first_columns_start(const std::vector<MatrixXcd>& S, const VectorXcd& poles) {
+  const Index n = poles.size();
+  MatrixXcd X(n, n);
+  for (Index j = 0; j < n; ++j) {
     if (poles(j).imag() < 0.0) {
       X.col(j) = X.col(j - 1).conjugate();
-    } else if (r == n) {
-      // Square B: any closed loop is reachable, take X = I (real form).
-      X.col(j) = VectorXcd::Unit(n, j);
-      if (poles(j).imag() > 0.0) X.col(j) = (X.col(j) + cd(0.0, 1.0) * VectorXcd::Unit(n, j + 1)) / std::sqrt(2.0);
-    } else {
-      X.col(j) = S[static_cast<size_t>(j)].col(rep % r);
+      continue;
     }
+    const MatrixXcd& Sj = S[static_cast<size_t>(j)];
+    const Index rep = (poles.head(j).array() == poles(j)).count();
+    X.col(j) = Sj.col(rep % Sj.cols());
   }
-  if (r < n) {
-    double det = abs_det(X);
-    for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
-      for (Index j = 0; j < n; ++j) {
-        const cd p = poles(j);
-        const MatrixXcd& Sj = S[static_cast<size_t>(j)];
-        if (p.imag() < 0.0) continue;  // follows its partner
-        if (p.imag() > 0.0) {
-          const VectorXcd x = best_pair_vector(Sj, real_complement_pair(X, j));
-          X.col(j) = x;
-          X.col(j + 1) = x.conjugate();
-          continue;
-        }
-        // Real pole: x ∝ projection onto Sⱼ of the unit vector y orthogonal to the other
-        // columns (maximizes |yᴴx| = |det X|/|det of the rest|). The span of the other columns
-        // is conjugation invariant, so y is a real vector times a phase: make it real.
-        VectorXcd y = complement_vector(X, j);
-        Index im = 0;
-        y.cwiseAbs().maxCoeff(&im);
-        y *= std::conj(y(im)) / std::abs(y(im));
-        const VectorXd yr = y.real();
-        const VectorXd x = (Sj.real() * (Sj.real().transpose() * yr));
-        const double nx = x.norm();
-        if (nx <= 10.0 * kEps) continue;  // y ⟂ Sⱼ: keep the current vector
-        X.col(j) = (x / nx).cast<cd>();
+  return X;
+}
+
+// KNV method 0 sweeps on X (columns xⱼ ∈ Sⱼ, unit, pairs conjugate) until |det X| changes by
+// less than 1e-5 relative; returns the number of sweeps.
+int knv_sweeps(const std::vector<MatrixXcd>& S, const VectorXcd& poles, MatrixXcd& X) {
+  const Index n = poles.size();
+  EigenvectorMatrix E(X);
+  int sweeps = 0;
+  while (sweeps < kMaxSweeps) {
+    const double det = E.abs_det();
+    for (Index j = 0; j < n; ++j) {
+      const cd p = poles(j);
+      const MatrixXcd& Sj = S[static_cast<size_t>(j)];
+      if (p.imag() < 0.0) continue;  // follows its partner
+      if (p.imag() > 0.0) {
+        const VectorXcd x = best_pair_vector(Sj, E.pair_complement(j));
+        E.set_column(j, x);
+        E.set_column(j + 1, x.conjugate());
+        continue;
       }
-      ++res.iterations;
-      const double det_new = abs_det(X);
-      const bool done = std::abs(det_new - det) <= 1e-5 * std::max(det_new, det);
-      det = det_new;
-      if (done) break;
+      // Real pole: x ∝ projection onto Sⱼ of the unit vector y orthogonal to the other
+      // columns (maximizes |yᴴx| = |det X|/|det of the rest|). The span of the other columns
+      // is conjugation invariant, so y is a real vector times a phase: make it real.
+      VectorXcd y = E.complement(j);
+      Index im = 0;
+      y.cwiseAbs().maxCoeff(&im);
+      y *= std::conj(y(im)) / std::abs(y(im));
+      const VectorXd yr = y.real();
+      const VectorXd x = (Sj.real() * (Sj.real().transpose() * yr));
+      const double nx = x.norm();
+      if (nx <= 10.0 * kEps) continue;  // y ⟂ Sⱼ: keep the current vector
+      E.set_column(j, (x / nx).cast<cd>());
     }
+    ++sweeps;
+    E.refresh();
+    if (std::abs(E.abs_det() - det) <= 1e-5 * std::max(E.abs_det(), det)) break;
   }
-  // Real closed loop M = X_r Λ_r X_r⁻¹ (pairs as [Re x, Im x] with the block [a b; -b a]).
+  X = E.X();
+  return sweeps;
+}
+
+// The gain for eigenvectors X: the real closed loop M = X_r Λ_r X_r⁻¹ (pairs as [Re x, Im x]
+// with the block [a b; -b a]), K = Z⁺U₀ᵀ(A - M).
+MatrixXd gain_from_eigenvectors(const MatrixXd& A, const MatrixXd& U0, const MatrixXd& Z, const MatrixXcd& X,
+                                const VectorXcd& poles) {
+  const Index n = A.rows();
   MatrixXd Xr(n, n), XL = MatrixXd::Zero(n, n);
   for (Index j = 0; j < n; ++j) {
     const cd p = poles(j);
@@ -496,35 +644,164 @@ PlaceResult knv(const MatrixXd& A, const MatrixXd& U0, const MatrixXd& U1, const
   }
   // M = XL Xr⁻¹ via Mᵀ = Xr⁻ᵀ XLᵀ.
   const MatrixXd M = Xr.transpose().partialPivLu().solve(XL.transpose()).transpose();
+  return Z.completeOrthogonalDecomposition().solve(U0.transpose() * (A - M));
+}
+
+// KNV method 0 from both starts (greedy_start and first_columns_start; one start for square B,
+// where X = I needs no sweeps): the sweeps only climb to a local maximum of |det X|, and which
+// one is reached depends on the start.
+std::vector<PlaceResult> knv_candidates(const MatrixXd& A, const MatrixXd& U0, const MatrixXd& U1,
+                                        const MatrixXd& Z, const VectorXcd& poles) {
+  const Index n = A.rows(), r = U0.cols();
+  std::vector<MatrixXcd> S(static_cast<size_t>(n));
+  for (Index j = 0; j < n; ++j) S[static_cast<size_t>(j)] = admissible_subspace(A, U1, poles(j), r);
+  std::vector<MatrixXcd> starts;
+  if (r == n) {
+    starts.push_back(square_input_start(poles));
+  } else {
+    starts.push_back(greedy_start(S, poles));
+    starts.push_back(first_columns_start(S, poles));
+  }
+  std::vector<PlaceResult> out;
+  for (MatrixXcd& X : starts) {
+    PlaceResult res;
+    res.method = "robust (KNV method 0)";
+    if (r < n) res.iterations = knv_sweeps(S, poles, X);
+    res.K = gain_from_eigenvectors(A, U0, Z, X, poles);
+    out.push_back(res);
+  }
+  return out;
+}
+
+// Multiplicity of the most repeated pole (exact equality: the caller's repeated poles), of all
+// poles or of the complex ones only.
+Index max_multiplicity(const VectorXcd& poles, bool complex_only = false) {
+  Index best = 0;
+  for (Index i = 0; i < poles.size(); ++i)
+    if (!complex_only || poles(i).imag() != 0.0)
+      best = std::max(best, static_cast<Index>((poles.array() == poles(i)).count()));
+  return best;
+}
+
+// Multi-input, a real pole λ repeated k > r = rank B times: at most r independent eigenvectors
+// exist (Sλ has dimension r), so λ needs Jordan chains. It gets r chains of lengths ⌈k/r⌉ or
+// ⌊k/r⌋, the smallest blocks a gain can give: through a single-input direction λ is one k x k
+// block, whose rounding moves it by ~u^(1/k) instead of ~u^(1/⌈k/r⌉). A chain v₁, v₂, ... has
+// v₁ ∈ Sλ and U₁ᵀ((A − λI)v_{i+1} − γᵢvᵢ) = 0, so that (A − BK − λI)v_{i+1} = γᵢvᵢ: v_{i+1} lies in
+// span{T⁺U₁ᵀvᵢ, Sλ} (T = U₁ᵀ(A − λI)), taken as the farthest_vector of that span, and γᵢ ≠ 0 is its
+// component along T⁺U₁ᵀvᵢ. The other poles take their Sⱼ, as in greedy_start. With the real block
+// matrix J_r (λ on the diagonal, the γᵢ above it, pairs as [a b; -b a]), M = X_r J_r X_r⁻¹ and
+// K = Z⁺U₀ᵀ(A − M). Returns an empty K when a chain breaks (γᵢ ≈ 0) or X_r is singular.
+PlaceResult jordan_chain_gain(const MatrixXd& A, const MatrixXd& U0, const MatrixXd& U1, const MatrixXd& Z,
+                              const VectorXcd& poles) {
+  const Index n = A.rows(), r = U0.cols();
+  PlaceResult res;
+  res.method = "multi-input Jordan chains";
+  MatrixXd Xr(n, n), Jr = MatrixXd::Zero(n, n);
+  MatrixXcd chosen(n, 0);
+  auto choose = [&](const VectorXcd& x) {
+    chosen.conservativeResize(Eigen::NoChange, chosen.cols() + 1);
+    chosen.col(chosen.cols() - 1) = x;
+  };
+  Index c = 0;
+  std::vector<bool> done(static_cast<size_t>(n), false);
+  for (Index j = 0; j < n; ++j) {
+    if (done[static_cast<size_t>(j)]) continue;
+    const cd p = poles(j);
+    const Index k = (poles.array() == p).count();
+    for (Index i = j; i < n; ++i)
+      if (poles(i) == p) done[static_cast<size_t>(i)] = true;
+    const MatrixXcd S = admissible_subspace(A, U1, p, r);
+    if (p.imag() > 0.0) {  // a pair, k times (k <= r: the caller checked)
+      for (Index t = 0; t < k; ++t) {
+        const VectorXcd x = farthest_vector(S, chosen, true);
+        choose(x);
+        choose(x.conjugate());
+        Xr.col(c) = x.real();
+        Xr.col(c + 1) = x.imag();
+        Jr(c, c) = Jr(c + 1, c + 1) = p.real();
+        Jr(c, c + 1) = p.imag();
+        Jr(c + 1, c) = -p.imag();
+        c += 2;
+      }
+      continue;
+    }
+    if (p.imag() < 0.0) continue;  // placed with its partner
+    // Real λ: chains of lengths ⌈k/r⌉ (the first k mod r) and ⌊k/r⌋, built level by level.
+    const Index chains = std::min(k, r);
+    std::vector<Index> length(static_cast<size_t>(chains), k / chains), last(static_cast<size_t>(chains), -1);
+    for (Index q = 0; q < k % chains; ++q) ++length[static_cast<size_t>(q)];
+    MatrixXd T = A;
+    T.diagonal().array() -= p.real();
+    T = (U1.transpose() * T).eval();
+    const auto tsolve = T.completeOrthogonalDecomposition();
+    for (Index level = 0; level < length[0]; ++level) {
+      for (Index q = 0; q < chains; ++q) {
+        if (level >= length[static_cast<size_t>(q)]) continue;
+        const Index prev = last[static_cast<size_t>(q)];
+        if (level == 0) {
+          Xr.col(c) = farthest_vector(S, chosen, false).real();
+        } else {
+          const VectorXd rhs = U1.transpose() * Xr.col(prev);
+          if (!(rhs.norm() > 1e-12)) return res;  // vᵢ ∈ range B: the chain cannot go on
+          const VectorXd w0 = tsolve.solve(rhs);
+          MatrixXd span(n, r + 1);
+          span << w0, S.real();
+          const MatrixXd basis = Eigen::HouseholderQR<MatrixXd>(span).householderQ() * MatrixXd::Identity(n, r + 1);
+          const VectorXd v = farthest_vector(basis.cast<cd>(), chosen, false).real();
+          const double gamma = rhs.dot(T * v) / rhs.squaredNorm();
+          if (!(std::abs(gamma) > 1e-8 * w0.norm())) return res;
+          Xr.col(c) = v;
+          Jr(prev, c) = gamma;
+        }
+        Jr(c, c) = p.real();
+        choose(Xr.col(c).cast<cd>());
+        last[static_cast<size_t>(q)] = c;
+        ++c;
+      }
+    }
+  }
+  const Eigen::PartialPivLU<MatrixXd> lu(Xr.transpose());
+  if (!(lu.rcond() > kEps)) return res;
+  const MatrixXd M = lu.solve((Xr * Jr).transpose()).transpose();
   res.K = Z.completeOrthogonalDecomposition().solve(U0.transpose() * (A - M));
   return res;
 }
 
-// Multiplicity of the most repeated pole (exact equality: the caller's repeated poles).
-Index max_multiplicity(const VectorXcd& poles) {
-  Index best = 0;
-  for (Index i = 0; i < poles.size(); ++i) best = std::max(best, static_cast<Index>((poles.array() == poles(i)).count()));
-  return best;
-}
-
-// The gain for a checked, controllable, balanced pair (the dispatch described in placement.hpp).
-PlaceResult place_balanced(const char* function, const MatrixXd& A, const MatrixXd& B, const VectorXcd& poles);
+// The candidate gains for a checked, controllable, balanced pair (the dispatch described in
+// placement.hpp).
+std::vector<PlaceResult> place_balanced(const char* function, const MatrixXd& A, const MatrixXd& B,
+                                        const VectorXcd& poles);
 
 PlaceResult place_impl(const char* function, const MatrixXd& A, const MatrixXd& B, const VectorXcd& poles_in) {
   check_system(function, "B", A, B);
   const VectorXcd poles = normalize_poles(function, poles_in, A.rows());
   check_controllable(function, "(A, B)", A, B);
   // Work on the exactly balanced pair (the answer must not depend on the units of the states),
-  // verify in the original coordinates.
+  // verify in the original coordinates; of several candidates, the one whose rounded closed
+  // loop places the poles best.
   MatrixXd As = A, Bs = B;
   const VectorXd d = balance_pair(As, Bs);
-  PlaceResult res = place_balanced(function, As, Bs, poles);
-  res.K = res.K * d.cwiseInverse().asDiagonal();
-  verify(res, A, B, poles);
-  return res;
+  std::vector<PlaceResult> candidates = place_balanced(function, As, Bs, poles);
+  PlaceResult best;
+  double best_error = std::numeric_limits<double>::infinity();
+  for (PlaceResult& c : candidates) {
+    if (!c.K.allFinite()) continue;  // a start whose eigenvectors stayed dependent
+    c.K = c.K * d.cwiseInverse().asDiagonal();
+    verify(c, A, B, poles);
+    const double e = candidates.size() == 1 ? 0.0 : pole_error_extended(A, B, c.K, poles);
+    if (e < best_error || best.K.size() == 0) {
+      best = c;
+      best_error = e;
+    }
+  }
+  if (best.K.size() == 0)
+    throw ConvergenceError(std::string(function) + ": the eigenvector iteration found no independent eigenvectors");
+  return best;
 }
 
-PlaceResult place_balanced(const char* function, const MatrixXd& A, const MatrixXd& B, const VectorXcd& poles) {
+std::vector<PlaceResult> place_balanced(const char* function, const MatrixXd& A, const MatrixXd& B,
+                                        const VectorXcd& poles) {
   const Index n = A.rows();
   // B = Q R Pᵀ: rank r, U₀ = Q(:, 1:r), U₁ = Q(:, r+1:n), B = U₀ Z with Z = R(1:r, :) Pᵀ.
   Eigen::ColPivHouseholderQR<MatrixXd> qr(B);
@@ -534,12 +811,13 @@ PlaceResult place_balanced(const char* function, const MatrixXd& A, const Matrix
   MatrixXd R = qr.matrixR().topRows(r);
   for (Index j = 0; j < r; ++j) R.col(j).tail(r - 1 - j).setZero();  // below the diagonal: Householder vectors
   const MatrixXd Z = R * qr.colsPermutation().transpose();
-  PlaceResult res;
-  if (r >= 2 && max_multiplicity(poles) <= r) {
-    res = knv(A, U0, U1, Z, poles);
-    verify(res, A, B, poles);
-    return res;
+  if (r >= 2 && max_multiplicity(poles) <= r) return knv_candidates(A, U0, U1, Z, poles);
+  std::vector<PlaceResult> candidates;
+  if (r >= 2 && max_multiplicity(poles, true) <= r) {
+    PlaceResult chains = jordan_chain_gain(A, U0, U1, Z, poles);
+    if (chains.K.size() > 0 && chains.K.allFinite()) candidates.push_back(chains);
   }
+  PlaceResult res;
   // Single-input problems on (A, U₀g) for a few unit directions g of the range: the basis
   // columns and their normalized sum (generic); the controllable ones are tried, best kept.
   std::vector<VectorXd> dirs;
@@ -560,7 +838,8 @@ PlaceResult place_balanced(const char* function, const MatrixXd& A, const Matrix
   if (!found)
     throw ValueError(std::string(function) + ": poles repeated more than rank(B) = " + std::to_string(r) +
                      " times need a single-input direction, and no tried direction of B gives a controllable pair");
-  return res;
+  candidates.push_back(res);
+  return candidates;
 }
 
 }  // namespace

@@ -55,12 +55,24 @@ struct PlaceResult {
 /// basis from a QR); the eigenvector matrix X = [x₁ ... xₙ], xⱼ ∈ Sⱼ, is improved column by column
 /// (xⱼ ← projection onto Sⱼ of the unit vector orthogonal to the other columns, a rank-one update
 /// that increases |det X| for unit columns, i.e. conditions X better) until |det X| changes by less
-/// than 1e-6 relative (at most 100 sweeps). A conjugate pair keeps conjugate eigenvectors
-/// x, conj(x), and the closed loop is formed in real arithmetic from [Re x, Im x] and the real
-/// 2 x 2 block [a b; -b a]: M = X_r Λ_r X_r⁻¹ (LU solve), K = Z⁺U₀ᵀ(A - M). A pole may be
-/// repeated up to r times (its eigenvectors are independent vectors of the same Sⱼ); a pole
-/// repeated more often, and every single-input problem, goes through the single-input method on
-/// (A, B g) with K = g k, for the best of a few directions g of the range of Bᵀ.
+/// than 1e-5 relative (at most 50 sweeps; the complements come from rows of X⁻¹, kept by
+/// Sherman-Morrison updates). A conjugate pair keeps conjugate eigenvectors x, conj(x), updated
+/// together (the exact maximiser of |det X| over the pair), and the closed loop is formed in real
+/// arithmetic from [Re x, Im x] and the real 2 x 2 block [a b; -b a]: M = X_r Λ_r X_r⁻¹ (LU
+/// solve), K = Z⁺U₀ᵀ(A - M). The sweeps climb to a local maximum only, so they run from two
+/// starts: KNV's first columns of the Sⱼ, and each column in turn the direction of Sⱼ farthest
+/// from the columns before (a pair also farthest from its own conjugate; without it, poles
+/// ±1e-6 i reached an eigenvector condition of 7e6 and a pole error of 2e-9). Of the two gains,
+/// place returns the one whose closed loop fl(A - BK), formed in double as a user forms it, has
+/// the smaller pole error with eigenvalues in long double. A pole may be
+/// repeated up to r times (its eigenvectors are independent vectors of the same Sⱼ). A real pole
+/// repeated k > r times has only r eigenvectors: it gets r Jordan chains of lengths ⌈k/r⌉ and
+/// ⌊k/r⌋ (vᵢ₊₁ with U₁ᵀ((A - λI)vᵢ₊₁ - γvᵢ) = 0, each the direction farthest from the vectors
+/// before), the smallest blocks possible, so its rounding error is ~u^(1/⌈k/r⌉) (two 2 x 2 blocks
+/// for a 4-fold pole with r = 2: 8.5e-8 on SLICOT's SB01DD example). That gain competes with the
+/// single-input method on (A, B g), K = g k, for a few directions g of the range of Bᵀ, which is
+/// also how a complex pair repeated more than r times and every single-input problem are solved;
+/// the better pole error in long double wins.
 ///
 /// Single input: K is unique and the closed loop has no freedom left. It is computed by an
 /// orthogonal deflation in controller-Hessenberg form (in the spirit of Miminis and Paige,
