@@ -16,6 +16,7 @@
 
 #include "benchmark_cases.hpp"
 #include "expect_error.hpp"
+#include "high_precision.hpp"
 #include "test_values.hpp"
 
 namespace {
@@ -135,6 +136,62 @@ TEST(RiccatiCare, IllConditionedRUsesThePencil) {
   EXPECT_LT(r.poles.real().maxCoeff(), 0.0);
 }
 
+// ---------------------------------------------------------------- near the imaginary axis -----
+
+// CAREX 2.8's structure: A = blockdiag([-ε 1; -1 -ε], [ε 1; -1 ε]), B = ones(4, 1), Q = ones(4, 4),
+// R = 1. The difference of the two blocks is an undamped mode that the input and the output reach
+// only through the ε coupling: the closed loop's slow pair has Re λ = -ε²/2 (to O(ε⁴)) and X ≈ I.
+MatrixXd near_axis_a(double eps) {
+  MatrixXd A = MatrixXd::Zero(4, 4);
+  A.topLeftCorner(2, 2) << -eps, 1, -1, -eps;
+  A.bottomRightCorner(2, 2) << eps, 1, -1, eps;
+  return A;
+}
+
+// The rule of care near the axis, on that family with ε from 1e-3 to 1e-14 against the 256-bit
+// solution: while the slow pair is resolvable (|Re λ| > 10 x the Hamiltonian's resolution
+// 10·eps·‖H‖₁) care solves it to the first-order bound condition · n · eps and reports the
+// distance (axis_margin, the poles) and a condition estimate of order 1/ε²; below a tenth of the
+// resolution it refuses with the StructureError, never returning an X that no double-precision
+// method determines (X moves by 1/ε² per unit of rounding in the data's mode damping); in between
+// either is right, and a returned X is held to the same bound.
+TEST(RiccatiCare, NearAxisSolvedWhileResolvableRefusedBeyond) {
+  const MatrixXd B = MatrixXd::Ones(4, 1), Q = MatrixXd::Ones(4, 4);
+  for (double eps : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-12, 1e-14}) {
+    const MatrixXd A = near_axis_a(eps);
+    const ctl_test::CareHp ref = ctl_test::care_hp(A, B, Q, m1(1));
+    const double abscissa = ref.closed_loop.real().maxCoeff();
+    EXPECT_NEAR(abscissa / (-eps * eps / 2), 1.0, 1e-5) << eps;  // the reference against the asymptotics
+    const double normH = 5 + eps;  // ‖[A -G; -Q -A']‖₁: a column of A and one of Q
+    const double resolution = 10 * kEps * normH;
+    if (std::abs(abscissa) < resolution / 10) {
+      EXPECT_THROW_MESSAGE(ctl::care_checked(A, B, Q, m1(1)), ctl::StructureError,
+                           "care_checked: no stabilizing solution (Hamiltonian has eigenvalues on the imaginary axis")
+          << eps;
+      continue;
+    }
+    try {
+      const ctl::CareResult r = ctl::care_checked(A, B, Q, m1(1));
+      const double err = rel_err(r.X, ref.X);
+      std::printf("[ riccati  ] near axis eps %.0e: error %.2e  cond %.2e  axis_margin %.2e (exact %.2e)\n", eps, err,
+                  r.condition, r.axis_margin, std::abs(abscissa) / normH);
+      EXPECT_LE(err, std::max(r.condition * 4 * kEps, 1e-14)) << eps;
+      EXPECT_GT(r.condition, 0.1 / (eps * eps)) << eps;
+      EXPECT_NEAR(r.axis_margin, std::abs(abscissa) / normH, 0.1 * std::abs(abscissa) / normH) << eps;
+      EXPECT_NEAR(r.poles.real().maxCoeff(), abscissa, 0.1 * std::abs(abscissa)) << eps;
+    } catch (const ctl::StructureError& e) {
+      EXPECT_LE(std::abs(abscissa), 10 * resolution) << eps << ": refused although resolvable: " << e.what();
+    }
+  }
+}
+
+TEST(RiccatiCare, UndampedUncontrollableModeIsRefused) {
+  // ε = 0: the two blocks are equal, their difference an uncontrollable mode at ±i. No
+  // stabilizing solution exists.
+  EXPECT_THROW_MESSAGE(ctl::care_checked(near_axis_a(0.0), MatrixXd::Ones(4, 1), MatrixXd::Ones(4, 4), m1(1)),
+                       ctl::StructureError, "care_checked: (A, B) is not stabilizable (uncontrollable eigenvalue");
+}
+
 // ---------------------------------------------------------------- residuals on random data ----
 
 TEST(RiccatiCare, RandomSystemsResidual) {
@@ -163,8 +220,11 @@ TEST(RiccatiCare, RandomSystemsResidual) {
 // tests/data/extract_riccati_cases.py), in the collection's measures: the forward error
 // ‖X - X_ref‖_F/‖X_ref‖_F against the high-precision reference and the relative residual of the
 // conventions, each held to max(2 × the better peer, 1e-14) (benchmark_cases.hpp); with no
-// peer figure (SciPy failed) the forward error is held to the first-order bound cond · n · eps.
-// A case of tests/data/known_limits.json is held to its entry instead.
+// peer figure (SciPy failed) the forward error is held to the first-order bound cond · n · eps
+// (to 1e-14 for the cases the collection marks "no_solution"). A case of
+// tests/data/known_limits.json is held to its entry instead: a documented refusal must throw the
+// entry's StructureError, a refusal without an entry fails, and so does a solve of a case whose
+// entry says it throws (the entry goes when the solve meets the bar).
 
 // A case's data, its reference and SciPy's figures (-1 where SciPy failed).
 struct RiccatiCase {
@@ -192,15 +252,25 @@ TEST_P(CareBenchmark, AsAccurateAsTheBetterPeer) {
   const double cond = c.at("cond_est");
   const double octave_err = ctl_test::octave_figure("care", name, "fwd_rel_err");
   const nlohmann::json& limit = ctl_test::known_limit("care", name);
-  if (!limit.is_null() && limit["outcome"] == "throws") {
-    EXPECT_THROW_MESSAGE(ctl::care_checked(k.A, k.B, k.Q, k.R), ctl::StructureError,
-                         limit["message"].get<std::vector<std::string>>());
+  const bool refusal_documented = !limit.is_null() && limit["outcome"] == "throws";
+  ctl::CareResult r;
+  try {
+    r = ctl::care_checked(k.A, k.B, k.Q, k.R);
+  } catch (const ctl::StructureError& e) {
+    ASSERT_TRUE(refusal_documented) << name << ": refused without an entry in known_limits.json: " << e.what();
+    EXPECT_TRUE(ctl_test::check_thrown("care_checked(A, B, Q, R)", "ctl::StructureError",
+                                       limit["message"].get<std::vector<std::string>>(), ctl_test::Thrown::Expected, &e))
+        << name;
     return;
   }
-  const ctl::CareResult r = ctl::care_checked(k.A, k.B, k.Q, k.R);
+  EXPECT_FALSE(refusal_documented) << name << ": solved, but known_limits.json says it throws";
   const double err = rel_err(r.X, k.Xref);
-  const double bar =
-      ctl_test::peer_bar(k.scipy_err, octave_err, std::max(cond * static_cast<double>(k.A.rows()) * kEps, 1e-14));
+  // "no_solution": the collection expects a refusal, the stored data have a stabilizing solution
+  // (X_ref); a solve must meet the bar with the floor 1e-14, not the first-order bound,
+  // which at these condition numbers (1e16) would pass any X.
+  const double fallback = c.at("expect") == "no_solution" ? 1e-14
+                                                           : std::max(cond * static_cast<double>(k.A.rows()) * kEps, 1e-14);
+  const double bar = ctl_test::peer_bar(k.scipy_err, octave_err, fallback);
   std::printf(
       "%-22s %4d  error %9.2e (SciPy %9.2e, Octave %9.2e, bar %9.2e)  residual %9.2e (SciPy %9.2e)  cond %9.2e  %s\n",
       name.c_str(), static_cast<int>(k.A.rows()), err, k.scipy_err, octave_err, bar, r.residual, k.scipy_res,

@@ -20,6 +20,10 @@ using Wide =
                                   boost::multiprecision::et_off>;
 using MatrixQ = Eigen::Matrix<Wide, Eigen::Dynamic, Eigen::Dynamic>;
 
+std::complex<double> to_double(const std::complex<Wide>& z) {
+  return {static_cast<double>(z.real()), static_cast<double>(z.imag())};
+}
+
 }  // namespace
 
 Eigen::VectorXcd closed_loop_poles_hp(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& K) {
@@ -33,7 +37,7 @@ Eigen::VectorXcd closed_loop_poles_hp(const Eigen::MatrixXd& A, const Eigen::Mat
   if (es.info() != Eigen::Success) throw std::runtime_error("closed_loop_poles_hp: the QR iteration did not converge");
   Eigen::VectorXcd out(n);
   for (Eigen::Index i = 0; i < n; ++i)
-    out(i) = {static_cast<double>(es.eigenvalues()(i).real()), static_cast<double>(es.eigenvalues()(i).imag())};
+    out(i) = to_double(es.eigenvalues()(i));
   return out;
 }
 
@@ -54,6 +58,34 @@ double pole_error_hp(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const E
     err = std::max(err, dist / std::max(1.0, std::abs(poles(i))));
   }
   return err;
+}
+
+CareHp care_hp(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
+  const Eigen::Index n = A.rows();
+  const MatrixQ a = A.cast<Wide>(), b = B.cast<Wide>();
+  const MatrixQ g = b * R.cast<Wide>().partialPivLu().solve(MatrixQ(b.transpose()));
+  MatrixQ H(2 * n, 2 * n);
+  H << a, -g, -Q.cast<Wide>(), -a.transpose();
+  Eigen::EigenSolver<MatrixQ> es;
+  es.setMaxIterations(1000 * static_cast<Eigen::Index>(n));
+  es.compute(H, true);
+  if (es.info() != Eigen::Success) throw std::runtime_error("care_hp: the QR iteration did not converge");
+  // Columns of the pseudo-eigenvectors whose eigenvalue has Re λ < 0 (both columns of a complex
+  // pair share its real part) span the stable invariant subspace.
+  const MatrixQ V = es.pseudoEigenvectors();
+  MatrixQ U(2 * n, n);
+  CareHp out{Eigen::MatrixXd(), Eigen::VectorXcd(n)};
+  Eigen::Index k = 0;
+  for (Eigen::Index i = 0; i < 2 * n; ++i) {
+    if (!(es.eigenvalues()(i).real() < 0)) continue;
+    if (k == n) throw std::runtime_error("care_hp: more than n stable eigenvalues");
+    U.col(k) = V.col(i);
+    out.closed_loop(k++) = to_double(es.eigenvalues()(i));
+  }
+  if (k != n) throw std::runtime_error("care_hp: fewer than n stable eigenvalues");
+  const MatrixQ Xt = U.topRows(n).transpose().partialPivLu().solve(MatrixQ(U.bottomRows(n).transpose()));
+  out.X = MatrixQ((Xt + Xt.transpose()) / 2).cast<double>();
+  return out;
 }
 
 }  // namespace ctl_test

@@ -160,6 +160,26 @@ struct CareCore {
   double rcond;        // of the upper block of the stable subspace basis
 };
 
+// Why an eigenvalue within 10·eps·‖H‖₁ of the axis is refused even when the exact data have a
+// stabilizing solution (CAREX 2.8 at eps <= 1e-7; riccati.hpp): the double Schur form resolves
+// real parts only to about eps·‖H‖, and the stabilizing X of such data is not determined by
+// double-precision arithmetic at all. In CAREX 2.8 the difference of the two blocks is an
+// undamped mode that input and output reach only through the O(ε) coupling; the closed loop
+// damps it at Re λ = -ε²/2 and X ≈ I, but the derivative of X with respect to (A, Q, G) has
+// one singular value √7/ε² and all others below 6.4 (256-bit, ε = 1e-9 and 1e-12): X depends
+// with gain 1/ε² on one combination of the data, essentially the mode's net damping
+// tr(Ã_zz) + (tr Q̃_zz - tr G̃_zz)/2 (z = the blocks' difference; exactly 0 in the data). A backward error of
+// eps·‖H‖ (any backward-stable method: Schur, QZ, sign, Newton with a double residual) moves X
+// by up to O(eps/ε²) (2e2 at ε = 1e-9, 2e8 at 1e-12), and even a componentwise one, each entry
+// rounded relatively, by O(eps/ε) (1e-7, 1e-4). A solve in p-digit arithmetic (mpmath) errs by
+// about 0.05·10^-p/ε²: ε = 1e-12 needs about 40 digits for 1e-16. And no check can licence
+// accepting the split: the exact solution for the mode's damping moved by ±1e-16 has, on the
+// original data, a relative residual of 2e-25 to 4e-17 and a closed loop that is stable in
+// double, and differs from X by 0.7 (ε = 1e-9) to 7e7 (ε = 1e-12).
+const char* const kAxisUndetermined =
+    "; if the exact data have a stabilizing solution, its closed loop is that near the axis and X is not determined "
+    "in double precision";
+
 CareCore solve_hamiltonian(const char* fn, const MatrixXd& A0, const MatrixXd& B0, const CareData& s) {
   const Index n = s.A.rows();
   MatrixXd H(2 * n, 2 * n);
@@ -181,7 +201,7 @@ CareCore solve_hamiltonian(const char* fn, const MatrixXd& A0, const MatrixXd& B
   if (!near_axis.empty())
     fail_structure(fn, A0, B0, false,
                    "Hamiltonian has eigenvalues on the imaginary axis: " + eig_list(near_axis) +
-                       ", to the tolerance 10·eps·‖H‖ = " + detail::complex_str(tol));
+                       ", to the tolerance 10·eps·‖H‖ = " + detail::complex_str(tol) + kAxisUndetermined);
   if (stable != n)
     fail_structure(fn, A0, B0, false,
                    "Hamiltonian has " + std::to_string(stable) + " stable eigenvalues, not " + std::to_string(n));
@@ -269,7 +289,8 @@ CareCore solve_pencil(const char* fn, const MatrixXd& A0, const MatrixXd& B0, co
   }
   if (!near_axis.empty())
     fail_structure(fn, A0, B0, false,
-                   "Hamiltonian has eigenvalues on the imaginary axis: " + eig_list(near_axis) + ", to 10·eps·‖H‖");
+                   "Hamiltonian has eigenvalues on the imaginary axis: " + eig_list(near_axis) + ", to 10·eps·‖H‖" +
+                       kAxisUndetermined);
   if (qz.sdim != n)
     fail_structure(fn, A0, B0, false,
                    "Hamiltonian has " + std::to_string(qz.sdim) + " stable eigenvalues, not " + std::to_string(n));

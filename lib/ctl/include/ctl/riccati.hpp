@@ -58,11 +58,25 @@ struct CareResult {
 /// (CAREX 2.8 at eps = 1e-3: 2.9e-10 → 3.4e-15; CAREX 2.2, κ(R) = 4e8: 1.7e-12 → 2.6e-15). (A, B) stabilizable is checked by the PBH
 /// test (7-6) when the solution fails (a stabilizing solution implies stabilizability).
 ///
+/// Near the imaginary axis: a solution is returned when every eigenvalue of the balanced
+/// Hamiltonian is farther than 10·eps·‖H‖₁ from the axis (the double Schur form's resolution);
+/// the relative distance is CareResult::axis_margin, and the closed loop's distance is in
+/// CareResult::poles; the condition estimate tells how ill-posed the equation is there. Nearer,
+/// care refuses, also when the exact data have a stabilizing solution whose closed loop lies
+/// that near the axis: such an X is not determined in double precision. CAREX 2.8 at eps <= 1e-7
+/// (closed-loop abscissa -eps²/2, X ≈ I) is the example: X depends on one combination of the
+/// data (the net damping of the weakly coupled undamped mode) with gain 1/eps², so a backward
+/// error of eps_mach·‖H‖ moves X by O(eps_mach/eps²), and even a componentwise one, rounding each
+/// entry relatively, by O(eps_mach/eps); SciPy refuses, Octave (SLICOT SB02OD) returns an error
+/// of 2e2 at eps = 1e-9 and refuses at 1e-12. A returned X has passed the split n/n, a stable
+/// closed loop and a residual at rounding level, but near the axis these checks cannot vouch for
+/// its digits: read the condition estimate.
+///
 /// Throws DimensionError (sizes), ValueError (NaN/Inf, Q not symmetric, R not symmetric
 /// positive definite: "care: R must be symmetric positive definite"), StructureError when (A, B)
 /// is not stabilizable or the Hamiltonian has eigenvalues on the imaginary axis, to the tolerance
 /// 10·eps·‖H‖₁ ("care: no stabilizing solution (Hamiltonian has eigenvalues on the imaginary
-/// axis: ...)").
+/// axis: ...)", with those eigenvalues and the tolerance).
 Eigen::MatrixXd care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                      const Eigen::MatrixXd& R);
 /// CARE with cross term N (LQR cost x'Qx + 2x'Nu + u'Ru):
