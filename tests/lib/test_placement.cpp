@@ -297,6 +297,18 @@ double scipy_best(const nlohmann::json& c, const char* key) {
   return best;
 }
 
+// Octave's figure: the smaller (stricter) of the one quoted in octave_figures.json and this
+// measure on Octave's own gain (octave_place_gains.txt); -1 when it has neither.
+double octave_best(const nlohmann::json& c, const std::string& name) {
+  double best = ctl_test::octave_figure("place", name, "pole_error");
+  const nlohmann::json& K = ctl_test::octave_place_gain(name);
+  if (!K.is_null()) {
+    const double v = ctl_test::pole_error_hp(ctl_test::mat(c["A"]), ctl_test::mat(c["B"]), ctl_test::mat(K), case_poles(c));
+    if (best < 0.0 || v < best) best = v;
+  }
+  return best;
+}
+
 class PlaceBenchmark : public ::testing::TestWithParam<std::string> {};
 
 // The measure itself, on SciPy's own gains and on the rounded exact gain: the collection's
@@ -332,7 +344,7 @@ TEST_P(PlaceBenchmark, AsAccurateAsTheBetterPeer) {
   const ctl::PlaceResult r = ctl::place_checked(A, B, p);
   const double err = ctl_test::pole_error_hp(A, B, r.K, p);
   const double scipy_err = scipy_best(c, "poles_maxrel_err_mp_eig");
-  const double octave_err = ctl_test::octave_figure("place", name, "pole_error");
+  const double octave_err = octave_best(c, name);
   // No peer placed the poles (both refuse repeated single-input poles): the floor is the pole
   // error of the exact gain rounded to double, which no double-precision gain can beat.
   const double floor = c.contains("K_exact") ? c["rounded_exact_K_pole_error"].get<double>() : -1.0;

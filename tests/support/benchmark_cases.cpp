@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include "test_paths.hpp"
@@ -63,6 +64,35 @@ double octave_figure(const std::string& family, const std::string& name, const s
     if (f.at("family") == family && f.at("case") == name && f.at("measure") == measure)
       return f.at("value").get<double>();
   return -1.0;
+}
+
+const nlohmann::json& octave_place_gain(const std::string& name) {
+  static const std::map<std::string, nlohmann::json> gains = [] {
+    std::map<std::string, nlohmann::json> out;
+    std::ifstream in(source_dir() + "/tests/data/octave_place_gains.txt");
+    if (!in) throw std::runtime_error("cannot read tests/data/octave_place_gains.txt");
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      std::string case_name;
+      int rows = 0, cols = 0;
+      if (!(fields >> case_name >> rows >> cols)) continue;  // "name ERROR message": no gain
+      nlohmann::json K = nlohmann::json::array();
+      for (int i = 0; i < rows; ++i) {
+        nlohmann::json row = nlohmann::json::array();
+        for (int j = 0; j < cols; ++j) {
+          double v = 0.0;
+          if (!(fields >> v)) throw std::runtime_error("octave_place_gains.txt: short row for " + case_name);
+          row.push_back(v);
+        }
+        K.push_back(row);
+      }
+      out.emplace(case_name, K);
+    }
+    return out;
+  }();
+  const auto it = gains.find(name);
+  return it == gains.end() ? null_json() : it->second;
 }
 
 double peer_bar(double scipy, double octave, double fallback) {

@@ -26,6 +26,11 @@ std::string gtest_case_name(const std::string& name);
 /// tests/data/octave_figures.json; -1 when none is recorded.
 double octave_figure(const std::string& family, const std::string& name, const std::string& measure);
 
+/// Octave's own place gain for a placement case (rows of K, u = -Kx), from
+/// tests/data/octave_place_gains.txt (written by scripts/octave_place_gains.m: Octave 7.3.0,
+/// control 3.4.0, SLICOT SB01BD); null when Octave gave none.
+const nlohmann::json& octave_place_gain(const std::string& name);
+
 /// The bar of issue 22: max(2 × the better of the peers' figures, 1e-14); a figure < 0 or NaN
 /// means that peer has none (it failed or was not run). With no peer figure, `fallback`.
 double peer_bar(double scipy, double octave, double fallback);
