@@ -82,6 +82,55 @@ TEST(PlacementProperty, MultiInputRandom) {
   std::printf("multi-input random: worst charpoly error %.2e\n", worst);
 }
 
+// A real pole repeated k > m = rank B times: m Jordan chains of lengths ⌈k/m⌉, ⌊k/m⌋, so
+// rank(F − λI) = n − m and (F − λI)^⌈k/m⌉ (times the other poles' factors) vanishes.
+TEST(PlacementProperty, RepeatedBeyondRankRandom) {
+  std::mt19937_64 rng(515);
+  for (int trial = 0; trial < 30; ++trial) {
+    const Eigen::Index m = 2 + trial % 2, n = 4 + trial % 5;
+    const int k = static_cast<int>(m) + 1 + trial % 2;  // k > m, k <= n
+    const MatrixXd A = randn(rng, n, n) / std::sqrt(static_cast<double>(n)), B = randn(rng, n, m);
+    VectorXcd p = random_poles(rng, n, k);
+    for (Eigen::Index i = k; i < n; ++i) p(i) = -5.0 - static_cast<double>(i);  // distinct, real, apart
+    const double lambda = p(0).real();
+    const ctl::PlaceResult r = ctl::place_checked(A, B, p);
+    ASSERT_EQ(r.method, "multi-input Jordan chains") << trial;
+    const MatrixXd F = A - B * r.K, I = MatrixXd::Identity(n, n), N = F - lambda * I;
+    const VectorXd sv = N.jacobiSvd().singularValues();
+    EXPECT_LT(sv(n - m), 1e-11 * F.norm()) << trial;
+    EXPECT_GT(sv(n - m - 1), 1e-6 * F.norm()) << trial;
+    const int longest = (k + static_cast<int>(m) - 1) / static_cast<int>(m);
+    MatrixXd P = I;
+    for (int t = 0; t < longest; ++t) P = (P * N / N.norm()).eval();
+    for (Eigen::Index i = k; i < n; ++i) {
+      const MatrixXd Fi = F - p(i).real() * I;
+      P = (P * Fi / Fi.norm()).eval();
+    }
+    EXPECT_LT(P.norm(), 1e-10) << trial;
+  }
+}
+
+// Complex pairs close to the real axis (−1 ± δi, δ = 1e-4 ... 1e-8, beside real poles): the
+// eigenvectors x, x̄ of the pair stay independent, so the conditioning tends to that of the
+// double real pole −1 (δ = 0, two eigenvectors of one admissible subspace) instead of growing
+// like 1/δ (KNV's own start alone gave 7e6 on the collection's scipy_car_near_zero_complex, δ = 1e-6).
+TEST(PlacementProperty, PairsNearTheRealAxisRandom) {
+  std::mt19937_64 rng(616);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Index n = 4 + trial % 4, m = 2;
+    const MatrixXd A = randn(rng, n, n) / std::sqrt(static_cast<double>(n)), B = randn(rng, n, m);
+    const double delta = std::pow(10.0, -4.0 - trial % 5);
+    VectorXcd pair(n), twice(n);
+    pair(0) = cd(-1.0, delta);
+    pair(1) = cd(-1.0, -delta);
+    twice(0) = twice(1) = -1.0;
+    for (Eigen::Index i = 2; i < n; ++i) pair(i) = twice(i) = -2.0 - static_cast<double>(i);
+    const ctl::PlaceResult r = ctl::place_checked(A, B, pair), r0 = ctl::place_checked(A, B, twice);
+    EXPECT_LT(r.eigvec_cond, 3.0 * r0.eigvec_cond) << "trial " << trial << " delta " << delta;
+    EXPECT_LT(r.pole_error, 1e-13 * r.eigvec_cond * (1.0 + (B * r.K).norm())) << trial;
+  }
+}
+
 TEST(PlacementProperty, SingleInputAgreesWithAckerWhenSmall) {
   std::mt19937_64 rng(77);
   for (int trial = 0; trial < 40; ++trial) {
