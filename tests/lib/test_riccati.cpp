@@ -301,12 +301,14 @@ TEST_P(DareBenchmark, AsAccurateAsTheBetterPeer) {
   const nlohmann::json& limit = ctl_test::known_limit("dare", name);
   const ctl::DareResult r = ctl::dare_checked(k.A, k.B, k.Q, k.R);
   const double err = rel_err(r.X, k.Xref);
-  std::printf("%-28s %4d  error %9.2e (SciPy %9.2e)  residual %9.2e (SciPy %9.2e)\n", name.c_str(),
-              static_cast<int>(k.A.rows()), err, k.scipy_err, r.residual, k.scipy_res);
+  const double octave_err = ctl_test::octave_figure("dare", name, "fwd_rel_err");
+  const double bar = ctl_test::peer_bar(k.scipy_err, octave_err, 1e-14);
+  std::printf("%-28s %4d  error %9.2e (SciPy %9.2e, Octave %9.2e, bar %9.2e)  residual %9.2e (SciPy %9.2e)\n",
+              name.c_str(), static_cast<int>(k.A.rows()), err, k.scipy_err, octave_err, bar, r.residual, k.scipy_res);
   if (!limit.is_null()) {
     EXPECT_LE(err, 2.0 * limit["ours"].get<double>()) << name << ": above the documented limit";
   } else {
-    EXPECT_LE(err, ctl_test::peer_bar(k.scipy_err, -1.0, 1e-14)) << name;
+    EXPECT_LE(err, bar) << name;
   }
   EXPECT_LE(r.residual, ctl_test::peer_bar(k.scipy_res, -1.0, 1e-14)) << name;
   EXPECT_LT(r.poles.cwiseAbs().maxCoeff(), 1.0) << name;

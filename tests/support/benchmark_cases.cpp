@@ -59,11 +59,39 @@ std::string gtest_case_name(const std::string& name) {
   return out;
 }
 
+namespace {
+
+// tests/data/octave_measured.txt: "family case value" (value in the family's main measure) or
+// "family case ERROR message".
+const std::map<std::string, double>& octave_measured() {
+  static const std::map<std::string, double> figures = [] {
+    std::map<std::string, double> out;
+    std::ifstream in(source_dir() + "/tests/data/octave_measured.txt");
+    if (!in) throw std::runtime_error("cannot read tests/data/octave_measured.txt");
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      std::string family, name, value;
+      if (!(fields >> family >> name >> value)) throw std::runtime_error("octave_measured.txt: bad line " + line);
+      if (value != "ERROR") out[family + "/" + name] = std::stod(value);
+    }
+    return out;
+  }();
+  return figures;
+}
+
+}  // namespace
+
 double octave_figure(const std::string& family, const std::string& name, const std::string& measure) {
+  double best = -1.0;
   for (const auto& f : data_file("octave_figures.json").at("figures"))
     if (f.at("family") == family && f.at("case") == name && f.at("measure") == measure)
-      return f.at("value").get<double>();
-  return -1.0;
+      best = f.at("value").get<double>();
+  const bool main_measure = (family == "expm" && measure == "rel_err") ||
+                            ((family == "care" || family == "dare") && measure == "fwd_rel_err");
+  const auto it = octave_measured().find(family + "/" + name);
+  if (main_measure && it != octave_measured().end() && (best < 0.0 || it->second < best)) best = it->second;
+  return best;
 }
 
 const nlohmann::json& octave_place_gain(const std::string& name) {

@@ -22,8 +22,10 @@ std::vector<std::string> benchmark_case_names(const std::string& family);
 /// A GoogleTest parameter name for a case name: letters, digits and '_' only.
 std::string gtest_case_name(const std::string& name);
 
-/// Octave's (control package, SLICOT) figure for a case in the given measure, from
-/// tests/data/octave_figures.json; -1 when none is recorded.
+/// Octave's (control package, SLICOT) figure for a case in the given measure: the smaller of the
+/// figure quoted in tests/data/octave_figures.json and, for the main measure of expm, care and
+/// dare, the one measured by scripts/octave_benchmark_figures.m (tests/data/octave_measured.txt);
+/// -1 when there is neither (Octave refused, or no figure is recorded).
 double octave_figure(const std::string& family, const std::string& name, const std::string& measure);
 
 /// Octave's own place gain for a placement case (rows of K, u = -Kx), from
