@@ -63,6 +63,10 @@ std::vector<Case> interconnect_cases() {
       {"dcgain_matrix_nan_entry", K::Value, {"dcgain", "G(0, 0).num"}, [=] { ctl::dcgain(nan_entry); }},
       {"dcgain_matrix_sample_time", K::Value, {"dcgain", "G(0, 1).Ts"}, [=] { ctl::dcgain(other_Ts); }},
       {"freqresp_matrix_nan_w", K::Value, {"freqresp", "w"}, [=] { ctl::freqresp(ctl::tf(sys), vec({nan()})); }},
+      {"tf2ss_matrix_nan_entry", K::Value, {"tf2ss", "G(0, 0).num"}, [=] { ctl::tf2ss(nan_entry); }},
+      {"tf2ss_matrix_sample_time", K::Value, {"tf2ss", "G(0, 1).Ts"}, [=] { ctl::tf2ss(other_Ts); }},
+      {"tf2ss_matrix_improper", K::Value, {"tf2ss", "G(0, 0)", "proper"},
+       [=] { ctl::tf2ss(ctl::TransferMatrix({{ctl::tf(vec({1, 0, 0}), vec({1, 1}))}})); }},
       // model_frequency.hpp
       {"freqresp_ss_nan_w", K::Value, {"freqresp", "w"}, [=] { ctl::freqresp(sys, vec({1, inf()})); }},
       {"freqresp_ss_mismatched", K::Dimension, {"freqresp", "sys.B"}, [=] { ctl::freqresp(mismatched, vec({1})); }},

@@ -117,6 +117,59 @@ TEST(TransferMatrix, WrittenByRowsAsMatlabsBrackets) {
   EXPECT_THROW_MESSAGE(ctl::TransferMatrix({{a, ctl::tf({1}, {1, 1}, 0.1)}}), ctl::ValueError, "TransferMatrix: G(0, 1).Ts");
 }
 
+// tf2ss of a transfer-function matrix: as many states as the McMillan degree (the sum over the
+// poles of the rank of G's residue there, for simple poles), and the same response.
+TEST(TransferMatrixRealization, McMillanDegreeOfClosedForms) {
+  const ctl::TransferFunction a1 = ctl::tf(1, {1, 1}), a2 = ctl::tf(2, {1, 1}), b1 = ctl::tf(1, {1, 2}),
+                              b2 = ctl::tf(2, {1, 2}), zero = ctl::tf(0, 1);
+  struct Case {
+    ctl::TransferMatrix G;
+    Eigen::Index degree;
+  };
+  const std::vector<Case> cases = {
+      {ctl::TransferMatrix({{a1, a2}}), 1},                // residue [1 2] at -1: rank 1
+      {ctl::TransferMatrix({{a1, a1}, {zero, a1}}), 2},    // [1 1; 0 1] at -1: rank 2
+      {ctl::TransferMatrix({{a1, b1}, {a2, b2}}), 2},      // rank 1 at -1 and at -2
+      {ctl::TransferMatrix({{a1, b1}, {b1, a1}}), 4},      // rank 2 at both
+      {ctl::TransferMatrix({{ctl::tf({1, 0}, {1, 3}), ctl::tf(5, 1)}}), 1},  // s/(s+3) = 1 - 3/(s+3), and a constant
+  };
+  const VectorXd w = (VectorXd(4) << 0.1, 1.0, 3.0, 30.0).finished();
+  for (const Case& c : cases) {
+    const ctl::StateSpace sys = ctl::tf2ss(c.G);
+    EXPECT_EQ(sys.states(), c.degree);
+    ASSERT_EQ(sys.outputs(), c.G.outputs());
+    ASSERT_EQ(sys.inputs(), c.G.inputs());
+    const std::vector<MatrixXcd> bySs = ctl::freqresp(sys, w), byTf = ctl::freqresp(c.G, w);
+    for (size_t k = 0; k < bySs.size(); ++k) EXPECT_LE((bySs[k] - byTf[k]).norm(), 1e-13 * byTf[k].norm());
+  }
+}
+
+// Round trip from random minimal models (seeded): tf(sys) has McMillan degree n, so tf2ss gives n
+// states back, with the same frequency response (continuous and discrete) and D.
+TEST(TransferMatrixRealization, RoundTripOfRandomMinimalModels) {
+  std::mt19937 gen(11);
+  for (int trial = 0; trial < 6; ++trial) {
+    ctl::StateSpace sys = random_stable(2 + trial % 3, 1 + trial % 3, 1 + (trial + 1) % 3, gen);
+    if (trial % 2 == 1) sys = ctl::c2d(sys, 0.1);
+    const ctl::StateSpace back = ctl::tf2ss(ctl::tf(sys));
+    EXPECT_EQ(back.states(), sys.states()) << trial;
+    EXPECT_EQ(back.Ts, sys.Ts);
+    EXPECT_LE((back.D - sys.D).norm(), 1e-12 * (1.0 + sys.D.norm())) << trial;
+    const VectorXd w = random_frequencies(gen, 8, sys.Ts > 0 ? 3.14159 / sys.Ts : 100.0);
+    const std::vector<MatrixXcd> a = ctl::freqresp(sys, w), b = ctl::freqresp(back, w);
+    for (size_t k = 0; k < a.size(); ++k) EXPECT_LE((a[k] - b[k]).norm(), 1e-9 * a[k].norm()) << trial;
+  }
+}
+
+TEST(TransferMatrixRealization, EdgeCasesAndErrors) {
+  const ctl::StateSpace none = ctl::tf2ss(ctl::TransferMatrix(2, 0));
+  EXPECT_EQ(none.states(), 0);
+  EXPECT_EQ(none.outputs(), 2);
+  EXPECT_EQ(none.inputs(), 0);
+  EXPECT_THROW_MESSAGE(ctl::tf2ss(ctl::TransferMatrix({{ctl::tf(1, {1, 1}), ctl::tf({1, 0, 0}, {1, 1})}})),
+                       ctl::ValueError, "tf2ss: G(0, 1) must be proper (deg num 2 > deg den 1)");
+}
+
 TEST(DcgainModel, ClosedFormsAndAnIntegratorSeenByOneChannel) {
   // 1/(s² + 3s + 2): G(0) = 1/2.
   const ctl::StateSpace lag = ctl::tf2ss(ctl::tf(1, {1, 3, 2}));

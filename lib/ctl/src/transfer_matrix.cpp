@@ -1,10 +1,13 @@
 #include "ctl/transfer_matrix.hpp"
 
 #include <string>
+#include <vector>
 
 #include "checks.hpp"
 #include "ctl/errors.hpp"
 #include "ctl/frequency.hpp"
+#include "ctl/model_reduction.hpp"
+#include "ctl/polynomial.hpp"
 #include "error_context.hpp"
 #include "number_text.hpp"
 
@@ -79,6 +82,64 @@ TransferMatrix tf(const StateSpace& sys) {
     for (Eigen::Index in = 0; in < sys.inputs(); ++in)
       G(out, in) = detail::in_context("tf", [&] { return ss2tf(sys, static_cast<int>(in), static_cast<int>(out)); });
   return G;
+}
+
+namespace {
+
+// The channels' realizations (tf2ss, controllable canonical form) stacked column by column: in
+// each column the channels of equal denominator share one block (the same companion A and
+// B = eₙ; a row of C each), so a column of a model's tf(sys), whose channels all have
+// det(sI - A), costs n states, not n per channel. Transposed (transpose = true) it stacks Gᵀ
+// that way and returns the dual realization (Aᵀ, Cᵀ, Bᵀ, Dᵀ): rows share blocks instead.
+StateSpace stacked_realization(const TransferMatrix& G, bool transpose) {
+  const Eigen::Index outs = transpose ? G.inputs() : G.outputs(), ins = transpose ? G.outputs() : G.inputs();
+  auto channel = [&](Eigen::Index out, Eigen::Index in) -> const TransferFunction& {
+    return transpose ? G(in, out) : G(out, in);
+  };
+  struct Block {
+    Eigen::MatrixXd A, B;
+    Eigen::Index input;
+    Eigen::MatrixXd C;  // outs x states
+  };
+  std::vector<Block> blocks;
+  Eigen::MatrixXd D(outs, ins);
+  for (Eigen::Index in = 0; in < ins; ++in) {
+    const std::size_t first = blocks.size();
+    for (Eigen::Index out = 0; out < outs; ++out) {
+      const StateSpace r = tf2ss(channel(out, in));
+      D(out, in) = r.D(0, 0);
+      if (r.states() == 0) continue;
+      std::size_t k = first;
+      while (k < blocks.size() && !(blocks[k].A.rows() == r.A.rows() && blocks[k].A == r.A)) ++k;
+      if (k == blocks.size()) blocks.push_back({r.A, r.B, in, Eigen::MatrixXd::Zero(outs, r.states())});
+      blocks[k].C.row(out) = r.C;
+    }
+  }
+  Eigen::Index n = 0;
+  for (const Block& b : blocks) n += b.A.rows();
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n), B = Eigen::MatrixXd::Zero(n, ins), C(outs, n);
+  Eigen::Index offset = 0;
+  for (const Block& b : blocks) {
+    const Eigen::Index m = b.A.rows();
+    A.block(offset, offset, m, m) = b.A;
+    B.block(offset, b.input, m, 1) = b.B;
+    C.middleCols(offset, m) = b.C;
+    offset += m;
+  }
+  if (!transpose) return ss(A, B, C, D, G.Ts());
+  return ss(A.transpose(), C.transpose(), B.transpose(), D.transpose(), G.Ts());
+}
+
+}  // namespace
+
+StateSpace tf2ss(const TransferMatrix& G) {
+  for_each_channel("tf2ss", G, [&](Eigen::Index out, Eigen::Index in, const TransferFunction& g) {
+    if (!g.is_proper())
+      throw ValueError("tf2ss: " + entry_name(out, in) + " must be proper (deg num " + std::to_string(degree(g.num)) +
+                       " > deg den " + std::to_string(degree(g.den)) + ")");
+  });
+  const StateSpace by_columns = stacked_realization(G, false), by_rows = stacked_realization(G, true);
+  return minreal(by_columns.states() <= by_rows.states() ? by_columns : by_rows);
 }
 
 Eigen::MatrixXd dcgain(const TransferMatrix& G) {

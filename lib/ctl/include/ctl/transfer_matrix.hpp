@@ -46,6 +46,17 @@ class TransferMatrix {
 /// malformed model.
 TransferMatrix tf(const StateSpace& sys);
 
+/// A minimal state-space realization of G (MATLAB `minreal(ss(G))`; ss(G) of a MIMO transfer
+/// function). The channels are realized by tf2ss (controllable canonical form, (7-7)) and stacked
+/// by columns, the channels of a column with equal denominators sharing one block, or dually by
+/// rows (observable form), whichever has fewer states; then minreal (model_reduction.hpp) keeps
+/// the controllable and observable part: as many states as G's McMillan degree, e.g. 1 for
+/// [1/(s+1), 2/(s+1)], 2 for [1/(s+1) 1/(s+1); 0 1/(s+1)]. tf(tf2ss(G)) equals G channel by
+/// channel (up to cancellations of common factors within a channel). No inputs or no outputs give
+/// a model with no states and the empty D. Ts is carried over. Throws ValueError for an improper
+/// channel ("tf2ss: G(out, in) must be proper ...") and as dcgain for the entries and sample times.
+StateSpace tf2ss(const TransferMatrix& G);
+
 /// Steady-state gains G(0) (discrete G(1)) of every channel (dcgain of each, ±Inf for a channel
 /// with a pole there), outputs x inputs. Throws as dcgain for a malformed entry, ValueError when an
 /// entry's sample time differs from G.Ts().
